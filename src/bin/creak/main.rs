@@ -1,0 +1,5 @@
+//! `creak`: the thermal-creak command line.
+
+fn main() {
+    println!("creak");
+}

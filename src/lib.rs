@@ -1,0 +1,18 @@
+//! # thermal-creak
+//!
+//! Thermal creak — stick-slip release of thermally stored strain energy at the friction
+//! joints of space structures — simulated three ways that share one model of the joint:
+//!
+//! * [`rom`]: the classic reduced-order creak elements (static and dynamic, alone or
+//!   coupled to SDOF / MDOF structures), integrated exactly with located stick/slip events;
+//! * the truss [`Structure`](crate::structure) read from URDF with a `creak:` extension,
+//!   with linear statics, modes and reduction of a joint to a creak element;
+//! * a rapier3d-f64 scene in which the friction joints stick and slip inside the solver.
+//!
+//! All three drive their joints through the same [`friction::FrictionLaw`] (trial/commit)
+//! and the same [`load`] histories. Units are SI throughout; every physical quantity is f64.
+
+#![warn(missing_docs)]
+
+pub mod friction;
+pub mod load;
