@@ -1,5 +1,31 @@
 //! `creak`: the thermal-creak command line.
+//!
+//! Exit status: 0 on success, 1 when a run fails (I/O, divergence), 2 on bad input
+//! (parameters out of range, malformed files); messages go to stderr.
+
+mod cli_error;
+
+use clap::{Parser, Subcommand};
+
+pub use cli_error::{usage, CliError};
+
+/// Thermal creak in space structures: reduced-order creak models, URDF trusses and
+/// rapier3d-f64 stick-slip scenes.
+#[derive(Parser, Debug)]
+#[command(name = "creak", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {}
 
 fn main() {
-    println!("creak");
+    let cli = Cli::parse();
+    let result: Result<(), CliError> = match cli.command {};
+    if let Err(e) = result {
+        eprintln!("creak: {e}");
+        std::process::exit(e.exit_code());
+    }
 }
