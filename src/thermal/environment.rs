@@ -1,0 +1,499 @@
+//! Thermal environments and their TOML files.
+//!
+//! ```toml
+//! title = "MODE convection chamber day"
+//! duration = 14400.0            # s
+//!
+//! [initial]
+//! temperature_c = 23.0          # or: steady = true (steady state of the t = 0 environment)
+//!
+//! [solver]
+//! dt = 5.0                      # s, implicit: chosen for accuracy only
+//! scheme = "bdf2"               # or "backward_euler"
+//!
+//! [convection]
+//! h = 100.0                     # W/m^2 K
+//! air_c = { points = [[0, 23], [3700, -40], [7200, -40], [11250, 23]] }
+//!
+//! [radiation]
+//! sink_c = -273.15              # deep space; or a history (shroud, cold plate)
+//! gradient = { axis = [0, 0, 1], offset_c = 40.0 }   # optional: sink warmer along axis
+//!
+//! [solar]
+//! flux = 1350.0                 # W/m^2
+//! direction = [-0.7071, 0.0, 0.7071]   # towards the sun, structure frame
+//! sunlit = [[40.0, 1e9]]        # sunlit windows (s); or sunrise = 40.0
+//! penumbra = 8.0                # s, linear ramp at each edge
+//!
+//! [earth]
+//! albedo = 0.2
+//! ir_flux = 250.0               # W/m^2
+//! view_factor = 0.4
+//!
+//! [[heaters]]
+//! target = "group:aluminum"     # or "node:NAME"
+//! power_w = { points = [[0, 7.5], [900, 7.5], [900.001, 0]] }
+//! ```
+//!
+//! Histories are a number, a load SPEC string (`"ramp:rate=-0.03,offset=23"`) or
+//! `{ points = [[t, v], ...] }`. Temperatures in files are degC; internally kelvin.
+
+use std::path::{Path, PathBuf};
+
+use nalgebra::Vector3;
+use serde::Deserialize;
+
+use super::history::{History, RawHistory};
+use super::{ThermalError, CELSIUS_OFFSET};
+
+/// How the temperatures start.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[non_exhaustive]
+pub enum InitialState {
+    /// Every node at this temperature (K).
+    Uniform(f64),
+    /// The steady state of the environment at `t = 0`.
+    Steady,
+}
+
+/// Convection to a prescribed air history.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Convection {
+    /// Film coefficient (W/m^2 K).
+    pub h: f64,
+    /// Air temperature (degC).
+    pub air_c: History,
+}
+
+/// Radiation to a sink (deep space, shroud, cold plate).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Radiation {
+    /// Sink temperature (degC); `-273.15` for deep space.
+    pub sink_c: History,
+    /// Optional linear variation of the sink along an axis: nodes at the top (largest
+    /// coordinate along `axis`) see the sink `offset_c` warmer than those at the bottom.
+    pub gradient: Option<(Vector3<f64>, f64)>,
+}
+
+/// Solar flux with sunlit windows.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Solar {
+    /// Solar constant (W/m^2).
+    pub flux: f64,
+    /// Unit vector towards the sun in the structure frame.
+    pub direction: Vector3<f64>,
+    /// Sunlit windows `[start, end]` (s).
+    pub sunlit: Vec<[f64; 2]>,
+    /// Duration of the linear ramp at each window edge (s); zero for a step.
+    pub penumbra: f64,
+}
+
+impl Solar {
+    /// Fraction of full sun at time `t` (0 in eclipse, 1 in full sun).
+    pub fn fraction(&self, t: f64) -> f64 {
+        let p = self.penumbra;
+        self.sunlit
+            .iter()
+            .map(|&[a, b]| {
+                if p > 0.0 {
+                    ((t - a) / p)
+                        .clamp(0.0, 1.0)
+                        .min(((b - t) / p).clamp(0.0, 1.0))
+                } else if t >= a && t < b {
+                    1.0
+                } else {
+                    0.0
+                }
+            })
+            .fold(0.0, f64::max)
+    }
+
+    fn breakpoints(&self) -> Vec<f64> {
+        let p = self.penumbra;
+        self.sunlit
+            .iter()
+            .flat_map(|&[a, b]| [a, a + p, b - p, b])
+            .collect()
+    }
+}
+
+/// Albedo and Earth infrared.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct EarthView {
+    /// Albedo fraction (applied while sunlit).
+    pub albedo: f64,
+    /// Earth infrared flux (W/m^2).
+    pub ir_flux: f64,
+    /// View factor to Earth (-).
+    pub view_factor: f64,
+}
+
+/// Which nodes a heater (or other per-node term) acts on.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[non_exhaustive]
+pub enum Target {
+    /// Every node of a group.
+    Group(String),
+    /// One node by name.
+    Node(String),
+}
+
+/// A heater: a power history applied to each targeted node.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct HeaterSpec {
+    /// Which nodes.
+    pub target: Target,
+    /// Power per node (W).
+    pub power_w: History,
+}
+
+/// Integration settings.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct SolverSettings {
+    /// Largest step (s); steps also stop on every breakpoint of the histories.
+    pub dt: f64,
+    /// The implicit scheme.
+    pub scheme: super::Scheme,
+}
+
+impl Default for SolverSettings {
+    fn default() -> Self {
+        Self {
+            dt: 1.0,
+            scheme: super::Scheme::Bdf2,
+        }
+    }
+}
+
+/// A thermal environment: every load on the network over time.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Environment {
+    /// Where it was read from.
+    pub path: Option<PathBuf>,
+    /// Title.
+    pub title: String,
+    /// Duration of the scenario (s).
+    pub duration: f64,
+    /// Initial temperatures.
+    pub initial: InitialState,
+    /// Convection, if any.
+    pub convection: Option<Convection>,
+    /// Radiation, if any.
+    pub radiation: Option<Radiation>,
+    /// Sun, if any.
+    pub solar: Option<Solar>,
+    /// Earth albedo and IR, if any.
+    pub earth: Option<EarthView>,
+    /// Heaters.
+    pub heaters: Vec<HeaterSpec>,
+    /// Solver settings.
+    pub solver: SolverSettings,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawEnvironment {
+    #[serde(default)]
+    title: String,
+    duration: f64,
+    initial: RawInitial,
+    #[serde(default)]
+    solver: Option<RawSolver>,
+    convection: Option<RawConvection>,
+    radiation: Option<RawRadiation>,
+    solar: Option<RawSolar>,
+    earth: Option<EarthRaw>,
+    #[serde(default)]
+    heaters: Vec<RawHeater>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawInitial {
+    temperature_c: Option<f64>,
+    #[serde(default)]
+    steady: bool,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSolver {
+    dt: Option<f64>,
+    scheme: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawConvection {
+    h: f64,
+    air_c: RawHistory,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawRadiation {
+    sink_c: RawHistory,
+    gradient: Option<RawGradient>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawGradient {
+    axis: [f64; 3],
+    offset_c: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSolar {
+    flux: f64,
+    direction: [f64; 3],
+    sunrise: Option<f64>,
+    sunlit: Option<Vec<[f64; 2]>>,
+    #[serde(default)]
+    penumbra: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct EarthRaw {
+    #[serde(default)]
+    albedo: f64,
+    #[serde(default)]
+    ir_flux: f64,
+    view_factor: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawHeater {
+    target: String,
+    power_w: RawHistory,
+}
+
+/// 1-based line and column of byte `offset` in `text`.
+pub(crate) fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let column = before
+        .rfind('\n')
+        .map_or(before.len(), |p| before.len() - p - 1)
+        + 1;
+    (line, column)
+}
+
+impl Environment {
+    /// Read an environment file.
+    pub fn from_file(path: &Path) -> Result<Self, ThermalError> {
+        let text = std::fs::read_to_string(path).map_err(|e| ThermalError::Io {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        Self::from_toml_str(&text, path)
+    }
+
+    /// Parse environment TOML; `path` names the file in messages and anchors relative
+    /// table paths.
+    pub fn from_toml_str(text: &str, path: &Path) -> Result<Self, ThermalError> {
+        let raw: RawEnvironment = toml::from_str(text).map_err(|e| {
+            let (line, column) = e.span().map_or((0, 0), |s| line_col(text, s.start));
+            ThermalError::Parse {
+                path: path.to_path_buf(),
+                line,
+                column,
+                message: e.message().trim().to_string(),
+            }
+        })?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        let file = Some(path.to_path_buf());
+        let range = |key: &str, value: f64, range: &'static str| ThermalError::OutOfRange {
+            path: file.clone(),
+            key: key.to_string(),
+            value,
+            range,
+        };
+        let history = |key: &str, h: &RawHistory| {
+            h.resolve(base).map_err(|message| ThermalError::Parse {
+                path: path.to_path_buf(),
+                line: 0,
+                column: 0,
+                message: format!("`{key}`: {message}"),
+            })
+        };
+        let positive = |key: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(v)
+            } else {
+                Err(range(key, v, "(0, inf)"))
+            }
+        };
+        let unit = |key: &str, v: f64| {
+            if (0.0..=1.0).contains(&v) {
+                Ok(v)
+            } else {
+                Err(range(key, v, "[0, 1]"))
+            }
+        };
+        let direction = |key: &str, d: [f64; 3]| {
+            let v = Vector3::from(d);
+            if v.iter().all(|x| x.is_finite()) && v.norm() > 0.0 {
+                Ok(v.normalize())
+            } else {
+                Err(range(key, v.norm(), "a non-zero finite vector"))
+            }
+        };
+
+        let duration = positive("duration", raw.duration)?;
+        let initial = match (raw.initial.temperature_c, raw.initial.steady) {
+            (Some(t), false) if t.is_finite() && t > -CELSIUS_OFFSET => {
+                InitialState::Uniform(t + CELSIUS_OFFSET)
+            }
+            (Some(t), false) => {
+                return Err(range("initial.temperature_c", t, "(-273.15, inf) degC"))
+            }
+            (None, true) => InitialState::Steady,
+            _ => {
+                return Err(ThermalError::Parse {
+                    path: path.to_path_buf(),
+                    line: 0,
+                    column: 0,
+                    message: "[initial] needs exactly one of `temperature_c` or `steady = true`"
+                        .into(),
+                })
+            }
+        };
+        let mut solver = SolverSettings::default();
+        if let Some(s) = raw.solver {
+            if let Some(dt) = s.dt {
+                solver.dt = positive("solver.dt", dt)?;
+            }
+            if let Some(name) = s.scheme {
+                solver.scheme = name
+                    .parse()
+                    .map_err(|message: String| ThermalError::Parse {
+                        path: path.to_path_buf(),
+                        line: 0,
+                        column: 0,
+                        message: format!("`solver.scheme`: {message}"),
+                    })?;
+            }
+        }
+        let convection = match raw.convection {
+            Some(c) => Some(Convection {
+                h: positive("convection.h", c.h)?,
+                air_c: history("convection.air_c", &c.air_c)?,
+            }),
+            None => None,
+        };
+        let radiation = match raw.radiation {
+            Some(r) => Some(Radiation {
+                sink_c: history("radiation.sink_c", &r.sink_c)?,
+                gradient: match r.gradient {
+                    Some(g) => Some((direction("radiation.gradient.axis", g.axis)?, g.offset_c)),
+                    None => None,
+                },
+            }),
+            None => None,
+        };
+        let solar = match raw.solar {
+            Some(s) => {
+                let sunlit = match (s.sunrise, s.sunlit) {
+                    (Some(t), None) => vec![[t, f64::INFINITY]],
+                    (None, Some(w)) => w,
+                    _ => {
+                        return Err(ThermalError::Parse {
+                            path: path.to_path_buf(),
+                            line: 0,
+                            column: 0,
+                            message: "[solar] needs exactly one of `sunrise` or `sunlit`".into(),
+                        })
+                    }
+                };
+                for (i, w) in sunlit.iter().enumerate() {
+                    if !(w[1] > w[0]) {
+                        return Err(range(&format!("solar.sunlit[{i}] end"), w[1], "> start"));
+                    }
+                }
+                if !(s.penumbra.is_finite() && s.penumbra >= 0.0) {
+                    return Err(range("solar.penumbra", s.penumbra, "[0, inf) s"));
+                }
+                Some(Solar {
+                    flux: positive("solar.flux", s.flux)?,
+                    direction: direction("solar.direction", s.direction)?,
+                    sunlit,
+                    penumbra: s.penumbra,
+                })
+            }
+            None => None,
+        };
+        let earth = match raw.earth {
+            Some(e) => {
+                if !(e.ir_flux.is_finite() && e.ir_flux >= 0.0) {
+                    return Err(range("earth.ir_flux", e.ir_flux, "[0, inf) W/m^2"));
+                }
+                Some(EarthView {
+                    albedo: unit("earth.albedo", e.albedo)?,
+                    ir_flux: e.ir_flux,
+                    view_factor: unit("earth.view_factor", e.view_factor)?,
+                })
+            }
+            None => None,
+        };
+        let mut heaters = Vec::new();
+        for (i, h) in raw.heaters.iter().enumerate() {
+            let target = match h.target.split_once(':') {
+                Some(("group", g)) => Target::Group(g.to_string()),
+                Some(("node", n)) => Target::Node(n.to_string()),
+                _ => {
+                    return Err(ThermalError::Parse {
+                        path: path.to_path_buf(),
+                        line: 0,
+                        column: 0,
+                        message: format!(
+                            "`heaters[{i}].target` = `{}`: expected `group:NAME` or `node:NAME`",
+                            h.target
+                        ),
+                    })
+                }
+            };
+            heaters.push(HeaterSpec {
+                target,
+                power_w: history(&format!("heaters[{i}].power_w"), &h.power_w)?,
+            });
+        }
+        Ok(Environment {
+            path: file.clone(),
+            title: raw.title,
+            duration,
+            initial,
+            convection,
+            radiation,
+            solar,
+            earth,
+            heaters,
+            solver,
+        })
+    }
+
+    /// Every time in `(0, duration)` where a history has a kink or a jump, sorted.
+    pub fn breakpoints(&self) -> Vec<f64> {
+        let end = self.duration;
+        let mut out: Vec<f64> = Vec::new();
+        if let Some(c) = &self.convection {
+            out.extend(c.air_c.breakpoints(end));
+        }
+        if let Some(r) = &self.radiation {
+            out.extend(r.sink_c.breakpoints(end));
+        }
+        if let Some(s) = &self.solar {
+            out.extend(s.breakpoints());
+        }
+        for h in &self.heaters {
+            out.extend(h.power_w.breakpoints(end));
+        }
+        out.retain(|t| t.is_finite() && *t > 0.0 && *t < end);
+        out.sort_by(f64::total_cmp);
+        out.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * end.max(1.0));
+        out
+    }
+}
