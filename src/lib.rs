@@ -16,4 +16,5 @@
 
 pub mod friction;
 pub mod load;
+pub mod signal;
 pub mod thermal;
