@@ -15,6 +15,7 @@
 #![warn(missing_docs)]
 
 pub mod friction;
+pub mod instruments;
 pub mod load;
 pub mod signal;
 pub mod thermal;

@@ -1,0 +1,343 @@
+//! Triggered analyser emulation: a continuous ring buffer; when a channel exceeds the
+//! threshold, a record of N points with a pre-trigger fraction is captured on all
+//! channels together.
+
+use std::collections::VecDeque;
+use std::io::{BufRead, Write};
+use std::path::Path;
+
+use super::InstrumentError;
+
+/// Which channel arms the trigger.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TriggerSource {
+    /// Any channel exceeding the threshold.
+    Any,
+    /// Only the channel with this index.
+    Channel(usize),
+}
+
+/// Settings of the analyser.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct AnalyserConfig {
+    /// Sample rate (Hz), e.g. 51 200 or 256 000.
+    pub sample_rate: f64,
+    /// Points per record, e.g. 4096.
+    pub record_points: usize,
+    /// Fraction of the record before the trigger, e.g. 0.1.
+    pub pre_trigger: f64,
+    /// Trigger level on `|value|` (units of the channels).
+    pub threshold: f64,
+    /// Which channel triggers.
+    pub source: TriggerSource,
+    /// Stop recording after this many records (the analyser's memory).
+    pub max_records: usize,
+}
+
+impl Default for AnalyserConfig {
+    fn default() -> Self {
+        Self {
+            sample_rate: 51_200.0,
+            record_points: 4096,
+            pre_trigger: 0.1,
+            threshold: 0.01 * 9.80665,
+            source: TriggerSource::Any,
+            max_records: 1000,
+        }
+    }
+}
+
+/// One captured record.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Record {
+    /// Time of the trigger sample (s).
+    pub trigger_time: f64,
+    /// Time of the first sample (s).
+    pub start_time: f64,
+    /// Sample rate (Hz).
+    pub sample_rate: f64,
+    /// Channel names.
+    pub channels: Vec<String>,
+    /// Index of the channel that triggered.
+    pub trigger_channel: usize,
+    /// Samples per channel: `data[channel][sample]`.
+    pub data: Vec<Vec<f64>>,
+}
+
+impl Record {
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.data.first().map_or(0, Vec::len)
+    }
+
+    /// `true` for a record without samples.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Write as CSV: two `#` header lines (trigger time, sample rate, trigger channel),
+    /// then `t_s` and one column per channel.
+    pub fn write_csv(&self, path: &Path) -> Result<(), InstrumentError> {
+        let io = |e: std::io::Error| InstrumentError::Io {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        };
+        let mut f = std::io::BufWriter::new(std::fs::File::create(path).map_err(io)?);
+        writeln!(
+            f,
+            "# trigger_time_s={} sample_rate_hz={} trigger_channel={}",
+            self.trigger_time, self.sample_rate, self.trigger_channel
+        )
+        .map_err(io)?;
+        writeln!(f, "t_s,{}", self.channels.join(",")).map_err(io)?;
+        for k in 0..self.len() {
+            write!(f, "{}", self.start_time + k as f64 / self.sample_rate).map_err(io)?;
+            for ch in &self.data {
+                write!(f, ",{}", ch[k]).map_err(io)?;
+            }
+            writeln!(f).map_err(io)?;
+        }
+        f.flush().map_err(io)
+    }
+
+    /// Read a record written by [`Record::write_csv`].
+    pub fn read_csv(path: &Path) -> Result<Self, InstrumentError> {
+        let bad = |line: usize, message: String| InstrumentError::Io {
+            path: path.to_path_buf(),
+            message: format!("line {line}: {message}"),
+        };
+        let file = std::fs::File::open(path).map_err(|e| InstrumentError::Io {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        let mut lines = std::io::BufReader::new(file).lines().enumerate();
+        let mut next = |what: &str| -> Result<(usize, String), InstrumentError> {
+            match lines.next() {
+                Some((i, Ok(l))) => Ok((i + 1, l)),
+                Some((i, Err(e))) => Err(bad(i + 1, e.to_string())),
+                None => Err(bad(0, format!("missing {what}"))),
+            }
+        };
+        let (ln, meta) = next("the metadata line")?;
+        let field = |key: &str| -> Result<f64, InstrumentError> {
+            meta.split_whitespace()
+                .find_map(|kv| kv.strip_prefix(&format!("{key}=")))
+                .and_then(|v| v.parse().ok())
+                .ok_or_else(|| bad(ln, format!("missing `{key}=`")))
+        };
+        let trigger_time = field("trigger_time_s")?;
+        let sample_rate = field("sample_rate_hz")?;
+        let trigger_channel = field("trigger_channel")? as usize;
+        let (_, header) = next("the column header")?;
+        let channels: Vec<String> = header.split(',').skip(1).map(str::to_string).collect();
+        let mut data = vec![Vec::new(); channels.len()];
+        let mut start_time = None;
+        for (i, line) in lines {
+            let line = line.map_err(|e| bad(i + 1, e.to_string()))?;
+            let vals: Result<Vec<f64>, _> = line.split(',').map(str::parse::<f64>).collect();
+            let vals = vals.map_err(|e| bad(i + 1, e.to_string()))?;
+            if vals.len() != channels.len() + 1 {
+                return Err(bad(
+                    i + 1,
+                    format!("expected {} columns", channels.len() + 1),
+                ));
+            }
+            start_time.get_or_insert(vals[0]);
+            for (d, v) in data.iter_mut().zip(&vals[1..]) {
+                d.push(*v);
+            }
+        }
+        Ok(Self {
+            trigger_time,
+            start_time: start_time.unwrap_or(trigger_time),
+            sample_rate,
+            channels,
+            trigger_channel,
+            data,
+        })
+    }
+}
+
+#[derive(Clone, Debug)]
+struct Capture {
+    record: Record,
+    remaining: usize,
+}
+
+/// The analyser: feed it samples on its clock with [`TriggeredAnalyser::push`].
+#[derive(Clone, Debug)]
+pub struct TriggeredAnalyser {
+    config: AnalyserConfig,
+    channels: Vec<String>,
+    pre: usize,
+    ring: VecDeque<(f64, Vec<f64>)>,
+    capture: Option<Capture>,
+    records: Vec<Record>,
+}
+
+impl TriggeredAnalyser {
+    /// An analyser over the named channels.
+    pub fn new(config: AnalyserConfig, channels: Vec<String>) -> Result<Self, InstrumentError> {
+        let range = |parameter: &str, value: f64, range: &str| InstrumentError::OutOfRange {
+            parameter: parameter.to_string(),
+            value,
+            range: range.to_string(),
+        };
+        if !(config.sample_rate.is_finite() && config.sample_rate > 0.0) {
+            return Err(range("sample_rate", config.sample_rate, "(0, inf) Hz"));
+        }
+        if config.record_points < 2 {
+            return Err(range(
+                "record_points",
+                config.record_points as f64,
+                "at least 2",
+            ));
+        }
+        if !(0.0..1.0).contains(&config.pre_trigger) {
+            return Err(range("pre_trigger", config.pre_trigger, "[0, 1)"));
+        }
+        if !(config.threshold.is_finite() && config.threshold > 0.0) {
+            return Err(range("threshold", config.threshold, "(0, inf)"));
+        }
+        if let TriggerSource::Channel(c) = config.source {
+            if c >= channels.len() {
+                return Err(range(
+                    "trigger channel",
+                    c as f64,
+                    &format!("0 to {}", channels.len().saturating_sub(1)),
+                ));
+            }
+        }
+        let pre = (config.pre_trigger * config.record_points as f64).round() as usize;
+        Ok(Self {
+            config,
+            channels,
+            pre,
+            ring: VecDeque::with_capacity(pre + 1),
+            capture: None,
+            records: Vec::new(),
+        })
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &AnalyserConfig {
+        &self.config
+    }
+
+    /// Feed one sample of every channel at time `t` (on the analyser's clock).
+    pub fn push(&mut self, t: f64, values: &[f64]) {
+        if let Some(cap) = &mut self.capture {
+            for (d, v) in cap.record.data.iter_mut().zip(values) {
+                d.push(*v);
+            }
+            cap.remaining -= 1;
+            if cap.remaining == 0 {
+                let done = self.capture.take().expect("capture in progress");
+                // Re-arm with the end of the record as the new pre-trigger history.
+                self.ring.clear();
+                let n = done.record.len();
+                for k in n.saturating_sub(self.pre)..n {
+                    let tk = done.record.start_time + k as f64 / self.config.sample_rate;
+                    self.ring
+                        .push_back((tk, done.record.data.iter().map(|c| c[k]).collect()));
+                }
+                self.records.push(done.record);
+            }
+            return;
+        }
+        let armed = self.records.len() < self.config.max_records;
+        let fired = armed.then(|| match self.config.source {
+            TriggerSource::Any => values.iter().position(|v| v.abs() > self.config.threshold),
+            TriggerSource::Channel(c) => (values[c].abs() > self.config.threshold).then_some(c),
+        });
+        if let Some(Some(channel)) = fired {
+            let mut data = vec![Vec::with_capacity(self.config.record_points); self.channels.len()];
+            let start_time = self.ring.front().map_or(t, |(t0, _)| *t0);
+            for (_, v) in &self.ring {
+                for (d, x) in data.iter_mut().zip(v) {
+                    d.push(*x);
+                }
+            }
+            for (d, x) in data.iter_mut().zip(values) {
+                d.push(*x);
+            }
+            let have = self.ring.len() + 1;
+            self.ring.clear();
+            let record = Record {
+                trigger_time: t,
+                start_time,
+                sample_rate: self.config.sample_rate,
+                channels: self.channels.clone(),
+                trigger_channel: channel,
+                data,
+            };
+            let remaining = self.config.record_points - have.min(self.config.record_points);
+            if remaining == 0 {
+                self.records.push(record);
+            } else {
+                self.capture = Some(Capture { record, remaining });
+            }
+            return;
+        }
+        if self.pre > 0 {
+            if self.ring.len() == self.pre {
+                self.ring.pop_front();
+            }
+            self.ring.push_back((t, values.to_vec()));
+        }
+    }
+
+    /// Complete records so far.
+    pub fn records(&self) -> &[Record] {
+        &self.records
+    }
+
+    /// Finish: a capture still in progress is kept, shorter than N points.
+    pub fn finish(mut self) -> Vec<Record> {
+        if let Some(cap) = self.capture.take() {
+            self.records.push(cap.record);
+        }
+        self.records
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn records_have_n_points_with_the_pre_trigger_fraction() {
+        let config = AnalyserConfig {
+            sample_rate: 1000.0,
+            record_points: 100,
+            pre_trigger: 0.1,
+            threshold: 0.5,
+            source: TriggerSource::Any,
+            max_records: 10,
+        };
+        let mut a = TriggeredAnalyser::new(config, vec!["a".into(), "b".into()]).unwrap();
+        for k in 0..1000 {
+            let t = k as f64 / 1000.0;
+            let burst = if k == 300 || k == 700 { 1.0 } else { 0.0 };
+            a.push(t, &[0.0, burst]);
+        }
+        let recs = a.finish();
+        assert_eq!(recs.len(), 2);
+        for (r, k) in recs.iter().zip([300, 700]) {
+            assert_eq!(r.len(), 100);
+            assert_eq!(r.trigger_channel, 1);
+            assert!((r.trigger_time - k as f64 / 1000.0).abs() < 1e-12);
+            assert!((r.trigger_time - r.start_time - 0.010).abs() < 1e-12);
+            assert_eq!(r.data[1][10], 1.0);
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("r.csv");
+        recs[0].write_csv(&p).unwrap();
+        let back = Record::read_csv(&p).unwrap();
+        assert_eq!(back.len(), 100);
+        assert_eq!(back.channels, recs[0].channels);
+        assert_eq!(back.data[1][10], 1.0);
+        assert!((back.start_time - recs[0].start_time).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,56 @@
+//! Virtual instrumentation: sensor channels with band-limiting and a noise floor, a
+//! resampler onto an instrument clock, and a triggered analyser emulation (ring buffer,
+//! threshold, pre-trigger, records of N points, all channels captured together), as in
+//! the laboratory and flight tests of `shared/spec/thermal-and-sensing.md`.
+
+mod analyser;
+mod noise;
+mod resample;
+mod sensor;
+
+pub use analyser::{AnalyserConfig, Record, TriggerSource, TriggeredAnalyser};
+pub use noise::NoiseSource;
+pub use resample::Resampler;
+pub use sensor::{ChannelProcessor, SensorKind, SensorSpec};
+
+use std::path::PathBuf;
+
+/// Errors of the instruments.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum InstrumentError {
+    /// A parameter outside its range.
+    #[error("instrument parameter `{parameter}` = {value} is outside its allowed range {range}")]
+    OutOfRange {
+        /// The parameter.
+        parameter: String,
+        /// The rejected value.
+        value: f64,
+        /// Allowed range in words.
+        range: String,
+    },
+    /// A record could not be written or read.
+    #[error("{}: {message}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// What happened.
+        message: String,
+    },
+}
+
+impl From<crate::signal::SignalError> for InstrumentError {
+    fn from(e: crate::signal::SignalError) -> Self {
+        match e {
+            crate::signal::SignalError::OutOfRange {
+                parameter,
+                value,
+                range,
+            } => InstrumentError::OutOfRange {
+                parameter: parameter.to_string(),
+                value,
+                range,
+            },
+        }
+    }
+}
