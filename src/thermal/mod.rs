@@ -101,6 +101,16 @@ pub enum ThermalError {
         /// Number of nodes.
         nodes: usize,
     },
+    /// A structural item lacks a thermal property the network or environment needs.
+    #[error("`{item}` has no thermal `{slot}`, needed because {why}")]
+    MissingProperty {
+        /// The member, cable or node name.
+        item: String,
+        /// The missing slot of its `creak:thermal` element.
+        slot: &'static str,
+        /// Why it is needed.
+        why: &'static str,
+    },
     /// The implicit solve failed (non-finite temperatures, Newton did not converge).
     #[error("thermal solve failed at t = {t} s: {message}")]
     Solve {
