@@ -19,3 +19,4 @@ pub mod instruments;
 pub mod load;
 pub mod signal;
 pub mod thermal;
+pub mod structure;

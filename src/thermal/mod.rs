@@ -13,6 +13,7 @@
 //! * [`ThermalSolver`]: the integrator, producing a [`ThermalSolution`].
 
 mod environment;
+mod from_structure;
 mod geometry;
 mod history;
 mod network;
@@ -23,6 +24,7 @@ pub use environment::{
     Convection, EarthView, Environment, HeaterSpec, InitialState, Radiation, Solar, SolverSettings,
     Target,
 };
+pub use from_structure::{network_from_structure, StructureThermalMap, CONTACT_CONDUCTANCE};
 pub use geometry::NodeGeometry;
 pub use history::History;
 pub use network::{Conductance, ThermalNetwork, ThermalNetworkBuilder, ThermalNode};
