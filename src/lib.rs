@@ -18,5 +18,5 @@ pub mod friction;
 pub mod instruments;
 pub mod load;
 pub mod signal;
-pub mod thermal;
 pub mod structure;
+pub mod thermal;

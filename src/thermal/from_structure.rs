@@ -60,7 +60,10 @@ fn needs(env: Option<&Environment>) -> Needs {
             infrared: false,
         },
         Some(e) => Needs {
-            surfaces: e.convection.is_some() || e.radiation.is_some() || e.earth.is_some() || e.solar.is_some(),
+            surfaces: e.convection.is_some()
+                || e.radiation.is_some()
+                || e.earth.is_some()
+                || e.solar.is_some(),
             solar: e.solar.is_some(),
             infrared: e.radiation.is_some() || e.earth.as_ref().is_some_and(|x| x.ir_flux > 0.0),
         },
@@ -84,7 +87,11 @@ fn optics(item: &str, t: &ThermalProps, needs: &Needs) -> Result<(f64, f64), The
     let e = match (t.emissivity, needs.infrared) {
         (Some(e), _) => e,
         (None, true) => {
-            return Err(missing(item, "emissivity", "the environment radiates (sink or Earth IR)"))
+            return Err(missing(
+                item,
+                "emissivity",
+                "the environment radiates (sink or Earth IR)",
+            ))
         }
         (None, false) => 0.0,
     };
@@ -114,9 +121,13 @@ pub fn network_from_structure(
                        t: &ThermalProps,
                        ports: &mut Vec<Vec<(usize, f64)>>|
      -> Result<usize, ThermalError> {
-        let cp = t
-            .specific_heat
-            .ok_or_else(|| missing(name, "specific_heat", "every member and cable is a thermal node"))?;
+        let cp = t.specific_heat.ok_or_else(|| {
+            missing(
+                name,
+                "specific_heat",
+                "every member and cable is a thermal node",
+            )
+        })?;
         let axis_vec = pos(bn) - pos(a);
         let axis = if axis_vec.norm() > 0.0 {
             axis_vec.normalize()
@@ -153,14 +164,28 @@ pub fn network_from_structure(
     let mut members = Vec::new();
     for m in structure.members() {
         members.push(slender(
-            &m.name, &m.group, m.a, m.b, m.section.area, m.length, m.section.density, &m.thermal,
+            &m.name,
+            &m.group,
+            m.a,
+            m.b,
+            m.section.area,
+            m.length,
+            m.section.density,
+            &m.thermal,
             &mut ports,
         )?);
     }
     let mut cables = Vec::new();
     for c in structure.cables() {
         cables.push(slender(
-            &c.name, &c.group, c.a, c.b, c.section.area, c.length, c.section.density, &c.thermal,
+            &c.name,
+            &c.group,
+            c.a,
+            c.b,
+            c.section.area,
+            c.length,
+            c.section.density,
+            &c.thermal,
             &mut ports,
         )?);
     }
@@ -172,7 +197,11 @@ pub fn network_from_structure(
         let Some(cp) = t.specific_heat else { continue };
         let mass = t.mass.unwrap_or(n.mass);
         if mass <= 0.0 {
-            return Err(missing(&n.name, "mass", "a thermal fitting needs a positive mass"));
+            return Err(missing(
+                &n.name,
+                "mass",
+                "a thermal fitting needs a positive mass",
+            ));
         }
         let geometry = match (t.surface_area, t.projected_area) {
             (Some(surface), projected) => NodeGeometry::Areas {
@@ -180,7 +209,11 @@ pub fn network_from_structure(
                 projected: projected.unwrap_or(surface / 4.0),
             },
             (None, _) if needs.surfaces => {
-                return Err(missing(&n.name, "surface_area", "the environment exchanges heat with surfaces"))
+                return Err(missing(
+                    &n.name,
+                    "surface_area",
+                    "the environment exchanges heat with surfaces",
+                ))
             }
             (None, _) => NodeGeometry::Areas {
                 surface: 1e-12,
@@ -189,11 +222,13 @@ pub fn network_from_structure(
         };
         let (abs, eps) = optics(&n.name, t, &needs)?;
         let group = n.group.clone().unwrap_or_else(|| "fitting".into());
-        fittings[i] = Some(b.push_node(
-            ThermalNode::new(&n.name, group, mass * cp, geometry)
-                .with_optics(abs, eps)
-                .with_position(n.position),
-        ));
+        fittings[i] = Some(
+            b.push_node(
+                ThermalNode::new(&n.name, group, mass * cp, geometry)
+                    .with_optics(abs, eps)
+                    .with_position(n.position),
+            ),
+        );
     }
 
     // Junctions: merge friction-joint halves (union-find over structural nodes).
@@ -206,7 +241,10 @@ pub fn network_from_structure(
         i
     }
     for j in structure.friction_joints() {
-        let (a, c) = (root(&mut parent, j.pin.index()), root(&mut parent, j.slider.index()));
+        let (a, c) = (
+            root(&mut parent, j.pin.index()),
+            root(&mut parent, j.slider.index()),
+        );
         if a != c {
             parent[a.max(c)] = a.min(c);
         }
