@@ -17,6 +17,7 @@
 pub mod friction;
 pub mod instruments;
 pub mod load;
+pub mod scenario;
 pub mod signal;
 pub mod structure;
 pub mod thermal;

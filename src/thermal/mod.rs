@@ -20,6 +20,7 @@ mod network;
 mod solution;
 mod solver;
 
+pub use environment::line_col;
 pub use environment::{
     Convection, EarthView, Environment, HeaterSpec, InitialState, Radiation, Solar, SolverSettings,
     Target,

@@ -1,0 +1,195 @@
+//! The load-file format (see the module documentation of [`crate::scenario`]).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::load::{parse_spec, LoadProfile};
+use crate::thermal::Environment;
+
+use super::ScenarioError;
+
+/// What drives the temperatures.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum TemperatureSpec {
+    /// Prescribed temperature changes from `T_ref` (K): a default for every member and
+    /// cable, and per-group overrides.
+    Prescribed {
+        /// History for items whose group has none (zero when absent).
+        uniform: Option<LoadProfile>,
+        /// Per-group histories.
+        groups: BTreeMap<String, LoadProfile>,
+    },
+    /// A thermal environment solved on the structure's lumped network.
+    Environment(Box<Environment>),
+}
+
+/// Integration settings of a run.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct RunSettings {
+    /// Dynamic time step (s).
+    pub dt: f64,
+    /// Solver substeps per step.
+    pub substeps: usize,
+}
+
+impl Default for RunSettings {
+    fn default() -> Self {
+        Self {
+            dt: 1e-5,
+            substeps: 4,
+        }
+    }
+}
+
+/// A parsed load file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadFile {
+    /// Where it came from.
+    pub path: PathBuf,
+    /// Title.
+    pub title: String,
+    /// End time (s), if the file gives one.
+    pub t_end: Option<f64>,
+    /// The temperatures.
+    pub temperature: TemperatureSpec,
+    /// Integration settings.
+    pub run: RunSettings,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLoad {
+    #[serde(default)]
+    title: String,
+    t_end: Option<f64>,
+    temperature: RawTemperature,
+    run: Option<RawRun>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawTemperature {
+    uniform: Option<String>,
+    #[serde(default)]
+    groups: BTreeMap<String, String>,
+    environment: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawRun {
+    dt: Option<f64>,
+    substeps: Option<usize>,
+}
+
+impl LoadFile {
+    /// Read a load file, or an environment file (taken as its `temperature.environment`).
+    pub fn from_file(path: &Path) -> Result<Self, ScenarioError> {
+        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        Self::from_toml_str(&text, path)
+    }
+
+    /// Parse load-file text; `path` names it in messages and anchors relative paths.
+    pub fn from_toml_str(text: &str, path: &Path) -> Result<Self, ScenarioError> {
+        let parse_err = |span: Option<std::ops::Range<usize>>, message: String| {
+            let (line, column) = span.map_or((0, 0), |s| crate::thermal::line_col(text, s.start));
+            ScenarioError::Parse {
+                path: path.to_path_buf(),
+                line,
+                column,
+                message,
+            }
+        };
+        // An environment file is recognised by its `[initial]` table.
+        let value: toml::Table = toml::from_str(text)
+            .map_err(|e| parse_err(e.span(), e.message().trim().to_string()))?;
+        if value.contains_key("initial") {
+            let env = Environment::from_toml_str(text, path)?;
+            return Ok(Self {
+                path: path.to_path_buf(),
+                title: env.title.clone(),
+                t_end: Some(env.duration),
+                temperature: TemperatureSpec::Environment(Box::new(env)),
+                run: RunSettings::default(),
+            });
+        }
+        let raw: RawLoad = toml::from_str(text)
+            .map_err(|e| parse_err(e.span(), e.message().trim().to_string()))?;
+        let profile = |key: &str, spec: &str| {
+            parse_spec(spec).map_err(|e| parse_err(None, format!("`{key}`: {e}")))
+        };
+        let temperature = match raw.temperature.environment {
+            Some(env) => {
+                if raw.temperature.uniform.is_some() || !raw.temperature.groups.is_empty() {
+                    return Err(parse_err(
+                        None,
+                        "[temperature] takes either `environment` or `uniform`/`groups`, not both"
+                            .into(),
+                    ));
+                }
+                let env_path = path.parent().unwrap_or(Path::new(".")).join(env);
+                TemperatureSpec::Environment(Box::new(Environment::from_file(&env_path)?))
+            }
+            None => {
+                let uniform = match &raw.temperature.uniform {
+                    Some(s) => Some(profile("temperature.uniform", s)?),
+                    None => None,
+                };
+                let mut groups = BTreeMap::new();
+                for (g, s) in &raw.temperature.groups {
+                    groups.insert(g.clone(), profile(&format!("temperature.groups.{g}"), s)?);
+                }
+                if uniform.is_none() && groups.is_empty() {
+                    return Err(parse_err(
+                        None,
+                        "[temperature] needs `uniform`, `groups` or `environment`".into(),
+                    ));
+                }
+                TemperatureSpec::Prescribed { uniform, groups }
+            }
+        };
+        let range = |key: &str, value: f64, range: &'static str| ScenarioError::OutOfRange {
+            path: path.to_path_buf(),
+            key: key.into(),
+            value,
+            range,
+        };
+        let mut run = RunSettings::default();
+        if let Some(r) = raw.run {
+            if let Some(dt) = r.dt {
+                if !(dt.is_finite() && dt > 0.0 && dt <= 1.0) {
+                    return Err(range("run.dt", dt, "(0, 1] s"));
+                }
+                run.dt = dt;
+            }
+            if let Some(n) = r.substeps {
+                if !(1..=64).contains(&n) {
+                    return Err(range("run.substeps", n as f64, "1 to 64"));
+                }
+                run.substeps = n;
+            }
+        }
+        if let Some(t) = raw.t_end {
+            if !(t.is_finite() && t > 0.0) {
+                return Err(range("t_end", t, "(0, inf) s"));
+            }
+        }
+        let t_end = raw.t_end.or(match &temperature {
+            TemperatureSpec::Environment(e) => Some(e.duration),
+            TemperatureSpec::Prescribed { .. } => None,
+        });
+        Ok(Self {
+            path: path.to_path_buf(),
+            title: raw.title,
+            t_end,
+            temperature,
+            run,
+        })
+    }
+}
