@@ -257,3 +257,35 @@ fn negative_capacity_and_unknown_heater_targets_are_rejected() {
         "{err}"
     );
 }
+
+#[test]
+fn shroud_gradient_interpolates_the_sink_along_the_axis() {
+    let at = |z: f64, name: &str| {
+        ThermalNode::new(
+            name,
+            "rod",
+            5.0,
+            NodeGeometry::Areas {
+                surface: 0.01,
+                projected: 0.0,
+            },
+        )
+        .with_optics(0.0, 0.9)
+        .with_position(Vector3::new(0.0, 0.0, z))
+    };
+    let net = ThermalNetwork::builder()
+        .node(at(0.0, "low"))
+        .node(at(0.5, "mid"))
+        .node(at(1.0, "high"))
+        .build()
+        .unwrap();
+    let e = env("duration = 10\n[initial]\nsteady = true\n[radiation]\nsink_c = -170\ngradient = { axis = [0, 0, 1], top_c = -130 }\n");
+    let t = ThermalSolver::new(&net, &e)
+        .unwrap()
+        .initial_temperatures()
+        .unwrap();
+    let c: Vec<f64> = t.iter().map(|k| k - CELSIUS_OFFSET).collect();
+    for (got, want) in c.iter().zip([-170.0, -150.0, -130.0]) {
+        assert!((got - want).abs() < 1e-6, "{c:?}");
+    }
+}

@@ -17,7 +17,7 @@
 //!
 //! [radiation]
 //! sink_c = -273.15              # deep space; or a history (shroud, cold plate)
-//! gradient = { axis = [0, 0, 1], offset_c = 40.0 }   # optional: sink warmer along axis
+//! gradient = { axis = [0, 0, 1], top_c = -130.0 }   # optional: sink seen by the top nodes
 //!
 //! [solar]
 //! flux = 1350.0                 # W/m^2
@@ -70,9 +70,11 @@ pub struct Convection {
 pub struct Radiation {
     /// Sink temperature (degC); `-273.15` for deep space.
     pub sink_c: History,
-    /// Optional linear variation of the sink along an axis: nodes at the top (largest
-    /// coordinate along `axis`) see the sink `offset_c` warmer than those at the bottom.
-    pub gradient: Option<(Vector3<f64>, f64)>,
+    /// Optional linear variation of the sink along a unit axis: `sink_c` is the sink seen
+    /// by the lowest nodes along the axis, this history (degC) the one seen by the
+    /// highest; nodes in between see the linear interpolation (e.g. an LN2 shroud whose
+    /// top lags the bottom).
+    pub gradient: Option<(Vector3<f64>, History)>,
 }
 
 /// Solar flux with sunlit windows.
@@ -240,7 +242,7 @@ struct RawRadiation {
 #[serde(deny_unknown_fields)]
 struct RawGradient {
     axis: [f64; 3],
-    offset_c: f64,
+    top_c: RawHistory,
 }
 
 #[derive(Deserialize)]
@@ -389,7 +391,10 @@ impl Environment {
             Some(r) => Some(Radiation {
                 sink_c: history("radiation.sink_c", &r.sink_c)?,
                 gradient: match r.gradient {
-                    Some(g) => Some((direction("radiation.gradient.axis", g.axis)?, g.offset_c)),
+                    Some(g) => Some((
+                        direction("radiation.gradient.axis", g.axis)?,
+                        history("radiation.gradient.top_c", &g.top_c)?,
+                    )),
                     None => None,
                 },
             }),
@@ -484,6 +489,9 @@ impl Environment {
         }
         if let Some(r) = &self.radiation {
             out.extend(r.sink_c.breakpoints(end));
+            if let Some((_, top)) = &r.gradient {
+                out.extend(top.breakpoints(end));
+            }
         }
         if let Some(s) = &self.solar {
             out.extend(s.breakpoints());

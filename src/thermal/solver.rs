@@ -44,8 +44,9 @@ pub struct ThermalSolver<'a> {
     surface: Vec<f64>,
     /// Absorbed solar power in full sun per node (W).
     solar_full: Vec<f64>,
-    /// Sink temperature offset per node (K), from the radiation gradient.
-    sink_offset: Vec<f64>,
+    /// Position of each node between the bottom (0) and the top (1) of the radiation
+    /// gradient's axis.
+    sink_height: Vec<f64>,
     /// Heaters resolved to node lists.
     heaters: Vec<(Vec<usize>, &'a History)>,
     /// Conduction Laplacian (W/K), symmetric positive semi-definite.
@@ -78,20 +79,14 @@ impl<'a> ThermalSolver<'a> {
                 .collect(),
             None => vec![0.0; n],
         };
-        let sink_offset = match env.radiation.as_ref().and_then(|r| r.gradient) {
-            Some((axis, offset)) if n > 0 => {
-                let s: Vec<f64> = nodes.iter().map(|x| x.position.dot(&axis)).collect();
+        let sink_height = match env.radiation.as_ref().and_then(|r| r.gradient.as_ref()) {
+            Some((axis, _)) if n > 0 => {
+                let s: Vec<f64> = nodes.iter().map(|x| x.position.dot(axis)).collect();
                 let lo = s.iter().copied().fold(f64::INFINITY, f64::min);
                 let hi = s.iter().copied().fold(f64::NEG_INFINITY, f64::max);
                 let span = hi - lo;
                 s.iter()
-                    .map(|v| {
-                        if span > 0.0 {
-                            offset * (v - lo) / span
-                        } else {
-                            0.0
-                        }
-                    })
+                    .map(|v| if span > 0.0 { (v - lo) / span } else { 0.0 })
                     .collect()
             }
             _ => vec![0.0; n],
@@ -124,7 +119,7 @@ impl<'a> ThermalSolver<'a> {
             capacity,
             surface,
             solar_full,
-            sink_offset,
+            sink_height,
             heaters,
             laplacian,
             dt: env.solver.dt,
@@ -161,10 +156,14 @@ impl<'a> ThermalSolver<'a> {
             .convection
             .as_ref()
             .map(|c| (c.h, c.air_c.value(t) + CELSIUS_OFFSET));
-        let sink = env
-            .radiation
-            .as_ref()
-            .map(|r| r.sink_c.value(t) + CELSIUS_OFFSET);
+        let sink = env.radiation.as_ref().map(|r| {
+            let bottom = r.sink_c.value(t) + CELSIUS_OFFSET;
+            let top = r
+                .gradient
+                .as_ref()
+                .map_or(bottom, |(_, h)| h.value(t) + CELSIUS_OFFSET);
+            (bottom, top)
+        });
         for i in 0..nodes.len() {
             let node = &nodes[i];
             let a = self.surface[i];
@@ -181,8 +180,8 @@ impl<'a> ThermalSolver<'a> {
                 qi += h * a * (t_air - ti);
                 di += h * a;
             }
-            if let Some(t_sink) = sink {
-                let ts = (t_sink + self.sink_offset[i]).max(0.0);
+            if let Some((bottom, top)) = sink {
+                let ts = (bottom + (top - bottom) * self.sink_height[i]).max(0.0);
                 let k = node.emissivity * STEFAN_BOLTZMANN * a;
                 qi += k * (ts.powi(4) - ti.powi(4));
                 di += 4.0 * k * ti.powi(3);
