@@ -17,6 +17,7 @@
 pub mod friction;
 pub mod instruments;
 pub mod load;
+pub mod report;
 pub mod scenario;
 pub mod signal;
 pub mod structure;

@@ -1,0 +1,270 @@
+//! Self-contained HTML reports of a run directory.
+//!
+//! [`write_report`] reads what a run left in its directory — `summary.json` (any JSON
+//! object: shown as a table of its scalar fields, nested keys dotted), `events.json` (an
+//! array of event objects: the event table, one column per key), and every PNG in the
+//! directory and its `plots/` folder (inlined as data URIs) — and writes
+//! `DIR/report.html`, readable offline with no other file.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use base64::Engine as _;
+use serde_json::Value;
+
+/// Errors writing a report.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ReportError {
+    /// A file could not be read or written.
+    #[error("{}: {message}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// What happened.
+        message: String,
+    },
+    /// A results file is not valid JSON.
+    #[error("{}:{line}:{column}: {message}", path.display())]
+    Json {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// The parser's message.
+        message: String,
+    },
+}
+
+fn read_json(path: &Path) -> Result<Option<Value>, ReportError> {
+    if !path.exists() {
+        return Ok(None);
+    }
+    let text = std::fs::read_to_string(path).map_err(|e| ReportError::Io {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    serde_json::from_str(&text)
+        .map(Some)
+        .map_err(|e| ReportError::Json {
+            path: path.to_path_buf(),
+            line: e.line(),
+            column: e.column(),
+            message: e.to_string(),
+        })
+}
+
+/// Escape text for HTML.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+fn scalar(v: &Value) -> String {
+    match v {
+        Value::Null => "–".into(),
+        Value::Bool(b) => b.to_string(),
+        Value::Number(n) => match n.as_f64() {
+            Some(x) if n.is_f64() => format_number(x),
+            _ => n.to_string(),
+        },
+        Value::String(s) => s.clone(),
+        Value::Array(a) if a.iter().all(|x| !x.is_object() && !x.is_array()) => {
+            a.iter().map(scalar).collect::<Vec<_>>().join(", ")
+        }
+        other => other.to_string(),
+    }
+}
+
+/// Numbers with 6 significant digits (engineering readability, no false precision).
+fn format_number(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+        let s = format!("{x:.6}");
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        s.to_string()
+    } else {
+        format!("{x:.5e}")
+    }
+}
+
+fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
+    match v {
+        Value::Object(map) => {
+            for (k, x) in map {
+                let key = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                flatten(&key, x, out);
+            }
+        }
+        Value::Array(a) if a.iter().any(|x| x.is_object()) => {
+            out.push((prefix.to_string(), format!("{} entries", a.len())));
+        }
+        other => out.push((prefix.to_string(), scalar(other))),
+    }
+}
+
+fn images(dir: &Path) -> Result<Vec<(String, String)>, ReportError> {
+    let mut found = Vec::new();
+    for d in [dir.to_path_buf(), dir.join("plots")] {
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        let mut paths: Vec<PathBuf> = entries
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x.eq_ignore_ascii_case("png")))
+            .collect();
+        paths.sort();
+        for p in paths {
+            let bytes = std::fs::read(&p).map_err(|e| ReportError::Io {
+                path: p.clone(),
+                message: e.to_string(),
+            })?;
+            let name = p.strip_prefix(dir).unwrap_or(&p).display().to_string();
+            found.push((
+                name,
+                base64::engine::general_purpose::STANDARD.encode(bytes),
+            ));
+        }
+    }
+    Ok(found)
+}
+
+/// Write `dir/report.html` from the run's results; returns its path.
+pub fn write_report(dir: &Path, title: &str) -> Result<PathBuf, ReportError> {
+    let summary = read_json(&dir.join("summary.json"))?;
+    let events = read_json(&dir.join("events.json"))?;
+    let mut html = String::new();
+    let t = escape(title);
+    let _ = write!(
+        html,
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{t}</title>\n<style>\
+body{{font-family:sans-serif;margin:2em;max-width:1200px}}table{{border-collapse:collapse;margin:1em 0}}\
+td,th{{border:1px solid #bbb;padding:3px 8px;text-align:right;font-size:13px}}th{{background:#eee}}\
+td.k{{text-align:left}}img{{max-width:100%;border:1px solid #ddd;margin:0.5em 0}}</style></head>\n<body>\n<h1>{t}</h1>\n"
+    );
+    html.push_str("<h2>Summary</h2>\n");
+    match &summary {
+        Some(v) => {
+            let mut rows = Vec::new();
+            flatten("", v, &mut rows);
+            html.push_str("<table id=\"summary\">\n");
+            for (k, v) in rows {
+                let _ = writeln!(
+                    html,
+                    "<tr><td class=\"k\">{}</td><td>{}</td></tr>",
+                    escape(&k),
+                    escape(&v)
+                );
+            }
+            html.push_str("</table>\n");
+        }
+        None => html.push_str("<p>No <code>summary.json</code> in this run directory.</p>\n"),
+    }
+    html.push_str("<h2>Events</h2>\n");
+    match events.as_ref().and_then(|v| {
+        v.as_array()
+            .cloned()
+            .or_else(|| v.get("events").and_then(Value::as_array).cloned())
+    }) {
+        Some(list) if !list.is_empty() => {
+            let mut columns: Vec<String> = Vec::new();
+            for e in &list {
+                if let Some(map) = e.as_object() {
+                    for k in map.keys() {
+                        if !columns.contains(k) {
+                            columns.push(k.clone());
+                        }
+                    }
+                }
+            }
+            let _ = writeln!(
+                html,
+                "<p>{} events.</p>\n<table id=\"events\">\n<tr><th>#</th>",
+                list.len()
+            );
+            for c in &columns {
+                let _ = write!(html, "<th>{}</th>", escape(c));
+            }
+            html.push_str("</tr>\n");
+            for (i, e) in list.iter().enumerate() {
+                let _ = write!(html, "<tr><td>{}</td>", i + 1);
+                for c in &columns {
+                    let cell = e.get(c).map(scalar).unwrap_or_default();
+                    let _ = write!(html, "<td>{}</td>", escape(&cell));
+                }
+                html.push_str("</tr>\n");
+            }
+            html.push_str("</table>\n");
+        }
+        _ => html.push_str("<p id=\"events\">No slip events.</p>\n"),
+    }
+    let imgs = images(dir)?;
+    if !imgs.is_empty() {
+        html.push_str("<h2>Plots</h2>\n");
+        for (name, data) in imgs {
+            let n = escape(&name);
+            let _ = writeln!(html, "<figure><img alt=\"{n}\" src=\"data:image/png;base64,{data}\"><figcaption>{n}</figcaption></figure>");
+        }
+    }
+    html.push_str("</body></html>\n");
+    let out = dir.join("report.html");
+    std::fs::write(&out, html).map_err(|e| ReportError::Io {
+        path: out.clone(),
+        message: e.to_string(),
+    })?;
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn report_contains_summary_events_and_inlined_images() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(
+            dir.path().join("summary.json"),
+            r#"{"simulated_seconds": 60.0, "events": 2, "energy": {"work": 1.5e-3}}"#,
+        )
+        .unwrap();
+        std::fs::write(
+            dir.path().join("events.json"),
+            r#"[{"joint": "j<1>", "t": 1.25, "step": 2e-7}, {"joint": "j2", "t": 3.0, "step": -1e-7}]"#,
+        )
+        .unwrap();
+        std::fs::write(dir.path().join("a.png"), [0x89, b'P', b'N', b'G']).unwrap();
+        let out = write_report(dir.path(), "Run & test").unwrap();
+        let html = std::fs::read_to_string(out).unwrap();
+        assert!(html.contains("<title>Run &amp; test</title>"));
+        assert!(
+            html.contains("energy.work") && html.contains("0.0015"),
+            "{html}"
+        );
+        assert!(html.contains("j&lt;1&gt;"));
+        assert_eq!(html.matches("<tr><td>").count(), 2);
+        assert!(html.contains("data:image/png;base64,iVBORw"));
+    }
+
+    #[test]
+    fn malformed_json_names_the_file_and_position() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("events.json"), "[{\"t\": 1,\n oops]").unwrap();
+        let e = write_report(dir.path(), "x").unwrap_err().to_string();
+        assert!(e.contains("events.json:2:"), "{e}");
+    }
+}
