@@ -1,0 +1,450 @@
+//! Linear statics under thermal loads, pretension and slip offsets.
+
+use nalgebra::Vector3;
+
+use super::model::{ElementMask, Model, SINGULAR_PIVOT};
+use super::{describe_mechanism, FeError};
+use crate::structure::{CableId, FrictionJointId, MemberId, NodeId, Structure};
+
+/// Temperature changes dT = T - T_ref (K) of every member and cable.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ThermalLoad {
+    /// One per member.
+    pub members: Vec<f64>,
+    /// One per cable.
+    pub cables: Vec<f64>,
+    /// The uniform value when the load is uniform (used to express slip in kelvin).
+    pub uniform: Option<f64>,
+}
+
+impl ThermalLoad {
+    /// The same temperature change `dt` (K) everywhere.
+    pub fn uniform(s: &Structure, dt: f64) -> Self {
+        Self {
+            members: vec![dt; s.members().len()],
+            cables: vec![dt; s.cables().len()],
+            uniform: Some(dt),
+        }
+    }
+    /// No temperature change.
+    pub fn zero(s: &Structure) -> Self {
+        Self::uniform(s, 0.0)
+    }
+    /// Absolute temperatures (K) of every member and cable.
+    pub fn from_temperatures(
+        s: &Structure,
+        members: &[f64],
+        cables: &[f64],
+    ) -> Result<Self, FeError> {
+        if members.len() != s.members().len() || cables.len() != s.cables().len() {
+            return Err(FeError::BadInput {
+                parameter: "temperatures",
+                message: format!(
+                    "expected {} member and {} cable temperatures, got {} and {}",
+                    s.members().len(),
+                    s.cables().len(),
+                    members.len(),
+                    cables.len()
+                ),
+            });
+        }
+        let t0 = s.reference_temperature();
+        Ok(Self {
+            members: members.iter().map(|t| t - t0).collect(),
+            cables: cables.iter().map(|t| t - t0).collect(),
+            uniform: None,
+        })
+    }
+}
+
+/// Options of a statics run.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct StaticsOptions {
+    /// Slip offset (m, slider minus pin along the axis) of every friction joint; `None`
+    /// uses the joints' initial offsets.
+    pub slip_offsets: Option<Vec<f64>>,
+    /// Leave out cable pretension (thermal response of the bare structure).
+    pub no_pretension: bool,
+    /// Members removed from the structure (e.g. a slipping path), by index.
+    pub removed_members: Vec<MemberId>,
+}
+
+/// Force in one member.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MemberResult {
+    /// The member.
+    pub id: MemberId,
+    /// Axial force, N, tension positive.
+    pub force: f64,
+    /// The part of `force` due to the thermal load alone.
+    pub thermal_force: f64,
+}
+
+/// Tension of one cable.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CableResult {
+    /// The cable.
+    pub id: CableId,
+    /// Tension, N (zero when slack).
+    pub tension: f64,
+    /// The part due to the thermal load alone (with the final active set).
+    pub thermal_tension: f64,
+    /// Whether the cable is slack at this load.
+    pub slack: bool,
+    /// Load factor lambda (load = lambda x applied thermal load) at which the tension
+    /// reaches zero, from the linear response with the final active set; None if the
+    /// thermal load does not change the tension.
+    pub slack_factor: Option<f64>,
+}
+
+/// Interface force at one friction joint.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointResult {
+    /// The joint.
+    pub id: FrictionJointId,
+    /// Interface force along the slip axis, N (acts +F on the slider, -F on the pin).
+    pub interface_force: f64,
+    /// The part due to the thermal load alone.
+    pub thermal_interface_force: f64,
+    /// Magnitude of the interface force normal to the axis, N (carried by the joint's rigid
+    /// directions).
+    pub transverse_force: f64,
+    /// Static limit Fs, N.
+    pub static_limit: f64,
+    /// Smallest load factor lambda >= 0 at which |F| reaches Fs (0 if already reached);
+    /// None if the thermal load does not change F.
+    pub slip_factor: Option<f64>,
+    /// The same for the reversed load (lambda <= 0).
+    pub slip_factor_reverse: Option<f64>,
+}
+
+/// Euler buckling check of one strut with buckling data.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BucklingCheck {
+    /// The member.
+    pub id: MemberId,
+    /// Euler load pi^2 E I / (K L)^2, N.
+    pub euler_load: f64,
+    /// Compressive force, N (>= 0).
+    pub compression: f64,
+    /// compression / euler_load (>= 1 means buckled).
+    pub load_ratio: f64,
+}
+
+/// Force exerted by the supports on a supported node.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Reaction {
+    /// The node.
+    pub node: NodeId,
+    /// Force on the node from its fixed DOFs and springs, N.
+    pub force: Vector3<f64>,
+}
+
+/// Everything a statics run computes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StaticsResult {
+    /// Member forces, in member order.
+    pub members: Vec<MemberResult>,
+    /// Cable tensions, in cable order.
+    pub cables: Vec<CableResult>,
+    /// Interface forces, in joint order.
+    pub joints: Vec<JointResult>,
+    /// Support reactions, in support order (one per supported node).
+    pub reactions: Vec<Reaction>,
+    /// Buckling checks of the members with buckling data.
+    pub buckling: Vec<BucklingCheck>,
+    /// Displacement of every node, m.
+    pub displacements: Vec<Vector3<f64>>,
+    /// The thermal part of the displacements, m.
+    pub thermal_displacements: Vec<Vector3<f64>>,
+    /// Active-set iterations used for the cables.
+    pub cable_iterations: usize,
+}
+
+struct Solution {
+    member_force: Vec<f64>,
+    cable_force: Vec<f64>,
+    u: Vec<Vector3<f64>>,
+}
+
+/// Linear statics: thermal load plus pretension and slip offsets, with tension-only
+/// cables (active-set iteration; slack cables carry nothing).
+pub fn statics(
+    s: &Structure,
+    load: &ThermalLoad,
+    opts: &StaticsOptions,
+) -> Result<StaticsResult, FeError> {
+    if load.members.len() != s.members().len() || load.cables.len() != s.cables().len() {
+        return Err(FeError::BadInput {
+            parameter: "thermal load",
+            message: "one temperature change per member and per cable is required".into(),
+        });
+    }
+    let nj = s.friction_joints().len();
+    let slips: Vec<f64> = match &opts.slip_offsets {
+        Some(v) if v.len() != nj => {
+            return Err(FeError::BadInput {
+                parameter: "slip_offsets",
+                message: format!("expected {nj} offsets, got {}", v.len()),
+            })
+        }
+        Some(v) => v.clone(),
+        None => s
+            .friction_joints()
+            .iter()
+            .map(|j| j.initial_offset)
+            .collect(),
+    };
+    let model = Model::new(s, true)?;
+    let mut mask = ElementMask::all(s);
+    for m in &opts.removed_members {
+        if m.0 >= mask.members.len() {
+            return Err(FeError::BadInput {
+                parameter: "removed_members",
+                message: format!("member index {} does not exist", m.0),
+            });
+        }
+        mask.members[m.0] = false;
+    }
+    let zero_dt = ThermalLoad::zero(s);
+    let offsets = model.offsets(&slips);
+    let zero_off = vec![Vector3::zeros(); s.nodes().len()];
+    let max_iter = 50 + 2 * s.cables().len();
+    let mut iterations = 0;
+    let (chol, pre, th) = loop {
+        iterations += 1;
+        let k = model.stiffness(&mask);
+        let chol = match k.cholesky(SINGULAR_PIVOT) {
+            Ok(c) => c,
+            Err(e) => {
+                return Err(FeError::Structure(describe_mechanism(
+                    &model, &k, e.equation,
+                )))
+            }
+        };
+        let pre = solve(
+            &model,
+            &chol,
+            &mask,
+            &zero_dt,
+            &offsets,
+            !opts.no_pretension,
+        );
+        let th = solve(&model, &chol, &mask, load, &zero_off, false);
+        // Would-be tension of every cable (slack ones too).
+        let mut changed = false;
+        for c in 0..s.cables().len() {
+            let t = pre.cable_force[c] + th.cable_force[c];
+            let taut = t > 0.0;
+            if taut != mask.cables[c] {
+                mask.cables[c] = taut;
+                changed = true;
+            }
+        }
+        if !changed {
+            break (chol, pre, th);
+        }
+        if iterations >= max_iter {
+            return Err(FeError::CablesNotConverged { iterations });
+        }
+    };
+    drop(chol);
+    let members = (0..s.members().len())
+        .map(|i| MemberResult {
+            id: MemberId(i),
+            force: if mask.members[i] {
+                pre.member_force[i] + th.member_force[i]
+            } else {
+                0.0
+            },
+            thermal_force: if mask.members[i] {
+                th.member_force[i]
+            } else {
+                0.0
+            },
+        })
+        .collect();
+    let cables = (0..s.cables().len())
+        .map(|i| {
+            let active = mask.cables[i];
+            let (p, t) = (pre.cable_force[i], th.cable_force[i]);
+            CableResult {
+                id: CableId(i),
+                tension: if active { p + t } else { 0.0 },
+                thermal_tension: if active { t } else { 0.0 },
+                slack: !active,
+                slack_factor: if t != 0.0 { Some(-p / t) } else { None },
+            }
+        })
+        .collect();
+    // Element end forces on nodes, total and thermal.
+    let node_forces = |sol: &Solution| {
+        let mut f = vec![Vector3::zeros(); s.nodes().len()];
+        for (ei, e) in model.elements.iter().enumerate() {
+            if !model.is_active(&mask, ei) {
+                continue;
+            }
+            let nm = s.members().len();
+            let force = if ei < nm {
+                sol.member_force[ei]
+            } else {
+                sol.cable_force[ei - nm]
+            };
+            f[e.a] += e.n * force;
+            f[e.b] -= e.n * force;
+        }
+        f
+    };
+    let f_pre = node_forces(&pre);
+    let f_th = node_forces(&th);
+    let mut joints = Vec::with_capacity(nj);
+    for (ji, j) in s.friction_joints().iter().enumerate() {
+        // Nodes carried by this joint: the slider and everything hanging from it.
+        let mut fp = Vector3::zeros();
+        let mut ft = Vector3::zeros();
+        for x in 0..s.nodes().len() {
+            if model.chain[x].contains(&ji) {
+                fp -= f_pre[x];
+                ft -= f_th[x];
+            }
+        }
+        let e = j.axis.into_inner();
+        let (f0, f1) = (fp.dot(&e), ft.dot(&e));
+        let ftot = fp + ft;
+        let fax = ftot.dot(&e);
+        let fs = j.static_force;
+        let (fwd, rev) = slip_factors(f0, f1, fs);
+        joints.push(JointResult {
+            id: FrictionJointId(ji),
+            interface_force: fax,
+            thermal_interface_force: f1,
+            transverse_force: (ftot - e * fax).norm(),
+            static_limit: fs,
+            slip_factor: fwd,
+            slip_factor_reverse: rev,
+        });
+    }
+    let mut reactions = Vec::new();
+    let mut done = std::collections::BTreeSet::new();
+    for sp in s.supports() {
+        if !done.insert(sp.node.0) {
+            continue;
+        }
+        let mut r = Vector3::zeros();
+        for x in 0..s.nodes().len() {
+            if model.master[x] == sp.node.0 {
+                r -= f_pre[x] + f_th[x];
+            }
+        }
+        reactions.push(Reaction {
+            node: sp.node,
+            force: r,
+        });
+    }
+    let mut buckling = Vec::new();
+    for (i, m) in s.members().iter().enumerate() {
+        if let Some(pcr) = m.euler_load() {
+            let f = if mask.members[i] {
+                pre.member_force[i] + th.member_force[i]
+            } else {
+                0.0
+            };
+            let c = (-f).max(0.0);
+            buckling.push(BucklingCheck {
+                id: MemberId(i),
+                euler_load: pcr,
+                compression: c,
+                load_ratio: c / pcr,
+            });
+        }
+    }
+    let displacements = pre.u.iter().zip(&th.u).map(|(a, b)| a + b).collect();
+    Ok(StaticsResult {
+        members,
+        cables,
+        joints,
+        reactions,
+        buckling,
+        displacements,
+        thermal_displacements: th.u,
+        cable_iterations: iterations,
+    })
+}
+
+/// Load factors at which F0 + lambda F1 reaches +-Fs: (smallest lambda >= 0, largest
+/// lambda <= 0).
+fn slip_factors(f0: f64, f1: f64, fs: f64) -> (Option<f64>, Option<f64>) {
+    if f0.abs() >= fs {
+        return (Some(0.0), Some(0.0));
+    }
+    if f1 == 0.0 {
+        return (None, None);
+    }
+    let a = (fs - f0) / f1;
+    let b = (-fs - f0) / f1;
+    (Some(a.max(b)), Some(a.min(b)))
+}
+
+/// Solve one load case with a fixed active set: thermal strains, slip offsets and
+/// (optionally) pretension.
+fn solve(
+    model: &Model<'_>,
+    chol: &super::SkylineCholesky,
+    mask: &ElementMask,
+    load: &ThermalLoad,
+    offsets: &[Vector3<f64>],
+    pretension: bool,
+) -> Solution {
+    let s = model.structure();
+    let nm = s.members().len();
+    // Free elongation (what the element would take with no force) minus imposed offsets.
+    let c: Vec<f64> = model
+        .elements
+        .iter()
+        .enumerate()
+        .map(|(ei, e)| {
+            let (cte, l, dt, pre) = if ei < nm {
+                let m = &s.members()[ei];
+                (m.section.cte, m.length, load.members[ei], 0.0)
+            } else {
+                let cb = &s.cables()[ei - nm];
+                let p = if pretension {
+                    cb.preload_elongation()
+                } else {
+                    0.0
+                };
+                (cb.section.cte, cb.length, load.cables[ei - nm], p)
+            };
+            e.n.dot(&(offsets[e.b] - offsets[e.a])) - (cte * dt * l - pre)
+        })
+        .collect();
+    let mut rhs = vec![0.0; model.equations()];
+    for (ei, e) in model.elements.iter().enumerate() {
+        if !model.is_active(mask, ei) || c[ei] == 0.0 {
+            continue;
+        }
+        let f = e.n * (e.k * c[ei]);
+        model.scatter(&mut rhs, e.a, &f);
+        model.scatter(&mut rhs, e.b, &(-f));
+    }
+    chol.solve_in_place(&mut rhs);
+    let u = model.node_displacements(&rhs, offsets);
+    let mut member_force = vec![0.0; nm];
+    let mut cable_force = vec![0.0; s.cables().len()];
+    for (ei, e) in model.elements.iter().enumerate() {
+        // Elongation from nodal displacements (offsets included) minus the free elongation.
+        let free = c[ei] - e.n.dot(&(offsets[e.b] - offsets[e.a]));
+        let elong = e.n.dot(&(u[e.b] - u[e.a]));
+        let f = e.k * (elong + free);
+        if ei < nm {
+            member_force[ei] = f;
+        } else {
+            cable_force[ei - nm] = f;
+        }
+    }
+    Solution {
+        member_force,
+        cable_force,
+        u,
+    }
+}
