@@ -18,3 +18,4 @@ pub mod fe;
 pub mod friction;
 pub mod load;
 pub mod structure;
+pub mod urdf;

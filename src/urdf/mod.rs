@@ -1,0 +1,30 @@
+//! URDF loader for trusses: standard URDF for the geometry and assembly tree, plus the
+//! `creak:` extension namespace ([`NAMESPACE`]) for the physics. See
+//! `docs/urdf-extension.md` for the dialect and a complete example.
+//!
+//! Two passes: urdf-rs reads the standard part (so every file is a valid URDF for the
+//! usual tools) and gives the joint origins and axes; a namespace-aware roxmltree pass
+//! reads the `creak:` elements (urdf-rs drops them) and provides line:column positions
+//! for every error.
+//!
+//! Mapping to the pin-jointed [`Structure`](crate::structure::Structure):
+//! * a link with `<creak:member>` is an axial member, with `<creak:cable>` a cable; its
+//!   two ends are the node links it is joined to (by URDF joints, either direction, or by
+//!   `<creak:closure>` where the tree cannot reach);
+//! * every other link is a node at its frame origin (`<creak:fitting>` gives its mass);
+//! * a prismatic joint carrying `<creak:friction>` joins two node links (parent = pin,
+//!   child = slider); its axis (in the joint frame) is the slip axis;
+//! * `<creak:structure>` gives T_ref and the boundary kind; `<creak:support>` fixes DOFs
+//!   or adds suspension springs.
+
+mod error;
+mod loader;
+
+pub use error::{LoadError, LoadErrorKind};
+pub use loader::{load_file, load_str, load_str_unchecked};
+
+/// The extension namespace URI (version 1) read by this loader.
+pub const NAMESPACE: &str = "https://thermal-creak.dev/urdf/1";
+
+/// Prefix shared by every version of the extension namespace.
+pub const NAMESPACE_PREFIX: &str = "https://thermal-creak.dev/urdf/";
