@@ -14,6 +14,7 @@
 
 #![warn(missing_docs)]
 
+pub mod fe;
 pub mod friction;
 pub mod instruments;
 pub mod load;
@@ -22,3 +23,4 @@ pub mod scenario;
 pub mod signal;
 pub mod structure;
 pub mod thermal;
+pub mod urdf;
