@@ -16,4 +16,5 @@
 
 pub mod friction;
 pub mod load;
+pub mod plot;
 pub mod rom;

@@ -336,17 +336,6 @@ impl ModalPiece {
         free.state(modal, s)
     }
 
-    /// The inputs' derivatives of order 0..2 at `s`.
-    pub fn inputs(&self, s: f64) -> [[f64; NI]; 3] {
-        let mut out = [[0.0; NI]; 3];
-        for (d, row) in out.iter_mut().enumerate() {
-            for (i, v) in row.iter_mut().enumerate() {
-                *v = self.w[i].eval(d, s);
-            }
-        }
-        out
-    }
-
     /// Evaluate `out` at `s` (state and inputs given).
     pub fn eval(out: &Output, z: &DVector<f64>, w: &[[f64; NI]; 3]) -> f64 {
         let mut v = out.lz.dot(z);

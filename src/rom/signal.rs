@@ -51,6 +51,7 @@ struct Local {
 
 impl ExpSignal {
     /// The value at `s`.
+    #[cfg(test)]
     pub fn value(&self, s: f64) -> f64 {
         let mut v = self.c0 + self.c1 * s;
         for &(b, r) in &self.exps {
@@ -63,6 +64,7 @@ impl ExpSignal {
     }
 
     /// The first derivative at `s`.
+    #[cfg(test)]
     pub fn slope(&self, s: f64) -> f64 {
         let mut v = self.c1;
         for &(b, r) in &self.exps {

@@ -493,7 +493,7 @@ impl<'m> RomSimulator<'m> {
                     dt,
                 });
                 self.law.commit();
-                let mut close = |sim: &mut Self, end: SlipEnd, force_after: f64, acc_after: f64| {
+                let close = |sim: &mut Self, end: SlipEnd, force_after: f64, acc_after: f64| {
                     if let Some(mut open) = sim.open.take() {
                         open.event.step = dx - open.dx_start;
                         open.event.duration = sim.t - open.event.t;

@@ -142,7 +142,6 @@ pub(crate) struct Observables {
 /// One phase's reduced linear system with its outputs.
 #[derive(Clone, Debug)]
 pub(crate) struct PhaseSystem {
-    pub kind: PhaseKind,
     pub modal: Modal,
     /// Full coordinates, velocities, accelerations.
     pub r: Lin,
@@ -150,8 +149,6 @@ pub(crate) struct PhaseSystem {
     pub rdd: Lin,
     /// Interface force actually carried.
     pub force: Lin,
-    /// Holding force (equals `force` while stuck).
-    pub hold_lin: Lin,
     pub obs: Observables,
     /// Full positions / velocities to phase state: `z = [Pp r; Pv r']`.
     pub from_pos: DMatrix<f64>,
@@ -364,13 +361,11 @@ impl PhaseSystem {
                 .ok_or_else(|| invalid(format!("stiffness of the {name} phase is singular")))?
         };
         Ok(Self {
-            kind,
             modal,
             r,
             rd,
             rdd,
             force,
-            hold_lin,
             obs,
             from_pos,
             from_vel,

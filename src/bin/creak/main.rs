@@ -4,6 +4,7 @@
 //! (parameters out of range, malformed files); messages go to stderr.
 
 mod cli_error;
+mod rom;
 
 use clap::{Parser, Subcommand};
 
@@ -19,11 +20,16 @@ struct Cli {
 }
 
 #[derive(Subcommand, Debug)]
-enum Command {}
+enum Command {
+    /// Reduced-order creak models (static / dynamic element, SDOF coupling, transmissibility).
+    Rom(rom::RomArgs),
+}
 
 fn main() {
     let cli = Cli::parse();
-    let result: Result<(), CliError> = match cli.command {};
+    let result: Result<(), CliError> = match cli.command {
+        Command::Rom(args) => rom::run(args),
+    };
     if let Err(e) = result {
         eprintln!("creak: {e}");
         std::process::exit(e.exit_code());

@@ -1,0 +1,438 @@
+//! `creak rom`: the reduced-order creak models.
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+use clap::{Args, Subcommand, ValueEnum};
+use serde_json::json;
+
+use thermal_creak::load::{parse_spec, LoadProfile};
+use thermal_creak::plot::{Panel, TimeSeriesFigure, XyPlot};
+use thermal_creak::rom::{
+    closed_form, Dimensionless, ElementKind, Initial, RomRun, RunOptions, TransmissibilitySweep,
+};
+
+use crate::{usage, CliError};
+
+/// Reduced-order creak models: `creak rom --element ...` runs one element under a load;
+/// `creak rom transmissibility ...` sweeps the transmissibility to an attached structure.
+#[derive(Args, Debug)]
+#[command(
+    args_conflicts_with_subcommands = true,
+    subcommand_negates_reqs = true,
+    after_help = "Examples:\n  creak rom --element static --kappa 1 --alpha-r 0.3 --fk 0.96 --load ramp:rate=1e-3 --t-end 6000 --json\n  creak rom --element dynamic --kappa 1 --mu 1 --fk 0.8 --load exp:amp=2,offset=1.78,tau0=100 --t-end 200 --plot exp.png\n  creak rom transmissibility --kappa 1 --fk 0.95 --plot h.png"
+)]
+pub struct RomArgs {
+    #[command(subcommand)]
+    sub: Option<RomSub>,
+    #[command(flatten)]
+    run: RunArgs,
+}
+
+#[derive(Subcommand, Debug)]
+enum RomSub {
+    /// Transmissibility H(omega_c/omega) of a weakly coupled static element to an SDOF structure.
+    #[command(
+        after_help = "Example:\n  creak rom transmissibility --kappa 1 --fk 0.95 --ratio-min 0.2 --ratio-max 1.3 --points 111 --plot h.png"
+    )]
+    Transmissibility(TransArgs),
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum ElementArg {
+    Static,
+    Dynamic,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum InitialArg {
+    Steady,
+    Rest,
+}
+
+#[derive(Args, Debug)]
+struct RunArgs {
+    /// Element model: static (massless) or dynamic (masses m1, m2).
+    #[arg(long, value_enum, required = true)]
+    element: Option<ElementArg>,
+    /// Stiffness ratio kappa = k2/k1, > 0.
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    kappa: f64,
+    /// Thermal strain mismatch alpha_r = x2t/x1t.
+    #[arg(long = "alpha-r", default_value_t = 0.0, allow_negative_numbers = true)]
+    alpha_r: f64,
+    /// Friction ratio fk = Fk/Fs in (0, 1].
+    #[arg(long, default_value_t = 0.8, allow_negative_numbers = true)]
+    fk: f64,
+    /// Mass ratio mu = m2/m1 > 0 (dynamic element).
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    mu: f64,
+    /// Attached SDOF structure: stiffness ratio kappa0 = K/k1 > 0.
+    #[arg(long, allow_negative_numbers = true)]
+    kappa0: Option<f64>,
+    /// Attached SDOF structure: mass ratio mu0 = M/m1 > 0 (dynamic element).
+    #[arg(long, allow_negative_numbers = true)]
+    mu0: Option<f64>,
+    /// Damping ratio zeta = c1/(2 m1 omega) (static + SDOF: the structure's ratio), >= 0.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    zeta: f64,
+    /// gamma = c2/c1 >= 0.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    gamma: f64,
+    /// gamma0 = C/c1 >= 0.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    gamma0: f64,
+    /// Pin thermal displacement xi1t(tau): ramp:rate=..[,offset=..] | exp:amp=..,offset=..,tau0=.. |
+    /// cycle:amp=..,t_on=..,tc=..[,cycles=N] | table:PATH.
+    #[arg(long, required = true)]
+    load: Option<String>,
+    /// End of the run (dimensionless time tau).
+    #[arg(long = "t-end", required = true, allow_negative_numbers = true)]
+    t_end: Option<f64>,
+    /// Initial condition: steady (forced response, no free vibration) or rest.
+    #[arg(long, value_enum, default_value_t = InitialArg::Steady)]
+    initial: InitialArg,
+    /// Sampling interval of the histories for --csv/--plot (default t_end/4000).
+    #[arg(long = "sample-dt", allow_negative_numbers = true)]
+    sample_dt: Option<f64>,
+    /// Print one JSON object on stdout.
+    #[arg(long)]
+    json: bool,
+    /// Write the sampled histories as CSV.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+    /// Write a PNG of the histories.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+struct TransArgs {
+    /// Stiffness ratio kappa = k2/k1 > 0.
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    kappa: f64,
+    /// Friction ratio fk = Fk/Fs in (0, 1).
+    #[arg(long, default_value_t = 0.95, allow_negative_numbers = true)]
+    fk: f64,
+    /// Coupling stiffness ratio kappa0 = K/k1 (weak coupling, << 1).
+    #[arg(long, default_value_t = 1e-3, allow_negative_numbers = true)]
+    kappa0: f64,
+    /// Structural damping ratio > 0.
+    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
+    zeta: f64,
+    /// Smallest omega_c/omega.
+    #[arg(long = "ratio-min", default_value_t = 0.2, allow_negative_numbers = true)]
+    ratio_min: f64,
+    /// Largest omega_c/omega.
+    #[arg(long = "ratio-max", default_value_t = 1.3, allow_negative_numbers = true)]
+    ratio_max: f64,
+    /// Number of ratios.
+    #[arg(long, default_value_t = 111)]
+    points: usize,
+    /// Print JSON on stdout.
+    #[arg(long)]
+    json: bool,
+    /// Write a PNG of H against omega_c/omega.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+}
+
+/// Run `creak rom`.
+pub fn run(args: RomArgs) -> Result<(), CliError> {
+    match args.sub {
+        Some(RomSub::Transmissibility(t)) => transmissibility(t),
+        None => run_element(args.run),
+    }
+}
+
+fn run_element(a: RunArgs) -> Result<(), CliError> {
+    let element = a
+        .element
+        .ok_or_else(|| usage(anyhow::anyhow!("--element static|dynamic is required")))?;
+    let spec = a
+        .load
+        .clone()
+        .ok_or_else(|| usage(anyhow::anyhow!("--load SPEC is required")))?;
+    let t_end = a
+        .t_end
+        .ok_or_else(|| usage(anyhow::anyhow!("--t-end is required")))?;
+    if !(t_end.is_finite() && t_end > 0.0) {
+        return Err(usage(anyhow::anyhow!(
+            "parameter `t-end` = {t_end} is outside its allowed range (0, inf)"
+        )));
+    }
+    if let Some(dt) = a.sample_dt {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(usage(anyhow::anyhow!(
+                "parameter `sample-dt` = {dt} is outside its allowed range (0, inf)"
+            )));
+        }
+    }
+    let load = parse_spec(&spec).map_err(usage)?;
+    let mut dims = match element {
+        ElementArg::Static => Dimensionless::static_element(a.kappa, a.alpha_r, a.fk),
+        ElementArg::Dynamic => Dimensionless::dynamic(a.kappa, a.alpha_r, a.fk, a.mu),
+    }
+    .zeta(a.zeta)
+    .gammas(a.gamma, a.gamma0);
+    if let Some(k0) = a.kappa0 {
+        dims = dims.structure(k0, a.mu0);
+    } else if let Some(m0) = a.mu0 {
+        dims.mu0 = Some(m0);
+    }
+    dims.validate().map_err(usage)?;
+    let model = dims.model(load.clone()).map_err(usage)?;
+    let want_samples = a.csv.is_some() || a.plot.is_some();
+    let mut opts = RunOptions::default().initial(match a.initial {
+        InitialArg::Steady => Initial::Steady,
+        InitialArg::Rest => Initial::Rest,
+    });
+    if want_samples {
+        opts = opts.sample_dt(a.sample_dt.unwrap_or(t_end / 4000.0));
+    }
+    let run = model.run(t_end, opts).context("reduced-order run failed")?;
+    if let Some(path) = &a.csv {
+        write_csv(path, &run).with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    if let Some(path) = &a.plot {
+        plot_run(path, &run, &dims, &spec)?;
+    }
+    let cf = closed_forms(&dims, &load);
+    if a.json {
+        let slips: Vec<_> = run
+            .slips
+            .iter()
+            .map(|s| {
+                json!({
+                    "tau": s.t, "xi1t": s.x1t, "step": s.step, "duration": s.duration,
+                    "direction": s.direction, "force_before": s.force_before,
+                    "force_after": s.force_after, "accel_jump_start": s.accel_jump_start,
+                    "accel_jump_end": s.accel_jump_end, "end": s.end,
+                })
+            })
+            .collect();
+        let out = json!({
+            "element": match element { ElementArg::Static => "static", ElementArg::Dynamic => "dynamic" },
+            "parameters": {
+                "kappa": dims.kappa, "alpha_r": dims.alpha_r, "fk": dims.fk,
+                "mu": if element == ElementArg::Dynamic { Some(dims.mu) } else { None },
+                "kappa0": dims.kappa0, "mu0": dims.mu0, "zeta": dims.zeta,
+                "gamma": dims.gamma, "gamma0": dims.gamma0,
+                "initial": match a.initial { InitialArg::Steady => "steady", InitialArg::Rest => "rest" },
+            },
+            "load": { "spec": spec, "profile": load },
+            "t_end": t_end,
+            "closed_form": cf,
+            "slips": slips,
+            "slip_count": run.slips.len(),
+            "energy": run.energy,
+            "pieces": run.pieces,
+            "iterations": run.iterations,
+        });
+        println!("{}", serde_json::to_string_pretty(&out)?);
+    } else {
+        println!(
+            "{} element, kappa {}, alpha_r {}, fk {}{}: {} slips in tau [0, {}]",
+            match element {
+                ElementArg::Static => "static",
+                ElementArg::Dynamic => "dynamic",
+            },
+            dims.kappa,
+            dims.alpha_r,
+            dims.fk,
+            if element == ElementArg::Dynamic {
+                format!(", mu {}", dims.mu)
+            } else {
+                String::new()
+            },
+            run.slips.len(),
+            t_end
+        );
+        println!(
+            "closed form: xi1t_cr {:.6}, step A_c {:.6}, load between slips {:.6}",
+            closed_form::xi1t_cr(dims.kappa, dims.alpha_r),
+            closed_form::step(dims.kappa, dims.fk),
+            closed_form::load_between_slips(dims.kappa, dims.alpha_r, dims.fk)
+        );
+        for (k, s) in run.slips.iter().take(20).enumerate() {
+            println!(
+                "slip {:>4}: tau {:>12.6} xi1t {:>10.6} step {:>+10.6} duration {:>9.6} dir {:+}",
+                k + 1,
+                s.t,
+                s.x1t,
+                s.step,
+                s.duration,
+                s.direction
+            );
+        }
+        if run.slips.len() > 20 {
+            println!("... ({} more; use --json)", run.slips.len() - 20);
+        }
+        let e = &run.energy;
+        println!(
+            "energy: work {:.6e}, d(kinetic) {:.3e}, d(elastic) {:.6e}, friction {:.6e}, damping {:.3e}, jump release {:.3e}, residual {:.2e} (relative {:.1e})",
+            e.work_thermal,
+            e.kinetic_end - e.kinetic_start,
+            e.elastic_end - e.elastic_start,
+            e.friction,
+            e.damping,
+            e.jump_release,
+            e.residual,
+            e.relative_residual
+        );
+    }
+    Ok(())
+}
+
+fn closed_forms(d: &Dimensionless, load: &LoadProfile) -> serde_json::Value {
+    let mut v = json!({
+        "xi1t_cr": closed_form::xi1t_cr(d.kappa, d.alpha_r),
+        "step": closed_form::step(d.kappa, d.fk),
+        "load_between_slips": closed_form::load_between_slips(d.kappa, d.alpha_r, d.fk),
+    });
+    if let LoadProfile::Ramp { rate, .. } = load {
+        v["creak_frequency"] = json!(closed_form::creak_frequency(1.0, *rate, d.kappa, d.alpha_r, d.fk));
+    }
+    if d.element == ElementKind::Dynamic {
+        v["accel_jump"] = json!(closed_form::dynamic_accel_jump(d.mu, d.fk));
+        v["step_upper_bound"] = json!(closed_form::dynamic_matched_step(d.kappa, d.fk));
+    }
+    v
+}
+
+fn write_csv(path: &std::path::Path, run: &RomRun) -> anyhow::Result<()> {
+    let mut w = csv::Writer::from_path(path)?;
+    w.write_record(["tau", "xi1t", "xi2t", "xi1", "xi2", "xi3", "dxi", "dxi_ddot", "xi3_ddot", "f", "state"])?;
+    for s in &run.samples {
+        let state = format!("{:?}", s.state);
+        w.write_record(&[
+            s.t.to_string(),
+            s.x1t.to_string(),
+            s.x2t.to_string(),
+            s.x1.to_string(),
+            s.x2.to_string(),
+            s.x3.to_string(),
+            s.dx.to_string(),
+            s.rel_acc.to_string(),
+            s.a3.to_string(),
+            s.force.to_string(),
+            state,
+        ])?;
+    }
+    w.flush()?;
+    Ok(())
+}
+
+fn plot_run(path: &std::path::Path, run: &RomRun, d: &Dimensionless, spec: &str) -> Result<(), CliError> {
+    let col = |f: fn(&thermal_creak::rom::Sample) -> f64| run.samples.iter().map(f).collect::<Vec<f64>>();
+    let t = col(|s| s.t);
+    let title = format!(
+        "{} creak element: kappa {}, alpha_r {}, fk {}{}; load {spec}",
+        match d.element {
+            ElementKind::Static => "static",
+            ElementKind::Dynamic => "dynamic",
+        },
+        d.kappa,
+        d.alpha_r,
+        d.fk,
+        if d.element == ElementKind::Dynamic {
+            format!(", mu {}", d.mu)
+        } else {
+            String::new()
+        }
+    );
+    let mut disp = Panel::new("element displ. (x*)")
+        .series("xi1 pin", &t, &col(|s| s.x1))
+        .series("xi2 slider", &t, &col(|s| s.x2));
+    if run.samples.iter().any(|s| s.x3.is_finite()) {
+        disp = disp.series("xi3 structure", &t, &col(|s| s.x3));
+    }
+    let mut fig = TimeSeriesFigure::new(title)
+        .x_label("tau = omega t (-)")
+        .panel(
+            Panel::new("thermal displ. (x*)")
+                .series("xi1t", &t, &col(|s| s.x1t))
+                .series("xi2t", &t, &col(|s| s.x2t)),
+        )
+        .panel(disp)
+        .panel(Panel::new("slip dxi (x*)").series("dxi = xi1 - xi2", &t, &col(|s| s.dx)));
+    let mut acc = Panel::new("accel. (x* omega^2)").series("dxi''", &t, &col(|s| s.rel_acc));
+    if run.samples.iter().any(|s| s.a3.is_finite()) {
+        acc = acc.series("xi3''", &t, &col(|s| s.a3));
+    }
+    fig = fig
+        .panel(acc)
+        .panel(Panel::new("interface force (Fs)").series("f", &t, &col(|s| s.force)))
+        .events(run.slips.iter().map(|s| s.t).collect())
+        .event_label("slip");
+    fig.save_png(path)?;
+    Ok(())
+}
+
+fn transmissibility(a: TransArgs) -> Result<(), CliError> {
+    if !(a.kappa.is_finite() && a.kappa > 0.0) {
+        return Err(usage(anyhow::anyhow!(
+            "parameter `kappa` = {} is outside its allowed range (0, inf)",
+            a.kappa
+        )));
+    }
+    if !(a.fk.is_finite() && a.fk > 0.0 && a.fk < 1.0) {
+        return Err(usage(anyhow::anyhow!(
+            "parameter `fk` = {} is outside its allowed range (0, 1)",
+            a.fk
+        )));
+    }
+    for (name, v, range) in [("kappa0", a.kappa0, "(0, inf)"), ("zeta", a.zeta, "(0, 1)")] {
+        if !(v.is_finite() && v > 0.0) || (name == "zeta" && v >= 1.0) {
+            return Err(usage(anyhow::anyhow!(
+                "parameter `{name}` = {v} is outside its allowed range {range}"
+            )));
+        }
+    }
+    if !(a.ratio_min.is_finite() && a.ratio_min > 0.0 && a.ratio_max.is_finite() && a.ratio_max >= a.ratio_min) {
+        return Err(usage(anyhow::anyhow!(
+            "need 0 < ratio-min <= ratio-max (got {}, {})",
+            a.ratio_min,
+            a.ratio_max
+        )));
+    }
+    if !(2..=100_000).contains(&a.points) {
+        return Err(usage(anyhow::anyhow!(
+            "parameter `points` = {} is outside its allowed range [2, 100000]",
+            a.points
+        )));
+    }
+    let sweep = TransmissibilitySweep::new(a.kappa, a.fk).kappa0(a.kappa0).zeta(a.zeta);
+    let pts = sweep
+        .run(a.ratio_min, a.ratio_max, a.points)
+        .map_err(|e| CliError::Run(anyhow::Error::new(e).context("transmissibility sweep failed")))?;
+    if let Some(path) = &a.plot {
+        let x: Vec<f64> = pts.iter().map(|p| p.ratio).collect();
+        let h: Vec<f64> = pts.iter().map(|p| p.h).collect();
+        let hp: Vec<f64> = pts.iter().map(|p| p.h_periodic).collect();
+        XyPlot::new(format!(
+            "Transmissibility, static element kappa {} fk {}, kappa0 {}, zeta {}",
+            a.kappa, a.fk, a.kappa0, a.zeta
+        ))
+        .labels("omega_c / omega (-)", "H = max|xi3''| / (1 - fk) (-)")
+        .series("simulated coupled model", &x, &h)
+        .series("periodic steps (weak coupling)", &x, &hp)
+        .markers(vec![1.0, 0.5, 1.0 / 3.0, 0.25])
+        .points(true)
+        .save_png(path)?;
+    }
+    if a.json {
+        let out = json!({
+            "parameters": { "kappa": a.kappa, "fk": a.fk, "kappa0": a.kappa0, "zeta": a.zeta,
+                "ratio_min": a.ratio_min, "ratio_max": a.ratio_max, "points": a.points },
+            "points": pts,
+        });
+        println!("{}", serde_json::to_string_pretty(&out)?);
+    } else {
+        println!("omega_c/omega          H   H_periodic  slips");
+        for p in &pts {
+            println!("{:>13.5} {:>10.5} {:>12.5} {:>6}", p.ratio, p.h, p.h_periodic, p.slips);
+        }
+    }
+    Ok(())
+}
