@@ -24,3 +24,5 @@ pub mod signal;
 pub mod structure;
 pub mod thermal;
 pub mod urdf;
+pub mod plot;
+pub mod rom;
