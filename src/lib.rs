@@ -16,3 +16,4 @@
 
 pub mod friction;
 pub mod load;
+pub mod scene;

@@ -1,0 +1,346 @@
+//! Building a [`SceneModel`] node by node and element by element.
+
+use super::model::{
+    FrictionJointModel, Lateral, Member, MemberKind, Node, NodeId, SceneModel, SolverSettings,
+    Support, Suspension,
+};
+use super::SceneError;
+use crate::friction::FrictionLaw;
+
+/// Builds a [`SceneModel`]. Nodes get consecutive ids (`NodeId(0)`, `NodeId(1)`, ...);
+/// everything is validated by [`SceneModelBuilder::build`].
+///
+/// ```
+/// use thermal_creak::friction::Coulomb;
+/// use thermal_creak::scene::{FrictionJointModel, Member, SceneModel};
+/// let mut b = SceneModel::builder();
+/// let g1 = b.add_fixed_node([-1.0, 0.0, 0.0]);
+/// let pin = b.add_node([0.0, 0.0, 0.0], 1.0);
+/// let g2 = b.add_fixed_node([-1.0, 0.1, 0.0]);
+/// let slider = b.add_node([0.0, 0.1, 0.0], 1.0);
+/// b.add_member(Member::strut(g1, pin, 1e6).thermal(1.0, 0));
+/// b.add_member(Member::strut(g2, slider, 1e6).thermal(1.0, 1));
+/// let law = Coulomb::new(100.0, 80.0).unwrap();
+/// b.add_friction_joint(FrictionJointModel::new(pin, slider, [1.0, 0.0, 0.0], Box::new(law)));
+/// let model = b.build().unwrap();
+/// assert_eq!(model.channels(), 2);
+/// ```
+#[derive(Clone, Debug, Default)]
+pub struct SceneModelBuilder {
+    nodes: Vec<Node>,
+    members: Vec<Member>,
+    suspensions: Vec<Suspension>,
+    joints: Vec<FrictionJointModel>,
+    channels: Option<usize>,
+    solver: SolverSettings,
+}
+
+impl Member {
+    /// A strut of axial stiffness `k` (N/m) between `a` and `b`, thermally inert and undamped
+    /// until [`Member::thermal`] / [`Member::damping`] say otherwise.
+    pub fn strut(a: NodeId, b: NodeId, stiffness: f64) -> Self {
+        Self {
+            a,
+            b,
+            stiffness,
+            thermal_elongation: 0.0,
+            channel: 0,
+            damping: 0.0,
+            kind: MemberKind::Strut,
+        }
+    }
+
+    /// A tension-only cable of stiffness `k` with pretension `p0` (N) at the reference state.
+    pub fn cable(a: NodeId, b: NodeId, stiffness: f64, pretension: f64) -> Self {
+        Self {
+            kind: MemberKind::Cable { pretension },
+            ..Self::strut(a, b, stiffness)
+        }
+    }
+
+    /// Free thermal elongation `alpha L` per kelvin (m/K) driven by temperature `channel`.
+    #[must_use]
+    pub fn thermal(mut self, elongation_per_kelvin: f64, channel: usize) -> Self {
+        self.thermal_elongation = elongation_per_kelvin;
+        self.channel = channel;
+        self
+    }
+
+    /// Axial viscous damping (N s/m).
+    #[must_use]
+    pub fn damping(mut self, damping: f64) -> Self {
+        self.damping = damping;
+        self
+    }
+}
+
+impl FrictionJointModel {
+    /// A friction joint between `pin` and `slider` slipping along `axis` (normalised by the
+    /// builder), rigidly anchored while stuck, laterally locked, no residual slip.
+    pub fn new(pin: NodeId, slider: NodeId, axis: [f64; 3], law: Box<dyn FrictionLaw>) -> Self {
+        Self {
+            pin,
+            slider,
+            axis,
+            law,
+            tangential_stiffness: None,
+            initial_slip: 0.0,
+            lateral: Lateral::Locked,
+        }
+    }
+
+    /// Physical tangential stiffness of the stuck interface (N/m).
+    #[must_use]
+    pub fn tangential_stiffness(mut self, stiffness: f64) -> Self {
+        self.tangential_stiffness = Some(stiffness);
+        self
+    }
+
+    /// Residual slip at the start (m).
+    #[must_use]
+    pub fn initial_slip(mut self, slip: f64) -> Self {
+        self.initial_slip = slip;
+        self
+    }
+
+    /// Lateral coupling across the slip axis.
+    #[must_use]
+    pub fn lateral(mut self, lateral: Lateral) -> Self {
+        self.lateral = lateral;
+        self
+    }
+}
+
+impl SceneModelBuilder {
+    /// An empty builder with default [`SolverSettings`].
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Add a free node of mass `mass` (kg) at `position` (m).
+    pub fn add_node(&mut self, position: [f64; 3], mass: f64) -> NodeId {
+        self.nodes.push(Node {
+            position,
+            mass,
+            support: Support::Free,
+        });
+        NodeId(self.nodes.len() - 1)
+    }
+
+    /// Add a node fixed to the ground at `position` (m).
+    pub fn add_fixed_node(&mut self, position: [f64; 3]) -> NodeId {
+        self.nodes.push(Node {
+            position,
+            mass: 0.0,
+            support: Support::Fixed,
+        });
+        NodeId(self.nodes.len() - 1)
+    }
+
+    /// Add a member; returns its index.
+    pub fn add_member(&mut self, member: Member) -> usize {
+        self.members.push(member);
+        self.members.len() - 1
+    }
+
+    /// Add an isotropic suspension spring from `node` to the ground; returns its index.
+    pub fn add_suspension(&mut self, node: NodeId, stiffness: f64, damping: f64) -> usize {
+        self.suspensions.push(Suspension {
+            node,
+            stiffness,
+            damping,
+        });
+        self.suspensions.len() - 1
+    }
+
+    /// Add a friction joint; returns its index (the order of the world's creak joints).
+    pub fn add_friction_joint(&mut self, joint: FrictionJointModel) -> usize {
+        self.joints.push(joint);
+        self.joints.len() - 1
+    }
+
+    /// Declare the number of temperature channels (default: one past the highest used).
+    #[must_use]
+    pub fn channels(mut self, channels: usize) -> Self {
+        self.channels = Some(channels);
+        self
+    }
+
+    /// Replace the solver settings.
+    #[must_use]
+    pub fn solver(mut self, solver: SolverSettings) -> Self {
+        self.solver = solver;
+        self
+    }
+
+    /// Set the solver settings in place (for builders held by `&mut`).
+    pub fn set_solver(&mut self, solver: SolverSettings) -> &mut Self {
+        self.solver = solver;
+        self
+    }
+
+    /// Number of nodes added so far.
+    pub fn node_count(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Validate and build the model.
+    pub fn build(&self) -> Result<SceneModel, SceneError> {
+        validate_solver(&self.solver)?;
+        let n = self.nodes.len();
+        for (i, node) in self.nodes.iter().enumerate() {
+            for (c, &x) in node.position.iter().enumerate() {
+                finite(&format!("node[{i}].position[{c}]"), x)?;
+            }
+            if node.support == Support::Free && !(node.mass.is_finite() && node.mass > 0.0) {
+                return Err(range(&format!("node[{i}].mass"), node.mass, "(0, inf) kg"));
+            }
+        }
+        let check_node = |element: &str, id: NodeId| -> Result<(), SceneError> {
+            if id.0 >= n {
+                Err(SceneError::UnknownNode {
+                    element: element.to_string(),
+                    node: id.0,
+                    count: n,
+                })
+            } else {
+                Ok(())
+            }
+        };
+        let mut max_channel = 0usize;
+        for (i, m) in self.members.iter().enumerate() {
+            let el = format!("member[{i}]");
+            check_node(&el, m.a)?;
+            check_node(&el, m.b)?;
+            pair(&el, &self.nodes, m.a, m.b)?;
+            positive(&format!("{el}.stiffness"), m.stiffness)?;
+            finite(&format!("{el}.thermal_elongation"), m.thermal_elongation)?;
+            non_negative(&format!("{el}.damping"), m.damping)?;
+            if let MemberKind::Cable { pretension } = m.kind {
+                non_negative(&format!("{el}.pretension"), pretension)?;
+            }
+            let pa = self.nodes[m.a.0].position;
+            let pb = self.nodes[m.b.0].position;
+            if dist(pa, pb) <= 0.0 {
+                return Err(SceneError::BadTopology {
+                    element: el,
+                    message: "its two nodes coincide (zero length)".into(),
+                });
+            }
+            max_channel = max_channel.max(m.channel + 1);
+        }
+        for (i, s) in self.suspensions.iter().enumerate() {
+            let el = format!("suspension[{i}]");
+            check_node(&el, s.node)?;
+            if self.nodes[s.node.0].support != Support::Free {
+                return Err(SceneError::BadTopology {
+                    element: el,
+                    message: format!("node {} is fixed; only free nodes can be suspended", s.node.0),
+                });
+            }
+            positive(&format!("{el}.stiffness"), s.stiffness)?;
+            non_negative(&format!("{el}.damping"), s.damping)?;
+        }
+        let mut joints = self.joints.clone();
+        for (i, j) in joints.iter_mut().enumerate() {
+            let el = format!("friction_joint[{i}]");
+            check_node(&el, j.pin)?;
+            check_node(&el, j.slider)?;
+            pair(&el, &self.nodes, j.pin, j.slider)?;
+            for (c, &x) in j.axis.iter().enumerate() {
+                finite(&format!("{el}.axis[{c}]"), x)?;
+            }
+            let l = dist(j.axis, [0.0; 3]);
+            if l <= 1e-300 {
+                return Err(range(&format!("{el}.axis"), l, "non-zero length"));
+            }
+            j.axis = [j.axis[0] / l, j.axis[1] / l, j.axis[2] / l];
+            if let Some(kt) = j.tangential_stiffness {
+                positive(&format!("{el}.tangential_stiffness"), kt)?;
+            }
+            finite(&format!("{el}.initial_slip"), j.initial_slip)?;
+        }
+        let channels = match self.channels {
+            Some(c) if c < max_channel => {
+                return Err(range(
+                    "channels",
+                    c as f64,
+                    "at least one past the highest member channel",
+                ))
+            }
+            Some(c) => c.max(1),
+            None => max_channel.max(1),
+        };
+        Ok(SceneModel {
+            nodes: self.nodes.clone(),
+            members: self.members.clone(),
+            suspensions: self.suspensions.clone(),
+            joints,
+            channels,
+            solver: self.solver,
+        })
+    }
+}
+
+pub(crate) fn validate_solver(s: &SolverSettings) -> Result<(), SceneError> {
+    positive("solver.dt", s.dt)?;
+    if s.substeps == 0 {
+        return Err(range("solver.substeps", 0.0, "[1, inf)"));
+    }
+    if s.pgs_iterations == 0 {
+        return Err(range("solver.pgs_iterations", 0.0, "[1, inf)"));
+    }
+    Ok(())
+}
+
+fn range(parameter: &str, value: f64, range: &'static str) -> SceneError {
+    SceneError::OutOfRange {
+        parameter: parameter.to_string(),
+        value,
+        range,
+    }
+}
+
+fn finite(parameter: &str, x: f64) -> Result<(), SceneError> {
+    if x.is_finite() {
+        Ok(())
+    } else {
+        Err(range(parameter, x, "finite"))
+    }
+}
+
+fn positive(parameter: &str, x: f64) -> Result<(), SceneError> {
+    if x.is_finite() && x > 0.0 {
+        Ok(())
+    } else {
+        Err(range(parameter, x, "(0, inf)"))
+    }
+}
+
+fn non_negative(parameter: &str, x: f64) -> Result<(), SceneError> {
+    if x.is_finite() && x >= 0.0 {
+        Ok(())
+    } else {
+        Err(range(parameter, x, "[0, inf)"))
+    }
+}
+
+fn pair(element: &str, nodes: &[Node], a: NodeId, b: NodeId) -> Result<(), SceneError> {
+    if a == b {
+        return Err(SceneError::BadTopology {
+            element: element.to_string(),
+            message: format!("connects node {} to itself", a.0),
+        });
+    }
+    if nodes[a.0].support == Support::Fixed && nodes[b.0].support == Support::Fixed {
+        return Err(SceneError::BadTopology {
+            element: element.to_string(),
+            message: format!("connects two fixed nodes ({} and {})", a.0, b.0),
+        });
+    }
+    Ok(())
+}
+
+fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}

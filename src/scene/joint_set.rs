@@ -1,0 +1,548 @@
+//! Stick-slip friction joints: per-joint state, the rapier row they drive, and their set.
+
+use rapier3d_f64::prelude::{
+    GenericJoint, GenericJointBuilder, ImpulseJointHandle, ImpulseJointSet, JointAxesMask,
+    JointAxis, MotorModel, Pose, RigidBodyHandle, RigidBodySet, Rotation, Vector,
+};
+
+use super::events::SlipEvent;
+use super::model::Lateral;
+use super::SceneError;
+use crate::friction::{FrictionInput, FrictionLaw, StickSlip};
+
+/// Stiffness of the rigid position anchor (an `AccelerationBased` motor this stiff is a
+/// hard position constraint with a force cap: error gain `1/h`, compliance `1/(h^2 S)`).
+const RIGID_ANCHOR: f64 = 1e20;
+/// Damping of the slip row (a hard zero-relative-velocity row with a force cap).
+const HARD_DAMPING: f64 = 1e20;
+/// A row is saturated when its impulse is this close (relative) to its cap.
+const SATURATION: f64 = 1e-9;
+
+/// The row a friction joint currently has in rapier's solver.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum JointRow {
+    /// Stuck: a position anchor holding the slip at `slip` (m), capped at `Fs`.
+    Anchor {
+        /// The slip `dx` the anchor holds.
+        slip: f64,
+    },
+    /// Slipping: a zero-relative-velocity row capped at `Fk`.
+    Slip {
+        /// `+1` or `-1`.
+        direction: f64,
+    },
+}
+
+/// A stick-slip friction joint between a slider body (rapier body 1) and a pin body
+/// (body 2) along a fixed world slip axis `s` (the bodies' rotations must be locked).
+///
+/// Slip `dx = ((x_pin + r_pin) - (x_slider + r_slider)) . s - d0 + initial_slip`; the
+/// interface force `F` acts `+F s` on the slider and `-F s` on the pin.
+#[derive(Clone, Debug)]
+pub struct CreakJoint {
+    slider: RigidBodyHandle,
+    pin: RigidBodyHandle,
+    anchor_slider: [f64; 3],
+    anchor_pin: [f64; 3],
+    axis: [f64; 3],
+    offset: f64,
+    initial_slip: f64,
+    lateral: Lateral,
+    tangential_stiffness: Option<f64>,
+    law: Box<dyn FrictionLaw>,
+    joint: Option<ImpulseJointHandle>,
+    pub(crate) index: usize,
+    // State.
+    row: JointRow,
+    applied: Option<JointRow>,
+    slip: f64,
+    velocity: f64,
+    force: f64,
+    pending: Option<SlipEvent>,
+    pending_energy: f64,
+    events: Vec<SlipEvent>,
+    friction_work: f64,
+}
+
+/// Builds a [`CreakJoint`] and the rapier [`GenericJoint`] it drives.
+#[derive(Clone, Debug)]
+pub struct CreakJointBuilder {
+    joint: CreakJoint,
+}
+
+impl CreakJointBuilder {
+    /// A joint between `slider` and `pin` slipping along the unit world axis `axis`, with
+    /// the law `law` (its committed state is the joint's initial state). Attachment points
+    /// default to the body centres; the reference offset `d0` to zero.
+    pub fn new(
+        slider: RigidBodyHandle,
+        pin: RigidBodyHandle,
+        axis: [f64; 3],
+        law: Box<dyn FrictionLaw>,
+    ) -> Self {
+        Self {
+            joint: CreakJoint {
+                slider,
+                pin,
+                anchor_slider: [0.0; 3],
+                anchor_pin: [0.0; 3],
+                axis,
+                offset: 0.0,
+                initial_slip: 0.0,
+                lateral: Lateral::Locked,
+                tangential_stiffness: None,
+                law,
+                joint: None,
+                index: 0,
+                row: JointRow::Anchor { slip: 0.0 },
+                applied: None,
+                slip: 0.0,
+                velocity: 0.0,
+                force: 0.0,
+                pending: None,
+                pending_energy: 0.0,
+                events: Vec::new(),
+                friction_work: 0.0,
+            },
+        }
+    }
+
+    /// Attachment points relative to the body centres, world axes (m): the joint acts
+    /// between `x_slider + r_slider` and `x_pin + r_pin`.
+    #[must_use]
+    pub fn anchors(mut self, r_slider: [f64; 3], r_pin: [f64; 3]) -> Self {
+        self.joint.anchor_slider = r_slider;
+        self.joint.anchor_pin = r_pin;
+        self
+    }
+
+    /// Physical tangential stiffness of the stuck interface (N/m) instead of a rigid anchor.
+    #[must_use]
+    pub fn tangential_stiffness(mut self, stiffness: Option<f64>) -> Self {
+        self.joint.tangential_stiffness = stiffness;
+        self
+    }
+
+    /// Residual slip at the start (m).
+    #[must_use]
+    pub fn initial_slip(mut self, slip: f64) -> Self {
+        self.joint.initial_slip = slip;
+        self
+    }
+
+    /// Lateral coupling across the slip axis.
+    #[must_use]
+    pub fn lateral(mut self, lateral: Lateral) -> Self {
+        self.joint.lateral = lateral;
+        self
+    }
+
+    /// The rapier joint for the bodies' current (reference) poses, and the finished creak
+    /// joint (not yet bound to a rapier handle). Insert the generic joint into an
+    /// `ImpulseJointSet` with `insert(slider, pin, generic, true)` and bind the handle with
+    /// [`CreakJoint::bind`] (or use [`super::CreakPipeline::insert_joint`]).
+    pub fn build(self, bodies: &RigidBodySet) -> Result<(GenericJoint, CreakJoint), SceneError> {
+        let mut j = self.joint;
+        let stale = SceneError::StaleHandle {
+            what: "creak joint rigid body",
+        };
+        let ps = bodies.get(j.slider).ok_or(stale.clone())?.translation();
+        let pp = bodies.get(j.pin).ok_or(stale)?.translation();
+        let s = Vector::new(j.axis[0], j.axis[1], j.axis[2]);
+        let l = s.length();
+        if !(l.is_finite() && l > 0.0) {
+            return Err(SceneError::OutOfRange {
+                parameter: "creak_joint.axis".into(),
+                value: l,
+                range: "finite, non-zero length",
+            });
+        }
+        let s = s / l;
+        j.axis = [s.x, s.y, s.z];
+        let rs = v3(j.anchor_slider);
+        let rp = v3(j.anchor_pin);
+        // Frame 1 (on the slider) sits at the pin's reference attachment point, so the
+        // joint's relative translation is zero in the reference state.
+        let frame_offset = (pp + rp) - ps;
+        j.offset = (frame_offset - rs).dot(s);
+        let rot = Rotation::from_rotation_arc(Vector::X, s);
+        let locked = match j.lateral {
+            Lateral::Locked => JointAxesMask::LIN_Y | JointAxesMask::LIN_Z,
+            Lateral::Free => JointAxesMask::empty(),
+        };
+        let generic = GenericJointBuilder::new(locked)
+            .local_frame1(Pose::from_parts(frame_offset, rot))
+            .local_frame2(Pose::from_parts(rp, rot))
+            .build();
+        j.slip = j.initial_slip;
+        j.row = JointRow::Anchor {
+            slip: j.initial_slip,
+        };
+        if j.law.committed_state().is_slipping() {
+            j.row = JointRow::Slip {
+                direction: j.law.committed_state().direction(),
+            };
+        }
+        Ok((generic, j))
+    }
+}
+
+fn v3(a: [f64; 3]) -> Vector {
+    Vector::new(a[0], a[1], a[2])
+}
+
+impl CreakJoint {
+    /// Bind the joint to the rapier impulse joint that carries its row.
+    pub fn bind(&mut self, handle: ImpulseJointHandle) {
+        self.joint = Some(handle);
+        self.applied = None;
+    }
+
+    /// The rapier impulse joint, once bound.
+    pub fn impulse_joint(&self) -> Option<ImpulseJointHandle> {
+        self.joint
+    }
+
+    /// Slider body (rapier body 1).
+    pub fn slider(&self) -> RigidBodyHandle {
+        self.slider
+    }
+
+    /// Pin body (rapier body 2).
+    pub fn pin(&self) -> RigidBodyHandle {
+        self.pin
+    }
+
+    /// Unit slip axis.
+    pub fn axis(&self) -> [f64; 3] {
+        self.axis
+    }
+
+    /// The friction law (committed state = the joint's state).
+    pub fn law(&self) -> &dyn FrictionLaw {
+        self.law.as_ref()
+    }
+
+    /// Committed stick/slip state.
+    pub fn state(&self) -> StickSlip {
+        self.law.committed_state()
+    }
+
+    /// The row currently in the solver.
+    pub fn row(&self) -> JointRow {
+        self.row
+    }
+
+    /// Relative slip `dx` at the end of the last step (m).
+    pub fn slip(&self) -> f64 {
+        self.slip
+    }
+
+    /// Relative slip velocity `dx'` at the end of the last step (m/s).
+    pub fn velocity(&self) -> f64 {
+        self.velocity
+    }
+
+    /// Interface force `F` of the last substep of the last step (N).
+    pub fn force(&self) -> f64 {
+        self.force
+    }
+
+    /// Completed slip events, oldest first.
+    pub fn events(&self) -> &[SlipEvent] {
+        &self.events
+    }
+
+    /// The slip in progress, if slipping.
+    pub fn pending_event(&self) -> Option<&SlipEvent> {
+        self.pending.as_ref()
+    }
+
+    /// Total work dissipated by this interface so far (J).
+    pub fn friction_work(&self) -> f64 {
+        self.friction_work
+    }
+
+    /// Elastic energy stored in the tangential stiffness of a stuck interface (J).
+    pub fn stored_energy(&self) -> f64 {
+        match (self.row, self.tangential_stiffness) {
+            (JointRow::Anchor { slip }, Some(kt)) => 0.5 * kt * (self.slip - slip).powi(2),
+            _ => 0.0,
+        }
+    }
+
+    /// Slip and slip velocity from the bodies' state.
+    pub fn measure(&self, bodies: &RigidBodySet) -> Option<(f64, f64)> {
+        let s = bodies.get(self.slider)?;
+        let p = bodies.get(self.pin)?;
+        let axis = v3(self.axis);
+        let g = ((p.translation() + v3(self.anchor_pin))
+            - (s.translation() + v3(self.anchor_slider)))
+        .dot(axis)
+            - self.offset;
+        let v = (p.linvel() - s.linvel()).dot(axis);
+        Some((g + self.initial_slip, v))
+    }
+
+    /// Write the row for the committed state into the rapier joint (if it changed).
+    pub(crate) fn apply(&mut self, impulse_joints: &mut ImpulseJointSet) -> Result<(), SceneError> {
+        if self.applied == Some(self.row) {
+            return Ok(());
+        }
+        let handle = self.joint.ok_or(SceneError::StaleHandle {
+            what: "unbound creak joint",
+        })?;
+        let j = impulse_joints
+            .get_mut(handle, false)
+            .ok_or(SceneError::StaleHandle {
+                what: "creak joint impulse joint",
+            })?;
+        let ax = JointAxis::LinX;
+        match self.row {
+            JointRow::Anchor { slip } => {
+                let target = slip - self.initial_slip;
+                match self.tangential_stiffness {
+                    Some(kt) => {
+                        j.data.set_motor(ax, target, 0.0, kt, 0.0);
+                        j.data.set_motor_model(ax, MotorModel::ForceBased);
+                    }
+                    None => {
+                        j.data.set_motor(ax, target, 0.0, RIGID_ANCHOR, 0.0);
+                        j.data.set_motor_model(ax, MotorModel::AccelerationBased);
+                    }
+                }
+                j.data.set_motor_max_force(ax, self.law.static_limit());
+            }
+            JointRow::Slip { .. } => {
+                j.data.set_motor(ax, 0.0, 0.0, 0.0, HARD_DAMPING);
+                j.data.set_motor_model(ax, MotorModel::ForceBased);
+                j.data.set_motor_max_force(ax, self.law.kinetic_limit());
+            }
+        }
+        self.applied = Some(self.row);
+        Ok(())
+    }
+
+    /// After a rapier step: read the interface force, run the law's trial/commit and
+    /// switch the row. `h` is the substep length, `stored` the scene's stored elastic
+    /// energy now. Returns the friction work of this step (J).
+    pub(crate) fn update(
+        &mut self,
+        bodies: &RigidBodySet,
+        impulse_joints: &ImpulseJointSet,
+        h: f64,
+        dt: f64,
+        time: f64,
+        step: u64,
+        stored: f64,
+    ) -> Result<f64, SceneError> {
+        let handle = self.joint.ok_or(SceneError::StaleHandle {
+            what: "unbound creak joint",
+        })?;
+        let j = impulse_joints.get(handle).ok_or(SceneError::StaleHandle {
+            what: "creak joint impulse joint",
+        })?;
+        let motor = j.data.motors[0];
+        let (dx, v) = self.measure(bodies).ok_or(SceneError::StaleHandle {
+            what: "creak joint rigid body",
+        })?;
+        let force = motor.impulse / h;
+        let cap = motor.max_force;
+        let saturated = force.abs() >= cap * (1.0 - SATURATION);
+        let prev_slip = self.slip;
+        let prev_force = self.force;
+        let was = self.law.committed_state();
+
+        // What the solver tells the law: a saturated anchor means the force needed to stay
+        // stuck is at least Fs; an unsaturated slip row means the solver arrested the slip.
+        let (velocity, hold) = match self.row {
+            JointRow::Anchor { .. } if saturated => {
+                (v, force.signum() * force.abs().max(self.law.static_limit()))
+            }
+            JointRow::Anchor { .. } => (0.0, force),
+            JointRow::Slip { .. } if saturated => (v, force),
+            JointRow::Slip { .. } => (0.0, force),
+        };
+        let out = self.law.trial(&FrictionInput {
+            slip: dx,
+            velocity,
+            hold_force: hold,
+            dt,
+        });
+        self.law.commit();
+        let now = out.state;
+
+        // Interface work of this step (the tangential spring of a stuck interface is
+        // conservative and counted as stored energy instead).
+        let work = match (self.row, self.tangential_stiffness) {
+            (JointRow::Anchor { .. }, Some(_)) => 0.0,
+            _ => force * (dx - prev_slip),
+        };
+        let mut released_spring = 0.0;
+        self.friction_work += work;
+        if let Some(p) = self.pending.as_mut() {
+            p.friction_work += work;
+        }
+
+        match (was.is_slipping(), now.is_slipping()) {
+            (false, true) => {
+                released_spring = self.stored_energy_at(dx);
+                self.pending = Some(SlipEvent {
+                    joint: self.index,
+                    direction: now,
+                    breakaway_time: time,
+                    breakaway_step: step,
+                    stick_time: f64::NAN,
+                    stick_step: 0,
+                    slip_before: prev_slip,
+                    slip_after: f64::NAN,
+                    step: f64::NAN,
+                    force_before: prev_force,
+                    force_after: f64::NAN,
+                    energy_released: 0.0,
+                    friction_work: work,
+                });
+                self.pending_energy = f64::NAN;
+                self.row = JointRow::Slip {
+                    direction: now.direction(),
+                };
+            }
+            (true, false) => {
+                self.row = JointRow::Anchor { slip: dx };
+                if let Some(mut p) = self.pending.take() {
+                    p.stick_time = time;
+                    p.stick_step = step;
+                    p.slip_after = dx;
+                    p.step = dx - p.slip_before;
+                    p.force_after = force;
+                    p.energy_released = self.pending_energy - stored;
+                    self.events.push(p);
+                }
+            }
+            (true, true) if now != was => {
+                // Reversal without an intermediate stick: close the event and open another.
+                if let Some(mut p) = self.pending.take() {
+                    p.stick_time = time;
+                    p.stick_step = step;
+                    p.slip_after = dx;
+                    p.step = dx - p.slip_before;
+                    p.force_after = force;
+                    p.energy_released = self.pending_energy - stored;
+                    self.events.push(p);
+                }
+                self.pending = Some(SlipEvent {
+                    joint: self.index,
+                    direction: now,
+                    breakaway_time: time,
+                    breakaway_step: step,
+                    stick_time: f64::NAN,
+                    stick_step: 0,
+                    slip_before: dx,
+                    slip_after: f64::NAN,
+                    step: f64::NAN,
+                    force_before: force,
+                    force_after: f64::NAN,
+                    energy_released: 0.0,
+                    friction_work: 0.0,
+                });
+                self.pending_energy = stored;
+                self.row = JointRow::Slip {
+                    direction: now.direction(),
+                };
+            }
+            _ => {}
+        }
+        self.slip = dx;
+        self.velocity = v;
+        self.force = force;
+        Ok(work + released_spring)
+    }
+
+    /// Record the stored energy of the last stuck step (called by the pipeline with the
+    /// previous step's total when a breakaway is seen).
+    pub(crate) fn set_pending_energy(&mut self, stored_before: f64) {
+        if self.pending.is_some() && self.pending_energy.is_nan() {
+            self.pending_energy = stored_before;
+        }
+    }
+
+    fn stored_energy_at(&self, dx: f64) -> f64 {
+        match (self.row, self.tangential_stiffness) {
+            (JointRow::Anchor { slip }, Some(kt)) => 0.5 * kt * (dx - slip).powi(2),
+            _ => 0.0,
+        }
+    }
+}
+
+/// Handle of a [`CreakJoint`] in a [`CreakJointSet`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct CreakJointHandle(pub(crate) usize);
+
+impl CreakJointHandle {
+    /// The joint's index in insertion order.
+    pub fn index(self) -> usize {
+        self.0
+    }
+}
+
+/// The friction joints of a scene, in insertion order.
+#[derive(Clone, Debug, Default)]
+pub struct CreakJointSet {
+    joints: Vec<CreakJoint>,
+}
+
+impl CreakJointSet {
+    /// An empty set.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Insert a (bound) joint.
+    pub fn insert(&mut self, mut joint: CreakJoint) -> CreakJointHandle {
+        joint.index = self.joints.len();
+        self.joints.push(joint);
+        CreakJointHandle(self.joints.len() - 1)
+    }
+
+    /// The joint behind `handle`.
+    pub fn get(&self, handle: CreakJointHandle) -> Option<&CreakJoint> {
+        self.joints.get(handle.0)
+    }
+
+    /// Number of joints.
+    pub fn len(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// `true` without joints.
+    pub fn is_empty(&self) -> bool {
+        self.joints.is_empty()
+    }
+
+    /// Iterate in insertion order.
+    pub fn iter(&self) -> impl Iterator<Item = (CreakJointHandle, &CreakJoint)> {
+        self.joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| (CreakJointHandle(i), j))
+    }
+
+    /// All completed slip events of all joints, ordered by breakaway step then joint.
+    pub fn events(&self) -> Vec<SlipEvent> {
+        let mut all: Vec<SlipEvent> = self
+            .joints
+            .iter()
+            .flat_map(|j| j.events.iter().cloned())
+            .collect();
+        all.sort_by(|a, b| {
+            a.breakaway_step
+                .cmp(&b.breakaway_step)
+                .then(a.joint.cmp(&b.joint))
+        });
+        all
+    }
+
+    pub(crate) fn as_mut_slice(&mut self) -> &mut [CreakJoint] {
+        &mut self.joints
+    }
+}

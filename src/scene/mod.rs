@@ -1,0 +1,72 @@
+//! A truss as a rapier3d-f64 scene whose friction joints stick and slip inside rapier's own
+//! solver while the members strain thermally.
+//!
+//! # Layers
+//!
+//! * [`SceneModel`] (built with [`SceneModelBuilder`]) is the immutable, backend-facing
+//!   description of a structure: point-mass nodes, axial members and cables with thermal
+//!   elongation, soft suspension springs and friction joints. It knows nothing about URDF;
+//!   an adapter lowers a `Structure` to it.
+//! * [`CreakPipeline`] is the plugin for a user's own rapier loop: call
+//!   [`CreakPipeline::before_step`] before `PhysicsPipeline::step` (moves the thermal rest
+//!   offsets of the members, switches cables slack/taut, sets each friction joint's row for
+//!   its stick/slip state) and [`CreakPipeline::after_step`] after it (reads the joint
+//!   impulses, runs the shared [`FrictionLaw`](crate::friction::FrictionLaw) trial/commit,
+//!   records [`SlipEvent`]s and the [`EnergyLedger`]). Members live in a
+//!   [`ThermalMemberSet`], friction joints in a [`CreakJointSet`] (sets with handles, like
+//!   rapier's own).
+//! * [`CreakWorld`] owns everything (rapier sets, the physics pipeline, the creak pipeline)
+//!   built from a [`SceneModel`], with [`CreakWorld::step`].
+//!
+//! # How the physics maps onto rapier
+//!
+//! Every free node is one dynamic rigid body with its rotations locked (a point mass);
+//! every fixed node is an anchor on one fixed ground body. A member is a joint between its
+//! two node bodies whose local X axis is the member axis and whose only row is an implicit
+//! spring of stiffness `k = E A / L` on that axis (a `ForceBased` position motor for an
+//! impulse joint, a per-DOF implicit spring for a multibody joint); its rest offset is
+//! moved every step to the free thermal elongation `alpha L dT`. The elastic force is the
+//! linearised axial force `k ((x2 - x1) . e - L0 - alpha L dT)`, exactly the small-strain
+//! truss model of a linear FE solve.
+//!
+//! A friction joint is an impulse joint between slider (body 1) and pin (body 2) with its
+//! local X axis on the slip axis, lateral translations locked (pin in clevis) or free.
+//! While stuck its X row is a *position anchor*: a hard position motor targeting the slip
+//! at which the joint stuck, capped at `Fs`, so the solver itself lets go when the holding
+//! force reaches `Fs`, and a stuck joint has no creep (the row corrects the position error,
+//! not a velocity, so PGS residuals do not accumulate). While slipping the row is a
+//! velocity row (target relative velocity zero) capped at `Fk`: the interface carries
+//! `Fk` against the slip and the row arrests the slip on its own when the force needed to
+//! stop falls below `Fk`. The decision which row to use comes from the joint's
+//! [`FrictionLaw`](crate::friction::FrictionLaw), the same code the reduced-order models use.
+//!
+//! Assembly modes ([`AssemblyMode`]): a spanning tree of multibody joints rooted at the
+//! ground with the loop-closing members, supports not on the tree and all friction joints
+//! as impulse joints ([`AssemblyMode::MultibodyTree`], the default), or impulse joints only
+//! ([`AssemblyMode::ImpulseOnly`]). See `docs/rapier-scene.md` for measurements of both.
+
+mod assembly;
+mod builder;
+mod energy;
+mod error;
+mod events;
+mod joint_set;
+mod linear;
+mod model;
+mod pipeline;
+mod thermal;
+mod world;
+
+pub use builder::SceneModelBuilder;
+pub use energy::EnergyLedger;
+pub use error::SceneError;
+pub use events::SlipEvent;
+pub use joint_set::{CreakJoint, CreakJointBuilder, CreakJointHandle, CreakJointSet, JointRow};
+pub use linear::LinearTruss;
+pub use model::{
+    AssemblyMode, FrictionJointModel, Lateral, Member, MemberKind, Node, NodeId, SceneModel,
+    SolverSettings, Support, Suspension,
+};
+pub use pipeline::CreakPipeline;
+pub use thermal::{JointRef, ThermalMember, ThermalMemberHandle, ThermalMemberSet};
+pub use world::CreakWorld;

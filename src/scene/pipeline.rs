@@ -1,0 +1,283 @@
+//! The creak plugin for a user's own rapier loop.
+
+use rapier3d_f64::prelude::{
+    GenericJoint, GenericJointBuilder, ImpulseJointSet, IntegrationParameters, JointAxesMask,
+    MultibodyJointSet, Pose, RigidBodyHandle, RigidBodySet, Rotation,
+    Vector,
+};
+
+use super::energy::EnergyLedger;
+use super::joint_set::{CreakJointBuilder, CreakJointHandle, CreakJointSet};
+use super::thermal::{JointRef, ThermalMember, ThermalMemberHandle, ThermalMemberSet};
+use super::SceneError;
+
+/// Thermal creak as two phases around `PhysicsPipeline::step`.
+///
+/// ```text
+/// creak.before_step(&delta_t, &bodies, &mut impulse_joints, &mut multibody_joints)?;
+/// physics_pipeline.step(/* ... your usual arguments ... */);
+/// creak.after_step(&integration_parameters, &bodies, &impulse_joints)?;
+/// ```
+///
+/// `before_step` moves every member's rest elongation to its free thermal elongation for
+/// the temperature changes `delta_t` (K, one entry per channel, relative to the stress-free
+/// reference temperature), switches cables slack/taut, accounts the thermal work, and
+/// writes each friction joint's row (anchor or slip). `after_step` reads the friction
+/// joints' impulses (the last substep's: force = impulse / (dt / substeps)), runs their
+/// friction laws' trial/commit, switches rows, records slip events and the energy ledger.
+///
+/// Requirements on the user's scene: the bodies joined by members and friction joints
+/// have locked rotations (or are multibody links whose tree locks them), sleeping is off
+/// (`can_sleep(false)`), and `num_internal_pgs_iterations >= 4` so that rows hold.
+#[derive(Clone, Debug, Default)]
+pub struct CreakPipeline {
+    members: ThermalMemberSet,
+    joints: CreakJointSet,
+    energy: EnergyLedger,
+    started: bool,
+    time: f64,
+    step: u64,
+    last_stored: f64,
+}
+
+impl CreakPipeline {
+    /// An empty pipeline.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The thermal members.
+    pub fn members(&self) -> &ThermalMemberSet {
+        &self.members
+    }
+
+    /// Mutable access to the thermal members (e.g. to insert one bound to your own joint).
+    pub fn members_mut(&mut self) -> &mut ThermalMemberSet {
+        &mut self.members
+    }
+
+    /// The friction joints.
+    pub fn joints(&self) -> &CreakJointSet {
+        &self.joints
+    }
+
+    /// Mutable access to the friction joints.
+    pub fn joints_mut(&mut self) -> &mut CreakJointSet {
+        &mut self.joints
+    }
+
+    /// The energy ledger after the last step.
+    pub fn energy(&self) -> &EnergyLedger {
+        &self.energy
+    }
+
+    /// Simulated time (s): the sum of the `dt` of the steps seen by `after_step`.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Number of completed steps.
+    pub fn steps(&self) -> u64 {
+        self.step
+    }
+
+    /// Create the rapier impulse joint of a friction joint, insert it, and register the
+    /// creak joint. The bodies must be at their reference poses.
+    pub fn insert_joint(
+        &mut self,
+        builder: CreakJointBuilder,
+        bodies: &RigidBodySet,
+        impulse_joints: &mut ImpulseJointSet,
+    ) -> Result<CreakJointHandle, SceneError> {
+        let (generic, mut joint) = builder.build(bodies)?;
+        let handle = impulse_joints.insert(joint.slider(), joint.pin(), generic, true);
+        joint.bind(handle);
+        Ok(self.joints.insert(joint))
+    }
+
+    /// Create an axial thermal strut between the centres of two (rotation-locked) bodies
+    /// as an impulse joint, insert it and register it. Returns the member's handle.
+    #[allow(clippy::too_many_arguments)]
+    pub fn insert_strut(
+        &mut self,
+        bodies: &RigidBodySet,
+        impulse_joints: &mut ImpulseJointSet,
+        body_a: RigidBodyHandle,
+        body_b: RigidBodyHandle,
+        stiffness: f64,
+        thermal_elongation: f64,
+        channel: usize,
+    ) -> Result<ThermalMemberHandle, SceneError> {
+        let stale = SceneError::StaleHandle {
+            what: "strut rigid body",
+        };
+        let pa = bodies.get(body_a).ok_or(stale.clone())?.translation();
+        let pb = bodies.get(body_b).ok_or(stale)?.translation();
+        let d = pb - pa;
+        let l = d.length();
+        if !(l > 0.0 && stiffness.is_finite() && stiffness > 0.0) {
+            return Err(SceneError::OutOfRange {
+                parameter: "strut.stiffness / length".into(),
+                value: if l > 0.0 { stiffness } else { l },
+                range: "(0, inf)",
+            });
+        }
+        let u = d / l;
+        let generic = member_joint([0.0; 3], [0.0; 3], [u.x, u.y, u.z], l, JointAxesMask::empty());
+        let h = impulse_joints.insert(body_a, body_b, generic, true);
+        let mut m = ThermalMember::new(
+            body_a,
+            body_b,
+            [0.0; 3],
+            [0.0; 3],
+            [u.x, u.y, u.z],
+            l,
+            stiffness,
+            JointRef::Impulse {
+                handle: h,
+                axis: 0,
+            },
+        );
+        m.thermal_elongation = thermal_elongation;
+        m.channel = channel;
+        Ok(self.members.insert(m))
+    }
+
+    fn check_temperatures(&self, delta_t: &[f64]) -> Result<(), SceneError> {
+        let need = self
+            .members
+            .iter()
+            .map(|(_, m)| m.channel + 1)
+            .max()
+            .unwrap_or(0);
+        if delta_t.len() < need {
+            return Err(SceneError::TemperatureChannels {
+                expected: need,
+                got: delta_t.len(),
+            });
+        }
+        if let Some((channel, &value)) = delta_t.iter().enumerate().find(|(_, v)| !v.is_finite())
+        {
+            return Err(SceneError::NonFiniteTemperature { channel, value });
+        }
+        Ok(())
+    }
+
+    /// Stored elastic energy of members and interfaces for the bodies' current state.
+    pub fn stored_energy(&self, bodies: &RigidBodySet) -> f64 {
+        let mut u = 0.0;
+        for (_, m) in self.members.iter() {
+            if let Some((e, _)) = m.elongation(bodies) {
+                u += m.stored_energy(e);
+            }
+        }
+        for (_, j) in self.joints.iter() {
+            u += j.stored_energy();
+        }
+        u
+    }
+
+    /// Kinetic energy of all dynamic bodies.
+    pub fn kinetic_energy(bodies: &RigidBodySet) -> f64 {
+        bodies
+            .iter()
+            .filter(|(_, b)| b.is_dynamic())
+            .map(|(_, b)| 0.5 * b.mass() * b.linvel().length_squared())
+            .sum()
+    }
+
+    /// Phase 1, before `PhysicsPipeline::step`: thermal rest offsets, cable slack, rows.
+    pub fn before_step(
+        &mut self,
+        delta_t: &[f64],
+        bodies: &RigidBodySet,
+        impulse_joints: &mut ImpulseJointSet,
+        multibody_joints: &mut MultibodyJointSet,
+    ) -> Result<(), SceneError> {
+        self.check_temperatures(delta_t)?;
+        if !self.started {
+            self.started = true;
+            let u = self.stored_energy(bodies);
+            self.energy.initial = u + Self::kinetic_energy(bodies);
+            self.last_stored = u;
+        }
+        let mut work = 0.0;
+        for m in self.members.as_mut_slice() {
+            let (e, _) = m.elongation(bodies).ok_or(SceneError::StaleHandle {
+                what: "thermal member rigid body",
+            })?;
+            let rest = m.rest_elongation(delta_t[m.channel]);
+            work += m.update_rest(rest, e);
+            m.apply(impulse_joints, multibody_joints)?;
+        }
+        self.energy.thermal_work += work;
+        for j in self.joints.as_mut_slice() {
+            j.apply(impulse_joints)?;
+        }
+        Ok(())
+    }
+
+    /// Phase 2, after `PhysicsPipeline::step`: friction laws, events, energy.
+    pub fn after_step(
+        &mut self,
+        params: &IntegrationParameters,
+        bodies: &RigidBodySet,
+        impulse_joints: &ImpulseJointSet,
+    ) -> Result<(), SceneError> {
+        let dt = params.dt;
+        let h = dt / params.num_solver_iterations.max(1) as f64;
+        self.time += dt;
+        let mut stored = 0.0;
+        let mut damping = 0.0;
+        for (_, m) in self.members.iter() {
+            let (e, de) = m.elongation(bodies).ok_or(SceneError::StaleHandle {
+                what: "thermal member rigid body",
+            })?;
+            if !(e.is_finite() && de.is_finite()) {
+                return Err(SceneError::Diverged { step: self.step });
+            }
+            stored += m.stored_energy(e);
+            if m.is_taut() {
+                damping += m.damping * de * de * dt;
+            }
+        }
+        let mut friction = 0.0;
+        let (time, step, last) = (self.time, self.step, self.last_stored);
+        for j in self.joints.as_mut_slice() {
+            let stored_now = stored + j.stored_energy();
+            friction += j.update(bodies, impulse_joints, h, dt, time, step, stored_now)?;
+            j.set_pending_energy(last);
+        }
+        for (_, j) in self.joints.iter() {
+            stored += j.stored_energy();
+        }
+        self.energy.stored = stored;
+        self.energy.kinetic = Self::kinetic_energy(bodies);
+        self.energy.friction += friction;
+        self.energy.damping += damping;
+        self.last_stored = stored;
+        self.step += 1;
+        Ok(())
+    }
+}
+
+/// The rapier joint of an axial member: frame 1 at `r1 + length * axis` on body 1, frame 2
+/// at `r2` on body 2, both with their X axis on `axis`, with `locked` axes locked (none for
+/// rotation-locked node bodies, the angular axes for a multibody tree joint). The spring
+/// itself is written by the pipeline (motor or multibody spring on X).
+pub(crate) fn member_joint(
+    r1: [f64; 3],
+    r2: [f64; 3],
+    axis: [f64; 3],
+    length: f64,
+    locked: JointAxesMask,
+) -> GenericJoint {
+    let u = Vector::new(axis[0], axis[1], axis[2]);
+    let rot = Rotation::from_rotation_arc(Vector::X, u);
+    let f1 = Vector::new(r1[0], r1[1], r1[2]) + u * length;
+    let f2 = Vector::new(r2[0], r2[1], r2[2]);
+    GenericJointBuilder::new(locked)
+        .local_frame1(Pose::from_parts(f1, rot))
+        .local_frame2(Pose::from_parts(f2, rot))
+        .build()
+}

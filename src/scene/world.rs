@@ -1,0 +1,243 @@
+//! A self-contained creak scene: rapier sets, physics pipeline and creak pipeline.
+
+use rapier3d_f64::prelude::{
+    BroadPhaseBvh, CCDSolver, ColliderSet, ImpulseJointSet, IntegrationParameters, IslandManager,
+    MultibodyJointSet, NarrowPhase, PhysicsPipeline, RigidBodyHandle, RigidBodySet, SoftBodySet,
+    Vector,
+};
+
+use super::assembly::assemble;
+use super::energy::EnergyLedger;
+use super::events::SlipEvent;
+use super::joint_set::CreakJointSet;
+use super::model::{NodeId, SceneModel};
+use super::pipeline::CreakPipeline;
+use super::SceneError;
+
+/// A [`SceneModel`] brought to life: owns the rapier bodies and joints, rapier's
+/// `PhysicsPipeline` and the [`CreakPipeline`]. Zero gravity; sleeping off.
+pub struct CreakWorld {
+    model: SceneModel,
+    params: IntegrationParameters,
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    impulse_joints: ImpulseJointSet,
+    multibody_joints: MultibodyJointSet,
+    soft_bodies: SoftBodySet,
+    islands: IslandManager,
+    broad_phase: BroadPhaseBvh,
+    narrow_phase: NarrowPhase,
+    ccd: CCDSolver,
+    physics: PhysicsPipeline,
+    creak: CreakPipeline,
+    ground: RigidBodyHandle,
+    node_bodies: Vec<Option<RigidBodyHandle>>,
+    temperatures: Vec<f64>,
+}
+
+impl std::fmt::Debug for CreakWorld {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CreakWorld")
+            .field("time", &self.creak.time())
+            .field("steps", &self.creak.steps())
+            .field("bodies", &self.bodies.len())
+            .field("impulse_joints", &self.impulse_joints.len())
+            .finish_non_exhaustive()
+    }
+}
+
+impl CreakWorld {
+    /// Build the rapier scene for `model`.
+    pub fn new(model: &SceneModel) -> Result<Self, SceneError> {
+        let a = assemble(model)?;
+        let s = model.solver;
+        let params = IntegrationParameters {
+            dt: s.dt,
+            num_solver_iterations: s.substeps,
+            num_internal_pgs_iterations: s.pgs_iterations,
+            num_internal_stabilization_iterations: s.stabilization_iterations,
+            max_ccd_substeps: 0,
+            ..IntegrationParameters::default()
+        };
+        Ok(Self {
+            model: model.clone(),
+            params,
+            bodies: a.bodies,
+            colliders: ColliderSet::new(),
+            impulse_joints: a.impulse_joints,
+            multibody_joints: a.multibody_joints,
+            soft_bodies: SoftBodySet::new(),
+            islands: IslandManager::new(),
+            broad_phase: BroadPhaseBvh::new(),
+            narrow_phase: NarrowPhase::new(),
+            ccd: CCDSolver::new(),
+            physics: PhysicsPipeline::new(),
+            creak: a.creak,
+            ground: a.ground,
+            node_bodies: a.node_bodies,
+            temperatures: vec![0.0; model.channels()],
+        })
+    }
+
+    /// The model this world was built from.
+    pub fn model(&self) -> &SceneModel {
+        &self.model
+    }
+
+    /// Advance one step with temperature changes `delta_t` (K, one per channel, relative
+    /// to the stress-free reference) held over the step.
+    pub fn step(&mut self, delta_t: &[f64]) -> Result<(), SceneError> {
+        if delta_t.len() != self.model.channels() {
+            return Err(SceneError::TemperatureChannels {
+                expected: self.model.channels(),
+                got: delta_t.len(),
+            });
+        }
+        self.creak.before_step(
+            delta_t,
+            &self.bodies,
+            &mut self.impulse_joints,
+            &mut self.multibody_joints,
+        )?;
+        self.physics.step(
+            Vector::ZERO,
+            &self.params,
+            &mut self.islands,
+            &mut self.broad_phase,
+            &mut self.narrow_phase,
+            &mut self.bodies,
+            &mut self.colliders,
+            &mut self.impulse_joints,
+            &mut self.multibody_joints,
+            &mut self.soft_bodies,
+            &mut self.ccd,
+            &(),
+            &(),
+        );
+        self.creak
+            .after_step(&self.params, &self.bodies, &self.impulse_joints)?;
+        Ok(())
+    }
+
+    /// Advance one step, asking `source(t, out)` for the temperature changes at the end of
+    /// the step (`t` = current time + dt).
+    pub fn step_with<F: FnMut(f64, &mut [f64])>(&mut self, source: &mut F) -> Result<(), SceneError> {
+        let mut buf = std::mem::take(&mut self.temperatures);
+        source(self.creak.time() + self.params.dt, &mut buf);
+        let r = self.step(&buf);
+        self.temperatures = buf;
+        r
+    }
+
+    /// Run `steps` steps from a temperature source (see [`CreakWorld::step_with`]).
+    pub fn run<F: FnMut(f64, &mut [f64])>(&mut self, steps: u64, mut source: F) -> Result<(), SceneError> {
+        for _ in 0..steps {
+            self.step_with(&mut source)?;
+        }
+        Ok(())
+    }
+
+    /// Simulated time (s).
+    pub fn time(&self) -> f64 {
+        self.creak.time()
+    }
+
+    /// Completed steps.
+    pub fn steps(&self) -> u64 {
+        self.creak.steps()
+    }
+
+    /// Position of a node (m): the body's for a free node, the reference for a fixed one.
+    pub fn node_position(&self, node: NodeId) -> Option<[f64; 3]> {
+        let n = self.model.nodes().get(node.0)?;
+        match self.node_bodies[node.0] {
+            Some(h) => {
+                let p = self.bodies.get(h)?.translation();
+                Some([p.x, p.y, p.z])
+            }
+            None => Some(n.position),
+        }
+    }
+
+    /// Displacement of a node from its reference position (m).
+    pub fn node_displacement(&self, node: NodeId) -> Option<[f64; 3]> {
+        let p = self.node_position(node)?;
+        let r = self.model.nodes()[node.0].position;
+        Some([p[0] - r[0], p[1] - r[1], p[2] - r[2]])
+    }
+
+    /// Velocity of a node (m/s); zero for a fixed node.
+    pub fn node_velocity(&self, node: NodeId) -> Option<[f64; 3]> {
+        self.model.nodes().get(node.0)?;
+        match self.node_bodies[node.0] {
+            Some(h) => {
+                let v = self.bodies.get(h)?.linvel();
+                Some([v.x, v.y, v.z])
+            }
+            None => Some([0.0; 3]),
+        }
+    }
+
+    /// Elastic axial force of model member `i` (N, tension positive), from the state.
+    pub fn member_force(&self, i: usize) -> Option<f64> {
+        let (_, m) = self.creak.members().iter().nth(i)?;
+        let (e, _) = m.elongation(&self.bodies)?;
+        Some(m.elastic_force(e))
+    }
+
+    /// Elongation of model member `i` (m).
+    pub fn member_elongation(&self, i: usize) -> Option<f64> {
+        let (_, m) = self.creak.members().iter().nth(i)?;
+        Some(m.elongation(&self.bodies)?.0)
+    }
+
+    /// The friction joints (model order).
+    pub fn joints(&self) -> &CreakJointSet {
+        self.creak.joints()
+    }
+
+    /// All completed slip events, by breakaway step.
+    pub fn events(&self) -> Vec<SlipEvent> {
+        self.creak.joints().events()
+    }
+
+    /// The energy ledger.
+    pub fn energy(&self) -> &EnergyLedger {
+        self.creak.energy()
+    }
+
+    /// The creak pipeline.
+    pub fn creak(&self) -> &CreakPipeline {
+        &self.creak
+    }
+
+    /// rapier's integration parameters.
+    pub fn integration_parameters(&self) -> &IntegrationParameters {
+        &self.params
+    }
+
+    /// The rigid bodies (read-only).
+    pub fn bodies(&self) -> &RigidBodySet {
+        &self.bodies
+    }
+
+    /// The ground body.
+    pub fn ground(&self) -> RigidBodyHandle {
+        self.ground
+    }
+
+    /// The body of a free node.
+    pub fn node_body(&self, node: NodeId) -> Option<RigidBodyHandle> {
+        *self.node_bodies.get(node.0)?
+    }
+
+    /// Number of rapier rigid bodies (ground included), impulse joints, multibody links.
+    pub fn counts(&self) -> (usize, usize, usize) {
+        let links = self
+            .multibody_joints
+            .multibodies()
+            .map(|m| m.num_links())
+            .sum();
+        (self.bodies.len(), self.impulse_joints.len(), links)
+    }
+}
