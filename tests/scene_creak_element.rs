@@ -107,9 +107,8 @@ fn static_element_under_a_ramp() {
     let rate = 1e-4; // m/s: x1t reaches 4.5 x* at t = 4.5 s
     let (xb, st) = run(&mut w, 4.5, |t| rate * t);
     let xi_cr = closed_form_xi_cr(kappa, 0.0);
-    let interval = a_c(kappa) * (kappa + 1.0) / kappa / (1.0 + 1.0 / kappa);
     // Thermal displacement between slips: (1 - fk)(kappa + 1) / kappa.
-    let interval = interval.max((1.0 - FK) * (kappa + 1.0) / kappa);
+    let interval = (1.0 - FK) * (kappa + 1.0) / kappa;
     check("static ramp", &xb, &st, xi_cr, a_c(kappa), predicted(xi_cr, interval, 4.5));
     for e in w.events() {
         // Re-sticks at Fk, within 1 %.
