@@ -203,7 +203,10 @@ impl ThermalMember {
                 let ax = lin_axis(axis);
                 j.data.set_motor(ax, self.rest, 0.0, k, c);
                 j.data.set_motor_model(ax, MotorModel::ForceBased);
-                j.data.set_motor_max_force(ax, f64::INFINITY);
+                // A motor with zero stiffness and damping would be a hard zero-velocity
+                // row: a slack cable's motor gets a zero force cap instead.
+                let cap = if k == 0.0 && c == 0.0 { 0.0 } else { f64::INFINITY };
+                j.data.set_motor_max_force(ax, cap);
             }
             JointRef::Multibody { handle, axis } => {
                 let (mb, link_id) =
