@@ -40,10 +40,11 @@
 //! stop falls below `Fk`. The decision which row to use comes from the joint's
 //! [`FrictionLaw`](crate::friction::FrictionLaw), the same code the reduced-order models use.
 //!
-//! Assembly modes ([`AssemblyMode`]): a spanning tree of multibody joints rooted at the
-//! ground with the loop-closing members, supports not on the tree and all friction joints
-//! as impulse joints ([`AssemblyMode::MultibodyTree`], the default), or impulse joints only
-//! ([`AssemblyMode::ImpulseOnly`]). See `docs/rapier-scene.md` for measurements of both.
+//! Assembly modes ([`AssemblyMode`]): impulse joints only ([`AssemblyMode::ImpulseOnly`],
+//! the default: fastest on real trusses), or a spanning tree of multibody joints rooted at
+//! the ground with the loop-closing members and all friction joints as impulse joints
+//! ([`AssemblyMode::MultibodyTree`]: exact implicit springs, for small or quasi-static
+//! scenes). See `docs/rapier-scene.md` for measurements of both.
 
 mod assembly;
 mod builder;
@@ -54,6 +55,7 @@ mod joint_set;
 mod linear;
 mod model;
 mod pipeline;
+pub mod reference;
 mod thermal;
 mod world;
 

@@ -116,10 +116,15 @@ pub struct FrictionJointModel {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum AssemblyMode {
     /// A spanning tree of multibody joints rooted at the ground (one multibody), with the
-    /// loop-closing members and every friction joint as impulse joints.
-    #[default]
+    /// loop-closing members and every friction joint as impulse joints. Tree springs are
+    /// solved exactly (stiff/light scenes and `omega h >> 1` stay accurate), but every
+    /// loop-closing joint is a dense generic constraint: measured 11 ms per step on the
+    /// 9-bay box truss. For small scenes and quasi-static runs at large `dt`.
     MultibodyTree,
-    /// Every member, suspension and friction joint is an impulse joint.
+    /// Every member, suspension and friction joint is an impulse joint (the default):
+    /// measured 0.13 ms per step on the 9-bay box truss; needs `omega h <~ 1` for the PGS
+    /// to converge.
+    #[default]
     ImpulseOnly,
 }
 
@@ -140,14 +145,14 @@ pub struct SolverSettings {
 }
 
 impl Default for SolverSettings {
-    /// `dt = 1e-4 s`, 4 substeps, 4 PGS iterations, 1 stabilisation iteration, multibody tree.
+    /// `dt = 1e-4 s`, 4 substeps, 4 PGS iterations, 1 stabilisation iteration, impulse joints only.
     fn default() -> Self {
         Self {
             dt: 1e-4,
             substeps: 4,
             pgs_iterations: 4,
             stabilization_iterations: 1,
-            assembly: AssemblyMode::MultibodyTree,
+            assembly: AssemblyMode::ImpulseOnly,
         }
     }
 }

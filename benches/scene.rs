@@ -1,0 +1,41 @@
+//! Microseconds per step of the 9-bay box truss scene (148 members, 36 free nodes) under a
+//! slow thermal ramp, in both assembly modes, at dt = 1e-5 s, 4 substeps x 4 PGS iterations.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use thermal_creak::scene::reference::{box_truss, BoxTrussSpec};
+use thermal_creak::scene::{AssemblyMode, CreakWorld, SolverSettings};
+
+fn world(assembly: AssemblyMode) -> CreakWorld {
+    let solver = SolverSettings {
+        dt: 1e-5,
+        substeps: 4,
+        pgs_iterations: 4,
+        stabilization_iterations: 1,
+        assembly,
+    };
+    let model = box_truss(&BoxTrussSpec::default(), solver).expect("box truss");
+    CreakWorld::new(&model).expect("world")
+}
+
+fn bench(c: &mut Criterion) {
+    let mut group = c.benchmark_group("box_truss_9_bay_step");
+    group.sample_size(10);
+    for (name, assembly) in [
+        ("impulse_only", AssemblyMode::ImpulseOnly),
+        ("multibody_tree", AssemblyMode::MultibodyTree),
+    ] {
+        let mut w = world(assembly);
+        let mut k = 0u64;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                k += 1;
+                let t = k as f64 * 1e-5;
+                w.step(&[10.0 * t, 20.0 * t]).expect("step");
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
