@@ -26,3 +26,4 @@ pub mod thermal;
 pub mod urdf;
 pub mod plot;
 pub mod rom;
+pub mod scene;
