@@ -547,7 +547,12 @@ impl<'m> RomSimulator<'m> {
     }
 
     /// Quadrature of the powers, friction work and samples over `[0, s_stop]` of a piece.
-    fn accumulate(&mut self, sys: &PhaseSystem, piece: &ModalPiece, s_stop: f64) -> Result<(), RomError> {
+    fn accumulate(
+        &mut self,
+        sys: &PhaseSystem,
+        piece: &ModalPiece,
+        s_stop: f64,
+    ) -> Result<(), RomError> {
         if let Some(dt) = self.opts.sample_dt {
             loop {
                 let tk = self.next_sample as f64 * dt;

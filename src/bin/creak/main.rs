@@ -5,6 +5,7 @@
 
 mod cli_error;
 mod rom;
+mod thermal;
 
 use clap::{Parser, Subcommand};
 
@@ -23,12 +24,15 @@ struct Cli {
 enum Command {
     /// Reduced-order creak models (static / dynamic element, SDOF coupling, transmissibility).
     Rom(rom::RomArgs),
+    /// Temperatures of a structure's lumped thermal network in an environment file.
+    Thermal(thermal::ThermalArgs),
 }
 
 fn main() {
     let cli = Cli::parse();
     let result: Result<(), CliError> = match cli.command {
         Command::Rom(args) => rom::run(args),
+        Command::Thermal(args) => thermal::run(args),
     };
     if let Err(e) = result {
         eprintln!("creak: {e}");
