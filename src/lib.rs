@@ -14,6 +14,7 @@
 
 #![warn(missing_docs)]
 
+pub mod driver;
 pub mod fe;
 pub mod friction;
 pub mod instruments;

@@ -53,6 +53,7 @@ mod error;
 mod events;
 mod joint_set;
 mod linear;
+mod lowering;
 mod model;
 mod pipeline;
 pub mod reference;
@@ -65,6 +66,7 @@ pub use error::SceneError;
 pub use events::SlipEvent;
 pub use joint_set::{CreakJoint, CreakJointBuilder, CreakJointHandle, CreakJointSet, JointRow};
 pub use linear::LinearTruss;
+pub use lowering::{scene_from_structure, LoweredScene};
 pub use model::{
     AssemblyMode, FrictionJointModel, Lateral, Member, MemberKind, Node, NodeId, SceneModel,
     SolverSettings, Support, Suspension,

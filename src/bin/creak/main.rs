@@ -5,6 +5,7 @@
 
 mod cli_error;
 mod rom;
+mod run;
 mod thermal;
 
 use clap::{Parser, Subcommand};
@@ -24,6 +25,8 @@ struct Cli {
 enum Command {
     /// Reduced-order creak models (static / dynamic element, SDOF coupling, transmissibility).
     Rom(rom::RomArgs),
+    /// Run a structure's rapier stick-slip scene through a thermal load or environment.
+    Run(run::RunArgs),
     /// Temperatures of a structure's lumped thermal network in an environment file.
     Thermal(thermal::ThermalArgs),
 }
@@ -32,6 +35,7 @@ fn main() {
     let cli = Cli::parse();
     let result: Result<(), CliError> = match cli.command {
         Command::Rom(args) => rom::run(args),
+        Command::Run(args) => run::run(args),
         Command::Thermal(args) => thermal::run(args),
     };
     if let Err(e) = result {

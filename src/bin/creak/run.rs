@@ -1,0 +1,127 @@
+//! `creak run`: a structure's rapier scene through a thermal history.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+
+use thermal_creak::driver::{run_fixed, DriverError, FixedRunOptions};
+use thermal_creak::scenario::{LoadFile, TemperatureField};
+use thermal_creak::scene::{scene_from_structure, SolverSettings};
+
+use crate::{usage, CliError};
+
+/// Run the rapier stick-slip scene of a structure under a load (or environment) file.
+#[derive(Args, Debug)]
+#[command(after_help = "Examples:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak run urdf/ipex.urdf --load scenarios/ipex_cooldown.toml --t-end 2 --dt 1e-5 --substeps 4 --out out/ipex --quiet")]
+pub struct RunArgs {
+    /// The structure (URDF with the creak: extension).
+    file: PathBuf,
+    /// Load file (TOML: prescribed temperatures or an environment), or an environment file.
+    #[arg(long)]
+    load: PathBuf,
+    /// End time (s; default: the load file's `t_end` or the environment's duration).
+    #[arg(long, allow_negative_numbers = true)]
+    t_end: Option<f64>,
+    /// Dynamic time step (s; default: the load file's `run.dt`).
+    #[arg(long, allow_negative_numbers = true)]
+    dt: Option<f64>,
+    /// Solver substeps per step (default: the load file's `run.substeps`).
+    #[arg(long)]
+    substeps: Option<usize>,
+    /// PGS iterations per substep (at least 4 keeps friction rows holding).
+    #[arg(long, default_value_t = 4)]
+    pgs_iterations: usize,
+    /// Write a history row every N steps.
+    #[arg(long, default_value_t = 10)]
+    sample_every: u64,
+    /// Nodes whose accelerations go into the histories (default: every friction joint's pin).
+    #[arg(long = "accel", value_name = "NODE")]
+    accel: Vec<String>,
+    /// Output directory (events.json, histories.csv, summary.json).
+    #[arg(long)]
+    out: PathBuf,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// Run `creak run`.
+pub fn run(args: RunArgs) -> Result<(), CliError> {
+    let structure = thermal_creak::urdf::load_file(&args.file).map_err(usage)?;
+    let load = LoadFile::from_file(&args.load).map_err(usage)?;
+    let t_end = args.t_end.or(load.t_end).ok_or_else(|| {
+        usage(anyhow::anyhow!(
+            "no end time: give --t-end or `t_end` in {}",
+            args.load.display()
+        ))
+    })?;
+    let dt = args.dt.unwrap_or(load.run.dt);
+    let substeps = args.substeps.unwrap_or(load.run.substeps);
+    let solver = SolverSettings {
+        dt,
+        substeps,
+        pgs_iterations: args.pgs_iterations,
+        ..SolverSettings::default()
+    };
+    let scene = scene_from_structure(&structure, solver).map_err(usage)?;
+    if !scene.partial_supports.is_empty() && !args.quiet {
+        eprintln!(
+            "creak: note: partially fixed nodes are free in the scene (held only by their members): {}",
+            scene.partial_supports.join(", ")
+        );
+    }
+    let field = TemperatureField::new(&structure, &load, Some(t_end)).map_err(usage)?;
+    let opts = FixedRunOptions {
+        t_end,
+        sample_every: args.sample_every,
+        accel_nodes: args.accel.clone(),
+        load_name: args.load.display().to_string(),
+        ..FixedRunOptions::default()
+    };
+    let show = !args.quiet && std::io::stderr().is_terminal();
+    let bar = if show {
+        let b = ProgressBar::new(1000);
+        b.set_style(
+            ProgressStyle::with_template(
+                "{spinner} [{elapsed_precise}] {bar:40} {msg} (ETA {eta})",
+            )
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        Some(b)
+    } else {
+        None
+    };
+    let mut progress = |t: f64, end: f64, events: usize| {
+        if let Some(b) = &bar {
+            b.set_position((1000.0 * t / end).min(1000.0) as u64);
+            b.set_message(format!("t = {t:.4} / {end} s, {events} events"));
+        }
+    };
+    let result = run_fixed(&structure, &scene, &field, &opts, &args.out, &mut progress);
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    match result {
+        Ok(s) => {
+            if !args.quiet {
+                println!(
+                    "{}: {} s simulated in {:.2} s wall ({} steps, {} events); energy residual {:.2e} of the work; results in {}",
+                    s.structure,
+                    s.simulated_seconds,
+                    s.wall_seconds,
+                    s.steps,
+                    s.events,
+                    s.energy_residual_relative,
+                    args.out.display()
+                );
+            }
+            Ok(())
+        }
+        Err(e @ DriverError::OutOfRange { .. }) | Err(e @ DriverError::UnknownNode { .. }) => {
+            Err(usage(e))
+        }
+        Err(e) => Err(e.into()),
+    }
+}

@@ -1,0 +1,56 @@
+//! Drivers that run a structure's rapier scene through a thermal history and write the
+//! results (`events.json`, `histories.csv`, `summary.json`) to a run directory.
+//!
+//! [`run_fixed`] steps the scene at one `dt` from start to end (brute force: the
+//! reference, and the right choice for short windows).
+
+mod fixed;
+mod output;
+
+pub use fixed::{run_fixed, FixedRunOptions, Progress};
+pub use output::{EventRecord, RunSummary};
+
+use std::path::PathBuf;
+
+/// Errors of a run.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum DriverError {
+    /// A run option outside its range.
+    #[error("run option `{option}` = {value} is outside its allowed range {range}")]
+    OutOfRange {
+        /// The option.
+        option: &'static str,
+        /// The value.
+        value: f64,
+        /// Allowed range.
+        range: String,
+    },
+    /// A node named for the histories does not exist.
+    #[error("`{name}` is not a node of the structure")]
+    UnknownNode {
+        /// The name.
+        name: String,
+    },
+    /// Output could not be written.
+    #[error("{}: {message}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// What happened.
+        message: String,
+    },
+    /// The simulation diverged; everything recorded up to `t` is on disk.
+    #[error("the run diverged at t = {t} s: {message} (results up to that time are in {})", dir.display())]
+    Diverged {
+        /// Time of divergence.
+        t: f64,
+        /// What was detected.
+        message: String,
+        /// Where the partial results are.
+        dir: PathBuf,
+    },
+    /// The scene failed.
+    #[error(transparent)]
+    Scene(#[from] crate::scene::SceneError),
+}

@@ -1,0 +1,159 @@
+//! Lowering a [`Structure`] (from URDF) to a [`SceneModel`].
+//!
+//! * Nodes: the structure's nodes, with the fitting mass plus half the mass of every
+//!   member and cable attached (lumped mass matrix, as in `fe`'s lumped model). A node
+//!   whose three DOFs are fixed becomes a fixed (ground) node. Partially fixed nodes are
+//!   free in the scene: the restraint is only reproduced where the structure's members
+//!   already hold the node (it is reported by [`LoweredScene::partial_supports`]).
+//! * Supports with springs become suspensions (isotropic: the mean of the non-zero
+//!   spring rates; reported in [`LoweredScene::anisotropic_springs`] when they differ).
+//! * Members are struts of stiffness `E A / L`, cables tension-only with the structure's
+//!   pretension; each member and cable reads its own temperature channel: channel `i` for
+//!   member `i`, `members + j` for cable `j`, in kelvin of change from `T_ref`.
+//! * Friction joints: a [`Coulomb`] law with the structure's limits, its slip axis,
+//!   tangential stiffness and initial offset, laterally locked.
+
+use crate::friction::Coulomb;
+use crate::structure::{Pretension, Structure};
+
+use super::model::{FrictionJointModel, Member, NodeId, SceneModel, SolverSettings};
+use super::SceneError;
+
+/// The scene of a structure and how its items map onto the scene.
+#[derive(Clone, Debug)]
+pub struct LoweredScene {
+    /// The scene model.
+    pub model: SceneModel,
+    /// Temperature channel of each member (structure order).
+    pub member_channels: Vec<usize>,
+    /// Temperature channel of each cable (structure order).
+    pub cable_channels: Vec<usize>,
+    /// Scene member index of each cable (structure order).
+    pub cable_members: Vec<usize>,
+    /// Names of nodes with some but not all DOFs fixed (free in the scene).
+    pub partial_supports: Vec<String>,
+    /// Names of nodes whose support springs differ per axis (made isotropic).
+    pub anisotropic_springs: Vec<String>,
+}
+
+impl LoweredScene {
+    /// Temperature changes per channel (K) from member and cable temperatures (K).
+    pub fn channel_values(&self, reference: f64, members: &[f64], cables: &[f64], out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(members.iter().map(|t| t - reference));
+        out.extend(cables.iter().map(|t| t - reference));
+    }
+}
+
+/// Lower `structure` to a scene with `solver` settings.
+pub fn scene_from_structure(
+    structure: &Structure,
+    solver: SolverSettings,
+) -> Result<LoweredScene, SceneError> {
+    let n = structure.nodes().len();
+    let mut mass: Vec<f64> = structure.nodes().iter().map(|x| x.mass).collect();
+    for m in structure.members() {
+        mass[m.a.index()] += 0.5 * m.mass();
+        mass[m.b.index()] += 0.5 * m.mass();
+    }
+    for c in structure.cables() {
+        mass[c.a.index()] += 0.5 * c.mass();
+        mass[c.b.index()] += 0.5 * c.mass();
+    }
+    let mut fixed = vec![false; n];
+    let mut partial_supports = Vec::new();
+    let mut anisotropic_springs = Vec::new();
+    for s in structure.supports() {
+        let f = s.fixed.as_array();
+        let name = &structure.node(s.node).name;
+        if f.iter().all(|x| *x) {
+            fixed[s.node.index()] = true;
+        } else if f.iter().any(|x| *x) {
+            partial_supports.push(name.clone());
+        }
+    }
+    let mut b = SceneModel::builder();
+    let mut ids = Vec::with_capacity(n);
+    for (i, node) in structure.nodes().iter().enumerate() {
+        let p = [node.position.x, node.position.y, node.position.z];
+        ids.push(if fixed[i] {
+            b.add_fixed_node(p)
+        } else {
+            if mass[i] <= 0.0 {
+                return Err(SceneError::OutOfRange {
+                    parameter: format!("node `{}` mass (fitting + half the attached members)", node.name),
+                    value: mass[i],
+                    range: "(0, inf) kg for a free node",
+                });
+            }
+            b.add_node(p, mass[i])
+        });
+    }
+    let id = |n: crate::structure::NodeId| -> NodeId { ids[n.index()] };
+    for s in structure.supports() {
+        let k: Vec<f64> = s.springs.iter().copied().filter(|k| *k > 0.0).collect();
+        if k.is_empty() || fixed[s.node.index()] {
+            continue;
+        }
+        let mean = k.iter().sum::<f64>() / k.len() as f64;
+        if k.len() < 3 || k.iter().any(|x| (x - mean).abs() > 1e-9 * mean) {
+            anisotropic_springs.push(structure.node(s.node).name.clone());
+        }
+        b.add_suspension(id(s.node), mean, 0.0);
+    }
+    let members = structure.members().len();
+    let mut member_channels = Vec::with_capacity(members);
+    for (i, m) in structure.members().iter().enumerate() {
+        b.add_member(
+            Member::strut(id(m.a), id(m.b), m.axial_stiffness())
+                .thermal(m.section.cte * m.length, i),
+        );
+        member_channels.push(i);
+    }
+    let mut cable_channels = Vec::new();
+    let mut cable_members = Vec::new();
+    for (j, c) in structure.cables().iter().enumerate() {
+        let k = c.axial_stiffness();
+        let p0 = match c.pretension {
+            Pretension::Force(p) => p,
+            Pretension::RestLength(_) => k * c.preload_elongation(),
+        };
+        cable_members.push(b.add_member(
+            Member::cable(id(c.a), id(c.b), k, p0.max(0.0)).thermal(c.section.cte * c.length, members + j),
+        ));
+        cable_channels.push(members + j);
+    }
+    for j in structure.friction_joints() {
+        let law = Coulomb::new(j.static_force, j.kinetic_force).map_err(|e| {
+            let crate::friction::FrictionError::OutOfRange {
+                parameter,
+                value,
+                range,
+            } = e;
+            SceneError::OutOfRange {
+                parameter: format!("friction joint `{}` {parameter}", j.name),
+                value,
+                range,
+            }
+        })?;
+        let a = j.axis.into_inner();
+        let mut fj = FrictionJointModel::new(id(j.pin), id(j.slider), [a.x, a.y, a.z], Box::new(law))
+            .initial_slip(j.initial_offset);
+        if let Some(k) = j.tangential_stiffness {
+            fj = fj.tangential_stiffness(k);
+        }
+        b.add_friction_joint(fj);
+    }
+    let model = b
+        .channels((members + structure.cables().len()).max(1))
+        .solver(solver)
+        .build()?;
+    Ok(LoweredScene {
+        model,
+        member_channels,
+        cable_channels,
+        cable_members,
+        partial_supports,
+        anisotropic_springs,
+    })
+}
