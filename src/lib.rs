@@ -17,5 +17,6 @@
 pub mod fe;
 pub mod friction;
 pub mod load;
+pub mod reduce;
 pub mod structure;
 pub mod urdf;

@@ -12,7 +12,7 @@
 //! factor (large models).
 
 mod model;
-mod modes;
+pub(crate) mod modes;
 mod skyline;
 mod statics;
 
@@ -68,11 +68,7 @@ pub fn check_stability(s: &Structure) -> Result<(), FeError> {
 /// Describe the free mode of a singular stiffness: for up to 3000 equations the
 /// eigenvector of the smallest eigenvalue of the diagonally scaled matrix, otherwise the
 /// DOF whose pivot vanished.
-pub(crate) fn describe_mechanism(
-    model: &Model<'_>,
-    k: &SkylineMatrix,
-    equation: usize,
-) -> StructureError {
+pub fn describe_mechanism(model: &Model<'_>, k: &SkylineMatrix, equation: usize) -> StructureError {
     let s = model.structure();
     let n = model.equations();
     let mut shape = vec![0.0; n];

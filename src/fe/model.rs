@@ -16,6 +16,8 @@ pub struct ElementMask {
     pub members: Vec<bool>,
     /// One flag per cable (false = slack or removed).
     pub cables: Vec<bool>,
+    /// One flag per node: whether its fitting mass is assembled.
+    pub node_masses: Vec<bool>,
 }
 
 impl ElementMask {
@@ -24,6 +26,7 @@ impl ElementMask {
         Self {
             members: vec![true; s.members().len()],
             cables: vec![true; s.cables().len()],
+            node_masses: vec![true; s.nodes().len()],
         }
     }
 }
@@ -240,6 +243,9 @@ impl<'s> Model<'s> {
     pub fn mass(&self, mask: &ElementMask, model: MassModel) -> SkylineMatrix {
         let mut m = SkylineMatrix::new(self.first.clone());
         for (i, node) in self.s.nodes().iter().enumerate() {
+            if !mask.node_masses[i] {
+                continue;
+            }
             for k in 0..3 {
                 if let Some(e) = self.eq[i][k] {
                     m.add(e, e, node.mass);

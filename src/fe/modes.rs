@@ -100,11 +100,7 @@ pub fn modes(s: &Structure, opts: &ModeOptions) -> Result<Modes, FeError> {
         }
     }
     let free = s.boundary() == Boundary::Free;
-    let (pairs, lanczos) = if n <= opts.dense_limit || 3 * count >= n {
-        (dense_eigen(&model, &k, &m, free)?, false)
-    } else {
-        (lanczos(&model, &k, &m, count, free)?, true)
-    };
+    let (pairs, lanczos) = eigenpairs(&model, &k, &m, count, free, opts.dense_limit)?;
     let mut modes = Vec::with_capacity(count);
     let zero = vec![Vector3::zeros(); s.nodes().len()];
     let rigid: Vec<Vec<f64>> = (0..3)
@@ -145,6 +141,35 @@ pub fn modes(s: &Structure, opts: &ModeOptions) -> Result<Modes, FeError> {
         equations: n,
         lanczos,
     })
+}
+
+/// The lowest `count` eigenpairs (lambda, mass-normalised q) of K q = lambda M q, and
+/// whether Lanczos was used.
+pub(crate) fn eigenpairs(
+    model: &Model<'_>,
+    k: &SkylineMatrix,
+    m: &SkylineMatrix,
+    count: usize,
+    free: bool,
+    dense_limit: usize,
+) -> Result<(Vec<(f64, Vec<f64>)>, bool), FeError> {
+    let n = k.dim();
+    let count = count.min(n);
+    let (mut pairs, lanczos) = if n <= dense_limit || 3 * count >= n {
+        (dense_eigen(model, k, m, free)?, false)
+    } else {
+        (lanczos(model, k, m, count, free)?, true)
+    };
+    pairs.truncate(count);
+    // Mass-normalise (Lanczos vectors already are, up to rounding).
+    for (_, q) in pairs.iter_mut() {
+        let mq = m.mul_vec(q);
+        let nrm = dot(q, &mq).sqrt();
+        if nrm > 0.0 {
+            scale(q, 1.0 / nrm);
+        }
+    }
+    Ok((pairs, lanczos))
 }
 
 fn dense_eigen(

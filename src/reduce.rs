@@ -1,0 +1,377 @@
+//! Reduce a friction joint of a truss to the creak element of creak-model.md.
+//!
+//! For joint j with pin P, slider S and slider load path (the "slipping members", each
+//! from a far node F_i to S with unit vector g_i and stiffness k_i = E A / L):
+//!
+//! * `k2 = sum k_i c_i^2`, `c_i = g_i . e` (e the slip axis): the slipping path's axial
+//!   stiffness along the axis;
+//! * the interface functional `l(u) = sum a_i g_i . (u_P - u_F_i)`, `a_i = k_i c_i / k2`,
+//!   measures the pin's displacement along the axis relative to the slipping path's base;
+//!   `k1 = 1 / (l^T K1^-1 l)` is the static condensation of the pin-side structure K1 (the
+//!   structure with the slipping path removed, joint stuck) onto it (exactly the spec's
+//!   grounded spring when the far end is fixed);
+//! * `x1t = l(u_th)` from the thermal solution of the pin side, `x2t = sum a_i alpha_i dT_i
+//!   L_i`, `alpha_r = x2t / x1t`;
+//! * `m1` = modal mass, normalised to unit interface displacement, of the pin-side mode with
+//!   the largest mass-weighted MAC against the slip shape K1^-1 l; `omega^2 = k1 / m1`;
+//! * `m2` = the mass matching the slipping path's first axial mode (fixed far end, slider
+//!   mass M_s at the tip): `m2 = m_path / beta^2` with `beta tan beta = m_path / M_s`
+//!   (`4 m_path / pi^2` for a massless slider);
+//! * `x* = Fs / k1`, `kappa = k2/k1`, `fk = Fk/Fs`, `mu = m2/m1`,
+//!   `xi1t_cr = (kappa + 1)/(kappa |1 - alpha_r|)`.
+//!
+//! The attached-structure data are the pin-side modes with their interface participation
+//! `(l^T phi)^2 / (phi^T M phi)`: `sum participation / omega^2 = 1 / k1` over all modes.
+
+use nalgebra::Vector3;
+
+use crate::fe::{
+    self, ElementMask, FeError, MassModel, Model, StaticsOptions, ThermalLoad, SINGULAR_PIVOT,
+};
+use crate::structure::{FrictionJointId, Structure};
+
+/// Options of a reduction.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReduceOptions {
+    /// Thermal load defining x1t, x2t (default: uniform 1 K).
+    pub load: Option<ThermalLoad>,
+    /// Number of pin-side modes reported as attached-structure data.
+    pub attached_modes: usize,
+    /// Mass model.
+    pub mass_model: MassModel,
+}
+
+impl Default for ReduceOptions {
+    fn default() -> Self {
+        Self {
+            load: None,
+            attached_modes: 12,
+            mass_model: MassModel::Consistent,
+        }
+    }
+}
+
+/// A pin-side (attached-structure) mode.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AttachedMode {
+    /// Frequency, Hz.
+    pub frequency_hz: f64,
+    /// Interface participation (l^T phi)^2 / (phi^T M phi), 1/kg.
+    pub participation: f64,
+    /// Modal mass normalised to unit interface displacement, kg (infinite if l^T phi = 0).
+    pub interface_mass: f64,
+    /// Mass-weighted MAC against the slip shape.
+    pub mac: f64,
+}
+
+/// The creak-element parameters of one joint.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CreakElementParams {
+    /// The joint.
+    pub joint: FrictionJointId,
+    /// Pin-side stiffness k1, N/m.
+    pub k1: f64,
+    /// Slipping-path stiffness k2, N/m.
+    pub k2: f64,
+    /// kappa = k2 / k1.
+    pub kappa: f64,
+    /// Free thermal displacement of the pin path, m (for the reduction's load).
+    pub x1t: f64,
+    /// Free thermal displacement of the slipping path, m.
+    pub x2t: f64,
+    /// alpha_r = x2t / x1t (NaN when x1t = 0).
+    pub alpha_r: f64,
+    /// Static limit Fs, N.
+    pub fs: f64,
+    /// Kinetic limit Fk, N.
+    pub fk_force: f64,
+    /// fk = Fk / Fs.
+    pub fk: f64,
+    /// Pin mass m1, kg.
+    pub m1: f64,
+    /// Slider mass m2, kg.
+    pub m2: f64,
+    /// mu = m2 / m1.
+    pub mu: f64,
+    /// omega = sqrt(k1 / m1), rad/s.
+    pub omega: f64,
+    /// x* = Fs / k1, m.
+    pub x_star: f64,
+    /// xi1t for the reduction's load: x1t / x*.
+    pub xi1t: f64,
+    /// Critical thermal displacement of first slip, dimensionless.
+    pub xi1t_cr: f64,
+    /// Load factor (x the reduction's load) of first slip for an initially unstressed
+    /// element: xi1t_cr / |xi1t|.
+    pub critical_load_factor: f64,
+    /// Frequency of the chosen pin mode, Hz.
+    pub pin_mode_hz: f64,
+    /// Its MAC against the slip shape.
+    pub pin_mode_mac: f64,
+    /// Interface force of the element per unit load: k1 k2/(k1+k2) (x1t - x2t), N.
+    pub element_force: f64,
+    /// Interface force of the full (stuck) finite-element model per unit load, N.
+    pub fe_force: f64,
+    /// Pin-side modes (attached-structure data).
+    pub attached: Vec<AttachedMode>,
+}
+
+/// Reduce joint `joint` of `s` to creak-element parameters.
+pub fn reduce(
+    s: &Structure,
+    joint: FrictionJointId,
+    opts: &ReduceOptions,
+) -> Result<CreakElementParams, FeError> {
+    let j = s
+        .friction_joints()
+        .get(joint.0)
+        .ok_or_else(|| FeError::BadInput {
+            parameter: "joint",
+            message: format!("joint index {} does not exist", joint.0),
+        })?;
+    let path = s.slider_path(joint);
+    if path.is_empty() {
+        return Err(FeError::BadInput {
+            parameter: "joint",
+            message: format!(
+                "slider `{}` of joint `{}` has no members",
+                s.node(j.slider).name,
+                j.name
+            ),
+        });
+    }
+    let e = j.axis.into_inner();
+    let load = opts
+        .load
+        .clone()
+        .unwrap_or_else(|| ThermalLoad::uniform(s, 1.0));
+    // Slipping path: far nodes, directions, stiffness.
+    struct P {
+        far: usize,
+        g: Vector3<f64>,
+        k: f64,
+        c: f64,
+        delta: f64,
+        mass: f64,
+    }
+    let model = Model::new(s, true)?;
+    let slider_group: Vec<bool> = (0..s.nodes().len())
+        .map(|x| model.chain[x].contains(&joint.0))
+        .collect();
+    let mut ps = Vec::new();
+    for &m in &path {
+        let mm = s.member(m);
+        let (far, near) = if slider_group[mm.b.0] {
+            (mm.a, mm.b)
+        } else {
+            (mm.b, mm.a)
+        };
+        if !slider_group[near.0] {
+            return Err(FeError::BadInput {
+                parameter: "slipping_members",
+                message: format!(
+                    "member `{}` does not end at the slider of `{}`",
+                    mm.name, j.name
+                ),
+            });
+        }
+        let d = s.node(near).position - s.node(far).position;
+        let g = d / d.norm();
+        ps.push(P {
+            far: far.0,
+            g,
+            k: mm.axial_stiffness(),
+            c: g.dot(&e),
+            delta: mm.section.cte * load.members[m.0] * mm.length,
+            mass: mm.mass(),
+        });
+    }
+    let k2: f64 = ps.iter().map(|p| p.k * p.c * p.c).sum();
+    if !(k2 > 0.0) {
+        return Err(FeError::BadInput {
+            parameter: "joint",
+            message: format!(
+                "the slipping members of `{}` have no axial stiffness along the slip axis (a pin-jointed truss cannot resist transverse slip)",
+                j.name
+            ),
+        });
+    }
+    // Pin side: the slipping path removed; cables as at the reference state.
+    let reference = fe::statics(s, &ThermalLoad::zero(s), &StaticsOptions::default())?;
+    let mut mask = ElementMask::all(s);
+    for c in &reference.cables {
+        mask.cables[c.id.0] = !c.slack;
+    }
+    for &m in &path {
+        mask.members[m.0] = false;
+    }
+    for (x, in_group) in slider_group.iter().enumerate() {
+        if *in_group {
+            mask.node_masses[x] = false;
+        }
+    }
+    let n = model.equations();
+    let mut l = vec![0.0; n];
+    for p in &ps {
+        let a = p.k * p.c / k2;
+        model.scatter(&mut l, j.pin.0, &(p.g * a));
+        model.scatter(&mut l, p.far, &(-p.g * a));
+    }
+    let kmat = model.stiffness(&mask);
+    let chol = kmat
+        .cholesky(SINGULAR_PIVOT)
+        .map_err(|err| FeError::Structure(fe::describe_mechanism(&model, &kmat, err.equation)))?;
+    let phi_s = chol.solve(&l);
+    let flex: f64 = l.iter().zip(&phi_s).map(|(a, b)| a * b).sum();
+    let k1 = 1.0 / flex;
+    // Thermal displacement of the pin side.
+    let pin_side = StaticsOptions {
+        no_pretension: true,
+        removed_members: path.clone(),
+        slip_offsets: Some(vec![0.0; s.friction_joints().len()]),
+    };
+    let th = fe::statics(s, &load, &pin_side)?;
+    let mut x1t = 0.0;
+    for p in &ps {
+        let a = p.k * p.c / k2;
+        x1t += a * p
+            .g
+            .dot(&(th.thermal_displacements[j.pin.0] - th.thermal_displacements[p.far]));
+    }
+    let x2t: f64 = ps.iter().map(|p| p.k * p.c / k2 * p.delta).sum();
+    let alpha_r = if x1t != 0.0 { x2t / x1t } else { f64::NAN };
+    // Pin-side modes.
+    let mmat = model.mass(&mask, opts.mass_model);
+    let count = opts.attached_modes.max(6);
+    let free = s.boundary() == crate::structure::Boundary::Free;
+    let model_modes = Model::new(s, false)?;
+    let (k_m, m_m, l_m) = if free {
+        // Free structures: modes without the automatic restraint.
+        let km = model_modes.stiffness(&mask);
+        let mm = model_modes.mass(&mask, opts.mass_model);
+        let mut lm = vec![0.0; model_modes.equations()];
+        for p in &ps {
+            let a = p.k * p.c / k2;
+            model_modes.scatter(&mut lm, j.pin.0, &(p.g * a));
+            model_modes.scatter(&mut lm, p.far, &(-p.g * a));
+        }
+        (km, mm, lm)
+    } else {
+        (kmat.clone(), mmat.clone(), l.clone())
+    };
+    let phi_s_m = if free {
+        // Slip shape of the free structure: use the restrained one mapped node-wise.
+        let zero = vec![Vector3::zeros(); s.nodes().len()];
+        let u = model.node_displacements(&phi_s, &zero);
+        let mut q = vec![0.0; model_modes.equations()];
+        for (x, ux) in u.iter().enumerate() {
+            if model_modes.master[x] == x {
+                for ax in 0..3 {
+                    if let Some(eq) = model_modes.eq[x][ax] {
+                        q[eq] = ux[ax];
+                    }
+                }
+            }
+        }
+        q
+    } else {
+        phi_s.clone()
+    };
+    let (pairs, _) = fe::modes::eigenpairs(&model_modes, &k_m, &m_m, count, free, 600)?;
+    let m_phi_s = m_m.mul_vec(&phi_s_m);
+    let s_norm: f64 = phi_s_m.iter().zip(&m_phi_s).map(|(a, b)| a * b).sum();
+    let fmax = pairs.iter().map(|p| p.0.max(0.0)).fold(0.0, f64::max);
+    let mut attached = Vec::new();
+    let mut best: Option<(f64, f64, f64)> = None; // (mac, interface mass, hz)
+    for (lambda, q) in &pairs {
+        let hz = lambda.max(0.0).sqrt() / (2.0 * std::f64::consts::PI);
+        if free && *lambda < 1e-8 * fmax {
+            continue; // rigid-body mode
+        }
+        let lq: f64 = l_m.iter().zip(q).map(|(a, b)| a * b).sum();
+        let proj: f64 = q.iter().zip(&m_phi_s).map(|(a, b)| a * b).sum();
+        let mac = proj * proj / s_norm; // q is mass-normalised
+        let im = if lq != 0.0 {
+            1.0 / (lq * lq)
+        } else {
+            f64::INFINITY
+        };
+        attached.push(AttachedMode {
+            frequency_hz: hz,
+            participation: lq * lq,
+            interface_mass: im,
+            mac,
+        });
+        if best.is_none_or(|b| mac > b.0) {
+            best = Some((mac, im, hz));
+        }
+    }
+    attached.truncate(opts.attached_modes);
+    let (pin_mode_mac, m1, pin_mode_hz) =
+        best.ok_or_else(|| FeError::Eigen("no pin-side mode found".into()))?;
+    // Slider mass from the slipping path's first axial mode.
+    let m_path: f64 = ps.iter().map(|p| p.mass).sum();
+    let tip: f64 = (0..s.nodes().len())
+        .filter(|&x| slider_group[x])
+        .map(|x| s.nodes()[x].mass)
+        .sum();
+    let m2 = if tip > 0.0 {
+        m_path / first_root(m_path / tip).powi(2) + 0.0
+    } else {
+        4.0 * m_path / std::f64::consts::PI.powi(2)
+    };
+    let fs = j.static_force;
+    let x_star = fs / k1;
+    let kappa = k2 / k1;
+    let xi1t = x1t / x_star;
+    let xi1t_cr = (kappa + 1.0) / (kappa * (1.0 - alpha_r).abs());
+    // Full structure, stuck: FE interface force per unit load (pretension excluded).
+    let full = fe::statics(
+        s,
+        &load,
+        &StaticsOptions {
+            no_pretension: true,
+            slip_offsets: Some(vec![0.0; s.friction_joints().len()]),
+            ..Default::default()
+        },
+    )?;
+    Ok(CreakElementParams {
+        joint,
+        k1,
+        k2,
+        kappa,
+        x1t,
+        x2t,
+        alpha_r,
+        fs,
+        fk_force: j.kinetic_force,
+        fk: j.friction_ratio(),
+        m1,
+        m2,
+        mu: m2 / m1,
+        omega: (k1 / m1).sqrt(),
+        x_star,
+        xi1t,
+        xi1t_cr,
+        critical_load_factor: xi1t_cr / xi1t.abs(),
+        pin_mode_hz,
+        pin_mode_mac,
+        element_force: k1 * k2 / (k1 + k2) * (x1t - x2t),
+        fe_force: full.joints[joint.0].thermal_interface_force,
+        attached,
+    })
+}
+
+/// The root beta in (0, pi/2) of beta tan(beta) = r (r > 0), by bisection.
+fn first_root(r: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0_f64, std::f64::consts::FRAC_PI_2);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid * mid.tan() < r {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
