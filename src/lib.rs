@@ -16,6 +16,7 @@
 
 pub mod fe;
 pub mod friction;
+pub mod generate;
 pub mod load;
 pub mod reduce;
 pub mod structure;

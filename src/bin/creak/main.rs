@@ -3,7 +3,12 @@
 //! Exit status: 0 on success, 1 when a run fails (I/O, divergence), 2 on bad input
 //! (parameters out of range, malformed files); messages go to stderr.
 
+mod check;
 mod cli_error;
+mod generate;
+mod modes;
+mod reduce;
+mod statics;
 
 use clap::{Parser, Subcommand};
 
@@ -19,11 +24,28 @@ struct Cli {
 }
 
 #[derive(Subcommand, Debug)]
-enum Command {}
+enum Command {
+    /// Load a URDF structure and summarise it.
+    Check(check::CheckArgs),
+    /// Linear statics under a temperature change.
+    Statics(statics::StaticsArgs),
+    /// Natural frequencies and modal masses.
+    Modes(modes::ModesArgs),
+    /// Reduce a friction joint to creak-element parameters.
+    Reduce(reduce::ReduceArgs),
+    /// Write truss URDF files (box trusses, reference structures).
+    Generate(generate::GenerateArgs),
+}
 
 fn main() {
     let cli = Cli::parse();
-    let result: Result<(), CliError> = match cli.command {};
+    let result: Result<(), CliError> = match cli.command {
+        Command::Check(a) => check::run(a),
+        Command::Statics(a) => statics::run(a),
+        Command::Modes(a) => modes::run(a),
+        Command::Reduce(a) => reduce::run(a),
+        Command::Generate(a) => generate::run(a),
+    };
     if let Err(e) = result {
         eprintln!("creak: {e}");
         std::process::exit(e.exit_code());

@@ -1,0 +1,202 @@
+//! `creak generate`: write truss URDF files.
+
+use std::path::PathBuf;
+
+use anyhow::anyhow;
+use clap::{Args, Subcommand, ValueEnum};
+
+use crate::{usage, CliError};
+use thermal_creak::generate::{
+    box_truss, parse_member_props, reference_layout, BoxBoundary, BoxTrussParams, Diagonals,
+    FrameDiagonals, FrictionJointSpec, PreloadTarget, REFERENCE_NAMES,
+};
+
+/// Arguments of `creak generate`.
+#[derive(Args, Debug)]
+pub struct GenerateArgs {
+    /// What to generate.
+    #[command(subcommand)]
+    pub what: GenerateWhat,
+}
+
+/// Generators.
+#[derive(Subcommand, Debug)]
+pub enum GenerateWhat {
+    /// A parametric box truss.
+    #[command(
+        after_help = "Example: creak generate box-truss --bays 10 --width 0.3 --bay-length 0.26 \\\n  \
+        --longeron E=2.34e11,d=0.0116,cte=-4.3e-7,rho=1605 --batten E=2.34e11,d=0.0116,cte=-8.55e-7,rho=1605 \\\n  \
+        --diagonal E=5.62e10,d=3.175e-3,cte=1.53e-5,rho=7900 --diagonals x --cable-diagonals --pretension 500 \\\n  \
+        --friction-joint member=longeron_b0_c0,end=b,fs=2500,fk=0.9 -o truss.urdf\n\
+        Member properties: E (Pa), A (m^2) or d (m), cte (1/K), rho (kg/m^3), optional I, K, cp, k, as, eps."
+    )]
+    BoxTruss(BoxTrussArgs),
+    /// One of the shipped reference structures (mode, ipex, petal).
+    #[command(after_help = "Example: creak generate reference ipex -o urdf/ipex.urdf")]
+    Reference {
+        /// mode, ipex or petal.
+        name: String,
+        /// Output file (default: stdout).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
+}
+
+/// Diagonal pattern.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum DiagonalsArg {
+    /// One per side face and bay.
+    Single,
+    /// Two crossing.
+    X,
+}
+
+/// Frame diagonals.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum FrameDiagonalsArg {
+    /// None.
+    None,
+    /// End frames.
+    Ends,
+    /// All frames.
+    All,
+}
+
+/// Arguments of `creak generate box-truss`.
+#[derive(Args, Debug)]
+pub struct BoxTrussArgs {
+    /// Number of bays.
+    #[arg(long)]
+    pub bays: usize,
+    /// Square frame width, m.
+    #[arg(long)]
+    pub width: f64,
+    /// Bay length, m.
+    #[arg(long)]
+    pub bay_length: f64,
+    /// Longeron properties.
+    #[arg(long, default_value = "E=70e9,A=1e-4,cte=23e-6,rho=2700")]
+    pub longeron: String,
+    /// Batten properties.
+    #[arg(long, default_value = "E=70e9,A=1e-4,cte=23e-6,rho=2700")]
+    pub batten: String,
+    /// Diagonal properties.
+    #[arg(long, default_value = "E=70e9,A=1e-4,cte=23e-6,rho=2700")]
+    pub diagonal: String,
+    /// Diagonal pattern.
+    #[arg(long, value_enum, default_value = "single")]
+    pub diagonals: DiagonalsArg,
+    /// Make the diagonals tension-only cables.
+    #[arg(long)]
+    pub cable_diagonals: bool,
+    /// Diagonals in the batten frames.
+    #[arg(long, value_enum, default_value = "ends")]
+    pub frame_diagonals: FrameDiagonalsArg,
+    /// Cable pretension (installation force), N.
+    #[arg(long, default_value_t = 0.0)]
+    pub pretension: f64,
+    /// Scale the pretension so the largest longeron compression is this, N.
+    #[arg(long, conflicts_with = "cable_tension")]
+    pub longeron_preload: Option<f64>,
+    /// Scale the pretension so the mean assembled cable tension is this, N.
+    #[arg(long)]
+    pub cable_tension: Option<f64>,
+    /// Fitting mass per node, kg.
+    #[arg(long, default_value_t = 0.0)]
+    pub fitting_mass: f64,
+    /// Boundary: cantilever, free or suspended:HZ.
+    #[arg(long, default_value = "cantilever")]
+    pub boundary: String,
+    /// Friction joint: member=NAME,end=a|b,fs=N,fk=RATIO[,name=..][,axis=member|x|y|z][,kt=..]
+    /// or mu_s=..,mu_k=..,normal=N[,interfaces=n] instead of fs, fk. Repeatable.
+    #[arg(long = "friction-joint", value_name = "SPEC")]
+    pub friction_joints: Vec<String>,
+    /// Stress-free temperature, K.
+    #[arg(long, default_value_t = 293.15)]
+    pub t_ref: f64,
+    /// Structure name.
+    #[arg(long, default_value = "box_truss")]
+    pub name: String,
+    /// Output file (default: stdout).
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+}
+
+fn write(out: &Option<PathBuf>, text: &str) -> Result<(), CliError> {
+    match out {
+        Some(p) => {
+            std::fs::write(p, text).map_err(|e| CliError::Run(anyhow!("{}: {e}", p.display())))
+        }
+        None => {
+            print!("{text}");
+            Ok(())
+        }
+    }
+}
+
+/// Run `creak generate`.
+pub fn run(args: GenerateArgs) -> Result<(), CliError> {
+    match args.what {
+        GenerateWhat::Reference { name, output } => {
+            if !REFERENCE_NAMES.contains(&name.as_str()) {
+                return Err(usage(anyhow!(
+                    "unknown reference `{name}` (known: {})",
+                    REFERENCE_NAMES.join(", ")
+                )));
+            }
+            let l = reference_layout(&name).map_err(usage)?;
+            write(&output, &l.to_urdf().map_err(usage)?)
+        }
+        GenerateWhat::BoxTruss(a) => {
+            let mut p = BoxTrussParams::new(a.name.clone());
+            p.bays = a.bays;
+            p.width = a.width;
+            p.bay_length = a.bay_length;
+            p.longeron = parse_member_props(&a.longeron).map_err(usage)?;
+            p.batten = parse_member_props(&a.batten).map_err(usage)?;
+            p.diagonal = parse_member_props(&a.diagonal).map_err(usage)?;
+            p.diagonals = match a.diagonals {
+                DiagonalsArg::Single => Diagonals::Single,
+                DiagonalsArg::X => Diagonals::Crossing,
+            };
+            p.diagonal_cables = a.cable_diagonals;
+            p.frame_diagonals = match a.frame_diagonals {
+                FrameDiagonalsArg::None => FrameDiagonals::None,
+                FrameDiagonalsArg::Ends => FrameDiagonals::Ends,
+                FrameDiagonalsArg::All => FrameDiagonals::All,
+            };
+            p.pretension = a.pretension;
+            p.preload = match (a.longeron_preload, a.cable_tension) {
+                (Some(v), _) => PreloadTarget::LongeronCompression(v),
+                (None, Some(v)) => PreloadTarget::CableTension(v),
+                _ => PreloadTarget::None,
+            };
+            p.fitting_mass = a.fitting_mass;
+            p.boundary = match a.boundary.as_str() {
+                "cantilever" => BoxBoundary::Cantilever,
+                "free" => BoxBoundary::Free,
+                other => match other
+                    .strip_prefix("suspended:")
+                    .and_then(|f| f.parse::<f64>().ok())
+                {
+                    Some(f) => BoxBoundary::Suspended { frequency_hz: f },
+                    None => {
+                        return Err(usage(anyhow!(
+                            "--boundary `{other}`: use cantilever, free or suspended:HZ"
+                        )))
+                    }
+                },
+            };
+            p.t_ref = a.t_ref;
+            for spec in &a.friction_joints {
+                p.friction_joints
+                    .push(FrictionJointSpec::parse(spec).map_err(usage)?);
+            }
+            let layout = box_truss(&p).map_err(usage)?;
+            let text = layout.to_urdf().map_err(usage)?;
+            // Round-trip check: what we write must load.
+            thermal_creak::urdf::load_str(&text, "<generated>").map_err(usage)?;
+            write(&a.output, &text)
+        }
+    }
+}

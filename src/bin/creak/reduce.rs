@@ -1,0 +1,110 @@
+//! `creak reduce FILE --joint NAME`: creak-element parameters of a friction joint.
+
+use std::path::PathBuf;
+
+use anyhow::anyhow;
+use clap::Args;
+use serde_json::json;
+
+use crate::{usage, CliError};
+use thermal_creak::fe::ThermalLoad;
+use thermal_creak::reduce::{reduce, ReduceOptions};
+
+/// Arguments of `creak reduce`.
+#[derive(Args, Debug)]
+#[command(after_help = "Example: creak reduce urdf/slip_joint.urdf --joint right_bolt --json")]
+pub struct ReduceArgs {
+    /// The URDF file.
+    pub file: PathBuf,
+    /// The friction joint.
+    #[arg(long)]
+    pub joint: String,
+    /// Uniform temperature change defining x1t and x2t, K (default 1).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "temps")]
+    pub delta_t: Option<f64>,
+    /// Member temperatures (CSV, as for `creak statics`) defining x1t and x2t.
+    #[arg(long)]
+    pub temps: Option<PathBuf>,
+    /// Number of attached (pin-side) modes reported.
+    #[arg(long, default_value_t = 12)]
+    pub modes: usize,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Run `creak reduce`.
+pub fn run(args: ReduceArgs) -> Result<(), CliError> {
+    let s = crate::check::load(&args.file)?;
+    let j = s.friction_joint_by_name(&args.joint).ok_or_else(|| {
+        let names: Vec<&str> = s
+            .friction_joints()
+            .iter()
+            .map(|j| j.name.as_str())
+            .collect();
+        usage(anyhow!(
+            "no friction joint `{}` (joints: {})",
+            args.joint,
+            names.join(", ")
+        ))
+    })?;
+    let load = match (&args.temps, args.delta_t) {
+        (Some(p), _) => crate::statics::read_temps(&s, p)?,
+        (None, Some(dt)) => ThermalLoad::uniform(&s, dt),
+        (None, None) => ThermalLoad::uniform(&s, 1.0),
+    };
+    let r = reduce(
+        &s,
+        j,
+        &ReduceOptions {
+            load: Some(load),
+            attached_modes: args.modes,
+            ..Default::default()
+        },
+    )
+    .map_err(usage)?;
+    let finite = |x: f64| if x.is_finite() { Some(x) } else { None };
+    if args.json {
+        let v = json!({
+            "joint": args.joint,
+            "kappa": r.kappa, "alpha_r": finite(r.alpha_r), "fk": r.fk, "mu": r.mu, "omega": r.omega,
+            "k1": r.k1, "k2": r.k2, "fs": r.fs, "fk_force": r.fk_force, "m1": r.m1, "m2": r.m2,
+            "x_star": r.x_star, "x1t": r.x1t, "x2t": r.x2t, "xi1t": r.xi1t,
+            "xi1t_cr": finite(r.xi1t_cr), "critical_load_factor": finite(r.critical_load_factor),
+            "pin_mode_hz": r.pin_mode_hz, "pin_mode_mac": r.pin_mode_mac,
+            "element_interface_force": r.element_force, "fe_interface_force": r.fe_force,
+            "attached_modes": r.attached.iter().map(|a| json!({
+                "frequency_hz": a.frequency_hz, "participation": a.participation,
+                "interface_mass": finite(a.interface_mass), "mac": a.mac})).collect::<Vec<_>>(),
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        println!("joint {}: creak element", args.joint);
+        println!(
+            "  k1 {:.6e} N/m, k2 {:.6e} N/m, kappa {:.6}",
+            r.k1, r.k2, r.kappa
+        );
+        println!(
+            "  x1t {:.6e} m, x2t {:.6e} m, alpha_r {:.6}",
+            r.x1t, r.x2t, r.alpha_r
+        );
+        println!(
+            "  Fs {:.6e} N, Fk {:.6e} N, fk {:.6}, x* {:.6e} m",
+            r.fs, r.fk_force, r.fk, r.x_star
+        );
+        println!(
+            "  m1 {:.6e} kg (pin mode {:.3} Hz, MAC {:.3}), m2 {:.6e} kg, mu {:.6}",
+            r.m1, r.pin_mode_hz, r.pin_mode_mac, r.m2, r.mu
+        );
+        println!("  omega {:.6e} rad/s", r.omega);
+        println!(
+            "  xi1t per load {:.6}, xi1t_cr {:.6}: first slip at {:.6} x the load",
+            r.xi1t, r.xi1t_cr, r.critical_load_factor
+        );
+        println!(
+            "  stuck interface force per load: element {:.6e} N, full FE {:.6e} N",
+            r.element_force, r.fe_force
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,324 @@
+//! The shipped reference structures built from the box-truss generator (reference-
+//! structures.md C, D, E). Every assumed value is noted in the written file.
+
+use crate::fe::{self, ModeOptions};
+use crate::structure::{FixedDofs, ThermalProps};
+
+use super::box_truss::{
+    box_truss, BoxBoundary, BoxTrussParams, Diagonals, FrameDiagonals, FrictionJointSpec,
+    PreloadTarget,
+};
+use super::layout::{
+    ElementKind, FrictionLimits, LayoutElement, LayoutNode, LayoutSupport, MemberProps, TrussLayout,
+};
+use super::GenerateError;
+
+/// Names accepted by [`reference_layout`].
+pub const REFERENCE_NAMES: &[&str] = &["mode", "ipex", "petal"];
+
+/// The layout of a shipped reference structure (`mode`, `ipex`, `petal`).
+pub fn reference_layout(name: &str) -> Result<TrussLayout, GenerateError> {
+    match name {
+        "mode" => mode(),
+        "ipex" => ipex(),
+        "petal" => petal(),
+        other => Err(GenerateError::BadSpec {
+            spec: other.to_string(),
+            message: format!(
+                "unknown reference structure (known: {})",
+                REFERENCE_NAMES.join(", ")
+            ),
+        }),
+    }
+}
+
+fn note(l: &mut TrussLayout, group: &str, text: &str) {
+    l.group_notes.push((group.to_string(), text.to_string()));
+}
+
+fn mode() -> Result<TrussLayout, GenerateError> {
+    let lexan_e = 2.4e9;
+    let bay = 0.81 / 4.0;
+    // Longeron diameter for an Euler load of about 250 N over one bay, pinned-pinned.
+    let i = 250.0 * bay * bay / (std::f64::consts::PI.powi(2) * lexan_e);
+    let d = (64.0 * i / std::f64::consts::PI).powf(0.25);
+    let d = (d * 1e4).round() / 1e4;
+    let lexan = |cte: f64| MemberProps {
+        youngs_modulus: lexan_e,
+        diameter: Some(d),
+        cte,
+        density: 1200.0,
+        thermal: ThermalProps {
+            specific_heat: Some(1300.0),
+            conductivity: Some(0.2),
+            diameter: Some(d),
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let cable = MemberProps {
+        youngs_modulus: 193e9,
+        diameter: Some(1.0e-3),
+        cte: 14.5e-6,
+        density: 8000.0,
+        thermal: ThermalProps {
+            specific_heat: Some(628.0),
+            conductivity: Some(16.0),
+            diameter: Some(1.0e-3),
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let mut p = BoxTrussParams::new("mode");
+    p.bays = 4;
+    p.width = 0.2;
+    p.bay_length = bay;
+    p.longeron = lexan(42e-6);
+    p.batten = lexan(62.5e-6);
+    p.diagonal = cable;
+    p.diagonals = Diagonals::Crossing;
+    p.diagonal_cables = true;
+    p.frame_diagonals = FrameDiagonals::All;
+    p.preload = PreloadTarget::CableTension(111.0);
+    p.fitting_mass = 0.02;
+    p.fitting_thermal = ThermalProps {
+        specific_heat: Some(962.0),
+        conductivity: Some(200.0),
+        mass: Some(0.02),
+        ..Default::default()
+    };
+    p.boundary = BoxBoundary::Suspended { frequency_hz: 2.0 };
+    p.t_ref = 295.15;
+    p.friction_joints.push(FrictionJointSpec {
+        name: "end_bay_longeron_pin".into(),
+        member: "longeron_b0_c0".into(),
+        end_b: false,
+        axis: None,
+        limits: FrictionLimits::Forces {
+            fs: 200.0,
+            fk: 0.95,
+        },
+        tangential_stiffness: None,
+    });
+    let mut l = box_truss(&p)?;
+    l.notes.splice(
+        0..0,
+        [
+            "Spec C: MODE deployable truss, 4 bays, 0.81 m x 0.2 m x 0.2 m, square batten frames,"
+                .to_string(),
+            "crossing stainless cable diagonals in the side faces, suspended on soft springs."
+                .to_string(),
+            "T_ref = 22 degC (laboratory) assumed.".to_string(),
+        ],
+    );
+    note(&mut l, "longeron", &format!(
+        "Longerons: Lexan rods with aluminium knee and end fittings, effective CTE 42e-6 /K (spec). Assumed: E = 2.4 GPa (typical Lexan), rho = 1200, diameter {d} m sized for an Euler load of ~250 N over one bay ({} m, pinned-pinned)."
+        , super::layout::fmt_num(bay)));
+    note(&mut l, "batten", "Battens: Lexan, CTE 62.5e-6 (spec); E 2.4 GPa, rho 1200 and the longeron diameter assumed. The batten frames are rigid (epoxied into the corner fittings): a pin-jointed frame is a mechanism, so every frame carries one frame diagonal (group batten) standing in for that rigidity.");
+    note(&mut l, "diagonal", "Diagonals: stainless 304 cables, CTE 14.5e-6 (spec); E = 193 GPa, rho = 8000 and a 1 mm diameter assumed.");
+    l.item_notes.push(("end_bay_longeron_pin".into(), "Test-day-7 source: the pin joint of an end-bay longeron slipping axially (fk 0.95 from the spec). Fs = 200 N is assumed: above the ~125 N longeron preload so the joint sticks at T_ref.".into()));
+    l.item_notes.push((
+        "f0_c0".into(),
+        "Fittings: aluminium corner fittings, 20 g each assumed.".into(),
+    ));
+    Ok(l)
+}
+
+fn ipex() -> Result<TrussLayout, GenerateError> {
+    let graphite = |cte: f64| MemberProps {
+        youngs_modulus: 2.34e11,
+        diameter: Some(0.0116),
+        cte,
+        density: 1605.0,
+        thermal: ThermalProps {
+            specific_heat: Some(880.0),
+            absorptivity: Some(0.97),
+            emissivity: Some(0.86),
+            diameter: Some(0.0116),
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let steel = MemberProps {
+        youngs_modulus: 5.62e10,
+        diameter: Some(3.175e-3),
+        cte: 1.53e-5,
+        density: 7900.0,
+        thermal: ThermalProps {
+            specific_heat: Some(502.0),
+            absorptivity: Some(0.4),
+            emissivity: Some(0.12),
+            diameter: Some(3.175e-3),
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let block = 7900.0 * 0.012 * 0.012 * 0.019;
+    let mut p = BoxTrussParams::new("ipex");
+    p.bays = 9;
+    p.width = 0.29;
+    p.bay_length = 0.26;
+    p.longeron = graphite(-4.3e-7);
+    p.batten = graphite(-8.55e-7);
+    p.diagonal = steel;
+    p.diagonals = Diagonals::Crossing;
+    p.diagonal_cables = true;
+    p.frame_diagonals = FrameDiagonals::None;
+    p.preload = PreloadTarget::LongeronCompression(1780.0);
+    p.fitting_mass = block;
+    p.fitting_thermal = ThermalProps {
+        specific_heat: Some(502.0),
+        absorptivity: Some(0.4),
+        emissivity: Some(0.12),
+        surface_area: Some(2.0 * (0.012 * 0.012 + 2.0 * 0.012 * 0.019)),
+        mass: Some(block),
+        ..Default::default()
+    };
+    p.boundary = BoxBoundary::Cantilever;
+    p.t_ref = 293.15;
+    p.friction_joints.push(FrictionJointSpec {
+        name: "bay1_longeron_ball".into(),
+        member: "longeron_b0_c0".into(),
+        end_b: true,
+        axis: None,
+        limits: FrictionLimits::Forces {
+            fs: 2500.0,
+            fk: 0.9,
+        },
+        tangential_stiffness: None,
+    });
+    let mut l = box_truss(&p)?;
+    l.notes.splice(
+        0..0,
+        [
+            "Spec D: IPEX-II flight truss, 9 bays cantilevered from the host at frame 0 (fixed),".to_string(),
+            "graphite longerons and battens, crossing stainless cable diagonals in every side face.".to_string(),
+            "Bay 0.26 m (the longeron length) and frame 0.29 m (the batten length): 2.34 m x 0.29 m.".to_string(),
+            "The pulleys at the diagonal crossings are not modelled: each diagonal is its own cable.".to_string(),
+            "T_ref = 20 degC assumed (ground integration).".to_string(),
+        ],
+    );
+    note(&mut l, "longeron", "Longerons: E 2.34e11, CTE -4.3e-7, rho 1605, d 0.0116 m (spec); a solid rod is assumed for the area and second moment.");
+    note(&mut l, "batten", "Battens: E 2.34e11, CTE -8.55e-7, rho 1605, d 0.0116 m (spec), solid rod assumed. No frame diagonals: the fixed base frame keeps the frames square.");
+    note(
+        &mut l,
+        "diagonal",
+        "Diagonals: stainless cables E 5.62e10, CTE 1.53e-5, rho 7900, d 3.175e-3 m (spec).",
+    );
+    l.item_notes.push(("bay1_longeron_ball".into(), "Spec source: the ball end of a first-bay longeron slipping transversely in its socket. A pin-jointed truss has no transverse stiffness at a ball end, so this model lets it slip axially instead (fk 0.9 from the spec); Fs = 2500 N is assumed, above the 1780 N longeron preload so the joint sticks at T_ref.".into()));
+    l.item_notes.push(("f0_c0".into(), "Fittings: joint assemblies as 12 x 12 x 19 mm steel blocks (spec): 21.6 g each, stainless optical properties assumed.".into()));
+    Ok(l)
+}
+
+fn petal() -> Result<TrussLayout, GenerateError> {
+    let length = 8.0;
+    let bays = 8;
+    let membrane = MemberProps {
+        youngs_modulus: 2.5e9,
+        diameter: Some(0.004),
+        cte: 20e-6,
+        density: 1420.0,
+        ..Default::default()
+    };
+    let mut p = BoxTrussParams::new("petal");
+    p.bays = bays;
+    p.width = 0.1;
+    p.bay_length = length / bays as f64;
+    p.longeron = membrane.clone();
+    p.batten = membrane.clone();
+    p.diagonal = membrane;
+    p.diagonals = Diagonals::Single;
+    p.frame_diagonals = FrameDiagonals::All;
+    p.fitting_mass = 0.2;
+    p.boundary = BoxBoundary::Cantilever;
+    // Tune E for a 0.1 Hz first bending mode of the bare cantilever.
+    let bare = box_truss(&p)?;
+    let s = bare.to_structure()?;
+    let m = fe::modes(
+        &s,
+        &ModeOptions {
+            count: 1,
+            ..Default::default()
+        },
+    )?;
+    let f0 = m.modes.first().map(|x| x.frequency_hz).unwrap_or(f64::NAN);
+    let scale = (0.1 / f0).powi(2);
+    let e = 2.5e9 * scale;
+    for props in [&mut p.longeron, &mut p.batten, &mut p.diagonal] {
+        props.youngs_modulus = e;
+    }
+    p.friction_joints.push(FrictionJointSpec {
+        name: "tip_latch".into(),
+        member: "longeron_b7_c0".into(),
+        end_b: true,
+        axis: Some([0.0, 0.0, 1.0]),
+        limits: FrictionLimits::Forces { fs: 0.125, fk: 0.5 },
+        tangential_stiffness: None,
+    });
+    let mut l = box_truss(&p)?;
+    // The tip restraint: a stiff latch strut from a fixed base below the tip corner to the
+    // slider node (which box_truss attached to the last longeron: re-attach it to the latch).
+    let j = l.joints.len() - 1;
+    let slider = l.joints[j].slider;
+    let pin = l.joints[j].pin;
+    for el in l.elements.iter_mut() {
+        if el.name == "longeron_b7_c0" {
+            if el.a == slider {
+                el.a = pin;
+            }
+            if el.b == slider {
+                el.b = pin;
+            }
+        }
+    }
+    let tip = l.nodes[pin].position;
+    let base = l.nodes.len();
+    l.nodes.push(LayoutNode {
+        name: "latch_base".into(),
+        position: [tip[0], tip[1], tip[2] - 0.5],
+        mass: 0.0,
+        group: None,
+        thermal: ThermalProps::default(),
+    });
+    l.elements.push(LayoutElement {
+        name: "latch".into(),
+        a: base,
+        b: slider,
+        group: "latch".into(),
+        props: MemberProps {
+            youngs_modulus: 70e9,
+            area: Some(1e-4),
+            cte: 0.0,
+            density: 2700.0,
+            ..Default::default()
+        },
+        kind: ElementKind::Member,
+    });
+    l.supports.push(LayoutSupport {
+        node: base,
+        fixed: FixedDofs::ALL,
+        springs: [0.0; 3],
+    });
+    // The latch's slider node only has the latch: restrain nothing else (the joint couples
+    // it to the tip in x and y).
+    l.notes.splice(
+        0..0,
+        [
+            "Spec E: sunshield petal, a cantilever 8 m long slipping at its tip (Fs 0.125 N, fk 0.5).".to_string(),
+            "Truss stand-in for the membrane petal: only its length, first frequency (0.1 Hz), Fs and fk are".to_string(),
+            "from the spec. 8 bays of 1 m, 0.1 m square section, 0.2 kg lumped per node (assumed).".to_string(),
+            format!(
+                "Member E = {} Pa (Kapton-like order) was tuned so the bare cantilever's first mode is 0.1 Hz.",
+                super::layout::fmt_num(e)
+            ),
+            "The tip corner f8_c0 slips along z against a stiff CTE-0 latch strut from a fixed base".to_string(),
+            "(kappa -> large, alpha_r = 0); drive it with a through-thickness temperature difference.".to_string(),
+        ],
+    );
+    note(
+        &mut l,
+        "latch",
+        "Latch: aluminium strut 1e-4 m^2, CTE 0 assumed (rigid, thermally inert tip restraint).",
+    );
+    Ok(l)
+}
