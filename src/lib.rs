@@ -25,6 +25,8 @@ pub mod rom;
 pub mod scenario;
 pub mod scene;
 pub mod signal;
+pub mod generate;
+pub mod reduce;
 pub mod structure;
 pub mod thermal;
 pub mod urdf;

@@ -3,10 +3,15 @@
 //! Exit status: 0 on success, 1 when a run fails (I/O, divergence), 2 on bad input
 //! (parameters out of range, malformed files); messages go to stderr.
 
+mod check;
 mod cli_error;
 mod rom;
 mod run;
 mod thermal;
+mod generate;
+mod modes;
+mod reduce;
+mod statics;
 
 use clap::{Parser, Subcommand};
 
@@ -29,6 +34,16 @@ enum Command {
     Run(run::RunArgs),
     /// Temperatures of a structure's lumped thermal network in an environment file.
     Thermal(thermal::ThermalArgs),
+    /// Load a URDF structure and summarise it.
+    Check(check::CheckArgs),
+    /// Linear statics under a temperature change.
+    Statics(statics::StaticsArgs),
+    /// Natural frequencies and modal masses.
+    Modes(modes::ModesArgs),
+    /// Reduce a friction joint to creak-element parameters.
+    Reduce(reduce::ReduceArgs),
+    /// Write truss URDF files (box trusses, reference structures).
+    Generate(generate::GenerateArgs),
 }
 
 fn main() {
@@ -37,6 +52,11 @@ fn main() {
         Command::Rom(args) => rom::run(args),
         Command::Run(args) => run::run(args),
         Command::Thermal(args) => thermal::run(args),
+        Command::Check(a) => check::run(a),
+        Command::Statics(a) => statics::run(a),
+        Command::Modes(a) => modes::run(a),
+        Command::Reduce(a) => reduce::run(a),
+        Command::Generate(a) => generate::run(a),
     };
     if let Err(e) = result {
         eprintln!("creak: {e}");
