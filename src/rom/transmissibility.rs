@@ -3,7 +3,7 @@
 
 use crate::load::LoadProfile;
 
-use super::closed_form::{ramp_rate_for_ratio, transmissibility_periodic};
+use super::closed_form::{load_between_slips, ramp_rate_for_ratio, transmissibility_periodic, xi1t_cr};
 use super::dimensionless::Dimensionless;
 use super::error::{positive, RomError};
 use super::simulator::RunOptions;
@@ -78,7 +78,9 @@ impl TransmissibilitySweep {
         let dims = Dimensionless::static_element(self.kappa, 0.0, self.fk)
             .structure(self.kappa0, None)
             .zeta(self.zeta);
-        let model = dims.model(LoadProfile::ramp(c_t, 0.0))?;
+        // Start just below breakaway so the run is spent stepping, not loading.
+        let offset = xi1t_cr(self.kappa, 0.0) - 0.5 * load_between_slips(self.kappa, 0.0, self.fk);
+        let model = dims.model(LoadProfile::ramp(c_t, offset))?;
         let period = 2.0 * std::f64::consts::PI / ratio;
         let settle = 12.0 / self.zeta;
         let t_end = settle + self.periods as f64 * period;
