@@ -137,6 +137,25 @@ struct TransArgs {
     plot: Option<PathBuf>,
 }
 
+/// Append a line to the output buffer.
+macro_rules! outln {
+    ($o:expr, $($arg:tt)*) => {{
+        use std::fmt::Write as _;
+        let _ = writeln!($o, $($arg)*);
+    }};
+}
+
+/// Write the buffered output to stdout; a closed pipe (`creak ... | head`) is not an error.
+fn emit(text: &str) -> Result<(), CliError> {
+    use std::io::Write as _;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(CliError::Run(anyhow::Error::new(e).context("cannot write to stdout"))),
+    }
+}
+
 /// Run `creak rom`.
 pub fn run(args: RomArgs) -> Result<(), CliError> {
     match args.sub {
@@ -198,6 +217,7 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
         plot_run(path, &run, &dims, &spec)?;
     }
     let cf = closed_forms(&dims, &load);
+    let mut o = String::new();
     if a.json {
         let slips: Vec<_> = run
             .slips
@@ -229,9 +249,9 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
             "pieces": run.pieces,
             "iterations": run.iterations,
         });
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        outln!(o, "{}", serde_json::to_string_pretty(&out)?);
     } else {
-        println!(
+        outln!(o, 
             "{} element, kappa {}, alpha_r {}, fk {}{}: {} slips in tau [0, {}]",
             match element {
                 ElementArg::Static => "static",
@@ -248,14 +268,14 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
             run.slips.len(),
             t_end
         );
-        println!(
+        outln!(o, 
             "closed form: xi1t_cr {:.6}, step A_c {:.6}, load between slips {:.6}",
             closed_form::xi1t_cr(dims.kappa, dims.alpha_r),
             closed_form::step(dims.kappa, dims.fk),
             closed_form::load_between_slips(dims.kappa, dims.alpha_r, dims.fk)
         );
         for (k, s) in run.slips.iter().take(20).enumerate() {
-            println!(
+            outln!(o, 
                 "slip {:>4}: tau {:>12.6} xi1t {:>10.6} step {:>+10.6} duration {:>9.6} dir {:+}",
                 k + 1,
                 s.t,
@@ -266,10 +286,10 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
             );
         }
         if run.slips.len() > 20 {
-            println!("... ({} more; use --json)", run.slips.len() - 20);
+            outln!(o, "... ({} more; use --json)", run.slips.len() - 20);
         }
         let e = &run.energy;
-        println!(
+        outln!(o, 
             "energy: work {:.6e}, d(kinetic) {:.3e}, d(elastic) {:.6e}, friction {:.6e}, damping {:.3e}, jump release {:.3e}, residual {:.2e} (relative {:.1e})",
             e.work_thermal,
             e.kinetic_end - e.kinetic_start,
@@ -281,7 +301,7 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
             e.relative_residual
         );
     }
-    Ok(())
+    emit(&o)
 }
 
 fn closed_forms(d: &Dimensionless, load: &LoadProfile) -> serde_json::Value {
@@ -415,24 +435,25 @@ fn transmissibility(a: TransArgs) -> Result<(), CliError> {
             a.kappa, a.fk, a.kappa0, a.zeta
         ))
         .labels("omega_c / omega (-)", "H = max|xi3''| / (1 - fk) (-)")
+        .series("periodic steps, weak-coupling limit", &x, &hp)
         .series("simulated coupled model", &x, &h)
-        .series("periodic steps (weak coupling)", &x, &hp)
         .markers(vec![1.0, 0.5, 1.0 / 3.0, 0.25])
         .points(true)
         .save_png(path)?;
     }
+    let mut o = String::new();
     if a.json {
         let out = json!({
             "parameters": { "kappa": a.kappa, "fk": a.fk, "kappa0": a.kappa0, "zeta": a.zeta,
                 "ratio_min": a.ratio_min, "ratio_max": a.ratio_max, "points": a.points },
             "points": pts,
         });
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        outln!(o, "{}", serde_json::to_string_pretty(&out)?);
     } else {
-        println!("omega_c/omega          H   H_periodic  slips");
+        outln!(o, "omega_c/omega          H   H_periodic  slips");
         for p in &pts {
-            println!("{:>13.5} {:>10.5} {:>12.5} {:>6}", p.ratio, p.h, p.h_periodic, p.slips);
+            outln!(o, "{:>13.5} {:>10.5} {:>12.5} {:>6}", p.ratio, p.h, p.h_periodic, p.slips);
         }
     }
-    Ok(())
+    emit(&o)
 }
