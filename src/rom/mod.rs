@@ -25,6 +25,7 @@
 pub mod closed_form;
 mod dimensionless;
 mod element;
+mod energy;
 mod error;
 mod modal;
 mod model;

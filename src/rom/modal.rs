@@ -181,10 +181,13 @@ impl Modal {
             .try_inverse()
             .ok_or_else(|| prop_err(phase, "eigenvector matrix is singular"))?;
         let cond = vfull.norm() * vinv_full.norm();
-        if !(cond < 1e10) {
+        if !(cond < 1e6) {
             return Err(prop_err(
                 phase,
-                format!("eigenvector matrix is ill-conditioned (condition ~{cond:.1e})"),
+                format!(
+                    "eigenvector matrix is ill-conditioned (condition ~{cond:.1e}): the phase is \
+                     (nearly) defective, e.g. exactly critically damped; change the damping slightly"
+                ),
             ));
         }
         let m = cols.len();

@@ -51,7 +51,6 @@ struct Local {
 
 impl ExpSignal {
     /// The value at `s`.
-    #[cfg(test)]
     pub fn value(&self, s: f64) -> f64 {
         let mut v = self.c0 + self.c1 * s;
         for &(b, r) in &self.exps {
@@ -74,6 +73,17 @@ impl ExpSignal {
             v += (lambda * beta * (lambda * s).exp()).re;
         }
         v
+    }
+
+    /// The shortest time scale of the signal's terms (`1/|lambda|`, `1/r`), if any.
+    fn time_scale(&self) -> Option<f64> {
+        let rate = self
+            .modes
+            .iter()
+            .map(|(_, l)| l.norm())
+            .chain(self.exps.iter().map(|(_, r)| *r))
+            .fold(0.0, f64::max);
+        (rate > 0.0).then(|| 1.0 / rate)
     }
 
     fn local(&self, s: f64) -> Local {
@@ -147,8 +157,9 @@ pub(crate) const ROOT_TOL: f64 = 1e-13;
 
 /// The first `s` in `(s0, s_end]` where one of `signals` reaches zero (from above).
 ///
-/// A signal that starts at (or within tolerance of) zero is *armed* only once it has
-/// become positive, so a phase that begins on its own switching surface (a slip starting
+/// A signal that starts at (or within tolerance of) zero — or anywhere, when `on_surface`
+/// says the phase begins on its switching surface by construction — is *armed* only once
+/// it has become positive, so a phase that begins on its own switching surface (a slip starting
 /// with zero relative velocity) is not reported at its start, unless it cannot leave the
 /// surface (non-positive slope and curvature), in which case `s0` is returned.
 /// `max_iter` bounds the work; the iteration count is returned alongside.
@@ -157,6 +168,7 @@ pub(crate) fn first_root(
     s0: f64,
     s_end: f64,
     max_iter: usize,
+    on_surface: bool,
 ) -> Result<(Root, usize), f64> {
     let mut s = s0;
     let mut armed = [true; 4];
@@ -168,15 +180,15 @@ pub(crate) fn first_root(
         for (i, sig) in signals.iter().enumerate() {
             let l = sig.local(s);
             let tol = ROOT_TOL * l.scale.max(f64::MIN_POSITIVE);
-            if first && l.g < -tol {
+            if first && l.g < -tol && !on_surface {
                 // Starts beyond its switching surface: an immediate event.
                 return Ok((Root::At { s, index: i }, iter));
             }
-            if first && l.g <= tol {
+            if first && (l.g <= tol || on_surface) {
                 armed[i] = false;
             }
             if !armed[i] {
-                if l.g > tol {
+                if l.g > tol && !first {
                     armed[i] = true;
                 } else if l.g1 > 0.0 {
                     // Leaving the surface: advance to where the lower bound has risen well
@@ -189,8 +201,29 @@ pub(crate) fn first_root(
                     step = step.min(h.max(f64::EPSILON * (1.0 + s.abs())));
                     continue;
                 } else {
-                    // Cannot leave the switching surface.
-                    return Ok((Root::At { s, index: i }, iter));
+                    // Flat start (e.g. a slip with no force drop, fk = 1): probe forward
+                    // on a geometric grid for the side the signal leaves to.
+                    let scale = sig.time_scale().unwrap_or(s_end - s0).min(s_end - s);
+                    let mut found = None;
+                    let mut h = 1e-9 * scale;
+                    while h <= 0.1 * scale && found.is_none() {
+                        let v = sig.value(s + h);
+                        if v > tol {
+                            found = Some(h);
+                        } else if v < -tol {
+                            break;
+                        }
+                        h *= 4.0;
+                    }
+                    match found {
+                        Some(h) => {
+                            armed[i] = true;
+                            step = step.min(h);
+                            continue;
+                        }
+                        // Cannot leave the switching surface.
+                        None => return Ok((Root::At { s, index: i }, iter)),
+                    }
                 }
             }
             if l.g <= tol {
@@ -238,7 +271,7 @@ mod tests {
     fn finds_the_first_zero_of_a_cosine_exactly() {
         // 1 - 0.5 t + 0.3 cos(5 t): several grazing wiggles before the first zero.
         let sig = osc(0.3, 5.0, 1.0, -0.5);
-        let (root, _) = first_root(&[&sig], 0.0, 100.0, 100_000).unwrap();
+        let (root, _) = first_root(&[&sig], 0.0, 100.0, 100_000, false).unwrap();
         let Root::At { s, .. } = root else {
             panic!("no root")
         };
@@ -258,7 +291,7 @@ mod tests {
             modes: vec![(Complex::new(0.0, -1.0), Complex::new(0.0, 1.0))],
             ..Default::default()
         };
-        let (root, _) = first_root(&[&sig], 0.0, 10.0, 10_000).unwrap();
+        let (root, _) = first_root(&[&sig], 0.0, 10.0, 10_000, true).unwrap();
         let Root::At { s, .. } = root else { panic!() };
         assert!((s - std::f64::consts::PI).abs() < 1e-12, "{s}");
     }
@@ -270,7 +303,7 @@ mod tests {
             exps: vec![(-0.5, 0.1)],
             ..Default::default()
         };
-        let (root, iters) = first_root(&[&sig], 0.0, 1e6, 1000).unwrap();
+        let (root, iters) = first_root(&[&sig], 0.0, 1e6, 1000, false).unwrap();
         assert_eq!(root, Root::None);
         assert!(iters < 10);
     }

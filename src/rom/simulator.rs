@@ -4,6 +4,7 @@ use nalgebra::DVector;
 
 use crate::friction::{FrictionInput, FrictionLaw, StickSlip};
 
+use super::energy::{integral_of_product, Terms};
 use super::error::{positive, RomError};
 use super::modal::{InputSeg, ModalPiece, NI};
 use super::model::{CreakModel, SliderLoad};
@@ -30,7 +31,7 @@ pub enum Initial {
 pub struct RunOptions {
     /// Sample the histories every `sample_dt` (plus before/after every event).
     pub sample_dt: Option<f64>,
-    /// Keep the energy bookkeeping (Gauss-Legendre quadrature of the powers).
+    /// Keep the energy bookkeeping (exact integrals of the powers over every piece).
     pub energy: bool,
     /// Initial condition.
     pub initial: Initial,
@@ -116,19 +117,9 @@ pub struct RomSimulator<'m> {
     pieces: usize,
     iterations: usize,
     fs: f64,
+    /// Load values (and derivatives) at the current time.
+    last_w: [[f64; NI]; 3],
 }
-
-/// Gauss-Legendre 8-point nodes and weights on [-1, 1].
-const GL8: [(f64, f64); 8] = [
-    (-0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
-    (-0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
-    (-0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
-    (-0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
-    (0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
-    (0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
-    (0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
-    (0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
-];
 
 fn negate_plus(sig: &ExpSignal, sign: f64, c: f64) -> ExpSignal {
     // c + sign * sig
@@ -176,6 +167,7 @@ impl<'m> RomSimulator<'m> {
             pieces: 0,
             iterations: 0,
             fs,
+            last_w: [[0.0; NI]; 3],
         };
         let sys = &model.compiled.stick;
         let w = sim.inputs(0.0)?;
@@ -190,6 +182,7 @@ impl<'m> RomSimulator<'m> {
             }
         };
         let wv = values(&w, 0.0);
+        sim.last_w = wv;
         let (ke, pe) = sim.energies(sys, &sim.z, &wv);
         sim.energy.kinetic_start = ke;
         sim.energy.elastic_start = pe;
@@ -260,15 +253,6 @@ impl<'m> RomSimulator<'m> {
         (ke, pe)
     }
 
-    fn powers(&self, sys: &PhaseSystem, z: &DVector<f64>, w: &[[f64; NI]; 3]) -> (f64, f64) {
-        let full = &self.model.compiled.full;
-        let r = sys.r.eval(z, w);
-        let rd = sys.rd.eval(z, w);
-        let p_th = full.k1 * (w[0][0] - r[0]) * w[1][0] + full.k2 * (w[0][1] - r[1]) * w[1][1];
-        let p_d = rd.dot(&(&full.c * &rd));
-        (p_th, p_d)
-    }
-
     fn sample(&self, sys: &PhaseSystem, z: &DVector<f64>, w: &[[f64; NI]; 3], t: f64) -> Sample {
         let full = &self.model.compiled.full;
         let r = sys.r.eval(z, w);
@@ -318,12 +302,15 @@ impl<'m> RomSimulator<'m> {
                 let h = piece.signal(&sys.modal, &sys.obs.hold);
                 let gp = negate_plus(&h, -1.0, self.fs);
                 let gm = negate_plus(&h, 1.0, self.fs);
-                first_root(&[&gp, &gm], 0.0, len, self.opts.max_iterations)
+                first_root(&[&gp, &gm], 0.0, len, self.opts.max_iterations, false)
             }
             Phase::Slip { dir, .. } => {
                 let v = piece.signal(&sys.modal, &sys.obs.dx_dot);
                 let g = negate_plus(&v, dir, 0.0);
-                first_root(&[&g], 0.0, len, self.opts.max_iterations)
+                // A slip starts with zero relative velocity, unless it was already
+                // under way when the previous piece ended at a load breakpoint.
+                let fresh = self.open.as_ref().is_some_and(|o| o.event.t == self.t);
+                first_root(&[&g], 0.0, len, self.opts.max_iterations, fresh)
             }
         }
         .map_err(|s| RomError::Propagator {
@@ -347,6 +334,7 @@ impl<'m> RomSimulator<'m> {
             self.t + s_stop
         };
         let wv = values(&piece.w, s_stop);
+        self.last_w = wv;
         if s_stop > 0.0 {
             self.same_instant = 0;
         }
@@ -370,9 +358,6 @@ impl<'m> RomSimulator<'m> {
                 let s = self.sample(sys2, &self.z, &wv_for(self, &wv), self.t);
                 self.samples.push(s);
             }
-        }
-        if self.t >= self.t_end {
-            self.finish_energy(&wv)?;
         }
         Ok(self.t < self.t_end && self.opts.max_slips.is_none_or(|n| self.slips.len() < n))
     }
@@ -484,8 +469,13 @@ impl<'m> RomSimulator<'m> {
                 let r = sys.r.eval(&self.z, &wslip);
                 let rd = sys.rd.eval(&self.z, &wslip);
                 let dx = r[0] - r[1];
-                let hold = ModalPiece::eval(&sys.obs.hold, &self.z, &wslip);
+                let mut hold = ModalPiece::eval(&sys.obs.hold, &self.z, &wslip);
                 let acc_before = Self::rel_acc(sys, &self.z, &wslip);
+                if (hold.abs() - self.fs).abs() <= 1e-9 * self.fs {
+                    // A tie with the static limit (fk = 1): decide on the force the stuck
+                    // joint would need an instant later.
+                    hold = self.hold_lookahead(&r, &rd, dx)?.unwrap_or(hold);
+                }
                 let out = self.law.trial(&FrictionInput {
                     slip: dx,
                     velocity: 0.0,
@@ -546,7 +536,34 @@ impl<'m> RomSimulator<'m> {
         Ok(())
     }
 
-    /// Quadrature of the powers, friction work and samples over `[0, s_stop]` of a piece.
+    /// Holding force of the stuck joint a short time after the current instant, starting
+    /// stuck from full positions `r`, velocities `rd` and offset `dx`.
+    fn hold_lookahead(
+        &self,
+        r: &DVector<f64>,
+        rd: &DVector<f64>,
+        dx: f64,
+    ) -> Result<Option<f64>, RomError> {
+        let stick = &self.model.compiled.stick;
+        let z = stick.state_from_full(r, rd);
+        let mut w = self.inputs(0.0)?;
+        w[2] = InputSeg::constant(dx);
+        w[3] = InputSeg::constant(0.0);
+        let piece = stick.modal.piece(&z, &w)?;
+        let scale = if self.model.omega_max() > 0.0 {
+            1.0 / self.model.omega_max()
+        } else {
+            self.segment_end() - self.t
+        };
+        let h = (1e-6 * scale).min(0.5 * (self.segment_end() - self.t));
+        if !(h > 0.0) {
+            return Ok(None);
+        }
+        let zh = piece.state(&stick.modal, h);
+        Ok(Some(ModalPiece::eval(&stick.obs.hold, &zh, &values(&piece.w, h))))
+    }
+
+    /// Exact work and dissipation integrals, friction work and samples over `[0, s_stop]` of a piece.
     fn accumulate(&mut self, sys: &PhaseSystem, piece: &ModalPiece, s_stop: f64) -> Result<(), RomError> {
         if let Some(dt) = self.opts.sample_dt {
             loop {
@@ -571,28 +588,13 @@ impl<'m> RomSimulator<'m> {
         if !self.opts.energy || s_stop <= 0.0 {
             return Ok(());
         }
-        let mut h = s_stop;
-        if sys.modal.omega_max > 0.0 {
-            h = h.min(1.0 / sys.modal.omega_max);
-        }
-        for seg in &piece.w {
-            if seg.c2 != 0.0 && seg.rate > 0.0 {
-                h = h.min(0.5 / seg.rate);
-            }
-        }
-        let nsub = (s_stop / h).ceil().clamp(1.0, 1e9) as u64;
-        let hs = s_stop / nsub as f64;
         let (mut wth, mut wd) = (0.0, 0.0);
-        for k in 0..nsub {
-            let a = k as f64 * hs;
-            for &(x, wgt) in &GL8 {
-                let s = a + 0.5 * hs * (x + 1.0);
-                let z = piece.state(&sys.modal, s);
-                let w = values(&piece.w, s);
-                let (p_th, p_d) = self.powers(sys, &z, &w);
-                wth += 0.5 * hs * wgt * p_th;
-                wd += 0.5 * hs * wgt * p_d;
-            }
+        let terms = |o| Terms::from_signal(&piece.signal(&sys.modal, o));
+        for (a, b, k) in &sys.power.thermal {
+            wth += k * integral_of_product(&terms(a), &terms(b), s_stop);
+        }
+        for (a, b) in &sys.power.damping {
+            wd += integral_of_product(&terms(a), &terms(b), s_stop);
         }
         self.energy.work_thermal += wth;
         self.energy.damping += wd;
@@ -627,18 +629,12 @@ impl<'m> RomSimulator<'m> {
 
     /// Close the run (an open slip is reported with [`SlipEnd::RunEnd`]).
     pub fn finish(mut self) -> Result<RomRun, RomError> {
-        let w = self.inputs(0.0).ok();
-        if let Some(w) = w {
-            let wv = values(&w, 0.0);
-            self.finish_energy(&wv)?;
-        }
+        let wv = self.last_w;
+        self.finish_energy(&wv)?;
         if let Some(mut open) = self.open.take() {
             let sys = self.sys();
-            if let Some(w) = self.inputs(0.0).ok() {
-                let wv = values(&w, 0.0);
-                let dx = ModalPiece::eval(&sys.obs.dx, &self.z, &wv);
-                open.event.step = dx - open.dx_start;
-            }
+            let dx = ModalPiece::eval(&sys.obs.dx, &self.z, &wv_for(&self, &wv));
+            open.event.step = dx - open.dx_start;
             open.event.duration = self.t - open.event.t;
             open.event.end = SlipEnd::RunEnd;
             self.slips.push(open.event);

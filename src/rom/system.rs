@@ -139,6 +139,16 @@ pub(crate) struct Observables {
     pub hold: Output,
 }
 
+/// Output pairs whose products are the powers: thermal work `sum gain * a * b` and
+/// damping dissipation `sum a * b`.
+#[derive(Clone, Debug)]
+pub(crate) struct PowerOutputs {
+    /// `(x_it - x_i, x_it', k_i)`.
+    pub thermal: Vec<(Output, Output, f64)>,
+    /// `(r_i', (C r')_i)` for the damped rows.
+    pub damping: Vec<(Output, Output)>,
+}
+
 /// One phase's reduced linear system with its outputs.
 #[derive(Clone, Debug)]
 pub(crate) struct PhaseSystem {
@@ -150,6 +160,7 @@ pub(crate) struct PhaseSystem {
     /// Interface force actually carried.
     pub force: Lin,
     pub obs: Observables,
+    pub power: PowerOutputs,
     /// Full positions / velocities to phase state: `z = [Pp r; Pv r']`.
     pub from_pos: DMatrix<f64>,
     pub from_vel: DMatrix<f64>,
@@ -329,6 +340,19 @@ impl PhaseSystem {
             dx_dot: dxd.output(&modal),
             hold: hold_lin.output(&modal),
         };
+        let mut thermal = Vec::new();
+        for (i, k) in [(0usize, full.k1), (1, full.k2)] {
+            let rel = unit(i, 1.0).add(&r.row(i), -1.0);
+            let mut rate = Lin::zeros(1, nz);
+            rate.w[1][(0, i)] = 1.0;
+            thermal.push((rel.output(&modal), rate.output(&modal), k));
+        }
+        let crd = rd.left(&full.c);
+        let damping = (0..n)
+            .filter(|&i| full.c.row(i).iter().any(|&x| x != 0.0))
+            .map(|i| (rd.row(i).output(&modal), crd.row(i).output(&modal)))
+            .collect();
+        let power = PowerOutputs { thermal, damping };
         // Full -> phase state.
         let mut pp = DMatrix::zeros(nr, n);
         let mut pv = DMatrix::zeros(nr, n);
@@ -367,6 +391,7 @@ impl PhaseSystem {
             rdd,
             force,
             obs,
+            power,
             from_pos,
             from_vel,
             nm,
