@@ -66,7 +66,9 @@ fn measure(assembly: AssemblyMode, omega: f64, dt: f64) -> Result<Row, Box<dyn s
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let omega = 2.0 * PI * 1000.0;
-    println!("| omega h | dt (s) | mode | frequency ratio | theory | numerical damping ratio | theory |");
+    println!(
+        "| omega h | dt (s) | mode | frequency ratio | theory | numerical damping ratio | theory |"
+    );
     println!("|---|---|---|---|---|---|---|");
     for &wh in &[0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5] {
         let h: f64 = wh / omega;

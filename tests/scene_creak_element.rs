@@ -109,10 +109,21 @@ fn static_element_under_a_ramp() {
     let xi_cr = closed_form_xi_cr(kappa, 0.0);
     // Thermal displacement between slips: (1 - fk)(kappa + 1) / kappa.
     let interval = (1.0 - FK) * (kappa + 1.0) / kappa;
-    check("static ramp", &xb, &st, xi_cr, a_c(kappa), predicted(xi_cr, interval, 4.5));
+    check(
+        "static ramp",
+        &xb,
+        &st,
+        xi_cr,
+        a_c(kappa),
+        predicted(xi_cr, interval, 4.5),
+    );
     for e in w.events() {
         // Re-sticks at Fk, within 1 %.
-        assert!((e.force_after / FS - FK).abs() < 0.01 * FK, "force after {}", e.force_after);
+        assert!(
+            (e.force_after / FS - FK).abs() < 0.01 * FK,
+            "force after {}",
+            e.force_after
+        );
         assert!(e.force_after > 0.0 && e.step > 0.0);
     }
 }
@@ -127,7 +138,14 @@ fn static_element_with_mismatch_and_stiffer_slider() {
     let (xb, st) = run(&mut w, 3.0, |t| rate * t);
     let xi_cr = closed_form_xi_cr(kappa, alpha_r);
     let interval = (1.0 - FK) * (kappa + 1.0) / (kappa * (1.0 - alpha_r));
-    check("static ramp kappa=3", &xb, &st, xi_cr, a_c(kappa), predicted(xi_cr, interval, 3.0));
+    check(
+        "static ramp kappa=3",
+        &xb,
+        &st,
+        xi_cr,
+        a_c(kappa),
+        predicted(xi_cr, interval, 3.0),
+    );
 }
 
 #[test]
@@ -143,18 +161,33 @@ fn dynamic_element_under_a_ramp() {
     let (xb, st) = run(&mut w, t_end, |t| rate * t);
     let xi_cr = closed_form_xi_cr(kappa, 0.0);
     let interval = 2.0 * (1.0 - FK) * (kappa + 1.0) / kappa;
-    check("dynamic ramp", &xb, &st, xi_cr, 2.0 * a_c(kappa), predicted(xi_cr, interval, 4.5));
+    check(
+        "dynamic ramp",
+        &xb,
+        &st,
+        xi_cr,
+        2.0 * a_c(kappa),
+        predicted(xi_cr, interval, 4.5),
+    );
     for e in w.events() {
         // Interface force after re-sticking: 1 - 2 (1 - fk).
         let f_after = e.force_after / FS;
-        assert!((f_after - (1.0 - 2.0 * (1.0 - FK))).abs() < 0.02, "f after {f_after}");
+        assert!(
+            (f_after - (1.0 - 2.0 * (1.0 - FK))).abs() < 0.02,
+            "f after {f_after}"
+        );
     }
 }
 
 /// The spec's exponential example xi1t = 2 (1 - exp(-tau/tau0)) + 1.78 (kappa = 1,
 /// alpha_r = 0, fk = 0.8), started from the stuck equilibrium at xi1t = 1.78 (reached by
 /// a smooth quasi-static preload).
-fn exponential(world: &mut CreakWorld, omega: f64, tau0: f64, tau_end: f64) -> (Vec<f64>, Vec<f64>) {
+fn exponential(
+    world: &mut CreakWorld,
+    omega: f64,
+    tau0: f64,
+    tau_end: f64,
+) -> (Vec<f64>, Vec<f64>) {
     let t_pre = 400.0 / omega;
     let load = move |t: f64| {
         if t < t_pre {
@@ -174,7 +207,14 @@ fn static_element_under_the_spec_exponential() {
     let (xb, st) = exponential(&mut w, 1000.0, 100.0, 600.0);
     let xi_end = 2.0 * (1.0 - (-6.0f64).exp()) + 1.78;
     let interval = (1.0 - FK) * 2.0;
-    check("static exp", &xb, &st, 2.0, a_c(1.0), predicted(2.0, interval, xi_end));
+    check(
+        "static exp",
+        &xb,
+        &st,
+        2.0,
+        a_c(1.0),
+        predicted(2.0, interval, xi_end),
+    );
 }
 
 #[test]
@@ -188,5 +228,12 @@ fn dynamic_element_under_the_spec_exponential() {
     let (xb, st) = exponential(&mut w, 1000.0, 1000.0, tau_end);
     let xi_end = 2.0 * (1.0 - (-tau_end / 1000.0f64).exp()) + 1.78;
     let interval = 2.0 * (1.0 - FK) * 2.0;
-    check("dynamic exp", &xb, &st, 2.0, 2.0 * a_c(1.0), predicted(2.0, interval, xi_end));
+    check(
+        "dynamic exp",
+        &xb,
+        &st,
+        2.0,
+        2.0 * a_c(1.0),
+        predicted(2.0, interval, xi_end),
+    );
 }

@@ -52,7 +52,11 @@ fn creep(assembly: AssemblyMode, m: f64, pgs_iterations: usize) -> (f64, f64) {
         assert_eq!(j.state(), StickSlip::Stick);
         max_drift = max_drift.max(j.slip().abs());
         if i % 600 == 0 {
-            println!("{assembly:?} t = {i} s: dx = {:e} m, F = {} N", j.slip(), j.force());
+            println!(
+                "{assembly:?} t = {i} s: dx = {:e} m, F = {} N",
+                j.slip(),
+                j.force()
+            );
         }
     }
     let f = w.joints().iter().next().unwrap().1.force();
@@ -108,18 +112,35 @@ fn energy_balance_and_reverse_slips() {
     let mut w = CreakWorld::new(&model).unwrap();
     cycle(&mut w, 400_000);
     let events = w.events();
-    let fwd = events.iter().filter(|e| e.direction == StickSlip::SlipPositive).count();
-    let back = events.iter().filter(|e| e.direction == StickSlip::SlipNegative).count();
+    let fwd = events
+        .iter()
+        .filter(|e| e.direction == StickSlip::SlipPositive)
+        .count();
+    let back = events
+        .iter()
+        .filter(|e| e.direction == StickSlip::SlipNegative)
+        .count();
     let en = *w.energy();
-    println!("{fwd} forward and {back} reverse slips; {en:?}; residual {:e} ({:e} of the thermal work)",
-        en.residual(), en.residual() / en.thermal_work);
+    println!(
+        "{fwd} forward and {back} reverse slips; {en:?}; residual {:e} ({:e} of the thermal work)",
+        en.residual(),
+        en.residual() / en.thermal_work
+    );
     assert!(fwd >= 2 && back >= 1, "forward {fwd}, reverse {back}");
     for e in &events {
-        assert!(e.step * e.direction.direction() > 0.0, "step against its direction: {e:?}");
+        assert!(
+            e.step * e.direction.direction() > 0.0,
+            "step against its direction: {e:?}"
+        );
         assert!(e.friction_work > 0.0 && e.energy_released > 0.0, "{e:?}");
     }
     assert!(en.friction > 0.0 && en.damping > 0.0);
-    assert!(en.residual().abs() < 0.01 * en.thermal_work, "energy residual {} of thermal work {}", en.residual(), en.thermal_work);
+    assert!(
+        en.residual().abs() < 0.01 * en.thermal_work,
+        "energy residual {} of thermal work {}",
+        en.residual(),
+        en.thermal_work
+    );
 }
 
 #[test]
@@ -130,7 +151,12 @@ fn bit_identical_reruns() {
         cycle(&mut w, 100_000);
         let slips: Vec<u64> = w.events().iter().map(|e| e.step.to_bits()).collect();
         let j = w.joints().iter().next().unwrap().1;
-        (slips, j.slip().to_bits(), j.force().to_bits(), w.energy().stored.to_bits())
+        (
+            slips,
+            j.slip().to_bits(),
+            j.force().to_bits(),
+            w.energy().stored.to_bits(),
+        )
     };
     let a = run();
     let b = run();

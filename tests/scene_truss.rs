@@ -14,7 +14,12 @@ const NODE_MASS: f64 = 1.0;
 /// (alpha 1e-6 /K), so a uniform temperature change stresses the truss.
 fn truss(assembly: AssemblyMode, dt: f64, damping_ratio: f64) -> SceneModel {
     let mut b = SceneModel::builder();
-    let corners = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]];
+    let corners = [
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [1.0, 1.0, 0.0],
+    ];
     let c: Vec<NodeId> = corners.iter().map(|&p| b.add_fixed_node(p)).collect();
     let e = b.add_node([0.3, 0.4, 1.0], NODE_MASS);
     let f = b.add_node([0.8, 0.6, 1.1], NODE_MASS);
@@ -25,13 +30,15 @@ fn truss(assembly: AssemblyMode, dt: f64, damping_ratio: f64) -> SceneModel {
             _ => [0.8, 0.6, 1.1],
         }
     };
-    let mut add = |b: &mut thermal_creak::scene::SceneModelBuilder, a: NodeId, z: NodeId, alpha: f64| {
-        let (pa, pz) = (pos(a), pos(z));
-        let l = ((pa[0] - pz[0]).powi(2) + (pa[1] - pz[1]).powi(2) + (pa[2] - pz[2]).powi(2)).sqrt();
-        let k = 2e11 * 1e-4 / l; // E A / L
-        let c = 2.0 * damping_ratio * (k * NODE_MASS).sqrt();
-        b.add_member(Member::strut(a, z, k).thermal(alpha * l, 0).damping(c));
-    };
+    let add =
+        |b: &mut thermal_creak::scene::SceneModelBuilder, a: NodeId, z: NodeId, alpha: f64| {
+            let (pa, pz) = (pos(a), pos(z));
+            let l = ((pa[0] - pz[0]).powi(2) + (pa[1] - pz[1]).powi(2) + (pa[2] - pz[2]).powi(2))
+                .sqrt();
+            let k = 2e11 * 1e-4 / l; // E A / L
+            let c = 2.0 * damping_ratio * (k * NODE_MASS).sqrt();
+            b.add_member(Member::strut(a, z, k).thermal(alpha * l, 0).damping(c));
+        };
     for &ci in &c {
         add(&mut b, ci, e, 1.2e-5);
     }
@@ -74,11 +81,16 @@ fn settled_forces(assembly: AssemblyMode) {
         let f_lin = lin.member_force(&model, i, &u, &[dt_k]).unwrap();
         let f_sim = w.member_force(i).unwrap();
         let err = (f_sim - f_lin).abs() / f_lin.abs().max(1e-3 * n_max);
-        println!("{assembly:?} member {i}: rapier {f_sim:.4} N, linear {f_lin:.4} N, rel err {err:.2e}");
+        println!(
+            "{assembly:?} member {i}: rapier {f_sim:.4} N, linear {f_lin:.4} N, rel err {err:.2e}"
+        );
         worst = worst.max(err);
     }
     assert!(n_max > 100.0, "the load must stress the truss ({n_max} N)");
-    assert!(worst < 0.01, "{assembly:?}: worst member force error {worst}");
+    assert!(
+        worst < 0.01,
+        "{assembly:?}: worst member force error {worst}"
+    );
 }
 
 #[test]
@@ -137,7 +149,11 @@ fn first_frequency(assembly: AssemblyMode, dt: f64) -> (f64, f64) {
         }
         prev = Some((t, q));
     }
-    assert!(crossings.len() >= 10, "{} upward zero crossings", crossings.len());
+    assert!(
+        crossings.len() >= 10,
+        "{} upward zero crossings",
+        crossings.len()
+    );
     let period = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
     (2.0 * std::f64::consts::PI / period, w1)
 }
@@ -167,7 +183,11 @@ fn cable_goes_slack_when_heated() {
     let n = b.add_node([0.0, 0.0, 0.0], 1.0);
     b.add_suspension(n, 1e3, 50.0);
     let k = 1e6;
-    b.add_member(Member::cable(g1, n, k, 100.0).thermal(1e-5, 0).damping(500.0));
+    b.add_member(
+        Member::cable(g1, n, k, 100.0)
+            .thermal(1e-5, 0)
+            .damping(500.0),
+    );
     b.add_member(Member::cable(n, g2, k, 100.0).damping(500.0));
     let model = b
         .solver(SolverSettings {
@@ -184,7 +204,10 @@ fn cable_goes_slack_when_heated() {
     hold(&mut w, 5.0);
     let t_left = w.member_force(0).unwrap();
     let expect = 100.0 - 5e-5 * k * (k + 1e3) / (2.0 * k + 1e3);
-    assert!((t_left - expect).abs() < 0.01 * expect, "left tension {t_left}, expected {expect}");
+    assert!(
+        (t_left - expect).abs() < 0.01 * expect,
+        "left tension {t_left}, expected {expect}"
+    );
     // +30 K: 3e-4 m; the pretension offset is only 1e-4 m: the left cable is slack.
     hold(&mut w, 30.0);
     assert_eq!(w.member_force(0).unwrap(), 0.0);
@@ -192,5 +215,8 @@ fn cable_goes_slack_when_heated() {
     // The right cable pulls the node towards g2 until the suspension balances it:
     // tension k_s u with u = (P0 / k) k / (k + k_s).
     let expect = 1e3 * 1e-4 * k / (k + 1e3);
-    assert!((right - expect).abs() < 0.01 * expect, "right tension {right}, expected {expect}");
+    assert!(
+        (right - expect).abs() < 0.01 * expect,
+        "right tension {right}, expected {expect}"
+    );
 }

@@ -81,7 +81,8 @@ pub(crate) fn assemble(model: &SceneModel) -> Result<Assembled, SceneError> {
     // suspensions, in insertion order; components without a ground path hang from the
     // ground on a free translational joint.
     let n = model.nodes.len();
-    let mut tree_edge: Vec<Option<Edge>> = vec![None; model.members.len() + model.suspensions.len()];
+    let mut tree_edge: Vec<Option<Edge>> =
+        vec![None; model.members.len() + model.suspensions.len()];
     let mut order: Vec<(usize, Option<(Edge, usize)>)> = Vec::new(); // (child, (edge, parent))
     if mode == AssemblyMode::MultibodyTree {
         let mut adj: Vec<Vec<(Edge, usize)>> = vec![Vec::new(); n + 1];

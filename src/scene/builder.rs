@@ -235,7 +235,10 @@ impl SceneModelBuilder {
             if self.nodes[s.node.0].support != Support::Free {
                 return Err(SceneError::BadTopology {
                     element: el,
-                    message: format!("node {} is fixed; only free nodes can be suspended", s.node.0),
+                    message: format!(
+                        "node {} is fixed; only free nodes can be suspended",
+                        s.node.0
+                    ),
                 });
             }
             positive(&format!("{el}.stiffness"), s.stiffness)?;

@@ -326,6 +326,7 @@ impl CreakJoint {
     /// After a rapier step: read the interface force, run the law's trial/commit and
     /// switch the row. `h` is the substep length, `stored` the scene's stored elastic
     /// energy now. Returns the friction work of this step (J).
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn update(
         &mut self,
         bodies: &RigidBodySet,

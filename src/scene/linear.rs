@@ -95,7 +95,11 @@ impl LinearTruss {
 
     /// Thermal load vector for temperature changes `delta_t` (one per channel): each
     /// member contributes `k alpha_l dT` (plus pretension) pushing its ends apart.
-    pub fn thermal_load(&self, model: &SceneModel, delta_t: &[f64]) -> Result<DVector<f64>, SceneError> {
+    pub fn thermal_load(
+        &self,
+        model: &SceneModel,
+        delta_t: &[f64],
+    ) -> Result<DVector<f64>, SceneError> {
         if delta_t.len() < model.channels() {
             return Err(SceneError::TemperatureChannels {
                 expected: model.channels(),
@@ -127,13 +131,23 @@ impl LinearTruss {
 
     /// Static displacements for temperature changes `delta_t`; `None` if the stiffness
     /// matrix is singular (a mechanism).
-    pub fn solve_static(&self, model: &SceneModel, delta_t: &[f64]) -> Result<Option<DVector<f64>>, SceneError> {
+    pub fn solve_static(
+        &self,
+        model: &SceneModel,
+        delta_t: &[f64],
+    ) -> Result<Option<DVector<f64>>, SceneError> {
         let f = self.thermal_load(model, delta_t)?;
         Ok(self.stiffness.clone().lu().solve(&f))
     }
 
     /// Axial force of member `i` (tension positive) for displacements `u`.
-    pub fn member_force(&self, model: &SceneModel, i: usize, u: &DVector<f64>, delta_t: &[f64]) -> Option<f64> {
+    pub fn member_force(
+        &self,
+        model: &SceneModel,
+        i: usize,
+        u: &DVector<f64>,
+        delta_t: &[f64],
+    ) -> Option<f64> {
         let m = model.members().get(i)?;
         let (_, dir) = model.member_geometry(i)?;
         let disp = |node: usize| -> [f64; 3] {
@@ -148,7 +162,11 @@ impl LinearTruss {
             MemberKind::Strut => 0.0,
             MemberKind::Cable { pretension } => pretension,
         };
-        Some(m.stiffness * (e - m.thermal_elongation * delta_t.get(m.channel).copied().unwrap_or(0.0)) + pre)
+        Some(
+            m.stiffness
+                * (e - m.thermal_elongation * delta_t.get(m.channel).copied().unwrap_or(0.0))
+                + pre,
+        )
     }
 
     /// Natural angular frequencies (rad/s), ascending; rigid-body and massless modes
@@ -173,12 +191,20 @@ impl LinearTruss {
 
     /// DOF index of (node, direction), if the node is free.
     pub fn dof(&self, node: usize, direction: usize) -> Option<usize> {
-        self.dof_of.get(node).copied().flatten().map(|d| d + direction)
+        self.dof_of
+            .get(node)
+            .copied()
+            .flatten()
+            .map(|d| d + direction)
     }
 }
 
 fn perpendiculars(s: [f64; 3]) -> ([f64; 3], [f64; 3]) {
-    let a = if s[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
+    let a = if s[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
     let mut t1 = [
         s[1] * a[2] - s[2] * a[1],
         s[2] * a[0] - s[0] * a[2],

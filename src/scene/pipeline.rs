@@ -2,8 +2,7 @@
 
 use rapier3d_f64::prelude::{
     GenericJoint, GenericJointBuilder, ImpulseJointSet, IntegrationParameters, JointAxesMask,
-    MultibodyJointSet, Pose, RigidBodyHandle, RigidBodySet, Rotation,
-    Vector,
+    MultibodyJointSet, Pose, RigidBodyHandle, RigidBodySet, Rotation, Vector,
 };
 
 use super::energy::EnergyLedger;
@@ -123,7 +122,13 @@ impl CreakPipeline {
             });
         }
         let u = d / l;
-        let generic = member_joint([0.0; 3], [0.0; 3], [u.x, u.y, u.z], l, JointAxesMask::empty());
+        let generic = member_joint(
+            [0.0; 3],
+            [0.0; 3],
+            [u.x, u.y, u.z],
+            l,
+            JointAxesMask::empty(),
+        );
         let h = impulse_joints.insert(body_a, body_b, generic, true);
         let mut m = ThermalMember::new(
             body_a,
@@ -133,10 +138,7 @@ impl CreakPipeline {
             [u.x, u.y, u.z],
             l,
             stiffness,
-            JointRef::Impulse {
-                handle: h,
-                axis: 0,
-            },
+            JointRef::Impulse { handle: h, axis: 0 },
         );
         m.thermal_elongation = thermal_elongation;
         m.channel = channel;
@@ -156,8 +158,7 @@ impl CreakPipeline {
                 got: delta_t.len(),
             });
         }
-        if let Some((channel, &value)) = delta_t.iter().enumerate().find(|(_, v)| !v.is_finite())
-        {
+        if let Some((channel, &value)) = delta_t.iter().enumerate().find(|(_, v)| !v.is_finite()) {
             return Err(SceneError::NonFiniteTemperature { channel, value });
         }
         Ok(())

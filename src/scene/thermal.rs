@@ -205,7 +205,11 @@ impl ThermalMember {
                 j.data.set_motor_model(ax, MotorModel::ForceBased);
                 // A motor with zero stiffness and damping would be a hard zero-velocity
                 // row: a slack cable's motor gets a zero force cap instead.
-                let cap = if k == 0.0 && c == 0.0 { 0.0 } else { f64::INFINITY };
+                let cap = if k == 0.0 && c == 0.0 {
+                    0.0
+                } else {
+                    f64::INFINITY
+                };
                 j.data.set_motor_max_force(ax, cap);
             }
             JointRef::Multibody { handle, axis } => {

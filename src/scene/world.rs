@@ -121,7 +121,10 @@ impl CreakWorld {
 
     /// Advance one step, asking `source(t, out)` for the temperature changes at the end of
     /// the step (`t` = current time + dt).
-    pub fn step_with<F: FnMut(f64, &mut [f64])>(&mut self, source: &mut F) -> Result<(), SceneError> {
+    pub fn step_with<F: FnMut(f64, &mut [f64])>(
+        &mut self,
+        source: &mut F,
+    ) -> Result<(), SceneError> {
         let mut buf = std::mem::take(&mut self.temperatures);
         source(self.creak.time() + self.params.dt, &mut buf);
         let r = self.step(&buf);
@@ -130,7 +133,11 @@ impl CreakWorld {
     }
 
     /// Run `steps` steps from a temperature source (see [`CreakWorld::step_with`]).
-    pub fn run<F: FnMut(f64, &mut [f64])>(&mut self, steps: u64, mut source: F) -> Result<(), SceneError> {
+    pub fn run<F: FnMut(f64, &mut [f64])>(
+        &mut self,
+        steps: u64,
+        mut source: F,
+    ) -> Result<(), SceneError> {
         for _ in 0..steps {
             self.step_with(&mut source)?;
         }
