@@ -237,3 +237,29 @@ fn dynamic_element_under_the_spec_exponential() {
         predicted(2.0, interval, xi_end),
     );
 }
+
+#[test]
+fn dynamic_element_multibody_tree_agrees() {
+    // The same dynamic element in the multibody-tree assembly, first two slips.
+    let kappa = 1.0;
+    let solver = SolverSettings {
+        assembly: AssemblyMode::MultibodyTree,
+        ..dynamic_solver()
+    };
+    let model = element(kappa, 1.0, 1.0, 0.0, solver);
+    let mut w = CreakWorld::new(&model).unwrap();
+    let omega = 1000.0;
+    let ct = 2e-3;
+    let rate = ct * XS * omega;
+    let t_end = 3.0 / (ct * omega);
+    let (xb, st) = run(&mut w, t_end, |t| rate * t);
+    let interval = 2.0 * (1.0 - FK) * (kappa + 1.0) / kappa;
+    check(
+        "dynamic ramp, multibody tree",
+        &xb,
+        &st,
+        2.0,
+        2.0 * a_c(kappa),
+        predicted(2.0, interval, 3.0),
+    );
+}

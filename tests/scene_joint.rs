@@ -163,3 +163,46 @@ fn bit_identical_reruns() {
     assert!(!a.0.is_empty());
     assert_eq!(a, b);
 }
+
+#[test]
+fn tangential_stiffness_presliding_and_breakaway() {
+    // Static (light) element with an interface tangential stiffness kt = k1: stuck, the
+    // three springs are in series, F = x1t / (1/k1 + 1/k2 + 1/kt), so the first slip comes
+    // at x1t = 3 x* (instead of 2 x*), after a presliding displacement dx = F / kt.
+    let solver = SolverSettings {
+        dt: 1e-4,
+        substeps: 4,
+        pgs_iterations: 4,
+        stabilization_iterations: 1,
+        assembly: AssemblyMode::MultibodyTree,
+    };
+    let mut b = SceneModel::builder();
+    let g1 = b.add_fixed_node([-1.0, 0.0, 0.0]);
+    let pin = b.add_node([0.0, 0.0, 0.0], 1e-10);
+    let g2 = b.add_fixed_node([-1.0, 0.0, 1e-2]);
+    let slider = b.add_node([0.0, 0.0, 1e-2], 1e-10);
+    b.add_member(Member::strut(g1, pin, K1).thermal(1.0, 0));
+    b.add_member(Member::strut(g2, slider, K1));
+    let law = Coulomb::from_ratio(FS, 0.8).unwrap();
+    b.add_friction_joint(
+        FrictionJointModel::new(pin, slider, [1.0, 0.0, 0.0], Box::new(law))
+            .lateral(Lateral::Free)
+            .tangential_stiffness(K1),
+    );
+    let model = b.solver(solver).build().unwrap();
+    let mut w = CreakWorld::new(&model).unwrap();
+    let rate = 1e-4;
+    // Half way to breakaway: presliding dx = F / kt with F = x1t K1 / 3.
+    w.run(15_000, |t, out| out[0] = rate * t).unwrap();
+    let j = w.joints().iter().next().unwrap().1;
+    let x1t = rate * w.time();
+    let f = x1t * K1 / 3.0;
+    assert_eq!(j.state(), StickSlip::Stick);
+    assert!((j.force() - f).abs() < 1e-3 * f, "force {} vs {f}", j.force());
+    assert!((j.slip() - f / K1).abs() < 1e-3 * f / K1, "presliding {} vs {}", j.slip(), f / K1);
+    w.run(20_000, |t, out| out[0] = rate * t).unwrap();
+    let e = &w.events()[0];
+    let xi = rate * e.breakaway_time / XS;
+    assert!((xi - 3.0).abs() < 0.005 * 3.0, "first slip at xi1t = {xi}, expected 3");
+    assert!(e.energy_released > 0.0);
+}

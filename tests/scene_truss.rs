@@ -220,3 +220,81 @@ fn cable_goes_slack_when_heated() {
         "right tension {right}, expected {expect}"
     );
 }
+
+#[test]
+fn friction_joint_in_a_truss_slips_at_the_predicted_temperature() {
+    // The truss above with the tie 4-5 cut at mid-length into a pin node and a slider node
+    // held by a laterally locked friction joint along the tie (each half twice as stiff).
+    // Stuck, it is the original truss; it must break away when the tie force computed by
+    // the linear solve reaches Fs.
+    let mut b = SceneModel::builder();
+    let corners = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]];
+    let pe = [0.3, 0.4, 1.0];
+    let pf = [0.8, 0.6, 1.1];
+    let mid = [0.55, 0.5, 1.05];
+    let c: Vec<NodeId> = corners.iter().map(|&p| b.add_fixed_node(p)).collect();
+    let e = b.add_node(pe, NODE_MASS);
+    let f = b.add_node(pf, NODE_MASS);
+    let pin = b.add_node(mid, 0.1);
+    let slider = b.add_node(mid, 0.1);
+    let len = |a: [f64; 3], z: [f64; 3]| {
+        ((a[0] - z[0]).powi(2) + (a[1] - z[1]).powi(2) + (a[2] - z[2]).powi(2)).sqrt()
+    };
+    let zeta = 0.05;
+    let mut add = |a: NodeId, pa: [f64; 3], z: NodeId, pz: [f64; 3], alpha: f64| {
+        let l = len(pa, pz);
+        let k = 2e11 * 1e-4 / l;
+        let cd = 2.0 * zeta * (k * NODE_MASS).sqrt();
+        b.add_member(Member::strut(a, z, k).thermal(alpha * l, 0).damping(cd));
+    };
+    for (i, &ci) in c.iter().enumerate() {
+        add(ci, corners[i], e, pe, 1.2e-5);
+    }
+    for (i, &ci) in c.iter().enumerate() {
+        add(ci, corners[i], f, pf, 1e-6);
+    }
+    add(e, pe, pin, mid, 1e-6);
+    add(slider, mid, f, pf, 1e-6);
+    let l_tie = len(pe, pf);
+    let axis = [(pf[0] - pe[0]) / l_tie, (pf[1] - pe[1]) / l_tie, (pf[2] - pe[2]) / l_tie];
+    let fs = 200.0;
+    let law = thermal_creak::friction::Coulomb::new(fs, 150.0).unwrap();
+    b.add_friction_joint(thermal_creak::scene::FrictionJointModel::new(
+        pin,
+        slider,
+        axis,
+        Box::new(law),
+    ));
+    let model = b
+        .solver(SolverSettings {
+            dt: 1e-5,
+            substeps: 4,
+            pgs_iterations: 4,
+            stabilization_iterations: 1,
+            assembly: AssemblyMode::ImpulseOnly,
+        })
+        .build()
+        .unwrap();
+    // Linear solve with the joint stuck (penalty 1e12 N/m): tie force per kelvin.
+    let lin = LinearTruss::new(&model, 1e12);
+    let u = lin.solve_static(&model, &[1.0]).unwrap().unwrap();
+    let n_tie = lin.member_force(&model, 8, &u, &[1.0]).unwrap();
+    let dt_cr = fs / n_tie.abs();
+    // Heat slowly to 1.5 dT_cr.
+    let mut w = CreakWorld::new(&model).unwrap();
+    let rate = dt_cr / 0.2; // K/s: breakaway after 0.2 s
+    w.run(30_000, |t, out| out[0] = rate * t).unwrap();
+    let events = w.events();
+    assert!(!events.is_empty(), "no slip (tie force per K {n_tie} N)");
+    let t_cr = events[0].breakaway_time * rate;
+    println!(
+        "tie force {n_tie:.3} N/K: predicted breakaway at {dt_cr:.4} K, rapier {t_cr:.4} K; step {:.3e} m",
+        events[0].step
+    );
+    assert!((t_cr - dt_cr).abs() < 0.005 * dt_cr, "breakaway at {t_cr} K, predicted {dt_cr} K");
+    // A tie in tension pulls the pin towards node 4 (-axis) and the slider towards node 5:
+    // the interface force on the pin, -F axis, balances it, so F = -N and the slip
+    // direction is -sign(N).
+    assert_eq!(events[0].direction.direction(), -n_tie.signum());
+    assert!((events[0].force_before + n_tie.signum() * fs).abs() < 0.01 * fs);
+}
