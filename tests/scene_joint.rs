@@ -198,11 +198,23 @@ fn tangential_stiffness_presliding_and_breakaway() {
     let x1t = rate * w.time();
     let f = x1t * K1 / 3.0;
     assert_eq!(j.state(), StickSlip::Stick);
-    assert!((j.force() - f).abs() < 1e-3 * f, "force {} vs {f}", j.force());
-    assert!((j.slip() - f / K1).abs() < 1e-3 * f / K1, "presliding {} vs {}", j.slip(), f / K1);
+    assert!(
+        (j.force() - f).abs() < 1e-3 * f,
+        "force {} vs {f}",
+        j.force()
+    );
+    assert!(
+        (j.slip() - f / K1).abs() < 1e-3 * f / K1,
+        "presliding {} vs {}",
+        j.slip(),
+        f / K1
+    );
     w.run(20_000, |t, out| out[0] = rate * t).unwrap();
     let e = &w.events()[0];
     let xi = rate * e.breakaway_time / XS;
-    assert!((xi - 3.0).abs() < 0.005 * 3.0, "first slip at xi1t = {xi}, expected 3");
+    assert!(
+        (xi - 3.0).abs() < 0.005 * 3.0,
+        "first slip at xi1t = {xi}, expected 3"
+    );
     assert!(e.energy_released > 0.0);
 }

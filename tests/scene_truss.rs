@@ -228,7 +228,12 @@ fn friction_joint_in_a_truss_slips_at_the_predicted_temperature() {
     // Stuck, it is the original truss; it must break away when the tie force computed by
     // the linear solve reaches Fs.
     let mut b = SceneModel::builder();
-    let corners = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]];
+    let corners = [
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [1.0, 1.0, 0.0],
+    ];
     let pe = [0.3, 0.4, 1.0];
     let pf = [0.8, 0.6, 1.1];
     let mid = [0.55, 0.5, 1.05];
@@ -256,7 +261,11 @@ fn friction_joint_in_a_truss_slips_at_the_predicted_temperature() {
     add(e, pe, pin, mid, 1e-6);
     add(slider, mid, f, pf, 1e-6);
     let l_tie = len(pe, pf);
-    let axis = [(pf[0] - pe[0]) / l_tie, (pf[1] - pe[1]) / l_tie, (pf[2] - pe[2]) / l_tie];
+    let axis = [
+        (pf[0] - pe[0]) / l_tie,
+        (pf[1] - pe[1]) / l_tie,
+        (pf[2] - pe[2]) / l_tie,
+    ];
     let fs = 200.0;
     let law = thermal_creak::friction::Coulomb::new(fs, 150.0).unwrap();
     b.add_friction_joint(thermal_creak::scene::FrictionJointModel::new(
@@ -291,7 +300,10 @@ fn friction_joint_in_a_truss_slips_at_the_predicted_temperature() {
         "tie force {n_tie:.3} N/K: predicted breakaway at {dt_cr:.4} K, rapier {t_cr:.4} K; step {:.3e} m",
         events[0].step
     );
-    assert!((t_cr - dt_cr).abs() < 0.005 * dt_cr, "breakaway at {t_cr} K, predicted {dt_cr} K");
+    assert!(
+        (t_cr - dt_cr).abs() < 0.005 * dt_cr,
+        "breakaway at {t_cr} K, predicted {dt_cr} K"
+    );
     // A tie in tension pulls the pin towards node 4 (-axis) and the slider towards node 5:
     // the interface force on the pin, -F axis, balances it, so F = -N and the slip
     // direction is -sign(N).

@@ -347,3 +347,105 @@ fn pair(element: &str, nodes: &[Node], a: NodeId, b: NodeId) -> Result<(), Scene
 fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::friction::Coulomb;
+    use crate::scene::CreakWorld;
+
+    fn law() -> Box<dyn FrictionLaw> {
+        Box::new(Coulomb::new(10.0, 8.0).unwrap())
+    }
+
+    #[test]
+    fn rejects_bad_input_with_the_parameter_named() {
+        let mut b = SceneModelBuilder::new();
+        b.add_fixed_node([0.0; 3]);
+        b.add_node([1.0, 0.0, 0.0], 0.0);
+        match b.build() {
+            Err(SceneError::OutOfRange { parameter, .. }) => assert_eq!(parameter, "node[1].mass"),
+            other => panic!("{other:?}"),
+        }
+        let mut b = SceneModelBuilder::new();
+        let g = b.add_fixed_node([0.0; 3]);
+        let n = b.add_node([1.0, 0.0, 0.0], 1.0);
+        b.add_member(Member::strut(g, n, -1.0));
+        assert!(
+            matches!(b.build(), Err(SceneError::OutOfRange { parameter, .. }) if parameter == "member[0].stiffness")
+        );
+        let mut b = SceneModelBuilder::new();
+        b.add_fixed_node([0.0; 3]);
+        b.add_node([1.0, 0.0, 0.0], 1.0);
+        b.add_member(Member::strut(g, NodeId(7), 1.0));
+        assert!(matches!(
+            b.build(),
+            Err(SceneError::UnknownNode {
+                node: 7,
+                count: 2,
+                ..
+            })
+        ));
+        let mut b = SceneModelBuilder::new();
+        let g2 = b.add_fixed_node([0.0; 3]);
+        let g3 = b.add_fixed_node([1.0, 0.0, 0.0]);
+        b.add_member(Member::strut(g2, g3, 1.0));
+        assert!(matches!(b.build(), Err(SceneError::BadTopology { .. })));
+        let mut b = SceneModelBuilder::new();
+        b.add_fixed_node([0.0; 3]);
+        b.add_node([1.0, 0.0, 0.0], 1.0);
+        b.add_friction_joint(FrictionJointModel::new(g, n, [0.0; 3], law()));
+        assert!(
+            matches!(b.build(), Err(SceneError::OutOfRange { parameter, .. }) if parameter == "friction_joint[0].axis")
+        );
+        let b = SceneModelBuilder::new().solver(SolverSettings {
+            dt: 0.0,
+            ..SolverSettings::default()
+        });
+        assert!(
+            matches!(b.build(), Err(SceneError::OutOfRange { parameter, .. }) if parameter == "solver.dt")
+        );
+        let mut b = SceneModelBuilder::new();
+        let g = b.add_fixed_node([0.0; 3]);
+        let n = b.add_node([1.0, 0.0, 0.0], 1.0);
+        b.add_member(Member::cable(g, n, 1.0, -5.0));
+        assert!(
+            matches!(b.build(), Err(SceneError::OutOfRange { parameter, .. }) if parameter == "member[0].pretension")
+        );
+    }
+
+    #[test]
+    fn world_rejects_bad_temperatures() {
+        let mut b = SceneModelBuilder::new();
+        let g = b.add_fixed_node([0.0; 3]);
+        let n = b.add_node([1.0, 0.0, 0.0], 1.0);
+        b.add_member(Member::strut(g, n, 1e3).thermal(1e-5, 1));
+        let model = b.build().unwrap();
+        assert_eq!(model.channels(), 2);
+        let mut w = CreakWorld::new(&model).unwrap();
+        assert!(matches!(
+            w.step(&[0.0]),
+            Err(SceneError::TemperatureChannels {
+                expected: 2,
+                got: 1
+            })
+        ));
+        assert!(matches!(
+            w.step(&[0.0, f64::NAN]),
+            Err(SceneError::NonFiniteTemperature { channel: 1, .. })
+        ));
+        assert!(w.step(&[0.0, 1.0]).is_ok());
+        let f = w.member_force(0).unwrap();
+        assert!(f.is_finite());
+    }
+
+    #[test]
+    fn normalises_the_slip_axis() {
+        let mut b = SceneModelBuilder::new();
+        let p = b.add_node([0.0; 3], 1.0);
+        let s = b.add_node([0.0, 0.0, 0.1], 1.0);
+        b.add_friction_joint(FrictionJointModel::new(p, s, [0.0, 3.0, 4.0], law()));
+        let m = b.build().unwrap();
+        assert_eq!(m.joints()[0].axis, [0.0, 0.6, 0.8]);
+    }
+}
