@@ -30,7 +30,6 @@ fn truss(assembly: AssemblyMode, dt: f64, damping_ratio: f64) -> SceneModel {
             _ => [0.8, 0.6, 1.1],
         }
     };
-    let mut add =
     let add =
         |b: &mut thermal_creak::scene::SceneModelBuilder, a: NodeId, z: NodeId, alpha: f64| {
             let (pa, pz) = (pos(a), pos(z));

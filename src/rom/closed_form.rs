@@ -107,9 +107,7 @@ mod tests {
         let c_t = ramp_rate_for_ratio(0.5, kappa, alpha, fk);
         assert!((creak_frequency(1.0, c_t, kappa, alpha, fk) - 0.5).abs() < 1e-14);
         // Creak period in tau = load between slips / rate.
-        assert!(
-            (2.0 * PI / creak_frequency(1.0, c_t, kappa, alpha, fk) - between / c_t).abs() < 1e-9
-        );
+        assert!((2.0 * PI / creak_frequency(1.0, c_t, kappa, alpha, fk) - between / c_t).abs() < 1e-9);
     }
 
     #[test]

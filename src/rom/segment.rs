@@ -90,10 +90,7 @@ mod tests {
                 for k in 0..=10 {
                     let s = (w[1] - w[0]) * k as f64 / 10.0;
                     let want = 2.0 * p.value(w[0] + s);
-                    assert!(
-                        (seg.eval(0, s) - want).abs() < 1e-12 * (1.0 + want.abs()),
-                        "{p:?}"
-                    );
+                    assert!((seg.eval(0, s) - want).abs() < 1e-12 * (1.0 + want.abs()), "{p:?}");
                 }
             }
         }

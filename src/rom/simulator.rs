@@ -536,13 +536,6 @@ impl<'m> RomSimulator<'m> {
         Ok(())
     }
 
-    /// Quadrature of the powers, friction work and samples over `[0, s_stop]` of a piece.
-    fn accumulate(
-        &mut self,
-        sys: &PhaseSystem,
-        piece: &ModalPiece,
-        s_stop: f64,
-    ) -> Result<(), RomError> {
     /// Holding force of the stuck joint a short time after the current instant, starting
     /// stuck from full positions `r`, velocities `rd` and offset `dx`.
     fn hold_lookahead(
@@ -569,6 +562,7 @@ impl<'m> RomSimulator<'m> {
         let zh = piece.state(&stick.modal, h);
         Ok(Some(ModalPiece::eval(&stick.obs.hold, &zh, &values(&piece.w, h))))
     }
+
     /// Exact work and dissipation integrals, friction work and samples over `[0, s_stop]` of a piece.
     fn accumulate(&mut self, sys: &PhaseSystem, piece: &ModalPiece, s_stop: f64) -> Result<(), RomError> {
         if let Some(dt) = self.opts.sample_dt {

@@ -121,18 +121,10 @@ struct TransArgs {
     #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
     zeta: f64,
     /// Smallest omega_c/omega.
-    #[arg(
-        long = "ratio-min",
-        default_value_t = 0.2,
-        allow_negative_numbers = true
-    )]
+    #[arg(long = "ratio-min", default_value_t = 0.2, allow_negative_numbers = true)]
     ratio_min: f64,
     /// Largest omega_c/omega.
-    #[arg(
-        long = "ratio-max",
-        default_value_t = 1.3,
-        allow_negative_numbers = true
-    )]
+    #[arg(long = "ratio-max", default_value_t = 1.3, allow_negative_numbers = true)]
     ratio_max: f64,
     /// Number of ratios.
     #[arg(long, default_value_t = 111)]
@@ -319,9 +311,7 @@ fn closed_forms(d: &Dimensionless, load: &LoadProfile) -> serde_json::Value {
         "load_between_slips": closed_form::load_between_slips(d.kappa, d.alpha_r, d.fk),
     });
     if let LoadProfile::Ramp { rate, .. } = load {
-        v["creak_frequency"] = json!(closed_form::creak_frequency(
-            1.0, *rate, d.kappa, d.alpha_r, d.fk
-        ));
+        v["creak_frequency"] = json!(closed_form::creak_frequency(1.0, *rate, d.kappa, d.alpha_r, d.fk));
     }
     if d.element == ElementKind::Dynamic {
         v["accel_jump"] = json!(closed_form::dynamic_accel_jump(d.mu, d.fk));
@@ -332,9 +322,7 @@ fn closed_forms(d: &Dimensionless, load: &LoadProfile) -> serde_json::Value {
 
 fn write_csv(path: &std::path::Path, run: &RomRun) -> anyhow::Result<()> {
     let mut w = csv::Writer::from_path(path)?;
-    w.write_record([
-        "tau", "xi1t", "xi2t", "xi1", "xi2", "xi3", "dxi", "dxi_ddot", "xi3_ddot", "f", "state",
-    ])?;
+    w.write_record(["tau", "xi1t", "xi2t", "xi1", "xi2", "xi3", "dxi", "dxi_ddot", "xi3_ddot", "f", "state"])?;
     for s in &run.samples {
         let state = format!("{:?}", s.state);
         w.write_record(&[
@@ -355,14 +343,8 @@ fn write_csv(path: &std::path::Path, run: &RomRun) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn plot_run(
-    path: &std::path::Path,
-    run: &RomRun,
-    d: &Dimensionless,
-    spec: &str,
-) -> Result<(), CliError> {
-    let col =
-        |f: fn(&thermal_creak::rom::Sample) -> f64| run.samples.iter().map(f).collect::<Vec<f64>>();
+fn plot_run(path: &std::path::Path, run: &RomRun, d: &Dimensionless, spec: &str) -> Result<(), CliError> {
+    let col = |f: fn(&thermal_creak::rom::Sample) -> f64| run.samples.iter().map(f).collect::<Vec<f64>>();
     let t = col(|s| s.t);
     let title = format!(
         "{} creak element: kappa {}, alpha_r {}, fk {}{}; load {spec}",
@@ -427,11 +409,7 @@ fn transmissibility(a: TransArgs) -> Result<(), CliError> {
             )));
         }
     }
-    if !(a.ratio_min.is_finite()
-        && a.ratio_min > 0.0
-        && a.ratio_max.is_finite()
-        && a.ratio_max >= a.ratio_min)
-    {
+    if !(a.ratio_min.is_finite() && a.ratio_min > 0.0 && a.ratio_max.is_finite() && a.ratio_max >= a.ratio_min) {
         return Err(usage(anyhow::anyhow!(
             "need 0 < ratio-min <= ratio-max (got {}, {})",
             a.ratio_min,
@@ -444,12 +422,10 @@ fn transmissibility(a: TransArgs) -> Result<(), CliError> {
             a.points
         )));
     }
-    let sweep = TransmissibilitySweep::new(a.kappa, a.fk)
-        .kappa0(a.kappa0)
-        .zeta(a.zeta);
-    let pts = sweep.run(a.ratio_min, a.ratio_max, a.points).map_err(|e| {
-        CliError::Run(anyhow::Error::new(e).context("transmissibility sweep failed"))
-    })?;
+    let sweep = TransmissibilitySweep::new(a.kappa, a.fk).kappa0(a.kappa0).zeta(a.zeta);
+    let pts = sweep
+        .run(a.ratio_min, a.ratio_max, a.points)
+        .map_err(|e| CliError::Run(anyhow::Error::new(e).context("transmissibility sweep failed")))?;
     if let Some(path) = &a.plot {
         let x: Vec<f64> = pts.iter().map(|p| p.ratio).collect();
         let h: Vec<f64> = pts.iter().map(|p| p.h).collect();
@@ -476,10 +452,6 @@ fn transmissibility(a: TransArgs) -> Result<(), CliError> {
     } else {
         outln!(o, "omega_c/omega          H   H_periodic  slips");
         for p in &pts {
-            println!(
-                "{:>13.5} {:>10.5} {:>12.5} {:>6}",
-                p.ratio, p.h, p.h_periodic, p.slips
-            );
             outln!(o, "{:>13.5} {:>10.5} {:>12.5} {:>6}", p.ratio, p.h, p.h_periodic, p.slips);
         }
     }
