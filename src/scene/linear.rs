@@ -189,6 +189,37 @@ impl LinearTruss {
             .collect()
     }
 
+    /// Natural modes `(omega, phi)` ascending, `phi` mass-normalised (`phi^T M phi = 1`);
+    /// the same exclusions as [`LinearTruss::angular_frequencies`].
+    pub fn modes(&self) -> Vec<(f64, DVector<f64>)> {
+        let n = self.dofs.len();
+        let mut a = DMatrix::zeros(n, n);
+        for i in 0..n {
+            for j in 0..n {
+                a[(i, j)] = self.stiffness[(i, j)] / (self.mass[i] * self.mass[j]).sqrt();
+            }
+        }
+        let eig = SymmetricEigen::new(a);
+        let top = eig.eigenvalues.iter().copied().fold(0.0, f64::max);
+        let mut modes: Vec<(f64, DVector<f64>)> = (0..n)
+            .filter(|&k| eig.eigenvalues[k] > 1e-9 * top)
+            .map(|k| {
+                let v = eig.eigenvectors.column(k);
+                let phi = DVector::from_iterator(n, (0..n).map(|i| v[i] / self.mass[i].sqrt()));
+                (eig.eigenvalues[k].sqrt(), phi)
+            })
+            .collect();
+        modes.sort_by(|x, y| x.0.total_cmp(&y.0));
+        modes
+    }
+
+    /// Modal coordinate `q = phi^T M u` of displacements `u` for a mass-normalised `phi`.
+    pub fn modal_coordinate(&self, phi: &DVector<f64>, u: &DVector<f64>) -> f64 {
+        (0..self.dofs.len())
+            .map(|i| phi[i] * self.mass[i] * u[i])
+            .sum()
+    }
+
     /// DOF index of (node, direction), if the node is free.
     pub fn dof(&self, node: usize, direction: usize) -> Option<usize> {
         self.dof_of
