@@ -27,7 +27,10 @@ use super::SceneError;
 ///
 /// Requirements on the user's scene: the bodies joined by members and friction joints
 /// have locked rotations (or are multibody links whose tree locks them), sleeping is off
-/// (`can_sleep(false)`), and `num_internal_pgs_iterations >= 4` so that rows hold.
+/// (`can_sleep(false)`), and `num_internal_pgs_iterations >= 4` so that rows hold. The
+/// substep length is taken as `dt / num_solver_iterations`: do not give the bodies
+/// `additional_solver_iterations` (rapier would then run more substeps than that and the
+/// forces read back would be scaled wrongly).
 #[derive(Clone, Debug, Default)]
 pub struct CreakPipeline {
     members: ThermalMemberSet,
