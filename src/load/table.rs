@@ -29,7 +29,7 @@ impl Table {
             });
         }
         for (i, w) in times.windows(2).enumerate() {
-            if !(w[1] > w[0]) {
+            if w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) {
                 return Err(LoadError::Table {
                     path: PathBuf::new(),
                     line: i + 2,
@@ -81,7 +81,7 @@ impl Table {
             match parsed {
                 (Ok(t), Ok(v)) if t.is_finite() && v.is_finite() => {
                     if let Some(&last) = times.last() {
-                        if !(t > last) {
+                        if t <= last {
                             return Err(err(
                                 line,
                                 format!("times must increase strictly ({last} then {t})"),
