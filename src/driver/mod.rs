@@ -4,9 +4,11 @@
 //! [`run_fixed`] steps the scene at one `dt` from start to end (brute force: the
 //! reference, and the right choice for short windows).
 
+mod compare;
 mod fixed;
 mod output;
 
+pub use compare::{compare, compare_slips, rom_for_joint, CompareErrors, CompareSlip, Comparison, ElementSummary};
 pub use fixed::{run_fixed, FixedRunOptions, Progress};
 pub use output::{EventRecord, RunSummary};
 
@@ -25,6 +27,12 @@ pub enum DriverError {
         value: f64,
         /// Allowed range.
         range: String,
+    },
+    /// Bad input (a joint that does not exist, a load the model cannot take, ...).
+    #[error("{message}")]
+    Input {
+        /// What is wrong.
+        message: String,
     },
     /// A node named for the histories does not exist.
     #[error("`{name}` is not a node of the structure")]

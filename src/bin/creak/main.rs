@@ -5,6 +5,7 @@
 
 mod check;
 mod cli_error;
+mod compare;
 mod rom;
 mod run;
 mod thermal;
@@ -30,6 +31,8 @@ struct Cli {
 enum Command {
     /// Reduced-order creak models (static / dynamic element, SDOF coupling, transmissibility).
     Rom(rom::RomArgs),
+    /// Compare the rapier scene with the reduced-order model of one joint.
+    Compare(compare::CompareArgs),
     /// Run a structure's rapier stick-slip scene through a thermal load or environment.
     Run(run::RunArgs),
     /// Temperatures of a structure's lumped thermal network in an environment file.
@@ -50,6 +53,7 @@ fn main() {
     let cli = Cli::parse();
     let result: Result<(), CliError> = match cli.command {
         Command::Rom(args) => rom::run(args),
+        Command::Compare(args) => compare::run(args),
         Command::Run(args) => run::run(args),
         Command::Thermal(args) => thermal::run(args),
         Command::Check(a) => check::run(a),
