@@ -1,22 +1,22 @@
 //! Brute-force stepping at one `dt`.
 
-use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 use crate::scenario::TemperatureField;
 use crate::scene::{CreakWorld, LoweredScene, NodeId};
 use crate::structure::Structure;
 
-use super::output::{write_json, EventRecord, RunSummary};
+use super::output::{write_json, EventRecord, HistoryRow, HistoryWriter, RunSummary};
+use super::quasi_static::QuasiStatic;
 use super::DriverError;
 
-/// Options of [`run_fixed`].
+/// Options of [`run_fixed`] and [`super::run_multirate`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct FixedRunOptions {
     /// End time (s).
     pub t_end: f64,
-    /// Write a history row every this many steps.
+    /// Write a history row every this many dynamic steps.
     pub sample_every: u64,
     /// Nodes whose accelerations go into the histories (default: each joint's pin).
     pub accel_nodes: Vec<String>,
@@ -25,6 +25,9 @@ pub struct FixedRunOptions {
     /// Stop when stored + kinetic energy exceeds this multiple of
     /// `max(|thermal work|, initial energy, 1e-12 J)` (energy blow-up).
     pub energy_bound: f64,
+    /// Start in static equilibrium with the temperatures at `t = 0` (otherwise the scene
+    /// starts in its reference state and the `t = 0` temperatures load it suddenly).
+    pub start_in_equilibrium: bool,
 }
 
 impl Default for FixedRunOptions {
@@ -35,6 +38,7 @@ impl Default for FixedRunOptions {
             accel_nodes: Vec::new(),
             load_name: String::new(),
             energy_bound: 1e3,
+            start_in_equilibrium: true,
         }
     }
 }
@@ -42,10 +46,233 @@ impl Default for FixedRunOptions {
 /// Progress callback: `(simulated time, end time, events so far)`.
 pub type Progress<'a> = &'a mut dyn FnMut(f64, f64, usize);
 
-fn io(path: &Path) -> impl Fn(std::io::Error) -> DriverError + '_ {
-    move |e| DriverError::Io {
-        path: path.to_path_buf(),
-        message: e.to_string(),
+/// Shared state of the drivers: the world, the field, the history writer.
+pub(crate) struct Runner<'a> {
+    pub structure: &'a Structure,
+    pub scene: &'a LoweredScene,
+    pub field: &'a TemperatureField,
+    pub opts: &'a FixedRunOptions,
+    pub world: CreakWorld,
+    pub history: HistoryWriter,
+    accel_ids: Vec<NodeId>,
+    last_v: Vec<[f64; 3]>,
+    pub tm: Vec<f64>,
+    pub tc: Vec<f64>,
+    pub channels: Vec<f64>,
+    joint_rows: Vec<(f64, f64)>,
+    accel: Vec<[f64; 3]>,
+    pub started: Instant,
+}
+
+impl<'a> Runner<'a> {
+    pub(crate) fn new(
+        structure: &'a Structure,
+        scene: &'a LoweredScene,
+        field: &'a TemperatureField,
+        opts: &'a FixedRunOptions,
+        out: &Path,
+    ) -> Result<Self, DriverError> {
+        if !(opts.t_end.is_finite() && opts.t_end > 0.0) {
+            return Err(DriverError::OutOfRange {
+                option: "t_end",
+                value: opts.t_end,
+                range: "(0, inf) s".into(),
+            });
+        }
+        if opts.sample_every == 0 {
+            return Err(DriverError::OutOfRange {
+                option: "sample_every",
+                value: 0.0,
+                range: "at least 1 step".into(),
+            });
+        }
+        std::fs::create_dir_all(out).map_err(|e| DriverError::Io {
+            path: out.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        let names: Vec<String> = if opts.accel_nodes.is_empty() {
+            let mut v: Vec<String> = structure
+                .friction_joints()
+                .iter()
+                .map(|j| structure.node(j.pin).name.clone())
+                .collect();
+            v.dedup();
+            v
+        } else {
+            opts.accel_nodes.clone()
+        };
+        let mut accel_ids = Vec::new();
+        for n in &names {
+            let id = structure
+                .node_by_name(n)
+                .ok_or_else(|| DriverError::UnknownNode { name: n.clone() })?;
+            accel_ids.push(NodeId(id.index()));
+        }
+        let world = CreakWorld::new(&scene.model)?;
+        let history = HistoryWriter::create(out, structure, &names)?;
+        Ok(Self {
+            structure,
+            scene,
+            field,
+            opts,
+            last_v: vec![[0.0; 3]; accel_ids.len()],
+            accel: vec![[0.0; 3]; accel_ids.len()],
+            accel_ids,
+            world,
+            history,
+            tm: Vec::new(),
+            tc: Vec::new(),
+            channels: Vec::new(),
+            joint_rows: Vec::new(),
+            started: Instant::now(),
+        })
+    }
+
+    /// Channel temperature changes at `t` into `self.channels`.
+    pub(crate) fn temperatures_at(&mut self, t: f64) {
+        self.field.member_temperatures(t, &mut self.tm);
+        self.field.cable_temperatures(t, &mut self.tc);
+        self.scene
+            .channel_values(self.field.reference(), &self.tm, &self.tc, &mut self.channels);
+    }
+
+    /// Place the world in the quasi-static state of `qs` at `t` with the world's slips,
+    /// moving at the quasi-static velocity (the forced response of the thermal load:
+    /// starting from rest would ring the structure by `rate / omega`).
+    pub(crate) fn place(&mut self, qs: &QuasiStatic, t: f64) -> Result<(), DriverError> {
+        let slips = self.slips();
+        let h = self.world.model().solver().dt;
+        self.temperatures_at(t + h);
+        let ahead = qs.node_displacements(&qs.placement(&self.channels, &slips));
+        self.temperatures_at(t);
+        let now = qs.node_displacements(&qs.placement(&self.channels, &slips));
+        let v: Vec<[f64; 3]> = now
+            .iter()
+            .zip(&ahead)
+            .map(|(a, b)| [(b[0] - a[0]) / h, (b[1] - a[1]) / h, (b[2] - a[2]) / h])
+            .collect();
+        self.world.place_quasi_static(t, &self.channels, &now, &v)?;
+        for (k, &id) in self.accel_ids.iter().enumerate() {
+            self.last_v[k] = v[id.0];
+        }
+        Ok(())
+    }
+
+    /// The joints' current slips.
+    pub(crate) fn slips(&self) -> Vec<f64> {
+        self.world.joints().iter().map(|(_, j)| j.slip()).collect()
+    }
+
+    /// One dynamic step to `t`; returns a divergence message instead of failing.
+    pub(crate) fn step(&mut self, t: f64, write: bool) -> Result<Option<String>, DriverError> {
+        self.temperatures_at(t);
+        if let Err(e) = self.world.step(&self.channels) {
+            return Ok(Some(e.to_string()));
+        }
+        let energy = *self.world.energy();
+        let scale = energy.thermal_work.abs().max(energy.initial).max(1e-12);
+        let total = energy.stored + energy.kinetic;
+        if !total.is_finite() || total > self.opts.energy_bound * scale {
+            return Ok(Some(format!(
+                "energy blow-up: stored + kinetic = {total:.3e} J against thermal work {:.3e} J",
+                energy.thermal_work
+            )));
+        }
+        let dt = self.world.model().solver().dt;
+        for (k, &id) in self.accel_ids.iter().enumerate() {
+            let v = self.world.node_velocity(id).unwrap_or([0.0; 3]);
+            let lv = self.last_v[k];
+            self.accel[k] = [(v[0] - lv[0]) / dt, (v[1] - lv[1]) / dt, (v[2] - lv[2]) / dt];
+            self.last_v[k] = v;
+        }
+        if write {
+            self.joint_rows.clear();
+            self.joint_rows
+                .extend(self.world.joints().iter().map(|(_, j)| (j.slip(), j.force())));
+            self.write_row(t, energy.kinetic, energy.stored)?;
+        }
+        Ok(None)
+    }
+
+    /// A history row with explicit joint forces (quasi-static phases).
+    pub(crate) fn write_static_row(&mut self, t: f64, forces: &[f64]) -> Result<(), DriverError> {
+        self.temperatures_at(t);
+        let slips = self.slips();
+        self.joint_rows.clear();
+        self.joint_rows.extend(slips.iter().copied().zip(forces.iter().copied()));
+        self.accel.iter_mut().for_each(|a| *a = [0.0; 3]);
+        let stored = self.world.energy().stored;
+        self.write_row(t, 0.0, stored)
+    }
+
+    fn write_row(&mut self, t: f64, kinetic: f64, stored: f64) -> Result<(), DriverError> {
+        self.history.write(&HistoryRow {
+            t,
+            member_temps: &self.tm,
+            cable_temps: &self.tc,
+            joints: &self.joint_rows,
+            accelerations: &self.accel,
+            kinetic,
+            stored,
+        })
+    }
+
+    /// Write events.json and summary.json; return the summary (or the divergence).
+    pub(crate) fn finish(
+        mut self,
+        out: &Path,
+        integrator: &str,
+        divergence: Option<(f64, String)>,
+    ) -> Result<RunSummary, DriverError> {
+        self.history.flush()?;
+        let field = self.field;
+        let reference = field.reference();
+        let temp_at = |t: f64| {
+            let mut m = Vec::new();
+            field.member_temperatures(t, &mut m);
+            if m.is_empty() {
+                reference
+            } else {
+                m.iter().sum::<f64>() / m.len() as f64
+            }
+        };
+        let events: Vec<EventRecord> = self
+            .world
+            .events()
+            .iter()
+            .map(|e| EventRecord::from_scene(e, self.structure, temp_at(e.breakaway_time)))
+            .collect();
+        write_json(&out.join("events.json"), &events)?;
+        let energy = *self.world.energy();
+        let scale = energy
+            .thermal_work
+            .abs()
+            .max(energy.stored + energy.kinetic)
+            .max(1e-300);
+        let solver = *self.scene.model.solver();
+        let summary = RunSummary {
+            structure: self.structure.name().to_string(),
+            load: self.opts.load_name.clone(),
+            integrator: integrator.into(),
+            status: if divergence.is_some() { "diverged" } else { "completed" }.into(),
+            simulated_seconds: self.world.time(),
+            wall_seconds: self.started.elapsed().as_secs_f64(),
+            steps: self.world.steps(),
+            events: events.len(),
+            dt: solver.dt,
+            substeps: solver.substeps,
+            energy,
+            energy_residual_relative: energy.residual() / scale,
+        };
+        write_json(&out.join("summary.json"), &summary)?;
+        match divergence {
+            Some((t, message)) => Err(DriverError::Diverged {
+                t,
+                message,
+                dir: out.to_path_buf(),
+            }),
+            None => Ok(summary),
+        }
     }
 }
 
@@ -61,181 +288,29 @@ pub fn run_fixed(
     out: &Path,
     progress: Progress<'_>,
 ) -> Result<RunSummary, DriverError> {
-    if !(opts.t_end.is_finite() && opts.t_end > 0.0) {
-        return Err(DriverError::OutOfRange {
-            option: "t_end",
-            value: opts.t_end,
-            range: "(0, inf) s".into(),
-        });
+    let mut r = Runner::new(structure, scene, field, opts, out)?;
+    if opts.start_in_equilibrium {
+        let qs = QuasiStatic::new(&scene.model)?;
+        r.place(&qs, 0.0)?;
     }
-    if opts.sample_every == 0 {
-        return Err(DriverError::OutOfRange {
-            option: "sample_every",
-            value: 0.0,
-            range: "at least 1 step".into(),
-        });
-    }
-    std::fs::create_dir_all(out).map_err(io(out))?;
-    let started = Instant::now();
-    let solver = *scene.model.solver();
-    let mut world = CreakWorld::new(&scene.model)?;
-
-    // Sensor nodes.
-    let names: Vec<String> = if opts.accel_nodes.is_empty() {
-        let mut v: Vec<String> = structure
-            .friction_joints()
-            .iter()
-            .map(|j| structure.node(j.pin).name.clone())
-            .collect();
-        v.dedup();
-        v
-    } else {
-        opts.accel_nodes.clone()
-    };
-    let mut accel_ids = Vec::new();
-    for n in &names {
-        let id = structure
-            .node_by_name(n)
-            .ok_or_else(|| DriverError::UnknownNode { name: n.clone() })?;
-        accel_ids.push(NodeId(id.index()));
-    }
-
-    // Group columns for temperatures.
-    let groups = structure.groups();
-    let member_group: Vec<usize> = structure
-        .members()
-        .iter()
-        .map(|m| groups.iter().position(|g| *g == m.group).unwrap_or(0))
-        .collect();
-    let cable_group: Vec<usize> = structure
-        .cables()
-        .iter()
-        .map(|c| groups.iter().position(|g| *g == c.group).unwrap_or(0))
-        .collect();
-
-    let hist_path: PathBuf = out.join("histories.csv");
-    let mut hist = std::io::BufWriter::new(std::fs::File::create(&hist_path).map_err(io(&hist_path))?);
-    let mut header = String::from("t_s");
-    for g in &groups {
-        header.push_str(&format!(",T_{g}_K"));
-    }
-    for j in structure.friction_joints() {
-        header.push_str(&format!(",slip_{}_m,force_{}_N", j.name, j.name));
-    }
-    for n in &names {
-        for c in ["x", "y", "z"] {
-            header.push_str(&format!(",acc_{n}_{c}_m_s2"));
-        }
-    }
-    header.push_str(",kinetic_J,stored_J");
-    writeln!(hist, "{header}").map_err(io(&hist_path))?;
-
-    let reference = field.reference();
-    let dt = solver.dt;
+    let dt = scene.model.solver().dt;
     let steps = (opts.t_end / dt).round().max(1.0) as u64;
-    let (mut tm, mut tc, mut channels) = (Vec::new(), Vec::new(), Vec::new());
-    let mut last_v: Vec<[f64; 3]> = accel_ids
-        .iter()
-        .map(|&id| world.node_velocity(id).unwrap_or([0.0; 3]))
-        .collect();
-    let mut divergence: Option<(f64, String)> = None;
-    let mut group_sum = vec![0.0; groups.len()];
-    let mut group_n = vec![0usize; groups.len()];
     let report_every = (steps / 200).max(1);
+    let mut divergence = None;
     for k in 0..steps {
         let t = (k + 1) as f64 * dt;
-        field.member_temperatures(t, &mut tm);
-        field.cable_temperatures(t, &mut tc);
-        scene.channel_values(reference, &tm, &tc, &mut channels);
-        if let Err(e) = world.step(&channels) {
-            divergence = Some((t, e.to_string()));
+        let write = (k + 1) % opts.sample_every == 0 || k + 1 == steps;
+        if let Some(msg) = r.step(t, write)? {
+            divergence = Some((t, msg));
             break;
         }
-        let energy = *world.energy();
-        let scale = energy.thermal_work.abs().max(energy.initial).max(1e-12);
-        let total = energy.stored + energy.kinetic;
-        if !total.is_finite() || total > opts.energy_bound * scale {
-            divergence = Some((
-                t,
-                format!(
-                    "energy blow-up: stored + kinetic = {total:.3e} J against thermal work {:.3e} J",
-                    energy.thermal_work
-                ),
-            ));
-            break;
-        }
-        let v_now: Vec<[f64; 3]> = accel_ids
-            .iter()
-            .map(|&id| world.node_velocity(id).unwrap_or([0.0; 3]))
-            .collect();
-        if (k + 1) % opts.sample_every == 0 || k + 1 == steps {
-            group_sum.iter_mut().for_each(|x| *x = 0.0);
-            group_n.iter_mut().for_each(|x| *x = 0);
-            for (t, &g) in tm.iter().zip(&member_group).chain(tc.iter().zip(&cable_group)) {
-                group_sum[g] += t;
-                group_n[g] += 1;
-            }
-            let mut row = format!("{t}");
-            for (s, n) in group_sum.iter().zip(&group_n) {
-                row.push_str(&format!(",{}", if *n > 0 { s / *n as f64 } else { f64::NAN }));
-            }
-            for (_, j) in world.joints().iter() {
-                row.push_str(&format!(",{},{}", j.slip(), j.force()));
-            }
-            for (v, lv) in v_now.iter().zip(&last_v) {
-                for c in 0..3 {
-                    row.push_str(&format!(",{}", (v[c] - lv[c]) / dt));
-                }
-            }
-            row.push_str(&format!(",{},{}", energy.kinetic, energy.stored));
-            writeln!(hist, "{row}").map_err(io(&hist_path))?;
-        }
-        last_v = v_now;
         if k % report_every == 0 {
-            progress(t, opts.t_end, world.events().len());
+            progress(t, opts.t_end, r.world.events().len());
         }
     }
-    hist.flush().map_err(io(&hist_path))?;
-
-    let temp_at = |t: f64| {
-        let mut m = Vec::new();
-        field.member_temperatures(t, &mut m);
-        if m.is_empty() {
-            reference
-        } else {
-            m.iter().sum::<f64>() / m.len() as f64
-        }
-    };
-    let events: Vec<EventRecord> = world
-        .events()
-        .iter()
-        .map(|e| EventRecord::from_scene(e, structure, temp_at(e.breakaway_time)))
-        .collect();
-    write_json(&out.join("events.json"), &events)?;
-    let energy = *world.energy();
-    let scale = energy.thermal_work.abs().max(energy.stored + energy.kinetic).max(1e-300);
-    let summary = RunSummary {
-        structure: structure.name().to_string(),
-        load: opts.load_name.clone(),
-        integrator: "fixed".into(),
-        status: if divergence.is_some() { "diverged" } else { "completed" }.into(),
-        simulated_seconds: world.time(),
-        wall_seconds: started.elapsed().as_secs_f64(),
-        steps: world.steps(),
-        events: events.len(),
-        dt,
-        substeps: solver.substeps,
-        energy,
-        energy_residual_relative: energy.residual() / scale,
-    };
-    write_json(&out.join("summary.json"), &summary)?;
-    progress(world.time(), opts.t_end, events.len());
-    match divergence {
-        Some((t, message)) => Err(DriverError::Diverged {
-            t,
-            message,
-            dir: out.to_path_buf(),
-        }),
-        None => Ok(summary),
+    let summary = r.finish(out, "fixed", divergence);
+    if let Ok(s) = &summary {
+        progress(s.simulated_seconds, opts.t_end, s.events);
     }
+    summary
 }

@@ -6,11 +6,15 @@
 
 mod compare;
 mod fixed;
+mod multirate;
 mod output;
+mod quasi_static;
 
 pub use compare::{compare, compare_slips, rom_for_joint, CompareErrors, CompareSlip, Comparison, ElementSummary};
 pub use fixed::{run_fixed, FixedRunOptions, Progress};
+pub use multirate::{run_multirate, MultirateOptions};
 pub use output::{EventRecord, RunSummary};
+pub use quasi_static::QuasiStatic;
 
 use std::path::PathBuf;
 

@@ -98,3 +98,102 @@ pub(crate) fn write_json<T: Serialize>(path: &Path, value: &T) -> Result<(), Dri
         message: e.to_string(),
     })
 }
+
+/// Streams `histories.csv`: time, mean temperature per group, each joint's slip and
+/// interface force, chosen nodes' accelerations, kinetic and stored energy.
+pub(crate) struct HistoryWriter {
+    path: std::path::PathBuf,
+    out: std::io::BufWriter<std::fs::File>,
+    member_group: Vec<usize>,
+    cable_group: Vec<usize>,
+    sums: Vec<(f64, usize)>,
+    row: String,
+}
+
+/// One history row's dynamic data.
+pub(crate) struct HistoryRow<'a> {
+    pub t: f64,
+    pub member_temps: &'a [f64],
+    pub cable_temps: &'a [f64],
+    pub joints: &'a [(f64, f64)],
+    pub accelerations: &'a [[f64; 3]],
+    pub kinetic: f64,
+    pub stored: f64,
+}
+
+impl HistoryWriter {
+    pub(crate) fn create(dir: &Path, structure: &Structure, accel_names: &[String]) -> Result<Self, DriverError> {
+        use std::io::Write;
+        let path = dir.join("histories.csv");
+        let io = |e: std::io::Error| DriverError::Io {
+            path: dir.join("histories.csv"),
+            message: e.to_string(),
+        };
+        let mut out = std::io::BufWriter::new(std::fs::File::create(&path).map_err(io)?);
+        let groups = structure.groups();
+        let find = |g: &str| groups.iter().position(|x| x == g).unwrap_or(0);
+        let member_group = structure.members().iter().map(|m| find(&m.group)).collect();
+        let cable_group = structure.cables().iter().map(|c| find(&c.group)).collect();
+        let mut header = String::from("t_s");
+        for g in &groups {
+            header.push_str(&format!(",T_{g}_K"));
+        }
+        for j in structure.friction_joints() {
+            header.push_str(&format!(",slip_{}_m,force_{}_N", j.name, j.name));
+        }
+        for n in accel_names {
+            for c in ["x", "y", "z"] {
+                header.push_str(&format!(",acc_{n}_{c}_m_s2"));
+            }
+        }
+        header.push_str(",kinetic_J,stored_J");
+        writeln!(out, "{header}").map_err(io)?;
+        Ok(Self {
+            path,
+            out,
+            member_group,
+            cable_group,
+            sums: vec![(0.0, 0); groups.len()],
+            row: String::new(),
+        })
+    }
+
+    pub(crate) fn write(&mut self, r: &HistoryRow<'_>) -> Result<(), DriverError> {
+        use std::fmt::Write as _;
+        use std::io::Write;
+        self.sums.iter_mut().for_each(|s| *s = (0.0, 0));
+        for (t, &g) in r
+            .member_temps
+            .iter()
+            .zip(&self.member_group)
+            .chain(r.cable_temps.iter().zip(&self.cable_group))
+        {
+            self.sums[g].0 += t;
+            self.sums[g].1 += 1;
+        }
+        self.row.clear();
+        let _ = write!(self.row, "{}", r.t);
+        for (s, n) in &self.sums {
+            let _ = write!(self.row, ",{}", if *n > 0 { s / *n as f64 } else { f64::NAN });
+        }
+        for (slip, force) in r.joints {
+            let _ = write!(self.row, ",{slip},{force}");
+        }
+        for a in r.accelerations {
+            let _ = write!(self.row, ",{},{},{}", a[0], a[1], a[2]);
+        }
+        let _ = write!(self.row, ",{},{}", r.kinetic, r.stored);
+        writeln!(self.out, "{}", self.row).map_err(|e| DriverError::Io {
+            path: self.path.clone(),
+            message: e.to_string(),
+        })
+    }
+
+    pub(crate) fn flush(&mut self) -> Result<(), DriverError> {
+        use std::io::Write;
+        self.out.flush().map_err(|e| DriverError::Io {
+            path: self.path.clone(),
+            message: e.to_string(),
+        })
+    }
+}

@@ -221,6 +221,49 @@ impl CreakPipeline {
         Ok(())
     }
 
+    /// Re-initialise the creak state after the caller has moved the bodies to a
+    /// quasi-static equilibrium (all joints stuck, bodies moving slowly) at time `time` with
+    /// temperature changes `delta_t`: members take the rest elongations of `delta_t`
+    /// without the step-wise work estimate, and the ledger books the exact quasi-static
+    /// thermal work (the change of stored energy: the move is lossless); `dropped_kinetic`
+    /// (the kinetic energy the caller removed by zeroing velocities) is booked as damping.
+    pub(crate) fn place(
+        &mut self,
+        time: f64,
+        delta_t: &[f64],
+        bodies: &RigidBodySet,
+        impulse_joints: &mut ImpulseJointSet,
+        multibody_joints: &mut MultibodyJointSet,
+        dropped_kinetic: f64,
+    ) -> Result<(), SceneError> {
+        self.check_temperatures(delta_t)?;
+        for m in self.members.as_mut_slice() {
+            let (e, _) = m.elongation(bodies).ok_or(SceneError::StaleHandle {
+                what: "thermal member rigid body",
+            })?;
+            let rest = m.rest_elongation(delta_t[m.channel]);
+            m.update_rest(rest, e);
+            m.apply(impulse_joints, multibody_joints)?;
+        }
+        for j in self.joints.as_mut_slice() {
+            j.apply(impulse_joints)?;
+        }
+        let stored = self.stored_energy(bodies);
+        let kinetic = Self::kinetic_energy(bodies);
+        if self.started {
+            self.energy.thermal_work += stored + kinetic - self.energy.stored;
+            self.energy.damping += dropped_kinetic;
+        } else {
+            self.started = true;
+            self.energy.initial = stored + kinetic;
+        }
+        self.energy.stored = stored;
+        self.energy.kinetic = kinetic;
+        self.last_stored = stored;
+        self.time = time;
+        Ok(())
+    }
+
     /// Phase 2, after `PhysicsPipeline::step`: friction laws, events, energy.
     pub fn after_step(
         &mut self,

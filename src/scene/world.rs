@@ -10,7 +10,7 @@ use super::assembly::assemble;
 use super::energy::EnergyLedger;
 use super::events::SlipEvent;
 use super::joint_set::CreakJointSet;
-use super::model::{NodeId, SceneModel};
+use super::model::{AssemblyMode, NodeId, SceneModel};
 use super::pipeline::CreakPipeline;
 use super::SceneError;
 
@@ -142,6 +142,70 @@ impl CreakWorld {
             self.step_with(&mut source)?;
         }
         Ok(())
+    }
+
+    /// Place the scene in a quasi-static state at `time` (s): every free node at its
+    /// reference position plus `displacements[node]` (m) moving at `velocities[node]`
+    /// (m/s: the slow quasi-static motion; zeros for rest), members at the rest
+    /// elongations of `delta_t` (K per channel), friction joints stuck at their current
+    /// anchors. Used by the multi-rate driver between dynamic windows; the energy ledger
+    /// books the quasi-static thermal work exactly. Only for [`AssemblyMode::ImpulseOnly`]
+    /// scenes (multibody links are positioned by their tree, not by their bodies).
+    pub fn place_quasi_static(
+        &mut self,
+        time: f64,
+        delta_t: &[f64],
+        displacements: &[[f64; 3]],
+        velocities: &[[f64; 3]],
+    ) -> Result<(), SceneError> {
+        if self.model.solver().assembly != AssemblyMode::ImpulseOnly {
+            return Err(SceneError::BadTopology {
+                element: "scene".into(),
+                message: "quasi-static placement needs the impulse-only assembly".into(),
+            });
+        }
+        if displacements.len() != self.model.nodes().len()
+            || velocities.len() != self.model.nodes().len()
+        {
+            return Err(SceneError::OutOfRange {
+                parameter: "displacements / velocities (one per node)".into(),
+                value: displacements.len() as f64,
+                range: "the number of nodes",
+            });
+        }
+        if self.joints().iter().any(|(_, j)| j.state().is_slipping()) {
+            return Err(SceneError::BadTopology {
+                element: "scene".into(),
+                message: "quasi-static placement while a friction joint is slipping".into(),
+            });
+        }
+        let dropped = CreakPipeline::kinetic_energy(&self.bodies);
+        for (i, node) in self.model.nodes().iter().enumerate() {
+            if let Some(h) = self.node_bodies[i] {
+                let u = displacements[i];
+                let v = velocities[i];
+                if !u.iter().chain(&v).all(|x| x.is_finite()) {
+                    return Err(SceneError::Diverged { step: self.steps() });
+                }
+                let b = self.bodies.get_mut(h).ok_or(SceneError::StaleHandle {
+                    what: "node rigid body",
+                })?;
+                let p = node.position;
+                b.set_translation(
+                    Vector::new(p[0] + u[0], p[1] + u[1], p[2] + u[2]),
+                    true,
+                );
+                b.set_linvel(Vector::new(v[0], v[1], v[2]), true);
+            }
+        }
+        self.creak.place(
+            time,
+            delta_t,
+            &self.bodies,
+            &mut self.impulse_joints,
+            &mut self.multibody_joints,
+            dropped,
+        )
     }
 
     /// Simulated time (s).

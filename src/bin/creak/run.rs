@@ -3,10 +3,10 @@
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
-use clap::Args;
+use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 
-use thermal_creak::driver::{run_fixed, DriverError, FixedRunOptions};
+use thermal_creak::driver::{run_fixed, run_multirate, DriverError, FixedRunOptions, MultirateOptions};
 use thermal_creak::scenario::{LoadFile, TemperatureField};
 use thermal_creak::scene::{scene_from_structure, SolverSettings};
 
@@ -42,9 +42,25 @@ pub struct RunArgs {
     /// Output directory (events.json, histories.csv, summary.json).
     #[arg(long)]
     out: PathBuf,
+    /// Integrator: multirate (quasi-static between slips, dynamic windows around them) or
+    /// fixed (every step at dt: the brute-force reference).
+    #[arg(long, value_enum, default_value_t = Integrator::Multirate)]
+    integrator: Integrator,
+    /// Multirate: quasi-static scan step (s; default: 1/2000 of the run, at most 0.5 s).
+    #[arg(long)]
+    scan_dt: Option<f64>,
+    /// Multirate: longest dynamic window (s).
+    #[arg(long, default_value_t = 0.5)]
+    max_window: f64,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum Integrator {
+    Multirate,
+    Fixed,
 }
 
 /// Run `creak run`.
@@ -99,7 +115,17 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
             b.set_message(format!("t = {t:.4} / {end} s, {events} events"));
         }
     };
-    let result = run_fixed(&structure, &scene, &field, &opts, &args.out, &mut progress);
+    let result = match args.integrator {
+        Integrator::Fixed => run_fixed(&structure, &scene, &field, &opts, &args.out, &mut progress),
+        Integrator::Multirate => {
+            let mr = MultirateOptions {
+                scan_dt: args.scan_dt.unwrap_or((t_end / 2000.0).min(0.5)),
+                max_window: args.max_window,
+                ..MultirateOptions::default()
+            };
+            run_multirate(&structure, &scene, &field, &opts, &mr, &args.out, &mut progress)
+        }
+    };
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
@@ -119,9 +145,9 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
             }
             Ok(())
         }
-        Err(e @ DriverError::OutOfRange { .. }) | Err(e @ DriverError::UnknownNode { .. }) => {
-            Err(usage(e))
-        }
+        Err(e @ DriverError::OutOfRange { .. })
+        | Err(e @ DriverError::UnknownNode { .. })
+        | Err(e @ DriverError::Input { .. }) => Err(usage(e)),
         Err(e) => Err(e.into()),
     }
 }

@@ -1,0 +1,285 @@
+//! The quasi-static model of a scene: linear statics of the scene's own springs with the
+//! friction joints stuck at given slips, precomputed so that the interface forces are an
+//! affine function of the channel temperatures.
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::scene::{Lateral, MemberKind, SceneModel, Support};
+
+use super::DriverError;
+
+/// Penalty stiffness of a rigid anchor and of locked lateral directions, relative to the
+/// stiffest member (the rapier anchor is a hard constraint): the interface-force error is
+/// about the structure's stiffness over this, ~1e-4 relative, while the regularisation
+/// below stays far above the penalty's round-off.
+const PENALTY: f64 = 1e4;
+
+/// Grounded stiffness on every DOF, relative to the stiffest member.
+const REGULARISATION: f64 = 1e-8;
+
+#[derive(Clone, Debug)]
+struct JointRow {
+    pin: Option<usize>,
+    slider: Option<usize>,
+    axis: [f64; 3],
+    stiffness: f64,
+    initial_slip: f64,
+    lateral: bool,
+}
+
+/// The quasi-static model (see the module documentation).
+#[derive(Clone, Debug)]
+pub struct QuasiStatic {
+    dof_of: Vec<Option<usize>>,
+    ndof: usize,
+    /// Inverse stiffness.
+    kinv: DMatrix<f64>,
+    /// Load per unit temperature change of each channel (ndof x channels).
+    thermal: DMatrix<f64>,
+    /// Load of the cable pretensions.
+    pretension: DVector<f64>,
+    joints: Vec<JointRow>,
+    /// Penalty stiffness of rigid anchors (N/m).
+    penalty: f64,
+    /// Cable members: (member index, a dof, b dof, axis, k, alpha L, channel, P0).
+    cables: Vec<(usize, Option<usize>, Option<usize>, [f64; 3], f64, f64, usize, f64)>,
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn perpendiculars(s: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let t = if s[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
+    let c = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let n = |v: [f64; 3]| {
+        let l = dot(v, v).sqrt();
+        [v[0] / l, v[1] / l, v[2] / l]
+    };
+    let t1 = n(c(s, t));
+    let t2 = n(c(s, t1));
+    (t1, t2)
+}
+
+impl QuasiStatic {
+    /// Assemble and factor the quasi-static model of `model`.
+    pub fn new(model: &SceneModel) -> Result<Self, DriverError> {
+        let mut dof_of = vec![None; model.nodes().len()];
+        let mut ndof = 0;
+        for (i, n) in model.nodes().iter().enumerate() {
+            if n.support == Support::Free {
+                dof_of[i] = Some(ndof);
+                ndof += 3;
+            }
+        }
+        let kmax = model
+            .members()
+            .iter()
+            .map(|m| m.stiffness)
+            .fold(0.0, f64::max)
+            .max(1e-300);
+        let mut k = DMatrix::zeros(ndof, ndof);
+        let mut add = |a: Option<usize>, b: Option<usize>, u: [f64; 3], kk: f64| {
+            for p in 0..3 {
+                for q in 0..3 {
+                    let v = kk * u[p] * u[q];
+                    if let Some(a) = a {
+                        k[(a + p, a + q)] += v;
+                    }
+                    if let Some(b) = b {
+                        k[(b + p, b + q)] += v;
+                    }
+                    if let (Some(a), Some(b)) = (a, b) {
+                        k[(a + p, b + q)] -= v;
+                        k[(b + p, a + q)] -= v;
+                    }
+                }
+            }
+        };
+        let channels = model.channels();
+        let mut thermal = DMatrix::zeros(ndof, channels);
+        let mut pretension = DVector::zeros(ndof);
+        let mut cables = Vec::new();
+        for (i, m) in model.members().iter().enumerate() {
+            let Some((_, u)) = model.member_geometry(i) else { continue };
+            let (a, b) = (dof_of[m.a.0], dof_of[m.b.0]);
+            add(a, b, u, m.stiffness);
+            let n_per_k = m.stiffness * m.thermal_elongation;
+            let p0 = match m.kind {
+                MemberKind::Strut => 0.0,
+                MemberKind::Cable { pretension } => pretension,
+            };
+            for p in 0..3 {
+                if let Some(a) = a {
+                    thermal[(a + p, m.channel)] -= n_per_k * u[p];
+                    pretension[a + p] += p0 * u[p];
+                }
+                if let Some(b) = b {
+                    thermal[(b + p, m.channel)] += n_per_k * u[p];
+                    pretension[b + p] -= p0 * u[p];
+                }
+            }
+            if let MemberKind::Cable { pretension } = m.kind {
+                cables.push((i, a, b, u, m.stiffness, m.thermal_elongation, m.channel, pretension));
+            }
+        }
+        for s in model.suspensions() {
+            for d in 0..3 {
+                let mut u = [0.0; 3];
+                u[d] = 1.0;
+                add(dof_of[s.node.0], None, u, s.stiffness);
+            }
+        }
+        let mut joints = Vec::new();
+        for j in model.joints() {
+            let s = j.axis;
+            let kj = j.tangential_stiffness.unwrap_or(PENALTY * kmax);
+            // Spring from slider (a) to pin (b) along s: energy k/2 ((u_p - u_s).s - d)^2.
+            add(dof_of[j.slider.0], dof_of[j.pin.0], s, kj);
+            if j.lateral == Lateral::Locked {
+                let (t1, t2) = perpendiculars(s);
+                add(dof_of[j.slider.0], dof_of[j.pin.0], t1, PENALTY * kmax);
+                add(dof_of[j.slider.0], dof_of[j.pin.0], t2, PENALTY * kmax);
+            }
+            joints.push(JointRow {
+                pin: dof_of[j.pin.0],
+                slider: dof_of[j.slider.0],
+                axis: s,
+                stiffness: kj,
+                initial_slip: j.initial_slip,
+                lateral: j.lateral == Lateral::Locked,
+            });
+        }
+        // Regularise directions that no member holds (e.g. the lateral DOFs of a
+        // one-dimensional element whose partial supports the scene does not carry): they
+        // carry no load, so a tiny grounded stiffness leaves them at zero.
+        for i in 0..ndof {
+            k[(i, i)] += REGULARISATION * kmax;
+        }
+        let kinv = if ndof == 0 {
+            DMatrix::zeros(0, 0)
+        } else {
+            k.cholesky()
+                .ok_or_else(|| DriverError::Input {
+                    message: "the quasi-static stiffness is singular (a mechanism: a node held by no member, support or suspension in some direction); use --integrator fixed".into(),
+                })?
+                .inverse()
+        };
+        Ok(Self {
+            dof_of,
+            ndof,
+            kinv,
+            thermal,
+            pretension,
+            joints,
+            penalty: PENALTY * kmax,
+            cables,
+        })
+    }
+
+    /// Displacements (one vector per DOF) for channel temperature changes `delta_t` and
+    /// joint slips `slips` (the stuck anchors' `dx`).
+    pub fn solve(&self, delta_t: &[f64], slips: &[f64]) -> DVector<f64> {
+        let mut f = &self.thermal * DVector::from_column_slice(delta_t) + &self.pretension;
+        for (j, &slip) in self.joints.iter().zip(slips) {
+            let d = slip - j.initial_slip;
+            for p in 0..3 {
+                if let Some(b) = j.pin {
+                    f[b + p] += j.stiffness * d * j.axis[p];
+                }
+                if let Some(a) = j.slider {
+                    f[a + p] -= j.stiffness * d * j.axis[p];
+                }
+            }
+        }
+        &self.kinv * f
+    }
+
+    /// [`QuasiStatic::solve`] with every rigid joint projected onto its anchor: the
+    /// state to place a rapier scene in.
+    pub fn placement(&self, delta_t: &[f64], slips: &[f64]) -> DVector<f64> {
+        let mut u = self.solve(delta_t, slips);
+        self.project(&mut u, slips);
+        u
+    }
+
+    /// Move each joint's slider so that the joint's relative displacement is exactly its
+    /// anchor (slip axis) and zero across it (locked lateral directions): the penalty
+    /// springs leave residuals of `F / k_penalty` that a rigid rapier anchor would correct
+    /// in one substep with a large impulse.
+    fn project(&self, u: &mut DVector<f64>, slips: &[f64]) {
+        for (j, &slip) in self.joints.iter().zip(slips) {
+            if j.stiffness < self.penalty {
+                continue; // a physical tangential spring: its deflection is real
+            }
+            let Some(sd) = j.slider else { continue };
+            let p = j.pin.map_or([0.0; 3], |d| [u[d], u[d + 1], u[d + 2]]);
+            // Slider displacement that makes (u_p - u_s) = d s exactly.
+            let d = slip - j.initial_slip;
+            let lateral_locked = j.lateral;
+            let s_now = [u[sd], u[sd + 1], u[sd + 2]];
+            let rel = [p[0] - s_now[0], p[1] - s_now[1], p[2] - s_now[2]];
+            let along = dot(rel, j.axis);
+            let target = if lateral_locked {
+                [p[0] - d * j.axis[0], p[1] - d * j.axis[1], p[2] - d * j.axis[2]]
+            } else {
+                let c = along - d;
+                [
+                    s_now[0] + c * j.axis[0],
+                    s_now[1] + c * j.axis[1],
+                    s_now[2] + c * j.axis[2],
+                ]
+            };
+            for q in 0..3 {
+                u[sd + q] = target[q];
+            }
+        }
+    }
+
+    fn rel(&self, j: &JointRow, u: &DVector<f64>) -> f64 {
+        let get = |d: Option<usize>| d.map_or([0.0; 3], |d| [u[d], u[d + 1], u[d + 2]]);
+        let (p, s) = (get(j.pin), get(j.slider));
+        dot([p[0] - s[0], p[1] - s[1], p[2] - s[2]], j.axis)
+    }
+
+    /// Interface (holding) forces of the joints (N, the friction sign convention) in the
+    /// state `u` with slips `slips`.
+    pub fn joint_forces(&self, u: &DVector<f64>, slips: &[f64], out: &mut Vec<f64>) {
+        out.clear();
+        for (j, &slip) in self.joints.iter().zip(slips) {
+            out.push(j.stiffness * (self.rel(j, u) - (slip - j.initial_slip)));
+        }
+    }
+
+    /// The smallest cable tension (N) in state `u`, with the cable's member index.
+    pub fn min_cable_tension(&self, u: &DVector<f64>, delta_t: &[f64]) -> Option<(usize, f64)> {
+        let get = |d: Option<usize>| d.map_or([0.0; 3], |d| [u[d], u[d + 1], u[d + 2]]);
+        self.cables
+            .iter()
+            .map(|&(i, a, b, axis, k, al, ch, p0)| {
+                let (ua, ub) = (get(a), get(b));
+                let e = dot([ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]], axis);
+                (i, k * (e - al * delta_t[ch]) + p0)
+            })
+            .min_by(|x, y| x.1.total_cmp(&y.1))
+    }
+
+    /// Per-node displacement vectors (fixed nodes zero).
+    pub fn node_displacements(&self, u: &DVector<f64>) -> Vec<[f64; 3]> {
+        self.dof_of
+            .iter()
+            .map(|d| d.map_or([0.0; 3], |d| [u[d], u[d + 1], u[d + 2]]))
+            .collect()
+    }
+
+    /// Number of DOFs.
+    pub fn dofs(&self) -> usize {
+        self.ndof
+    }
+}
