@@ -28,7 +28,8 @@ pub struct LoweredScene {
     pub member_channels: Vec<usize>,
     /// Temperature channel of each cable (structure order).
     pub cable_channels: Vec<usize>,
-    /// Scene member index of each cable (structure order).
+    /// Scene member index of each cable (structure order; `usize::MAX` for a cable
+    /// between two fixed nodes, which the scene omits like such members).
     pub cable_members: Vec<usize>,
     /// Names of nodes with some but not all DOFs fixed (free in the scene).
     pub partial_supports: Vec<String>,
@@ -104,15 +105,24 @@ pub fn scene_from_structure(
     let members = structure.members().len();
     let mut member_channels = Vec::with_capacity(members);
     for (i, m) in structure.members().iter().enumerate() {
+        member_channels.push(i);
+        if fixed[m.a.index()] && fixed[m.b.index()] {
+            // Between two fixed nodes: it loads only the supports, not the scene.
+            continue;
+        }
         b.add_member(
             Member::strut(id(m.a), id(m.b), m.axial_stiffness())
                 .thermal(m.section.cte * m.length, i),
         );
-        member_channels.push(i);
     }
     let mut cable_channels = Vec::new();
     let mut cable_members = Vec::new();
     for (j, c) in structure.cables().iter().enumerate() {
+        cable_channels.push(members + j);
+        if fixed[c.a.index()] && fixed[c.b.index()] {
+            cable_members.push(usize::MAX);
+            continue;
+        }
         let k = c.axial_stiffness();
         let p0 = match c.pretension {
             Pretension::Force(p) => p,
@@ -121,7 +131,6 @@ pub fn scene_from_structure(
         cable_members.push(b.add_member(
             Member::cable(id(c.a), id(c.b), k, p0.max(0.0)).thermal(c.section.cte * c.length, members + j),
         ));
-        cable_channels.push(members + j);
     }
     for j in structure.friction_joints() {
         let law = Coulomb::new(j.static_force, j.kinetic_force).map_err(|e| {
