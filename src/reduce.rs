@@ -51,7 +51,8 @@ impl Default for ReduceOptions {
     }
 }
 
-/// A pin-side (attached-structure) mode.
+/// A pin-side (attached-structure) mode. Degenerate modes share their subspace's
+/// participation and MAC equally.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AttachedMode {
     /// Frequency, Hz.
@@ -229,6 +230,7 @@ pub fn reduce(
         no_pretension: true,
         removed_members: path.clone(),
         slip_offsets: Some(vec![0.0; s.friction_joints().len()]),
+        taut_cables: Some(mask.cables.clone()),
     };
     let th = fe::statics(s, &load, &pin_side)?;
     let mut x1t = 0.0;
@@ -283,28 +285,43 @@ pub fn reduce(
     let fmax = pairs.iter().map(|p| p.0.max(0.0)).fold(0.0, f64::max);
     let mut attached = Vec::new();
     let mut best: Option<(f64, f64, f64)> = None; // (mac, interface mass, hz)
-    for (lambda, q) in &pairs {
+                                                  // Degenerate modes (symmetric trusses) are taken together: the slip shape is projected
+                                                  // on their subspace, so the choice does not depend on the eigensolver's basis.
+    let mut i = 0;
+    while i < pairs.len() {
+        let mut jn = i + 1;
+        while jn < pairs.len()
+            && (pairs[jn].0 - pairs[i].0).abs() <= 1e-6 * pairs[i].0.abs().max(1e-300)
+        {
+            jn += 1;
+        }
+        let (lambda, _) = &pairs[i];
         let hz = lambda.max(0.0).sqrt() / (2.0 * std::f64::consts::PI);
         if free && *lambda < 1e-8 * fmax {
-            continue; // rigid-body mode
+            i = jn;
+            continue; // rigid-body modes
         }
-        let lq: f64 = l_m.iter().zip(q).map(|(a, b)| a * b).sum();
-        let proj: f64 = q.iter().zip(&m_phi_s).map(|(a, b)| a * b).sum();
-        let mac = proj * proj / s_norm; // q is mass-normalised
-        let im = if lq != 0.0 {
-            1.0 / (lq * lq)
-        } else {
-            f64::INFINITY
-        };
-        attached.push(AttachedMode {
-            frequency_hz: hz,
-            participation: lq * lq,
-            interface_mass: im,
-            mac,
-        });
+        let mut lq2 = 0.0;
+        let mut mac = 0.0;
+        for (_, q) in &pairs[i..jn] {
+            let lq: f64 = l_m.iter().zip(q).map(|(a, b)| a * b).sum();
+            let proj: f64 = q.iter().zip(&m_phi_s).map(|(a, b)| a * b).sum();
+            lq2 += lq * lq;
+            mac += proj * proj / s_norm; // q is mass-normalised
+        }
+        let im = if lq2 > 0.0 { 1.0 / lq2 } else { f64::INFINITY };
+        for _ in i..jn {
+            attached.push(AttachedMode {
+                frequency_hz: hz,
+                participation: lq2 / (jn - i) as f64,
+                interface_mass: im * (jn - i) as f64,
+                mac: mac / (jn - i) as f64,
+            });
+        }
         if best.is_none_or(|b| mac > b.0) {
             best = Some((mac, im, hz));
         }
+        i = jn;
     }
     attached.truncate(opts.attached_modes);
     let (pin_mode_mac, m1, pin_mode_hz) =
@@ -332,6 +349,7 @@ pub fn reduce(
         &StaticsOptions {
             no_pretension: true,
             slip_offsets: Some(vec![0.0; s.friction_joints().len()]),
+            taut_cables: Some(mask.cables.clone()),
             ..Default::default()
         },
     )?;

@@ -7,7 +7,7 @@
   Bay 0.26 m (the longeron length) and frame 0.29 m (the batten length): 2.34 m x 0.29 m.
   The pulleys at the diagonal crossings are not modelled: each diagonal is its own cable.
   T_ref = 20 degC assumed (ground integration).
-  Cable pretension 1357.380782632853 N (installation force, ends held) scaled so that the largest longeron compression is 1780 N at T_ref.
+  Cable pretension 1352.99114726592 N (installation force, ends held) scaled so that the largest longeron compression is 1780 N at T_ref.
 -->
 <robot name="ipex" xmlns:creak="https://thermal-creak.dev/urdf/1">
   <creak:structure t_ref="293.15" boundary="supported"/>
@@ -215,7 +215,7 @@
   <link name="f1_c0_bay1_longeron_ball">
     <visual><geometry><sphere radius="0.00928"/></geometry></visual>
   </link>
-  <!-- Battens: E 2.34e11, CTE -8.55e-7, rho 1605, d 0.0116 m (spec), solid rod assumed. No frame diagonals: the fixed base frame keeps the frames square. -->
+  <!-- Battens: E 2.34e11, CTE -8.55e-7, rho 1605, d 0.0116 m (spec), solid rod assumed. A pin-jointed square frame is a mechanism: the tip frame (and the fixed base frame) carry one frame diagonal each, standing in for the rigid batten-frame corners. -->
   <link name="batten_f0_s0">
     <visual><origin xyz="0 0.145 0" rpy="0 1.5707963267948966 1.5707963267948966"/><geometry><cylinder radius="0.0058" length="0.29"/></geometry></visual>
     <collision><origin xyz="0 0.145 0" rpy="0 1.5707963267948966 1.5707963267948966"/><geometry><cylinder radius="0.0058" length="0.29"/></geometry></collision>
@@ -238,6 +238,12 @@
     <visual><origin xyz="0 0 0.145" rpy="0 0 0"/><geometry><cylinder radius="0.0058" length="0.29"/></geometry></visual>
     <collision><origin xyz="0 0 0.145" rpy="0 0 0"/><geometry><cylinder radius="0.0058" length="0.29"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="234000000000" diameter="0.0116" cte="-0.000000855" density="1605" length="0.29"/>
+    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+  </link>
+  <link name="frame_diagonal_f0">
+    <visual><origin xyz="0 0.145 0.145" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.0058" length="0.41012193308819755"/></geometry></visual>
+    <collision><origin xyz="0 0.145 0.145" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.0058" length="0.41012193308819755"/></geometry></collision>
+    <creak:member group="batten" youngs_modulus="234000000000" diameter="0.0116" cte="-0.000000855" density="1605" length="0.41012193308819755"/>
     <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="batten_f1_s0">
@@ -456,6 +462,12 @@
     <creak:member group="batten" youngs_modulus="234000000000" diameter="0.0116" cte="-0.000000855" density="1605" length="0.29"/>
     <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
+  <link name="frame_diagonal_f9">
+    <visual><origin xyz="0 0.145 0.145" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.0058" length="0.41012193308819755"/></geometry></visual>
+    <collision><origin xyz="0 0.145 0.145" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.0058" length="0.41012193308819755"/></geometry></collision>
+    <creak:member group="batten" youngs_modulus="234000000000" diameter="0.0116" cte="-0.000000855" density="1605" length="0.41012193308819755"/>
+    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+  </link>
   <!-- Longerons: E 2.34e11, CTE -4.3e-7, rho 1605, d 0.0116 m (spec); a solid rod is assumed for the area and second moment. -->
   <link name="longeron_b0_c0">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
@@ -485,49 +497,49 @@
   <link name="diagonal_b0_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b0_s0_m">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b0_s1_p">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b0_s1_m">
-    <visual><origin xyz="-0.13 0 0.145" rpy="0 0.7309067071567171 3.141592653589793"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
-    <collision><origin xyz="-0.13 0 0.145" rpy="0 0.7309067071567171 3.141592653589793"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
+    <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b0_s2_p">
-    <visual><origin xyz="-0.13 0.145 0" rpy="0 1.5707963267948966 2.301703033951614"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
-    <collision><origin xyz="-0.13 0.145 0" rpy="0 1.5707963267948966 2.301703033951614"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
+    <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b0_s2_m">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b0_s3_p">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b0_s3_m">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="longeron_b1_c0">
@@ -557,49 +569,49 @@
   <link name="diagonal_b1_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b1_s0_m">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b1_s1_p">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b1_s1_m">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b1_s2_p">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b1_s2_m">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b1_s3_p">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b1_s3_m">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="longeron_b2_c0">
@@ -629,49 +641,49 @@
   <link name="diagonal_b2_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b2_s0_m">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b2_s1_p">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b2_s1_m">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b2_s2_p">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b2_s2_m">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b2_s3_p">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b2_s3_m">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="longeron_b3_c0">
@@ -701,49 +713,49 @@
   <link name="diagonal_b3_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b3_s0_m">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b3_s1_p">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b3_s1_m">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b3_s2_p">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b3_s2_m">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b3_s3_p">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b3_s3_m">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="longeron_b4_c0">
@@ -773,49 +785,49 @@
   <link name="diagonal_b4_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b4_s0_m">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b4_s1_p">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b4_s1_m">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b4_s2_p">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b4_s2_m">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b4_s3_p">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b4_s3_m">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="longeron_b5_c0">
@@ -845,49 +857,49 @@
   <link name="diagonal_b5_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b5_s0_m">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b5_s1_p">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b5_s1_m">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b5_s2_p">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b5_s2_m">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b5_s3_p">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b5_s3_m">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="longeron_b6_c0">
@@ -917,49 +929,49 @@
   <link name="diagonal_b6_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b6_s0_m">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b6_s1_p">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b6_s1_m">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b6_s2_p">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b6_s2_m">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b6_s3_p">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b6_s3_m">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="longeron_b7_c0">
@@ -989,49 +1001,49 @@
   <link name="diagonal_b7_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b7_s0_m">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b7_s1_p">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b7_s1_m">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b7_s2_p">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b7_s2_m">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b7_s3_p">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.410685946433076 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b7_s3_m">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567171 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830089" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="longeron_b8_c0">
@@ -1061,62 +1073,63 @@
   <link name="diagonal_b8_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381799"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381799"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b8_s0_m">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381799"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381799"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b8_s1_p">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567168 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567168 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b8_s1_m">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.4106859464330763 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.4106859464330763 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b8_s2_p">
     <visual><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381799"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></visual>
     <collision><origin xyz="0.13 -0.145 0" rpy="0 1.5707963267948966 -0.8398896196381799"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b8_s2_m">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381799"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></visual>
     <collision><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381799"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b8_s3_p">
     <visual><origin xyz="0.13 0 -0.145" rpy="0 2.4106859464330763 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></visual>
     <collision><origin xyz="0.13 0 -0.145" rpy="0 2.4106859464330763 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <link name="diagonal_b8_s3_m">
     <visual><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567168 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></visual>
     <collision><origin xyz="0.13 0 0.145" rpy="0 0.7309067071567168 0"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></collision>
-    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1357.380782632853"/>
+    <creak:cable group="diagonal" youngs_modulus="56200000000" diameter="0.003175" cte="0.0000153" density="7900" length="0.3894868418830088" pretension="1352.99114726592"/>
     <creak:thermal specific_heat="502" absorptivity="0.4" emissivity="0.12" diameter="0.003175"/>
   </link>
   <joint name="f0_c0__batten_f0_s0" type="fixed"><parent link="f0_c0"/><child link="batten_f0_s0"/></joint>
   <joint name="batten_f0_s0__f0_c1" type="fixed"><origin xyz="0 0.29 0"/><parent link="batten_f0_s0"/><child link="f0_c1"/></joint>
   <joint name="f0_c0__batten_f0_s3" type="fixed"><parent link="f0_c0"/><child link="batten_f0_s3"/></joint>
   <joint name="batten_f0_s3__f0_c3" type="fixed"><origin xyz="0 0 0.29"/><parent link="batten_f0_s3"/><child link="f0_c3"/></joint>
+  <joint name="f0_c0__frame_diagonal_f0" type="fixed"><parent link="f0_c0"/><child link="frame_diagonal_f0"/></joint>
+  <joint name="frame_diagonal_f0__f0_c2" type="fixed"><origin xyz="0 0.29 0.29"/><parent link="frame_diagonal_f0"/><child link="f0_c2"/></joint>
   <joint name="f0_c0__longeron_b0_c0" type="fixed"><parent link="f0_c0"/><child link="longeron_b0_c0"/></joint>
   <joint name="f0_c0__diagonal_b0_s0_p" type="fixed"><parent link="f0_c0"/><child link="diagonal_b0_s0_p"/></joint>
   <joint name="diagonal_b0_s0_p__f1_c1" type="fixed"><origin xyz="0.26 0.29 0"/><parent link="diagonal_b0_s0_p"/><child link="f1_c1"/></joint>
   <joint name="f0_c0__diagonal_b0_s3_m" type="fixed"><parent link="f0_c0"/><child link="diagonal_b0_s3_m"/></joint>
   <joint name="diagonal_b0_s3_m__f1_c3" type="fixed"><origin xyz="0.26 0 0.29"/><parent link="diagonal_b0_s3_m"/><child link="f1_c3"/></joint>
   <joint name="f0_c1__batten_f0_s1" type="fixed"><parent link="f0_c1"/><child link="batten_f0_s1"/></joint>
-  <joint name="batten_f0_s1__f0_c2" type="fixed"><origin xyz="0 0 0.29"/><parent link="batten_f0_s1"/><child link="f0_c2"/></joint>
   <joint name="f0_c1__longeron_b0_c1" type="fixed"><parent link="f0_c1"/><child link="longeron_b0_c1"/></joint>
   <joint name="f0_c1__diagonal_b0_s0_m" type="fixed"><parent link="f0_c1"/><child link="diagonal_b0_s0_m"/></joint>
   <joint name="diagonal_b0_s0_m__f1_c0" type="fixed"><origin xyz="0.26 -0.29 0"/><parent link="diagonal_b0_s0_m"/><child link="f1_c0"/></joint>
@@ -1135,9 +1148,11 @@
   <joint name="f0_c3__longeron_b0_c3" type="fixed"><parent link="f0_c3"/><child link="longeron_b0_c3"/></joint>
   <joint name="f0_c3__diagonal_b0_s2_m" type="fixed"><parent link="f0_c3"/><child link="diagonal_b0_s2_m"/></joint>
   <joint name="f0_c3__diagonal_b0_s3_p" type="fixed"><parent link="f0_c3"/><child link="diagonal_b0_s3_p"/></joint>
+  <joint name="f0_c2__longeron_b0_c2" type="fixed"><parent link="f0_c2"/><child link="longeron_b0_c2"/></joint>
+  <joint name="f0_c2__diagonal_b0_s1_m" type="fixed"><parent link="f0_c2"/><child link="diagonal_b0_s1_m"/></joint>
+  <joint name="f0_c2__diagonal_b0_s2_p" type="fixed"><parent link="f0_c2"/><child link="diagonal_b0_s2_p"/></joint>
   <joint name="f1_c1__batten_f1_s0" type="fixed"><parent link="f1_c1"/><child link="batten_f1_s0"/></joint>
   <joint name="f1_c1__batten_f1_s1" type="fixed"><parent link="f1_c1"/><child link="batten_f1_s1"/></joint>
-  <joint name="f1_c1__diagonal_b0_s1_m" type="fixed"><parent link="f1_c1"/><child link="diagonal_b0_s1_m"/></joint>
   <joint name="f1_c1__longeron_b1_c1" type="fixed"><parent link="f1_c1"/><child link="longeron_b1_c1"/></joint>
   <joint name="longeron_b1_c1__f2_c1" type="fixed"><origin xyz="0.26 0 0"/><parent link="longeron_b1_c1"/><child link="f2_c1"/></joint>
   <joint name="f1_c1__diagonal_b1_s0_m" type="fixed"><parent link="f1_c1"/><child link="diagonal_b1_s0_m"/></joint>
@@ -1146,12 +1161,10 @@
   <joint name="diagonal_b1_s1_p__f2_c2" type="fixed"><origin xyz="0.26 0 0.29"/><parent link="diagonal_b1_s1_p"/><child link="f2_c2"/></joint>
   <joint name="f1_c3__batten_f1_s2" type="fixed"><parent link="f1_c3"/><child link="batten_f1_s2"/></joint>
   <joint name="f1_c3__batten_f1_s3" type="fixed"><parent link="f1_c3"/><child link="batten_f1_s3"/></joint>
-  <joint name="f1_c3__diagonal_b0_s2_p" type="fixed"><parent link="f1_c3"/><child link="diagonal_b0_s2_p"/></joint>
   <joint name="f1_c3__longeron_b1_c3" type="fixed"><parent link="f1_c3"/><child link="longeron_b1_c3"/></joint>
   <joint name="longeron_b1_c3__f2_c3" type="fixed"><origin xyz="0.26 0 0"/><parent link="longeron_b1_c3"/><child link="f2_c3"/></joint>
   <joint name="f1_c3__diagonal_b1_s2_m" type="fixed"><parent link="f1_c3"/><child link="diagonal_b1_s2_m"/></joint>
   <joint name="f1_c3__diagonal_b1_s3_p" type="fixed"><parent link="f1_c3"/><child link="diagonal_b1_s3_p"/></joint>
-  <joint name="f0_c2__longeron_b0_c2" type="fixed"><parent link="f0_c2"/><child link="longeron_b0_c2"/></joint>
   <joint name="f1_c0__longeron_b1_c0" type="fixed"><parent link="f1_c0"/><child link="longeron_b1_c0"/></joint>
   <joint name="f1_c0__diagonal_b1_s0_p" type="fixed"><parent link="f1_c0"/><child link="diagonal_b1_s0_p"/></joint>
   <joint name="f1_c0__diagonal_b1_s3_m" type="fixed"><parent link="f1_c0"/><child link="diagonal_b1_s3_m"/></joint>
@@ -1301,22 +1314,24 @@
   <joint name="f9_c1__batten_f9_s0" type="fixed"><parent link="f9_c1"/><child link="batten_f9_s0"/></joint>
   <joint name="f9_c1__batten_f9_s1" type="fixed"><parent link="f9_c1"/><child link="batten_f9_s1"/></joint>
   <joint name="f9_c0__batten_f9_s3" type="fixed"><parent link="f9_c0"/><child link="batten_f9_s3"/></joint>
+  <joint name="f9_c0__frame_diagonal_f9" type="fixed"><parent link="f9_c0"/><child link="frame_diagonal_f9"/></joint>
   <joint name="f9_c2__batten_f9_s2" type="fixed"><parent link="f9_c2"/><child link="batten_f9_s2"/></joint>
   <creak:closure id="longeron_b0_c0_at_f1_c0_bay1_longeron_ball" a="longeron_b0_c0" b="f1_c0_bay1_longeron_ball" at_a="0.26 0 0"/>
+  <creak:closure id="batten_f0_s1_at_f0_c2" a="batten_f0_s1" b="f0_c2" at_a="0 0 0.29"/>
   <creak:closure id="longeron_b0_c1_at_f1_c1" a="longeron_b0_c1" b="f1_c1" at_a="0.26 0 0"/>
   <creak:closure id="batten_f0_s2_at_f0_c2" a="batten_f0_s2" b="f0_c2" at_a="0 0.29 0"/>
   <creak:closure id="longeron_b0_c3_at_f1_c3" a="longeron_b0_c3" b="f1_c3" at_a="0.26 0 0"/>
   <creak:closure id="diagonal_b0_s2_m_at_f1_c2" a="diagonal_b0_s2_m" b="f1_c2" at_a="0.26 0.29 0"/>
   <creak:closure id="diagonal_b0_s3_p_at_f1_c0" a="diagonal_b0_s3_p" b="f1_c0" at_a="0.26 0 -0.29"/>
+  <creak:closure id="longeron_b0_c2_at_f1_c2" a="longeron_b0_c2" b="f1_c2" at_a="0.26 0 0"/>
+  <creak:closure id="diagonal_b0_s1_m_at_f1_c1" a="diagonal_b0_s1_m" b="f1_c1" at_a="0.26 0 -0.29"/>
+  <creak:closure id="diagonal_b0_s2_p_at_f1_c3" a="diagonal_b0_s2_p" b="f1_c3" at_a="0.26 -0.29 0"/>
   <creak:closure id="batten_f1_s0_at_f1_c0" a="batten_f1_s0" b="f1_c0" at_a="0 -0.29 0"/>
   <creak:closure id="batten_f1_s1_at_f1_c2" a="batten_f1_s1" b="f1_c2" at_a="0 0 0.29"/>
-  <creak:closure id="diagonal_b0_s1_m_at_f0_c2" a="diagonal_b0_s1_m" b="f0_c2" at_a="-0.26 0 0.29"/>
   <creak:closure id="batten_f1_s2_at_f1_c2" a="batten_f1_s2" b="f1_c2" at_a="0 0.29 0"/>
   <creak:closure id="batten_f1_s3_at_f1_c0" a="batten_f1_s3" b="f1_c0" at_a="0 0 -0.29"/>
-  <creak:closure id="diagonal_b0_s2_p_at_f0_c2" a="diagonal_b0_s2_p" b="f0_c2" at_a="-0.26 0.29 0"/>
   <creak:closure id="diagonal_b1_s2_m_at_f2_c2" a="diagonal_b1_s2_m" b="f2_c2" at_a="0.26 0.29 0"/>
   <creak:closure id="diagonal_b1_s3_p_at_f2_c0" a="diagonal_b1_s3_p" b="f2_c0" at_a="0.26 0 -0.29"/>
-  <creak:closure id="longeron_b0_c2_at_f1_c2" a="longeron_b0_c2" b="f1_c2" at_a="0.26 0 0"/>
   <creak:closure id="longeron_b1_c0_at_f2_c0" a="longeron_b1_c0" b="f2_c0" at_a="0.26 0 0"/>
   <creak:closure id="diagonal_b1_s0_p_at_f2_c1" a="diagonal_b1_s0_p" b="f2_c1" at_a="0.26 0.29 0"/>
   <creak:closure id="diagonal_b1_s3_m_at_f2_c3" a="diagonal_b1_s3_m" b="f2_c3" at_a="0.26 0 0.29"/>
@@ -1410,6 +1425,7 @@
   <creak:closure id="batten_f9_s0_at_f9_c0" a="batten_f9_s0" b="f9_c0" at_a="0 -0.29 0"/>
   <creak:closure id="batten_f9_s1_at_f9_c2" a="batten_f9_s1" b="f9_c2" at_a="0 0 0.29"/>
   <creak:closure id="batten_f9_s3_at_f9_c3" a="batten_f9_s3" b="f9_c3" at_a="0 0 0.29"/>
+  <creak:closure id="frame_diagonal_f9_at_f9_c2" a="frame_diagonal_f9" b="f9_c2" at_a="0 0.29 0.29"/>
   <creak:closure id="batten_f9_s2_at_f9_c3" a="batten_f9_s2" b="f9_c3" at_a="0 -0.29 0"/>
   <creak:support ref="f0_c0" fix="xyz"/>
   <creak:support ref="f0_c1" fix="xyz"/>

@@ -47,6 +47,16 @@ pub enum FeError {
         /// Iterations tried.
         iterations: usize,
     },
+    /// Slack cables leave the structure a mechanism at this load.
+    #[error("{slack} cable(s) went slack (e.g. `{example}`) and the structure became a mechanism: {cause}")]
+    SlackMechanism {
+        /// Number of slack cables.
+        slack: usize,
+        /// One of them.
+        example: String,
+        /// The free mode.
+        cause: StructureError,
+    },
     /// The eigen solver did not converge.
     #[error("eigen solver: {0}")]
     Eigen(String),

@@ -67,6 +67,9 @@ pub struct StaticsOptions {
     pub no_pretension: bool,
     /// Members removed from the structure (e.g. a slipping path), by index.
     pub removed_members: Vec<MemberId>,
+    /// A fixed set of taut cables (true = taut) instead of the tension-only iteration,
+    /// e.g. the reference state's set for a linear increment.
+    pub taut_cables: Option<Vec<bool>>,
 }
 
 /// Force in one member.
@@ -206,6 +209,19 @@ pub fn statics(
         }
         mask.members[m.0] = false;
     }
+    let fixed_set = match &opts.taut_cables {
+        Some(v) if v.len() != s.cables().len() => {
+            return Err(FeError::BadInput {
+                parameter: "taut_cables",
+                message: format!("expected {} flags, got {}", s.cables().len(), v.len()),
+            })
+        }
+        Some(v) => {
+            mask.cables = v.clone();
+            true
+        }
+        None => false,
+    };
     let zero_dt = ThermalLoad::zero(s);
     let offsets = model.offsets(&slips);
     let zero_off = vec![Vector3::zeros(); s.nodes().len()];
@@ -217,9 +233,22 @@ pub fn statics(
         let chol = match k.cholesky(SINGULAR_PIVOT) {
             Ok(c) => c,
             Err(e) => {
-                return Err(FeError::Structure(describe_mechanism(
-                    &model, &k, e.equation,
-                )))
+                let cause = describe_mechanism(&model, &k, e.equation);
+                let slack: Vec<&str> = mask
+                    .cables
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, t)| !**t)
+                    .map(|(i, _)| s.cables()[i].name.as_str())
+                    .collect();
+                if slack.is_empty() {
+                    return Err(FeError::Structure(cause));
+                }
+                return Err(FeError::SlackMechanism {
+                    slack: slack.len(),
+                    example: slack[0].to_string(),
+                    cause,
+                });
             }
         };
         let pre = solve(
@@ -234,6 +263,9 @@ pub fn statics(
         // Would-be tension of every cable (slack ones too).
         let mut changed = false;
         for c in 0..s.cables().len() {
+            if fixed_set {
+                break;
+            }
             let t = pre.cable_force[c] + th.cable_force[c];
             let taut = t > 0.0;
             if taut != mask.cables[c] {

@@ -163,7 +163,7 @@ fn ipex() -> Result<TrussLayout, GenerateError> {
     p.diagonal = steel;
     p.diagonals = Diagonals::Crossing;
     p.diagonal_cables = true;
-    p.frame_diagonals = FrameDiagonals::None;
+    p.frame_diagonals = FrameDiagonals::Ends;
     p.preload = PreloadTarget::LongeronCompression(1780.0);
     p.fitting_mass = block;
     p.fitting_thermal = ThermalProps {
@@ -199,7 +199,7 @@ fn ipex() -> Result<TrussLayout, GenerateError> {
         ],
     );
     note(&mut l, "longeron", "Longerons: E 2.34e11, CTE -4.3e-7, rho 1605, d 0.0116 m (spec); a solid rod is assumed for the area and second moment.");
-    note(&mut l, "batten", "Battens: E 2.34e11, CTE -8.55e-7, rho 1605, d 0.0116 m (spec), solid rod assumed. No frame diagonals: the fixed base frame keeps the frames square.");
+    note(&mut l, "batten", "Battens: E 2.34e11, CTE -8.55e-7, rho 1605, d 0.0116 m (spec), solid rod assumed. A pin-jointed square frame is a mechanism: the tip frame (and the fixed base frame) carry one frame diagonal each, standing in for the rigid batten-frame corners.");
     note(
         &mut l,
         "diagonal",
