@@ -97,3 +97,135 @@ fn slip_joint_springs_match_spec_b() {
     assert!((r.fs - fs).abs() < 1e-9);
     assert!((r.fe_force - r.element_force).abs() < 1e-9 * r.fe_force.abs());
 }
+
+#[test]
+fn generated_reference_files_are_up_to_date() {
+    for name in thermal_creak::generate::REFERENCE_NAMES {
+        let text = thermal_creak::generate::reference_layout(name)
+            .unwrap()
+            .to_urdf()
+            .unwrap();
+        let shipped = std::fs::read_to_string(path(&format!("{name}.urdf"))).unwrap();
+        assert!(
+            text == shipped,
+            "urdf/{name}.urdf differs from `creak generate reference {name}`"
+        );
+    }
+}
+
+#[test]
+fn mode_truss_counts_preload_and_suspension() {
+    let s = load("mode.urdf");
+    // 5 frames x 4 fittings + 1 slider node.
+    assert_eq!(s.nodes().len(), 21);
+    // 16 longerons + 20 battens + 5 frame diagonals; 4 bays x 4 faces x 2 cables.
+    assert_eq!(s.members().len(), 41);
+    assert_eq!(s.cables().len(), 32);
+    assert_eq!(s.groups(), vec!["batten", "diagonal", "longeron"]);
+    let r = thermal_creak::fe::statics(
+        &s,
+        &thermal_creak::fe::ThermalLoad::zero(&s),
+        &Default::default(),
+    )
+    .unwrap();
+    let mean: f64 = r.cables.iter().map(|c| c.tension).sum::<f64>() / r.cables.len() as f64;
+    assert!((mean - 111.0).abs() < 1e-6, "mean cable tension {mean}");
+    let m = thermal_creak::fe::modes(&s, &Default::default()).unwrap();
+    // Six suspension modes near 2 Hz, then the elastic modes far above.
+    for x in &m.modes[..6] {
+        assert!(
+            x.frequency_hz > 1.5 && x.frequency_hz < 3.5,
+            "{}",
+            x.frequency_hz
+        );
+    }
+    assert!(m.modes[6].frequency_hz > 50.0);
+}
+
+#[test]
+fn ipex_counts_and_longeron_preload() {
+    let s = load("ipex.urdf");
+    assert_eq!(s.nodes().len(), 41);
+    assert_eq!(s.members().len(), 36 + 40 + 2);
+    assert_eq!(s.cables().len(), 72);
+    assert!(
+        s.nodes()
+            .iter()
+            .filter(|n| n.group.as_deref() == Some("fitting"))
+            .count()
+            == 40
+    );
+    assert_eq!(s.friction_joints().len(), 1);
+    let r = thermal_creak::fe::statics(
+        &s,
+        &thermal_creak::fe::ThermalLoad::zero(&s),
+        &Default::default(),
+    )
+    .unwrap();
+    let max_c = s
+        .members()
+        .iter()
+        .zip(&r.members)
+        .filter(|(m, _)| m.group == "longeron")
+        .map(|(_, f)| -f.force)
+        .fold(0.0, f64::max);
+    assert!((max_c - 1780.0).abs() < 1e-6, "{max_c}");
+    let j = s.friction_joint_by_name("bay1_longeron_ball").unwrap();
+    let red = reduce(&s, j, &ReduceOptions::default()).unwrap();
+    assert!((red.fk - 0.9).abs() < 1e-12);
+    assert!((red.fe_force - red.element_force).abs() < 1e-6 * red.fe_force.abs().max(1.0));
+}
+
+#[test]
+fn petal_is_a_tenth_of_a_hertz_and_slips_at_its_tip() {
+    let s = load("petal.urdf");
+    let j = s.friction_joint_by_name("tip_latch").unwrap();
+    assert!((s.friction_joint(j).static_force - 0.125).abs() < 1e-15);
+    // Bare cantilever (latch removed): first mode 0.1 Hz.
+    let latch = s.member_by_name("latch").unwrap();
+    let m = thermal_creak::fe::modes(
+        &s,
+        &thermal_creak::fe::ModeOptions {
+            count: 1,
+            removed_members: vec![latch],
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(
+        (m.modes[0].frequency_hz - 0.1).abs() < 1e-6,
+        "{}",
+        m.modes[0].frequency_hz
+    );
+    // A through-thickness difference (+1 K on top, -1 K at the bottom) bends the tip.
+    let t0 = s.reference_temperature();
+    let temps: Vec<f64> = s
+        .members()
+        .iter()
+        .map(|mm| {
+            // Section 0.1 m deep, z from 0 to 0.1: top above 0.05, bottom below.
+            let z = 0.5 * (s.node(mm.a).position.z + s.node(mm.b).position.z) - 0.05;
+            t0 + if z > 1e-9 {
+                1.0
+            } else if z < -1e-9 {
+                -1.0
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let load = thermal_creak::fe::ThermalLoad::from_temperatures(&s, &temps, &[]).unwrap();
+    let r = reduce(
+        &s,
+        j,
+        &ReduceOptions {
+            load: Some(load),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(r.kappa > 1e5, "kappa {}", r.kappa);
+    assert!(r.alpha_r.abs() < 1e-12);
+    assert!(r.x1t.abs() > 0.0);
+    assert!((r.fk - 0.5).abs() < 1e-12);
+}

@@ -218,7 +218,8 @@ impl BoxTrussParams {
     }
 }
 
-const CORNERS: [[f64; 2]; 4] = [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]];
+/// Corner offsets (y, z) in units of the width; corner 0 of frame 0 is the origin (the URDF root).
+const CORNERS: [[f64; 2]; 4] = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 
 /// Build the layout of a box truss. Nodes `f{frame}_c{corner}`; members
 /// `longeron_b{bay}_c{corner}`, `batten_f{frame}_s{side}`, `diagonal_b{bay}_s{side}[_p|_m]`,
@@ -403,6 +404,12 @@ pub fn box_truss(p: &BoxTrussParams) -> Result<TrussLayout, GenerateError> {
             tangential_stiffness: fj.tangential_stiffness,
             initial_offset: 0.0,
         });
+    }
+    // Members run from the lower to the higher node index (as the loader reads them).
+    for e in elements.iter_mut() {
+        if e.a > e.b {
+            std::mem::swap(&mut e.a, &mut e.b);
+        }
     }
     let mut supports = Vec::new();
     let boundary = match p.boundary {

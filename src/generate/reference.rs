@@ -282,8 +282,8 @@ fn petal() -> Result<TrussLayout, GenerateError> {
     });
     l.elements.push(LayoutElement {
         name: "latch".into(),
-        a: base,
-        b: slider,
+        a: slider,
+        b: base,
         group: "latch".into(),
         props: MemberProps {
             youngs_modulus: 70e9,

@@ -810,7 +810,9 @@ fn parse(text: &str, file: &str) -> R<(Structure, Located)> {
             continue;
         }
         let body = l.body.unwrap_or(l.x);
+        // Ends in node (file) order, so a member's direction does not depend on the tree.
         let mut ends: Vec<usize> = l.ends.iter().map(|e| e.0).collect();
+        ends.sort_by_key(|&i| node_of_link[i].map(|n| n.0));
         ends.dedup();
         if ends.len() != 2 || ends[0] == ends[1] {
             return Err(cx.node_err(

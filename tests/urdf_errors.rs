@@ -1,0 +1,402 @@
+//! Every class of malformed input gives a typed error with its line:column.
+
+use thermal_creak::structure::StructureError;
+use thermal_creak::urdf::{load_str, LoadError, LoadErrorKind};
+
+const BASE: &str = r#"<?xml version="1.0"?>
+<robot name="t" xmlns:creak="https://thermal-creak.dev/urdf/1">
+  <creak:structure t_ref="293.15"/>
+  <link name="ground"/>
+  <link name="bar1">
+    <creak:member group="g" youngs_modulus="1e10" area="1e-4" cte="1e-5" density="100" length="1"/>
+  </link>
+  <link name="pin"><creak:fitting mass="1"/></link>
+  <link name="slider"><creak:fitting mass="1"/></link>
+  <link name="bar2">
+    <creak:member group="g" youngs_modulus="1e10" area="1e-4" cte="0" density="100"/>
+  </link>
+  <joint name="j1" type="fixed"><parent link="ground"/><child link="bar1"/></joint>
+  <joint name="j2" type="fixed"><origin xyz="1 0 0"/><parent link="bar1"/><child link="pin"/></joint>
+  <joint name="fj" type="prismatic">
+    <parent link="pin"/><child link="slider"/><axis xyz="1 0 0"/>
+    <limit lower="-0.01" upper="0.01" effort="10" velocity="1"/>
+    <creak:friction static_force="10" kinetic_ratio="0.8"/>
+  </joint>
+  <joint name="j3" type="fixed"><origin xyz="-1 0 0"/><parent link="slider"/><child link="bar2"/></joint>
+  <creak:closure id="c" a="bar2" b="ground"/>
+  <creak:support ref="ground" fix="xyz"/>
+  <creak:support ref="pin" fix="yz"/>
+</robot>
+"#;
+
+/// 1-based (line, column) of the `nth` occurrence of `needle` (plus `offset` chars).
+fn pos(text: &str, needle: &str, nth: usize, offset: usize) -> (u32, u32) {
+    let mut start = 0;
+    let mut at = 0;
+    for _ in 0..=nth {
+        at = start
+            + text[start..]
+                .find(needle)
+                .unwrap_or_else(|| panic!("`{needle}` not in text"));
+        start = at + 1;
+    }
+    let at = at + offset;
+    let line = text[..at].matches('\n').count() as u32 + 1;
+    let col = (at - text[..at].rfind('\n').map(|i| i + 1).unwrap_or(0)) as u32 + 1;
+    (line, col)
+}
+
+fn err(text: &str) -> LoadError {
+    match load_str(text, "test.urdf") {
+        Ok(_) => panic!("expected an error"),
+        Err(e) => e,
+    }
+}
+
+fn edit(from: &str, to: &str) -> String {
+    assert!(BASE.contains(from), "`{from}` not in BASE");
+    BASE.replacen(from, to, 1)
+}
+
+fn at(e: &LoadError) -> (u32, u32) {
+    (e.line, e.column)
+}
+
+#[test]
+fn base_document_loads() {
+    let s = load_str(BASE, "test.urdf").unwrap();
+    assert_eq!(s.members().len(), 2);
+    assert_eq!(s.friction_joints().len(), 1);
+    assert_eq!(s.closures().len(), 1);
+}
+
+#[test]
+fn malformed_xml() {
+    let t = edit("<link name=\"pin\">", "<link name=\"pin\"><oops>");
+    let e = err(&t);
+    assert!(matches!(e.kind, LoadErrorKind::Xml(_)), "{e}");
+    // roxmltree reports the mismatched closing tag on the same line.
+    assert_eq!(e.line, pos(&t, "<oops>", 0, 0).0);
+    assert!(e.to_string().starts_with("test.urdf:8:"), "{e}");
+}
+
+#[test]
+fn unknown_link_reference_in_joint() {
+    let t = edit("<child link=\"pin\"/>", "<child link=\"pim\"/>");
+    let e = err(&t);
+    match &e.kind {
+        LoadErrorKind::UnknownReference {
+            name, attribute, ..
+        } => {
+            assert_eq!(name, "pim");
+            assert_eq!(attribute, "link");
+        }
+        k => panic!("{k:?}"),
+    }
+    assert_eq!(at(&e), pos(&t, "pim\"", 0, 0));
+    assert!(e.to_string().contains("unknown link `pim`"), "{e}");
+}
+
+#[test]
+fn unknown_link_reference_in_closure_and_support() {
+    let t = edit("b=\"ground\"", "b=\"groud\"");
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::UnknownReference { name, .. } if name == "groud"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "groud", 0, 0));
+    let t = edit("ref=\"pin\"", "ref=\"pinn\"");
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::UnknownReference { name, .. } if name == "pinn"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "pinn", 0, 0));
+}
+
+#[test]
+fn missing_required_attribute() {
+    let t = edit(
+        "youngs_modulus=\"1e10\" area=\"1e-4\" cte=\"0\"",
+        "area=\"1e-4\" cte=\"0\"",
+    );
+    let e = err(&t);
+    match &e.kind {
+        LoadErrorKind::MissingAttribute { element, attribute } => {
+            assert_eq!(element, "creak:member");
+            assert_eq!(attribute, "youngs_modulus");
+        }
+        k => panic!("{k:?}"),
+    }
+    assert_eq!(at(&e), pos(&t, "<creak:member", 1, 0));
+    let t = edit("<creak:structure t_ref=\"293.15\"/>", "<creak:structure/>");
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::MissingAttribute { attribute, .. } if attribute == "t_ref"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "<creak:structure", 0, 0));
+}
+
+fn assert_nonphysical(from: &str, to: &str, attr: &str, needle: &str) {
+    let t = edit(from, to);
+    let e = err(&t);
+    match &e.kind {
+        LoadErrorKind::NonPhysical { attribute, .. } => assert_eq!(attribute, attr, "{e}"),
+        k => panic!("{to}: {k:?}"),
+    }
+    assert_eq!(at(&e), pos(&t, needle, 0, 0), "{e}");
+}
+
+#[test]
+fn non_physical_values() {
+    assert_nonphysical(
+        "youngs_modulus=\"1e10\" area=\"1e-4\" cte=\"1e-5\"",
+        "youngs_modulus=\"0\" area=\"1e-4\" cte=\"1e-5\"",
+        "youngs_modulus",
+        "0\" area",
+    );
+    assert_nonphysical(
+        "area=\"1e-4\" cte=\"1e-5\"",
+        "area=\"-2e-4\" cte=\"1e-5\"",
+        "area",
+        "-2e-4",
+    );
+    assert_nonphysical(
+        "density=\"100\" length",
+        "density=\"-1\" length",
+        "density",
+        "-1\" length",
+    );
+    assert_nonphysical("length=\"1\"", "length=\"0\"", "length", "0\"/>");
+    assert_nonphysical(
+        "kinetic_ratio=\"0.8\"",
+        "kinetic_ratio=\"1.2\"",
+        "kinetic_ratio",
+        "1.2",
+    );
+    assert_nonphysical(
+        "kinetic_ratio=\"0.8\"",
+        "kinetic_ratio=\"0\"",
+        "kinetic_ratio",
+        "0\"/>\n  </joint>",
+    );
+    assert_nonphysical(
+        "static_force=\"10\"",
+        "static_force=\"-10\"",
+        "static_force",
+        "-10",
+    );
+    assert_nonphysical(
+        "<link name=\"pin\"><creak:fitting mass=\"1\"/>",
+        "<link name=\"pin\"><creak:fitting mass=\"-1\"/>",
+        "mass",
+        "-1\"/>",
+    );
+}
+
+#[test]
+fn kinetic_above_static() {
+    let t = edit("kinetic_ratio=\"0.8\"", "kinetic_force=\"12\"");
+    let e = err(&t);
+    match &e.kind {
+        LoadErrorKind::KineticExceedsStatic {
+            joint,
+            kinetic,
+            static_force,
+        } => {
+            assert_eq!(joint, "fj");
+            assert_eq!(*kinetic, 12.0);
+            assert_eq!(*static_force, 10.0);
+        }
+        k => panic!("{k:?}"),
+    }
+    assert_eq!(at(&e), pos(&t, "12\"", 0, 0));
+    // Coefficient form: mu_k > mu_s.
+    let t = edit(
+        "static_force=\"10\" kinetic_ratio=\"0.8\"",
+        "mu_static=\"0.1\" mu_kinetic=\"0.2\" normal_load=\"100\"",
+    );
+    let e = err(&t);
+    assert!(
+        matches!(e.kind, LoadErrorKind::KineticExceedsStatic { .. }),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "0.2\"", 0, 0));
+}
+
+#[test]
+fn duplicated_names() {
+    let t = edit("<link name=\"bar2\">", "<link name=\"bar1\">");
+    let e = err(&t);
+    match &e.kind {
+        LoadErrorKind::Duplicate {
+            what,
+            name,
+            first_line,
+        } => {
+            assert_eq!(*what, "link");
+            assert_eq!(name, "bar1");
+            assert_eq!(*first_line, 5);
+        }
+        k => panic!("{k:?}"),
+    }
+    assert_eq!(at(&e), pos(&t, "bar1\">", 1, 0));
+    let t = edit("<joint name=\"j3\"", "<joint name=\"j1\"");
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::Duplicate { what: "joint", .. }),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "j1\"", 1, 0));
+}
+
+#[test]
+fn mechanism_reports_its_free_node() {
+    let t = edit("  <creak:support ref=\"pin\" fix=\"yz\"/>\n", "");
+    let e = err(&t);
+    match &e.kind {
+        LoadErrorKind::Structure(StructureError::Mechanism {
+            node, direction, ..
+        }) => {
+            assert!(node == "pin" || node == "slider", "{node}");
+            assert!(direction[0].abs() < 1e-9, "{direction:?}");
+        }
+        k => panic!("{k:?}"),
+    }
+    let expect = pos(&t, "<link name=\"pin\"", 0, 0);
+    let expect_s = pos(&t, "<link name=\"slider\"", 0, 0);
+    assert!(at(&e) == expect || at(&e) == expect_s, "{e}");
+    assert!(e.to_string().contains("mechanism"), "{e}");
+}
+
+#[test]
+fn disconnected_tree_has_two_roots() {
+    let t = edit(
+        "<link name=\"ground\"/>",
+        "<link name=\"ground\"/>\n  <link name=\"orphan\"/>",
+    );
+    let e = err(&t);
+    match &e.kind {
+        LoadErrorKind::Topology { item, message } => {
+            assert_eq!(item, "orphan");
+            assert!(message.contains("2 root links"), "{message}");
+        }
+        k => panic!("{k:?}"),
+    }
+    assert_eq!(at(&e), pos(&t, "<link name=\"orphan\"", 0, 0));
+}
+
+#[test]
+fn member_with_one_end_and_bare_prismatic() {
+    let t = edit("  <creak:closure id=\"c\" a=\"bar2\" b=\"ground\"/>\n", "");
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::Topology { item, .. } if item == "bar2"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "<link name=\"bar2\"", 0, 0));
+    let t = edit(
+        "    <creak:friction static_force=\"10\" kinetic_ratio=\"0.8\"/>\n",
+        "",
+    );
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::Topology { item, .. } if item == "fj"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "<joint name=\"fj\"", 0, 0));
+}
+
+#[test]
+fn closure_frames_must_coincide() {
+    let t = edit(
+        "a=\"bar2\" b=\"ground\"",
+        "a=\"bar2\" b=\"ground\" at_b=\"0 0.01 0\"",
+    );
+    let e = err(&t);
+    match &e.kind {
+        LoadErrorKind::ClosureMismatch { id, distance, .. } => {
+            assert_eq!(id, "c");
+            assert!((distance - 0.01).abs() < 1e-12);
+        }
+        k => panic!("{k:?}"),
+    }
+    assert_eq!(at(&e), pos(&t, "<creak:closure", 0, 0));
+}
+
+#[test]
+fn typos_and_bad_numbers() {
+    let t = edit(
+        "youngs_modulus=\"1e10\" area=\"1e-4\" cte=\"1e-5\"",
+        "youngs_modulu=\"1e10\" area=\"1e-4\" cte=\"1e-5\"",
+    );
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::UnknownAttribute { attribute, .. } if attribute == "youngs_modulu"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "youngs_modulu=", 0, 0));
+    let t = edit(
+        "<creak:fitting mass=\"1\"/></link>\n  <link name=\"slider\">",
+        "<creak:fiting mass=\"1\"/></link>\n  <link name=\"slider\">",
+    );
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::UnexpectedElement { name, .. } if name == "fiting"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "<creak:fiting", 0, 0));
+    let t = edit("cte=\"1e-5\"", "cte=\"abc\"");
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::InvalidValue { value, .. } if value == "abc"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "abc", 0, 0));
+}
+
+#[test]
+fn other_namespace_versions_are_refused() {
+    let t = BASE.replace(
+        "https://thermal-creak.dev/urdf/1",
+        "https://thermal-creak.dev/urdf/2",
+    );
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::UnsupportedNamespace { uri } if uri.ends_with("/2")),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "<creak:structure", 0, 0));
+}
+
+#[test]
+fn length_declared_wrong() {
+    let t = edit("length=\"1\"", "length=\"1.5\"");
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::Structure(StructureError::LengthMismatch { item, .. }) if item == "bar1"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "<link name=\"bar1\"", 0, 0));
+}
+
+#[test]
+fn builder_reports_disconnected_structures() {
+    use thermal_creak::structure::*;
+    let sec = Section::new(1e9, 1e-4, 0.0, 100.0);
+    let mut b = StructureBuilder::new("d");
+    let a = b.add_node(NodeDesc::new("a", [0.0, 0.0, 0.0]));
+    let c = b.add_node(NodeDesc::new("c", [1.0, 0.0, 0.0]));
+    b.add_node(NodeDesc::new("lonely", [2.0, 0.0, 0.0]));
+    b.add_member(MemberDesc::new("m", a, c, sec));
+    b.add_support(SupportDesc::fixed(a, FixedDofs::ALL));
+    match b.build() {
+        Err(StructureError::Disconnected { count, example, .. }) => {
+            assert_eq!(count, 1);
+            assert_eq!(example, "lonely");
+        }
+        other => panic!("{other:?}"),
+    }
+}
