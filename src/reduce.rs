@@ -188,7 +188,7 @@ pub fn reduce(
         });
     }
     let k2: f64 = ps.iter().map(|p| p.k * p.c * p.c).sum();
-    if !(k2 > 0.0) {
+    if k2.is_nan() || k2 <= 0.0 {
         return Err(FeError::BadInput {
             parameter: "joint",
             message: format!(

@@ -380,16 +380,13 @@ fn rcm(n: usize, master: &[usize], elements: &[Element]) -> Vec<usize> {
     let mut seen = vec![false; n];
     let mut order = Vec::with_capacity(n);
     let masters: Vec<usize> = (0..n).filter(|&i| master[i] == i).collect();
-    loop {
-        // Start each component at a pseudo-peripheral node: lowest degree, then BFS twice.
-        let Some(start) = masters
-            .iter()
-            .copied()
-            .filter(|&i| !seen[i])
-            .min_by_key(|&i| (deg[i], i))
-        else {
-            break;
-        };
+    // Start each component at a pseudo-peripheral node: lowest degree, then BFS twice.
+    while let Some(start) = masters
+        .iter()
+        .copied()
+        .filter(|&i| !seen[i])
+        .min_by_key(|&i| (deg[i], i))
+    {
         let far = bfs_last(start, &adj);
         let comp_start = bfs_last(far, &adj);
         let root = if seen[comp_start] { start } else { comp_start };

@@ -92,7 +92,7 @@ pub fn modes(s: &Structure, opts: &ModeOptions) -> Result<Modes, FeError> {
     }
     let count = opts.count.min(n);
     for i in 0..n {
-        if !(m.get(i, i) > 0.0) {
+        if m.get(i, i).is_nan() || m.get(i, i) <= 0.0 {
             return Err(FeError::BadInput {
                 parameter: "mass",
                 message: format!("equation {i} has no mass (a massless node)"),
@@ -143,6 +143,9 @@ pub fn modes(s: &Structure, opts: &ModeOptions) -> Result<Modes, FeError> {
     })
 }
 
+/// An eigenvalue and its mass-normalised vector in equation space.
+pub(crate) type EigenPair = (f64, Vec<f64>);
+
 /// The lowest `count` eigenpairs (lambda, mass-normalised q) of K q = lambda M q, and
 /// whether Lanczos was used.
 pub(crate) fn eigenpairs(
@@ -152,7 +155,7 @@ pub(crate) fn eigenpairs(
     count: usize,
     free: bool,
     dense_limit: usize,
-) -> Result<(Vec<(f64, Vec<f64>)>, bool), FeError> {
+) -> Result<(Vec<EigenPair>, bool), FeError> {
     let n = k.dim();
     let count = count.min(n);
     let (mut pairs, lanczos) = if n <= dense_limit || 3 * count >= n {
@@ -303,7 +306,7 @@ fn lanczos(
         for &i in idx.iter().take(want) {
             let theta = eig.eigenvalues[i];
             let resid = (last_beta * eig.eigenvectors[(mm - 1, i)]).abs();
-            if !(theta > 0.0) || resid > 1e-10 * theta.abs() {
+            if theta.is_nan() || theta <= 0.0 || resid > 1e-10 * theta.abs() {
                 converged = false;
             }
         }

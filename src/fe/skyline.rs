@@ -135,7 +135,7 @@ impl SkylineMatrix {
             let row = &l[si..si + i - fi];
             let d = l[si + i - fi] - dot(row, row);
             let orig = self.data[si + i - fi].abs().max(f64::MIN_POSITIVE);
-            if !(d > tolerance * orig) || !d.is_finite() {
+            if d.is_nan() || d <= tolerance * orig || !d.is_finite() {
                 return Err(NotPositiveDefinite {
                     equation: i,
                     relative_pivot: d / orig,

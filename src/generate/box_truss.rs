@@ -526,7 +526,7 @@ pub(crate) fn scale_preload(
             .fold(0.0, f64::max),
         _ => r.cables.iter().map(|c| c.tension).sum::<f64>() / r.cables.len() as f64,
     };
-    if !(per_newton > 0.0) {
+    if per_newton.is_nan() || per_newton <= 0.0 {
         return Err(GenerateError::Layout(
             "the cables do not produce the requested preload".into(),
         ));

@@ -338,44 +338,39 @@ impl TrussLayout {
             }
         };
         place_group(root, &mut placed, &mut queue, &mut tree_joints);
-        loop {
-            while let Some(x) = queue.pop_front() {
-                for &ei in &inc[x] {
-                    if elem_parent[ei].is_some() {
-                        continue;
-                    }
-                    let e = &self.elements[ei];
-                    let other = if e.a == x { e.b } else { e.a };
-                    elem_parent[ei] = Some(x);
-                    tree_joints.push(fixed_joint(&self.nodes[x].name, &e.name, [0.0; 3]));
-                    let d = sub(self.nodes[other].position, self.nodes[x].position);
-                    if !placed[other] && master(other) == other {
-                        tree_joints.push(fixed_joint(&e.name, &self.nodes[other].name, d));
-                        place_group(other, &mut placed, &mut queue, &mut tree_joints);
-                    } else {
-                        closures.push(format!(
-                            "  <creak:closure id=\"{}_at_{}\" a=\"{}\" b=\"{}\" at_a=\"{} {} {}\"/>",
-                            xml_attr(&e.name),
-                            xml_attr(&self.nodes[other].name),
-                            xml_attr(&e.name),
-                            xml_attr(&self.nodes[other].name),
-                            d[0],
-                            d[1],
-                            d[2]
-                        ));
-                    }
+        while let Some(x) = queue.pop_front() {
+            for &ei in &inc[x] {
+                if elem_parent[ei].is_some() {
+                    continue;
+                }
+                let e = &self.elements[ei];
+                let other = if e.a == x { e.b } else { e.a };
+                elem_parent[ei] = Some(x);
+                tree_joints.push(fixed_joint(&self.nodes[x].name, &e.name, [0.0; 3]));
+                let d = sub(self.nodes[other].position, self.nodes[x].position);
+                if !placed[other] && master(other) == other {
+                    tree_joints.push(fixed_joint(&e.name, &self.nodes[other].name, d));
+                    place_group(other, &mut placed, &mut queue, &mut tree_joints);
+                } else {
+                    closures.push(format!(
+                        "  <creak:closure id=\"{}_at_{}\" a=\"{}\" b=\"{}\" at_a=\"{} {} {}\"/>",
+                        xml_attr(&e.name),
+                        xml_attr(&self.nodes[other].name),
+                        xml_attr(&e.name),
+                        xml_attr(&self.nodes[other].name),
+                        d[0],
+                        d[1],
+                        d[2]
+                    ));
                 }
             }
-            // Anything unplaced (a group reached only through a slider): not supported.
-            match (0..n).find(|&i| !placed[i]) {
-                None => break,
-                Some(i) => {
-                    return Err(GenerateError::Layout(format!(
-                        "node `{}` cannot be reached by the spanning tree (is it connected only to a friction-joint slider?)",
-                        self.nodes[i].name
-                    )))
-                }
-            }
+        }
+        // Anything unplaced (a group reached only through a slider): not supported.
+        if let Some(i) = (0..n).find(|&i| !placed[i]) {
+            return Err(GenerateError::Layout(format!(
+                    "node `{}` cannot be reached by the spanning tree (is it connected only to a friction-joint slider?)",
+                    self.nodes[i].name
+                )));
         }
         // Links.
         let mut radius_at = vec![0.0_f64; n];

@@ -560,7 +560,7 @@ impl StructureBuilder {
             });
         }
         // Chains pin <- slider must not loop back.
-        for start in 0..n {
+        for (start, start_node) in nodes.iter().enumerate() {
             let mut cur = start;
             for _ in 0..=n {
                 match slider_of[cur] {
@@ -569,7 +569,7 @@ impl StructureBuilder {
                         if cur == start {
                             return Err(StructureError::JointTopology {
                                 joint: joints[j].name.clone(),
-                                node: nodes[start].name.clone(),
+                                node: start_node.name.clone(),
                             });
                         }
                     }

@@ -786,7 +786,7 @@ fn parse(text: &str, file: &str) -> R<(Structure, Located)> {
                 desc = desc.group(g);
             }
         }
-        if !(mass >= 0.0) {
+        if mass.is_nan() || mass < 0.0 {
             return Err(cx.node_err(
                 l.x,
                 LoadErrorKind::NonPhysical {
@@ -953,7 +953,7 @@ fn parse(text: &str, file: &str) -> R<(Structure, Located)> {
         cx.check_attrs(f, FRICTION_ATTRS)?;
         let rs = rs_joints[j.name.as_str()];
         let axis_local = Vector3::new(rs.axis.xyz[0], rs.axis.xyz[1], rs.axis.xyz[2]);
-        if !(axis_local.norm() > 0.0) {
+        if axis_local.norm().is_nan() || axis_local.norm() <= 0.0 {
             return Err(cx.node_err(
                 j.x,
                 LoadErrorKind::NonPhysical {
