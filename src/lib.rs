@@ -14,10 +14,19 @@
 
 #![warn(missing_docs)]
 
+pub mod driver;
 pub mod fe;
 pub mod friction;
-pub mod generate;
+pub mod instruments;
 pub mod load;
+pub mod plot;
+pub mod report;
+pub mod rom;
+pub mod scenario;
+pub mod scene;
+pub mod signal;
+pub mod generate;
 pub mod reduce;
 pub mod structure;
+pub mod thermal;
 pub mod urdf;

@@ -5,6 +5,10 @@
 
 mod check;
 mod cli_error;
+mod compare;
+mod rom;
+mod run;
+mod thermal;
 mod generate;
 mod modes;
 mod reduce;
@@ -25,6 +29,14 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
+    /// Reduced-order creak models (static / dynamic element, SDOF coupling, transmissibility).
+    Rom(rom::RomArgs),
+    /// Compare the rapier scene with the reduced-order model of one joint.
+    Compare(compare::CompareArgs),
+    /// Run a structure's rapier stick-slip scene through a thermal load or environment.
+    Run(run::RunArgs),
+    /// Temperatures of a structure's lumped thermal network in an environment file.
+    Thermal(thermal::ThermalArgs),
     /// Load a URDF structure and summarise it.
     Check(check::CheckArgs),
     /// Linear statics under a temperature change.
@@ -40,6 +52,10 @@ enum Command {
 fn main() {
     let cli = Cli::parse();
     let result: Result<(), CliError> = match cli.command {
+        Command::Rom(args) => rom::run(args),
+        Command::Compare(args) => compare::run(args),
+        Command::Run(args) => run::run(args),
+        Command::Thermal(args) => thermal::run(args),
         Command::Check(a) => check::run(a),
         Command::Statics(a) => statics::run(a),
         Command::Modes(a) => modes::run(a),
