@@ -30,7 +30,7 @@ pub enum GenerateWhat {
         --friction-joint member=longeron_b0_c0,end=b,fs=2500,fk=0.9 -o truss.urdf\n\
         Member properties: E (Pa), A (m^2) or d (m), cte (1/K), rho (kg/m^3), optional I, K, cp, k, as, eps."
     )]
-    BoxTruss(BoxTrussArgs),
+    BoxTruss(Box<BoxTrussArgs>),
     /// One of the shipped reference structures (mode, ipex, petal).
     #[command(after_help = "Example: creak generate reference ipex -o urdf/ipex.urdf")]
     Reference {
@@ -148,6 +148,7 @@ pub fn run(args: GenerateArgs) -> Result<(), CliError> {
             write(&output, &l.to_urdf().map_err(usage)?)
         }
         GenerateWhat::BoxTruss(a) => {
+            let a = *a;
             let mut p = BoxTrussParams::new(a.name.clone());
             p.bays = a.bays;
             p.width = a.width;
