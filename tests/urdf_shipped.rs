@@ -229,3 +229,26 @@ fn petal_is_a_tenth_of_a_hertz_and_slips_at_its_tip() {
     assert!(r.x1t.abs() > 0.0);
     assert!((r.fk - 0.5).abs() < 1e-12);
 }
+
+/// The complete example in docs/urdf-extension.md loads and reduces like the shipped file.
+#[test]
+fn documented_example_loads() {
+    let doc = std::fs::read_to_string(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("docs/urdf-extension.md"),
+    )
+    .unwrap();
+    let start = doc.find("```xml\n<?xml").expect("complete example") + "```xml\n".len();
+    let end = start + doc[start..].find("```").unwrap();
+    let text = &doc[start..end];
+    urdf_rs::read_from_string(text).unwrap();
+    let s = urdf::load_str(text, "docs example").unwrap();
+    assert_eq!(s.members()[0].thermal.absorptivity, Some(0.3));
+    let r = reduce(
+        &s,
+        s.friction_joint_by_name("element").unwrap(),
+        &ReduceOptions::default(),
+    )
+    .unwrap();
+    assert!((r.k1 - 1e6).abs() < 1e-6 && (r.k2 - 1e6).abs() < 1e-6);
+    assert!((r.xi1t_cr - 2.0).abs() < 1e-12);
+}
