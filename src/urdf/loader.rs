@@ -786,7 +786,7 @@ fn parse(text: &str, file: &str) -> R<(Structure, Located)> {
                 desc = desc.group(g);
             }
         }
-        if !(mass >= 0.0) {
+        if mass.is_nan() || mass < 0.0 {
             return Err(cx.node_err(
                 l.x,
                 LoadErrorKind::NonPhysical {
@@ -810,7 +810,9 @@ fn parse(text: &str, file: &str) -> R<(Structure, Located)> {
             continue;
         }
         let body = l.body.unwrap_or(l.x);
+        // Ends in node (file) order, so a member's direction does not depend on the tree.
         let mut ends: Vec<usize> = l.ends.iter().map(|e| e.0).collect();
+        ends.sort_by_key(|&i| node_of_link[i].map(|n| n.0));
         ends.dedup();
         if ends.len() != 2 || ends[0] == ends[1] {
             return Err(cx.node_err(
@@ -951,7 +953,7 @@ fn parse(text: &str, file: &str) -> R<(Structure, Located)> {
         cx.check_attrs(f, FRICTION_ATTRS)?;
         let rs = rs_joints[j.name.as_str()];
         let axis_local = Vector3::new(rs.axis.xyz[0], rs.axis.xyz[1], rs.axis.xyz[2]);
-        if !(axis_local.norm() > 0.0) {
+        if axis_local.norm().is_nan() || axis_local.norm() <= 0.0 {
             return Err(cx.node_err(
                 j.x,
                 LoadErrorKind::NonPhysical {
