@@ -25,26 +25,22 @@ pub(crate) fn segment(p: &LoadProfile, gain: f64, t0: f64, t1: f64) -> Result<In
         });
     }
     let r = rate_of(p);
+    // The value at the start (profiles are right-continuous at their breakpoints) and
+    // the slope inside the segment, where it is smooth.
+    let u0 = p.value(t0);
     let seg = if r > 0.0 {
-        let s1 = (len / 3.0).min(0.5 / r);
-        let s2 = (2.0 * len / 3.0).min(1.0 / r);
-        let (u1, u2) = (p.value(t0 + s1), p.value(t0 + s2));
-        let (e1, e2) = ((-r * s1).exp(), (-r * s2).exp());
-        let b = (u1 - u2) / (e1 - e2);
-        let a = u1 - b * e1;
+        let sm = (0.5 * len).min(1.0 / r);
+        let b = -p.rate(t0 + sm) * (r * sm).exp() / r;
         InputSeg {
-            c0: a * gain,
+            c0: (u0 - b) * gain,
             c1: 0.0,
             c2: b * gain,
             rate: r,
         }
     } else {
-        let (s1, s2) = (len / 3.0, 2.0 * len / 3.0);
-        let (u1, u2) = (p.value(t0 + s1), p.value(t0 + s2));
-        let c1 = (u2 - u1) / (s2 - s1);
         InputSeg {
-            c0: (u1 - c1 * s1) * gain,
-            c1: c1 * gain,
+            c0: u0 * gain,
+            c1: p.rate(t0 + 0.5 * len) * gain,
             c2: 0.0,
             rate: 0.0,
         }
