@@ -32,19 +32,25 @@ fn benches(c: &mut Criterion) {
     case(
         c,
         "dynamic_ramp_1e-2",
-        Dimensionless::dynamic(1.0, 0.0, 0.8, 1.0).model(ramp(1e-2)).unwrap(),
+        Dimensionless::dynamic(1.0, 0.0, 0.8, 1.0)
+            .model(ramp(1e-2))
+            .unwrap(),
         false,
     );
     case(
         c,
         "dynamic_kappa2_mu0.5_ramp_1e-3",
-        Dimensionless::dynamic(2.0, 0.3, 0.9, 0.5).model(ramp(1e-3)).unwrap(),
+        Dimensionless::dynamic(2.0, 0.3, 0.9, 0.5)
+            .model(ramp(1e-3))
+            .unwrap(),
         false,
     );
     case(
         c,
         "dynamic_ramp_1e-2_with_energy",
-        Dimensionless::dynamic(1.0, 0.0, 0.8, 1.0).model(ramp(1e-2)).unwrap(),
+        Dimensionless::dynamic(1.0, 0.0, 0.8, 1.0)
+            .model(ramp(1e-2))
+            .unwrap(),
         true,
     );
     case(
@@ -59,7 +65,9 @@ fn benches(c: &mut Criterion) {
     case(
         c,
         "static_ramp_1e-3",
-        Dimensionless::static_element(1.0, 0.3, 0.96).model(ramp(1e-3)).unwrap(),
+        Dimensionless::static_element(1.0, 0.3, 0.96)
+            .model(ramp(1e-3))
+            .unwrap(),
         false,
     );
 }

@@ -12,10 +12,26 @@ fn creak(args: &[&str]) -> std::process::Output {
 #[test]
 fn json_has_slips_closed_forms_parameters_and_energy() {
     let out = creak(&[
-        "rom", "--element", "static", "--kappa", "1", "--alpha-r", "0.3", "--fk", "0.96", "--load",
-        "ramp:rate=1e-3", "--t-end", "4000", "--json",
+        "rom",
+        "--element",
+        "static",
+        "--kappa",
+        "1",
+        "--alpha-r",
+        "0.3",
+        "--fk",
+        "0.96",
+        "--load",
+        "ramp:rate=1e-3",
+        "--t-end",
+        "4000",
+        "--json",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let slips = v["slips"].as_array().unwrap();
     assert!(!slips.is_empty());
@@ -42,11 +58,36 @@ fn dynamic_run_writes_csv_and_png() {
     let csv = dir.path().join("h.csv");
     let png = dir.path().join("h.png");
     let out = creak(&[
-        "rom", "--element", "dynamic", "--kappa", "1", "--mu", "1", "--fk", "0.8", "--kappa0", "1",
-        "--mu0", "2", "--zeta", "0.01", "--load", "exp:amp=2,offset=1.78,tau0=100", "--t-end", "200",
-        "--csv", csv.to_str().unwrap(), "--plot", png.to_str().unwrap(), "--json",
+        "rom",
+        "--element",
+        "dynamic",
+        "--kappa",
+        "1",
+        "--mu",
+        "1",
+        "--fk",
+        "0.8",
+        "--kappa0",
+        "1",
+        "--mu0",
+        "2",
+        "--zeta",
+        "0.01",
+        "--load",
+        "exp:amp=2,offset=1.78,tau0=100",
+        "--t-end",
+        "200",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--plot",
+        png.to_str().unwrap(),
+        "--json",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["parameters"]["mu0"].as_f64(), Some(2.0));
     let text = std::fs::read_to_string(&csv).unwrap();
@@ -59,10 +100,25 @@ fn dynamic_run_writes_csv_and_png() {
 #[test]
 fn transmissibility_subcommand() {
     let out = creak(&[
-        "rom", "transmissibility", "--kappa", "1", "--fk", "0.95", "--ratio-min", "0.9", "--ratio-max",
-        "1.1", "--points", "3", "--json",
+        "rom",
+        "transmissibility",
+        "--kappa",
+        "1",
+        "--fk",
+        "0.95",
+        "--ratio-min",
+        "0.9",
+        "--ratio-max",
+        "1.1",
+        "--points",
+        "3",
+        "--json",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let pts = v["points"].as_array().unwrap();
     assert_eq!(pts.len(), 3);
@@ -72,7 +128,15 @@ fn transmissibility_subcommand() {
 
 #[test]
 fn bad_input_exits_with_status_2_and_names_the_parameter() {
-    let base = ["rom", "--element", "static", "--load", "ramp:rate=1e-3", "--t-end", "10"];
+    let base = [
+        "rom",
+        "--element",
+        "static",
+        "--load",
+        "ramp:rate=1e-3",
+        "--t-end",
+        "10",
+    ];
     let cases: &[(&[&str], &str)] = &[
         (&["--fk", "0"], "fk"),
         (&["--fk", "1.5"], "(0, 1]"),
@@ -96,7 +160,15 @@ fn bad_input_exits_with_status_2_and_names_the_parameter() {
         (&["--kappa0", "1"], "mu0"),
     ];
     for (extra, needle) in dynamic {
-        let mut args = vec!["rom", "--element", "dynamic", "--load", "ramp:rate=1e-3", "--t-end", "10"];
+        let mut args = vec![
+            "rom",
+            "--element",
+            "dynamic",
+            "--load",
+            "ramp:rate=1e-3",
+            "--t-end",
+            "10",
+        ];
         args.extend_from_slice(extra);
         let out = creak(&args);
         let err = String::from_utf8_lossy(&out.stderr);
@@ -109,20 +181,49 @@ fn bad_input_exits_with_status_2_and_names_the_parameter() {
         ("table:/nonexistent/x.csv", "/nonexistent/x.csv"),
         ("sine:amp=1", "unknown load kind"),
     ] {
-        let out = creak(&["rom", "--element", "static", "--load", load, "--t-end", "10"]);
+        let out = creak(&[
+            "rom",
+            "--element",
+            "static",
+            "--load",
+            load,
+            "--t-end",
+            "10",
+        ]);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{load}: {err}");
         assert!(err.contains(needle), "{load}: {err}");
     }
     for args in [
-        &["rom", "--element", "static", "--load", "ramp:rate=1", "--t-end", "-1"][..],
+        &[
+            "rom",
+            "--element",
+            "static",
+            "--load",
+            "ramp:rate=1",
+            "--t-end",
+            "-1",
+        ][..],
         &["rom", "--load", "ramp:rate=1", "--t-end", "1"][..],
-        &["rom", "--element", "wobbly", "--load", "ramp:rate=1", "--t-end", "1"][..],
+        &[
+            "rom",
+            "--element",
+            "wobbly",
+            "--load",
+            "ramp:rate=1",
+            "--t-end",
+            "1",
+        ][..],
         &["rom", "transmissibility", "--kappa", "0"][..],
         &["rom", "transmissibility", "--fk", "1"][..],
         &["rom", "transmissibility", "--points", "1"][..],
     ] {
         let out = creak(args);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
 }

@@ -14,7 +14,10 @@ use thermal_creak::rom::{
 fn check(e: &EnergyBalance, what: &str) {
     assert!(e.work_thermal.abs() > 1e-6, "{what}: no work {e:?}");
     assert!(e.relative_residual < 1e-6, "{what}: {e:?}");
-    assert!(e.friction >= 0.0 && e.damping >= 0.0 && e.jump_release >= -1e-12, "{what}: {e:?}");
+    assert!(
+        e.friction >= 0.0 && e.damping >= 0.0 && e.jump_release >= -1e-12,
+        "{what}: {e:?}"
+    );
 }
 
 #[test]
@@ -31,14 +34,25 @@ fn balance_closes_for_every_model_and_load() {
     ];
     let models = [
         Dimensionless::static_element(1.0, 0.3, 0.8),
-        Dimensionless::static_element(2.0, -0.2, 0.6).structure(0.5, None).zeta(0.05),
+        Dimensionless::static_element(2.0, -0.2, 0.6)
+            .structure(0.5, None)
+            .zeta(0.05),
         Dimensionless::dynamic(1.0, 0.0, 0.8, 1.0),
-        Dimensionless::dynamic(3.0, 0.2, 0.7, 0.5).zeta(0.03).gammas(2.0, 0.5),
-        Dimensionless::dynamic(1.0, 0.0, 0.8, 1.0).structure(1.0, Some(5.0)).zeta(0.02).gammas(1.0, 1.0),
+        Dimensionless::dynamic(3.0, 0.2, 0.7, 0.5)
+            .zeta(0.03)
+            .gammas(2.0, 0.5),
+        Dimensionless::dynamic(1.0, 0.0, 0.8, 1.0)
+            .structure(1.0, Some(5.0))
+            .zeta(0.02)
+            .gammas(1.0, 1.0),
     ];
     for d in &models {
         for load in &loads {
-            let run = d.model(load.clone()).unwrap().run(400.0, RunOptions::default()).unwrap();
+            let run = d
+                .model(load.clone())
+                .unwrap()
+                .run(400.0, RunOptions::default())
+                .unwrap();
             assert!(!run.slips.is_empty(), "{d:?} {load:?}");
             check(&run.energy, &format!("{d:?} {load:?}"));
         }
@@ -67,7 +81,10 @@ fn mdof_balance_closes() {
     let m = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![1.0, 0.5, 2.0]));
     let k = DMatrix::from_row_slice(3, 3, &[5.0, -2.0, 0.0, -2.0, 3.5, -1.5, 0.0, -1.5, 1.5]);
     let c = &m * 0.02 + &k * 0.004;
-    let el = CreakElement::dynamic(1.0, 1.5, 1.0, 0.7).unwrap().with_damping(0.01, 0.02).unwrap();
+    let el = CreakElement::dynamic(1.0, 1.5, 1.0, 0.7)
+        .unwrap()
+        .with_damping(0.01, 0.02)
+        .unwrap();
     let model = CreakModel::builder(el)
         .coulomb(1.0, 0.7)
         .structure(

@@ -20,15 +20,37 @@ fn compare(a: &RomRun, b: &RomRun, tol: f64) {
     assert_eq!(a.slips.len(), b.slips.len());
     assert!(a.slips.len() >= 3);
     for (x, y) in a.slips.iter().zip(&b.slips) {
-        assert!((x.t - y.t).abs() < tol * x.t.abs().max(1.0), "{} vs {}", x.t, y.t);
+        assert!(
+            (x.t - y.t).abs() < tol * x.t.abs().max(1.0),
+            "{} vs {}",
+            x.t,
+            y.t
+        );
         assert!((x.step - y.step).abs() < tol, "{} vs {}", x.step, y.step);
-        assert!((x.duration - y.duration).abs() < tol, "{} vs {}", x.duration, y.duration);
+        assert!(
+            (x.duration - y.duration).abs() < tol,
+            "{} vs {}",
+            x.duration,
+            y.duration
+        );
         assert_eq!(x.direction, y.direction);
     }
     assert_eq!(a.samples.len(), b.samples.len());
     for (x, y) in a.samples.iter().zip(&b.samples) {
-        assert!((x.x3 - y.x3).abs() < tol, "x3 at t = {}: {} vs {}", x.t, x.x3, y.x3);
-        assert!((x.a3 - y.a3).abs() < tol * 10.0, "a3 at t = {}: {} vs {}", x.t, x.a3, y.a3);
+        assert!(
+            (x.x3 - y.x3).abs() < tol,
+            "x3 at t = {}: {} vs {}",
+            x.t,
+            x.x3,
+            y.x3
+        );
+        assert!(
+            (x.a3 - y.a3).abs() < tol * 10.0,
+            "a3 at t = {}: {} vs {}",
+            x.t,
+            x.a3,
+            y.a3
+        );
         assert!((x.force - y.force).abs() < tol);
     }
 }
@@ -113,7 +135,11 @@ fn one_dof_structure_equals_the_sdof_coupled_model() {
         .build()
         .unwrap();
     let opts = RunOptions::default().sample_dt(0.25);
-    compare(&sdof.run(800.0, opts.clone()).unwrap(), &mdof.run(800.0, opts).unwrap(), 1e-9);
+    compare(
+        &sdof.run(800.0, opts.clone()).unwrap(),
+        &mdof.run(800.0, opts).unwrap(),
+        1e-9,
+    );
 }
 
 /// Dynamic element + SDOF structure, integrated by classical RK4 with a fixed step and
@@ -238,7 +264,10 @@ fn exact_propagator_agrees_with_independent_rk4() {
     let model = CreakModel::builder(el)
         .coulomb(p.fs, p.fk)
         .alpha_r(p.alpha)
-        .structure(Structure::sdof(p.m[2], 0.0, 0.0).unwrap(), Coupling::new(p.kc, p.cc).unwrap())
+        .structure(
+            Structure::sdof(p.m[2], 0.0, 0.0).unwrap(),
+            Coupling::new(p.kc, p.cc).unwrap(),
+        )
         .x1t(LoadProfile::ramp(p.rate, 0.0))
         .build()
         .unwrap();
@@ -250,6 +279,11 @@ fn exact_propagator_agrees_with_independent_rk4() {
     for (s, r) in run.slips.iter().zip(&reference) {
         assert!((s.t - r.0).abs() < 1e-9 * r.0, "t {} vs {}", s.t, r.0);
         assert!((s.step - r.1).abs() < 1e-9, "step {} vs {}", s.step, r.1);
-        assert!((s.duration - r.2).abs() < 1e-9, "duration {} vs {}", s.duration, r.2);
+        assert!(
+            (s.duration - r.2).abs() < 1e-9,
+            "duration {} vs {}",
+            s.duration,
+            r.2
+        );
     }
 }

@@ -86,7 +86,10 @@ impl CycleProfile {
             let heat_end = t0 + self.t_on;
             if t < heat_end {
                 let e = (-(t - t0) / self.tc).exp();
-                return (self.amp + (start - self.amp) * e, (self.amp - start) * e / self.tc);
+                return (
+                    self.amp + (start - self.amp) * e,
+                    (self.amp - start) * e / self.tc,
+                );
             }
             let reached = self.amp + (start - self.amp) * (-self.t_on / self.tc).exp();
             let cool = match (k, self.amp_cool) {
@@ -253,7 +256,10 @@ mod tests {
             let t = 20.0 * f64::from(k);
             let left = p.value(t - 1e-9);
             let right = p.value(t + 1e-9);
-            assert!((left - right).abs() < 1e-8, "jump at cycle {k}: {left} vs {right}");
+            assert!(
+                (left - right).abs() < 1e-8,
+                "jump at cycle {k}: {left} vs {right}"
+            );
             assert!(left > 0.0);
         }
         // Past the last cycle it keeps decaying towards the offset.

@@ -26,9 +26,12 @@ fn bad(spec: &str, message: impl Into<String>) -> LoadError {
 
 /// Parse a load SPEC (see the module documentation).
 pub fn parse_spec(spec: &str) -> Result<LoadProfile, LoadError> {
-    let (kind, rest) = spec
-        .split_once(':')
-        .ok_or_else(|| bad(spec, "expected KIND:ARGS with KIND one of ramp, exp, cycle, table"))?;
+    let (kind, rest) = spec.split_once(':').ok_or_else(|| {
+        bad(
+            spec,
+            "expected KIND:ARGS with KIND one of ramp, exp, cycle, table",
+        )
+    })?;
     let kind = kind.trim();
     if kind == "table" {
         let path = rest.trim();
@@ -42,10 +45,12 @@ pub fn parse_spec(spec: &str) -> Result<LoadProfile, LoadError> {
         let (k, v) = part
             .split_once('=')
             .ok_or_else(|| bad(spec, format!("`{part}` is not KEY=VALUE")))?;
-        let value: f64 = v
-            .trim()
-            .parse()
-            .map_err(|_| bad(spec, format!("`{}` is not a number for `{}`", v.trim(), k.trim())))?;
+        let value: f64 = v.trim().parse().map_err(|_| {
+            bad(
+                spec,
+                format!("`{}` is not a number for `{}`", v.trim(), k.trim()),
+            )
+        })?;
         if !value.is_finite() {
             return Err(bad(spec, format!("`{}` must be finite", k.trim())));
         }
@@ -67,7 +72,10 @@ pub fn parse_spec(spec: &str) -> Result<LoadProfile, LoadError> {
     if let Some(unknown) = args.keys().find(|k| !allowed.contains(&k.as_str())) {
         return Err(bad(
             spec,
-            format!("unknown key `{unknown}` for `{kind}` (allowed: {})", allowed.join(", ")),
+            format!(
+                "unknown key `{unknown}` for `{kind}` (allowed: {})",
+                allowed.join(", ")
+            ),
         ));
     }
     let required = |key: &str| {
@@ -133,7 +141,10 @@ mod tests {
         );
         match parse_spec("cycle:amp=3,t_on=900,tc=350,cycles=4").unwrap() {
             LoadProfile::Cycle(c) => {
-                assert_eq!((c.amp, c.t_on, c.t_off, c.tc, c.cycles), (3.0, 900.0, 900.0, 350.0, 4))
+                assert_eq!(
+                    (c.amp, c.t_on, c.t_off, c.tc, c.cycles),
+                    (3.0, 900.0, 900.0, 350.0, 4)
+                )
             }
             other => panic!("{other:?}"),
         }

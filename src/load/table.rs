@@ -72,7 +72,10 @@ impl Table {
             }
             let cols: Vec<&str> = row.split([',', ';', '\t']).map(str::trim).collect();
             if cols.len() < 2 {
-                return Err(err(line, format!("expected two columns `t,value`, found `{row}`")));
+                return Err(err(
+                    line,
+                    format!("expected two columns `t,value`, found `{row}`"),
+                ));
             }
             let parsed = (cols[0].parse::<f64>(), cols[1].parse::<f64>());
             match parsed {
@@ -143,9 +146,7 @@ impl Table {
     /// The slope at `t` (right derivative; zero outside the table).
     pub fn slope(&self, t: f64) -> f64 {
         match self.segment(t) {
-            Some(i) => {
-                (self.values[i + 1] - self.values[i]) / (self.times[i + 1] - self.times[i])
-            }
+            Some(i) => (self.values[i + 1] - self.values[i]) / (self.times[i + 1] - self.times[i]),
             None => 0.0,
         }
     }

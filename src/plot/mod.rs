@@ -65,10 +65,12 @@ pub(crate) fn range<'a>(values: impl Iterator<Item = &'a f64>) -> Option<(f64, f
         return None;
     }
     let span = hi - lo;
-    let pad = if span > 0.0 {
+    let pad = if span > 1e-12 * lo.abs().max(hi.abs()) && span > 0.0 {
         0.05 * span
+    } else if lo != 0.0 {
+        0.5 * lo.abs()
     } else {
-        0.5 * lo.abs().max(1e-12)
+        1.0
     };
     Some((lo - pad, hi + pad))
 }

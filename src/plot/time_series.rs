@@ -112,10 +112,14 @@ impl TimeSeriesFigure {
             path: name.clone(),
             message: e.to_string(),
         };
-        let xr = range(self.panels.iter().flat_map(|p| p.series.iter().flat_map(|s| s.x.iter())))
-            .ok_or_else(|| PlotError::Empty {
-                title: self.title.clone(),
-            })?;
+        let xr = range(
+            self.panels
+                .iter()
+                .flat_map(|p| p.series.iter().flat_map(|s| s.x.iter())),
+        )
+        .ok_or_else(|| PlotError::Empty {
+            title: self.title.clone(),
+        })?;
         let (x0, x1) = (xr.0 + (xr.1 - xr.0) / 22.0, xr.1 - (xr.1 - xr.0) / 22.0);
         let n = self.panels.len().max(1);
         let height = if self.size.1 == 0 {
@@ -163,29 +167,35 @@ impl TimeSeriesFigure {
                         self.events
                             .iter()
                             .filter(|t| t.is_finite() && **t >= x0 && **t <= x1)
-                            .map(|&t| PathElement::new(vec![(t, yr.0), (t, yr.1)], ev.stroke_width(1))),
+                            .map(|&t| {
+                                PathElement::new(vec![(t, yr.0), (t, yr.1)], ev.stroke_width(1))
+                            }),
                     )
                     .map_err(|e| be(&e))?;
                 if k == 0 {
                     lines.label(&self.event_label).legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y - 6), (x, y + 6)], RGBColor(200, 30, 30).stroke_width(2))
+                        PathElement::new(
+                            vec![(x, y - 6), (x, y + 6)],
+                            RGBColor(200, 30, 30).stroke_width(2),
+                        )
                     });
                 }
             }
             for (i, s) in panel.series.iter().enumerate() {
                 let color = PALETTE[i % PALETTE.len()];
-                let pts: Vec<(f64, f64)> = s
-                    .x
-                    .iter()
-                    .zip(&s.y)
-                    .filter(|(x, y)| x.is_finite() && y.is_finite())
-                    .map(|(&x, &y)| (x, y))
-                    .collect();
+                let pts: Vec<(f64, f64)> =
+                    s.x.iter()
+                        .zip(&s.y)
+                        .filter(|(x, y)| x.is_finite() && y.is_finite())
+                        .map(|(&x, &y)| (x, y))
+                        .collect();
                 chart
                     .draw_series(LineSeries::new(pts, color.stroke_width(2)))
                     .map_err(|e| be(&e))?
                     .label(s.name.as_str())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], color.stroke_width(3)));
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 22, y)], color.stroke_width(3))
+                    });
             }
             chart
                 .configure_series_labels()

@@ -57,7 +57,7 @@ pub fn dynamic_matched_step(kappa: f64, fk: f64) -> f64 {
 /// maximum is taken on a fine grid of the period (`points_per_period` samples, refined by
 /// golden-section search around the best one).
 pub fn transmissibility_periodic(ratio: f64, zeta: f64) -> f64 {
-    if !(ratio > 0.0) || !(zeta > 0.0 && zeta < 1.0) {
+    if ratio.is_nan() || ratio <= 0.0 || zeta.is_nan() || zeta <= 0.0 || zeta >= 1.0 {
         return f64::NAN;
     }
     let period = 2.0 * PI / ratio;
@@ -107,7 +107,9 @@ mod tests {
         let c_t = ramp_rate_for_ratio(0.5, kappa, alpha, fk);
         assert!((creak_frequency(1.0, c_t, kappa, alpha, fk) - 0.5).abs() < 1e-14);
         // Creak period in tau = load between slips / rate.
-        assert!((2.0 * PI / creak_frequency(1.0, c_t, kappa, alpha, fk) - between / c_t).abs() < 1e-9);
+        assert!(
+            (2.0 * PI / creak_frequency(1.0, c_t, kappa, alpha, fk) - between / c_t).abs() < 1e-9
+        );
     }
 
     #[test]

@@ -137,6 +137,16 @@ impl Dimensionless {
 
     /// The model under the pin load `xi1t(tau)` (with `xi2t = alpha_r xi1t`).
     pub fn model(&self, load: LoadProfile) -> Result<CreakModel, RomError> {
+        self.model_with_slider(load, None)
+    }
+
+    /// The model under the pin load `xi1t(tau)` and, if given, an explicit slider load
+    /// `xi2t(tau)` (which replaces `alpha_r xi1t`).
+    pub fn model_with_slider(
+        &self,
+        load: LoadProfile,
+        slider: Option<LoadProfile>,
+    ) -> Result<CreakModel, RomError> {
         self.validate()?;
         let b = match self.element {
             ElementKind::Static => {
@@ -161,9 +171,11 @@ impl Dimensionless {
                 b
             }
         };
-        b.coulomb(1.0, self.fk)
-            .alpha_r(self.alpha_r)
-            .x1t(load)
-            .build()
+        let b = b.coulomb(1.0, self.fk).x1t(load);
+        match slider {
+            Some(p) => b.x2t(p),
+            None => b.alpha_r(self.alpha_r),
+        }
+        .build()
     }
 }

@@ -103,7 +103,10 @@ mod tests {
             num += f(k as f64 * h) * if k % 2 == 1 { 4.0 } else { 2.0 };
         }
         num *= h / 3.0;
-        assert!((exact - num).abs() < 1e-10 * num.abs().max(1.0), "{exact} vs {num}");
+        assert!(
+            (exact - num).abs() < 1e-10 * num.abs().max(1.0),
+            "{exact} vs {num}"
+        );
         // Small and large mu L both handled.
         for &mu in &[1e-9, 0.5, -3.0, 40.0] {
             for p in 0..=2u8 {
@@ -114,7 +117,10 @@ mod tests {
                     let s = (k as f64 + 0.5) / n as f64;
                     num += s.powi(i32::from(p)) * (mu * s).exp() / n as f64;
                 }
-                assert!((v.re - num).abs() < 1e-8 * num.abs().max(1.0), "p {p} mu {mu}: {v} vs {num}");
+                assert!(
+                    (v.re - num).abs() < 1e-8 * num.abs().max(1.0),
+                    "p {p} mu {mu}: {v} vs {num}"
+                );
             }
         }
     }

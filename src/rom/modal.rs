@@ -107,7 +107,13 @@ impl Modal {
             .iter()
             .copied()
             .filter(|l| l.im >= -tol_im)
-            .map(|l| if l.im.abs() <= tol_im { C64::new(l.re, 0.0) } else { l })
+            .map(|l| {
+                if l.im.abs() <= tol_im {
+                    C64::new(l.re, 0.0)
+                } else {
+                    l
+                }
+            })
             .collect();
         reps.sort_by(|x, y| {
             (x.im, x.re)
@@ -142,7 +148,9 @@ impl Modal {
             }
             let shifted = &ac - DMatrix::<C64>::identity(n, n) * l;
             let svd = nalgebra::linalg::SVD::try_new(shifted, false, true, 1e-15 * norm, 100_000)
-                .ok_or_else(|| prop_err(phase, "SVD of an eigenvalue shift did not converge"))?;
+                .ok_or_else(|| {
+                prop_err(phase, "SVD of an eigenvalue shift did not converge")
+            })?;
             let v_t = svd
                 .v_t
                 .as_ref()
@@ -172,7 +180,10 @@ impl Modal {
         if full.len() != n {
             return Err(prop_err(
                 phase,
-                format!("eigenvector count {} does not match the dimension {n}", full.len()),
+                format!(
+                    "eigenvector count {} does not match the dimension {n}",
+                    full.len()
+                ),
             ));
         }
         let vfull = DMatrix::from_columns(&full);
@@ -181,7 +192,7 @@ impl Modal {
             .try_inverse()
             .ok_or_else(|| prop_err(phase, "eigenvector matrix is singular"))?;
         let cond = vfull.norm() * vinv_full.norm();
-        if !(cond < 1e6) {
+        if cond.is_nan() || cond >= 1e6 {
             return Err(prop_err(
                 phase,
                 format!(
@@ -197,7 +208,10 @@ impl Modal {
         let lam = DMatrix::from_diagonal(&DVector::from_vec(lambda.clone()));
         let resid = (&ac * &v - &v * lam).norm();
         if resid > 1e-8 * norm * (m as f64).sqrt() {
-            return Err(prop_err(phase, format!("eigen-decomposition residual {resid:.1e}")));
+            return Err(prop_err(
+                phase,
+                format!("eigen-decomposition residual {resid:.1e}"),
+            ));
         }
         let bc = b.map(|x| C64::new(x, 0.0));
         let g = &vinv * bc;
@@ -342,9 +356,9 @@ impl ModalPiece {
     /// Evaluate `out` at `s` (state and inputs given).
     pub fn eval(out: &Output, z: &DVector<f64>, w: &[[f64; NI]; 3]) -> f64 {
         let mut v = out.lz.dot(z);
-        for d in 0..3 {
-            for i in 0..NI {
-                v += out.lw[d][i] * w[d][i];
+        for (lw, wd) in out.lw.iter().zip(w) {
+            for (l, x) in lw.iter().zip(wd) {
+                v += l * x;
             }
         }
         v
@@ -407,7 +421,8 @@ mod tests {
         let wd = omega * (1.0 - zeta * zeta).sqrt();
         for &t in &[0.1, 1.0, 3.7, 20.0] {
             let x = piece.state(&modal, t)[0];
-            let e = 1.0 - (-zeta * omega * t).exp() * ((wd * t).cos() + zeta * omega / wd * (wd * t).sin());
+            let e = 1.0
+                - (-zeta * omega * t).exp() * ((wd * t).cos() + zeta * omega / wd * (wd * t).sin());
             assert!((x - e).abs() < 1e-13, "{t}: {x} vs {e}");
         }
         let out = Output::new(DVector::from_vec(vec![1.0, 0.0]), [[0.0; NI]; 3], &modal);

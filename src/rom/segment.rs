@@ -18,7 +18,7 @@ fn rate_of(p: &LoadProfile) -> f64 {
 /// The segment of `p` on `[t0, t1]` (no breakpoint inside), scaled by `gain`.
 pub(crate) fn segment(p: &LoadProfile, gain: f64, t0: f64, t1: f64) -> Result<InputSeg, RomError> {
     let len = t1 - t0;
-    if !(len > 0.0) || !len.is_finite() {
+    if !len.is_finite() || len <= 0.0 {
         return Err(RomError::Load {
             t: t0,
             message: format!("empty or infinite segment [{t0}, {t1}]"),
@@ -86,7 +86,10 @@ mod tests {
                 for k in 0..=10 {
                     let s = (w[1] - w[0]) * k as f64 / 10.0;
                     let want = 2.0 * p.value(w[0] + s);
-                    assert!((seg.eval(0, s) - want).abs() < 1e-12 * (1.0 + want.abs()), "{p:?}");
+                    assert!(
+                        (seg.eval(0, s) - want).abs() < 1e-12 * (1.0 + want.abs()),
+                        "{p:?}"
+                    );
                 }
             }
         }

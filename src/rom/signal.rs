@@ -62,19 +62,6 @@ impl ExpSignal {
         v
     }
 
-    /// The first derivative at `s`.
-    #[cfg(test)]
-    pub fn slope(&self, s: f64) -> f64 {
-        let mut v = self.c1;
-        for &(b, r) in &self.exps {
-            v -= r * b * (-r * s).exp();
-        }
-        for &(beta, lambda) in &self.modes {
-            v += (lambda * beta * (lambda * s).exp()).re;
-        }
-        v
-    }
-
     /// The shortest time scale of the signal's terms (`1/|lambda|`, `1/r`), if any.
     fn time_scale(&self) -> Option<f64> {
         let rate = self

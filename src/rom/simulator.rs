@@ -556,15 +556,24 @@ impl<'m> RomSimulator<'m> {
             self.segment_end() - self.t
         };
         let h = (1e-6 * scale).min(0.5 * (self.segment_end() - self.t));
-        if !(h > 0.0) {
+        if h.is_nan() || h <= 0.0 {
             return Ok(None);
         }
         let zh = piece.state(&stick.modal, h);
-        Ok(Some(ModalPiece::eval(&stick.obs.hold, &zh, &values(&piece.w, h))))
+        Ok(Some(ModalPiece::eval(
+            &stick.obs.hold,
+            &zh,
+            &values(&piece.w, h),
+        )))
     }
 
     /// Exact work and dissipation integrals, friction work and samples over `[0, s_stop]` of a piece.
-    fn accumulate(&mut self, sys: &PhaseSystem, piece: &ModalPiece, s_stop: f64) -> Result<(), RomError> {
+    fn accumulate(
+        &mut self,
+        sys: &PhaseSystem,
+        piece: &ModalPiece,
+        s_stop: f64,
+    ) -> Result<(), RomError> {
         if let Some(dt) = self.opts.sample_dt {
             loop {
                 let tk = self.next_sample as f64 * dt;

@@ -208,12 +208,9 @@ pub fn normal_modes(
         message: "structure mass matrix is not symmetric positive definite".into(),
     })?;
     let l = chol.l();
-    let linv = l
-        .clone()
-        .try_inverse()
-        .ok_or_else(|| RomError::Invalid {
-            message: "structure mass matrix is singular".into(),
-        })?;
+    let linv = l.clone().try_inverse().ok_or_else(|| RomError::Invalid {
+        message: "structure mass matrix is singular".into(),
+    })?;
     let a = &linv * stiffness * linv.transpose();
     let a = (&a + a.transpose()) * 0.5;
     let eig = a.symmetric_eigen();
@@ -230,10 +227,16 @@ pub fn normal_modes(
         let lam = eig.eigenvalues[i];
         if lam < -1e-9 * scale {
             return Err(RomError::Invalid {
-                message: format!("structure stiffness is not positive semi-definite (eigenvalue {lam})"),
+                message: format!(
+                    "structure stiffness is not positive semi-definite (eigenvalue {lam})"
+                ),
             });
         }
-        omega.push(if lam <= 1e-12 * scale { 0.0 } else { lam.sqrt() });
+        omega.push(if lam <= 1e-12 * scale {
+            0.0
+        } else {
+            lam.sqrt()
+        });
         cols.push(linv.transpose() * eig.eigenvectors.column(i));
     }
     Ok((omega, DMatrix::from_columns(&cols)))

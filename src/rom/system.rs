@@ -74,10 +74,10 @@ impl Lin {
     /// Evaluate row-wise.
     pub fn eval(&self, z: &DVector<f64>, w: &[[f64; NI]; 3]) -> DVector<f64> {
         let mut y = &self.z * z;
-        for d in 0..3 {
-            for i in 0..NI {
-                if w[d][i] != 0.0 {
-                    y += self.w[d].column(i) * w[d][i];
+        for (m, wd) in self.w.iter().zip(w) {
+            for (i, &x) in wd.iter().enumerate() {
+                if x != 0.0 {
+                    y += m.column(i) * x;
                 }
             }
         }
@@ -255,14 +255,19 @@ impl PhaseSystem {
         } else {
             mm.clone()
                 .cholesky()
-                .ok_or_else(|| invalid(format!("mass matrix of the {name} phase is not positive definite")))?
+                .ok_or_else(|| {
+                    invalid(format!(
+                        "mass matrix of the {name} phase is not positive definite"
+                    ))
+                })?
                 .inverse()
         };
         let nz = 2 * nm;
         let mut a = DMatrix::zeros(nz, nz);
         let mut b = DMatrix::zeros(nz, NI);
         if nm > 0 {
-            a.view_mut((0, nm), (nm, nm)).copy_from(&DMatrix::identity(nm, nm));
+            a.view_mut((0, nm), (nm, nm))
+                .copy_from(&DMatrix::identity(nm, nm));
             a.view_mut((nm, 0), (nm, nm)).copy_from(&(-(&minv * &kt)));
             a.view_mut((nm, nm), (nm, nm)).copy_from(&(-(&minv * &cm)));
             b.view_mut((nm, 0), (nm, NI)).copy_from(&(&minv * &et));
@@ -302,8 +307,12 @@ impl PhaseSystem {
         let cr0 = full.c.rows(0, 1).into_owned();
         let cr1 = full.c.rows(1, 1).into_owned();
         // R1, R2: pin and slider right-hand sides without the interface force.
-        let r1 = unit(0, full.k1).add(&r.left(&kr0), -1.0).add(&rd.left(&cr0), -1.0);
-        let r2 = unit(1, full.k2).add(&r.left(&kr1), -1.0).add(&rd.left(&cr1), -1.0);
+        let r1 = unit(0, full.k1)
+            .add(&r.left(&kr0), -1.0)
+            .add(&rd.left(&cr0), -1.0);
+        let r2 = unit(1, full.k2)
+            .add(&r.left(&kr1), -1.0)
+            .add(&rd.left(&cr1), -1.0);
         let force = match kind {
             PhaseKind::Stick => r1.add(&pin(&rdd), -full.m1),
             PhaseKind::Slip => unit(3, 1.0),
@@ -403,7 +412,8 @@ impl PhaseSystem {
     pub fn state_from_full(&self, r: &DVector<f64>, rd: &DVector<f64>) -> DVector<f64> {
         let mut z = DVector::zeros(2 * self.nm);
         z.rows_mut(0, self.nm).copy_from(&(&self.from_pos * r));
-        z.rows_mut(self.nm, self.nm).copy_from(&(&self.from_vel * rd));
+        z.rows_mut(self.nm, self.nm)
+            .copy_from(&(&self.from_vel * rd));
         z
     }
 

@@ -3,7 +3,9 @@
 
 use crate::load::LoadProfile;
 
-use super::closed_form::{load_between_slips, ramp_rate_for_ratio, transmissibility_periodic, xi1t_cr};
+use super::closed_form::{
+    load_between_slips, ramp_rate_for_ratio, transmissibility_periodic, xi1t_cr,
+};
 use super::dimensionless::Dimensionless;
 use super::error::{positive, RomError};
 use super::simulator::RunOptions;

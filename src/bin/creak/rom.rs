@@ -86,6 +86,10 @@ struct RunArgs {
     /// cycle:amp=..,t_on=..,tc=..[,cycles=N] | table:PATH.
     #[arg(long, required = true)]
     load: Option<String>,
+    /// Explicit slider thermal displacement xi2t(tau) (same grammar as --load); replaces
+    /// alpha_r * xi1t.
+    #[arg(long = "load-slider")]
+    load_slider: Option<String>,
     /// End of the run (dimensionless time tau).
     #[arg(long = "t-end", required = true, allow_negative_numbers = true)]
     t_end: Option<f64>,
@@ -95,6 +99,9 @@ struct RunArgs {
     /// Sampling interval of the histories for --csv/--plot (default t_end/4000).
     #[arg(long = "sample-dt", allow_negative_numbers = true)]
     sample_dt: Option<f64>,
+    /// Stop after this many slips.
+    #[arg(long = "max-slips")]
+    max_slips: Option<usize>,
     /// Print one JSON object on stdout.
     #[arg(long)]
     json: bool,
@@ -121,10 +128,18 @@ struct TransArgs {
     #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
     zeta: f64,
     /// Smallest omega_c/omega.
-    #[arg(long = "ratio-min", default_value_t = 0.2, allow_negative_numbers = true)]
+    #[arg(
+        long = "ratio-min",
+        default_value_t = 0.2,
+        allow_negative_numbers = true
+    )]
     ratio_min: f64,
     /// Largest omega_c/omega.
-    #[arg(long = "ratio-max", default_value_t = 1.3, allow_negative_numbers = true)]
+    #[arg(
+        long = "ratio-max",
+        default_value_t = 1.3,
+        allow_negative_numbers = true
+    )]
     ratio_max: f64,
     /// Number of ratios.
     #[arg(long, default_value_t = 111)]
@@ -152,7 +167,9 @@ fn emit(text: &str) -> Result<(), CliError> {
     match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        Err(e) => Err(CliError::Run(anyhow::Error::new(e).context("cannot write to stdout"))),
+        Err(e) => Err(CliError::Run(
+            anyhow::Error::new(e).context("cannot write to stdout"),
+        )),
     }
 }
 
@@ -181,9 +198,9 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
         )));
     }
     if let Some(dt) = a.sample_dt {
-        if !(dt.is_finite() && dt > 0.0) {
+        if !(dt.is_finite() && dt > 0.0 && t_end / dt <= 1e7) {
             return Err(usage(anyhow::anyhow!(
-                "parameter `sample-dt` = {dt} is outside its allowed range (0, inf)"
+                "parameter `sample-dt` = {dt} is outside its allowed range [t_end/1e7, inf)"
             )));
         }
     }
@@ -200,7 +217,20 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
         dims.mu0 = Some(m0);
     }
     dims.validate().map_err(usage)?;
-    let model = dims.model(load.clone()).map_err(usage)?;
+    let slider = match &a.load_slider {
+        Some(spec2) => {
+            if a.alpha_r != 0.0 {
+                return Err(usage(anyhow::anyhow!(
+                    "give either --alpha-r or --load-slider, not both"
+                )));
+            }
+            Some(parse_spec(spec2).map_err(usage)?)
+        }
+        None => None,
+    };
+    let model = dims
+        .model_with_slider(load.clone(), slider.clone())
+        .map_err(usage)?;
     let want_samples = a.csv.is_some() || a.plot.is_some();
     let mut opts = RunOptions::default().initial(match a.initial {
         InitialArg::Steady => Initial::Steady,
@@ -208,6 +238,9 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
     });
     if want_samples {
         opts = opts.sample_dt(a.sample_dt.unwrap_or(t_end / 4000.0));
+    }
+    if let Some(n) = a.max_slips {
+        opts = opts.max_slips(n);
     }
     let run = model.run(t_end, opts).context("reduced-order run failed")?;
     if let Some(path) = &a.csv {
@@ -241,6 +274,7 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
                 "initial": match a.initial { InitialArg::Steady => "steady", InitialArg::Rest => "rest" },
             },
             "load": { "spec": spec, "profile": load },
+            "load_slider": slider.as_ref().map(|p| json!({ "spec": a.load_slider, "profile": p })),
             "t_end": t_end,
             "closed_form": cf,
             "slips": slips,
@@ -251,7 +285,8 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
         });
         outln!(o, "{}", serde_json::to_string_pretty(&out)?);
     } else {
-        outln!(o, 
+        outln!(
+            o,
             "{} element, kappa {}, alpha_r {}, fk {}{}: {} slips in tau [0, {}]",
             match element {
                 ElementArg::Static => "static",
@@ -268,14 +303,16 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
             run.slips.len(),
             t_end
         );
-        outln!(o, 
+        outln!(
+            o,
             "closed form: xi1t_cr {:.6}, step A_c {:.6}, load between slips {:.6}",
             closed_form::xi1t_cr(dims.kappa, dims.alpha_r),
             closed_form::step(dims.kappa, dims.fk),
             closed_form::load_between_slips(dims.kappa, dims.alpha_r, dims.fk)
         );
         for (k, s) in run.slips.iter().take(20).enumerate() {
-            outln!(o, 
+            outln!(
+                o,
                 "slip {:>4}: tau {:>12.6} xi1t {:>10.6} step {:>+10.6} duration {:>9.6} dir {:+}",
                 k + 1,
                 s.t,
@@ -289,7 +326,8 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
             outln!(o, "... ({} more; use --json)", run.slips.len() - 20);
         }
         let e = &run.energy;
-        outln!(o, 
+        outln!(
+            o,
             "energy: work {:.6e}, d(kinetic) {:.3e}, d(elastic) {:.6e}, friction {:.6e}, damping {:.3e}, jump release {:.3e}, residual {:.2e} (relative {:.1e})",
             e.work_thermal,
             e.kinetic_end - e.kinetic_start,
@@ -311,7 +349,9 @@ fn closed_forms(d: &Dimensionless, load: &LoadProfile) -> serde_json::Value {
         "load_between_slips": closed_form::load_between_slips(d.kappa, d.alpha_r, d.fk),
     });
     if let LoadProfile::Ramp { rate, .. } = load {
-        v["creak_frequency"] = json!(closed_form::creak_frequency(1.0, *rate, d.kappa, d.alpha_r, d.fk));
+        v["creak_frequency"] = json!(closed_form::creak_frequency(
+            1.0, *rate, d.kappa, d.alpha_r, d.fk
+        ));
     }
     if d.element == ElementKind::Dynamic {
         v["accel_jump"] = json!(closed_form::dynamic_accel_jump(d.mu, d.fk));
@@ -322,7 +362,9 @@ fn closed_forms(d: &Dimensionless, load: &LoadProfile) -> serde_json::Value {
 
 fn write_csv(path: &std::path::Path, run: &RomRun) -> anyhow::Result<()> {
     let mut w = csv::Writer::from_path(path)?;
-    w.write_record(["tau", "xi1t", "xi2t", "xi1", "xi2", "xi3", "dxi", "dxi_ddot", "xi3_ddot", "f", "state"])?;
+    w.write_record([
+        "tau", "xi1t", "xi2t", "xi1", "xi2", "xi3", "dxi", "dxi_ddot", "xi3_ddot", "f", "state",
+    ])?;
     for s in &run.samples {
         let state = format!("{:?}", s.state);
         w.write_record(&[
@@ -343,8 +385,14 @@ fn write_csv(path: &std::path::Path, run: &RomRun) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn plot_run(path: &std::path::Path, run: &RomRun, d: &Dimensionless, spec: &str) -> Result<(), CliError> {
-    let col = |f: fn(&thermal_creak::rom::Sample) -> f64| run.samples.iter().map(f).collect::<Vec<f64>>();
+fn plot_run(
+    path: &std::path::Path,
+    run: &RomRun,
+    d: &Dimensionless,
+    spec: &str,
+) -> Result<(), CliError> {
+    let col =
+        |f: fn(&thermal_creak::rom::Sample) -> f64| run.samples.iter().map(f).collect::<Vec<f64>>();
     let t = col(|s| s.t);
     let title = format!(
         "{} creak element: kappa {}, alpha_r {}, fk {}{}; load {spec}",
@@ -409,7 +457,11 @@ fn transmissibility(a: TransArgs) -> Result<(), CliError> {
             )));
         }
     }
-    if !(a.ratio_min.is_finite() && a.ratio_min > 0.0 && a.ratio_max.is_finite() && a.ratio_max >= a.ratio_min) {
+    if !(a.ratio_min.is_finite()
+        && a.ratio_min > 0.0
+        && a.ratio_max.is_finite()
+        && a.ratio_max >= a.ratio_min)
+    {
         return Err(usage(anyhow::anyhow!(
             "need 0 < ratio-min <= ratio-max (got {}, {})",
             a.ratio_min,
@@ -422,10 +474,12 @@ fn transmissibility(a: TransArgs) -> Result<(), CliError> {
             a.points
         )));
     }
-    let sweep = TransmissibilitySweep::new(a.kappa, a.fk).kappa0(a.kappa0).zeta(a.zeta);
-    let pts = sweep
-        .run(a.ratio_min, a.ratio_max, a.points)
-        .map_err(|e| CliError::Run(anyhow::Error::new(e).context("transmissibility sweep failed")))?;
+    let sweep = TransmissibilitySweep::new(a.kappa, a.fk)
+        .kappa0(a.kappa0)
+        .zeta(a.zeta);
+    let pts = sweep.run(a.ratio_min, a.ratio_max, a.points).map_err(|e| {
+        CliError::Run(anyhow::Error::new(e).context("transmissibility sweep failed"))
+    })?;
     if let Some(path) = &a.plot {
         let x: Vec<f64> = pts.iter().map(|p| p.ratio).collect();
         let h: Vec<f64> = pts.iter().map(|p| p.h).collect();
@@ -452,7 +506,14 @@ fn transmissibility(a: TransArgs) -> Result<(), CliError> {
     } else {
         outln!(o, "omega_c/omega          H   H_periodic  slips");
         for p in &pts {
-            outln!(o, "{:>13.5} {:>10.5} {:>12.5} {:>6}", p.ratio, p.h, p.h_periodic, p.slips);
+            outln!(
+                o,
+                "{:>13.5} {:>10.5} {:>12.5} {:>6}",
+                p.ratio,
+                p.h,
+                p.h_periodic,
+                p.slips
+            );
         }
     }
     emit(&o)
