@@ -90,3 +90,57 @@ pub(crate) fn tick(v: f64, span: f64) -> String {
         format!("{v:.digits$}")
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn writes_pngs_and_reports_errors() {
+        let dir = tempfile::tempdir().unwrap();
+        let t: Vec<f64> = (0..200).map(|k| k as f64 * 0.05).collect();
+        let y: Vec<f64> = t.iter().map(|t| t.sin()).collect();
+        let mut z = y.clone();
+        z[10] = f64::NAN;
+        let path = dir.path().join("ts.png");
+        TimeSeriesFigure::new("test")
+            .x_label("t (s)")
+            .panel(
+                Panel::new("y (m)")
+                    .series("sin", &t, &y)
+                    .series("gappy", &t, &z),
+            )
+            .panel(Panel::new("zero (N)").series("0", &t, &vec![0.0; t.len()]))
+            .events(vec![1.0, 2.0, f64::NAN])
+            .save_png(&path)
+            .unwrap();
+        assert_eq!(&std::fs::read(&path).unwrap()[1..4], b"PNG");
+        let path = dir.path().join("xy.png");
+        XyPlot::new("xy")
+            .labels("x (-)", "y (-)")
+            .series("s", &t, &y)
+            .markers(vec![1.0])
+            .points(true)
+            .save_png(&path)
+            .unwrap();
+        assert!(path.exists());
+        let empty = TimeSeriesFigure::new("empty").save_png(dir.path().join("e.png"));
+        assert!(matches!(empty, Err(PlotError::Empty { .. })));
+        let nan = XyPlot::new("nan")
+            .series("n", &[f64::NAN], &[1.0])
+            .save_png(dir.path().join("n.png"));
+        assert!(matches!(nan, Err(PlotError::Empty { .. })));
+        let bad = XyPlot::new("bad")
+            .series("s", &t, &y)
+            .save_png("/nonexistent-dir/x.png");
+        assert!(matches!(bad, Err(PlotError::Backend { .. })), "{bad:?}");
+    }
+
+    #[test]
+    fn tick_labels_have_no_negative_zero() {
+        assert_eq!(tick(-1e-17, 1.0), "0.000");
+        assert_eq!(tick(0.25, 1.0), "0.250");
+        assert_eq!(tick(1234.0, 2000.0), "1234");
+        assert_eq!(tick(2.5e-6, 1e-5), "2.50e-6");
+    }
+}
