@@ -83,7 +83,7 @@ pub(crate) fn tick(v: f64, span: f64) -> String {
         format!("{v:.2e}")
     } else {
         let digits = if span > 0.0 {
-            (3.0 - span.log10().floor()).clamp(0.0, 8.0) as usize
+            (2.0 - span.log10().floor()).clamp(0.0, 8.0) as usize
         } else {
             3
         };
@@ -138,8 +138,8 @@ mod tests {
 
     #[test]
     fn tick_labels_have_no_negative_zero() {
-        assert_eq!(tick(-1e-17, 1.0), "0.000");
-        assert_eq!(tick(0.25, 1.0), "0.250");
+        assert_eq!(tick(-1e-17, 1.0), "0.00");
+        assert_eq!(tick(0.25, 1.0), "0.25");
         assert_eq!(tick(1234.0, 2000.0), "1234");
         assert_eq!(tick(2.5e-6, 1e-5), "2.50e-6");
     }

@@ -96,7 +96,8 @@ struct RunArgs {
     /// Initial condition: steady (forced response, no free vibration) or rest.
     #[arg(long, value_enum, default_value_t = InitialArg::Steady)]
     initial: InitialArg,
-    /// Sampling interval of the histories for --csv/--plot (default t_end/4000).
+    /// Sampling interval of the histories for --csv/--plot (default: t_end/4000, refined
+    /// to 16 samples per period of the fastest mode, at most 200000 samples).
     #[arg(long = "sample-dt", allow_negative_numbers = true)]
     sample_dt: Option<f64>,
     /// Stop after this many slips.
@@ -237,7 +238,16 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
         InitialArg::Rest => Initial::Rest,
     });
     if want_samples {
-        opts = opts.sample_dt(a.sample_dt.unwrap_or(t_end / 4000.0));
+        // Default: 4000 samples, refined to 16 per period of the fastest mode (at most
+        // 200000 samples).
+        let w = model.omega_max();
+        let fine = if w > 0.0 {
+            2.0 * std::f64::consts::PI / w / 16.0
+        } else {
+            f64::INFINITY
+        };
+        let dt = (t_end / 4000.0).min(fine).max(t_end / 200_000.0);
+        opts = opts.sample_dt(a.sample_dt.unwrap_or(dt));
     }
     if let Some(n) = a.max_slips {
         opts = opts.max_slips(n);
@@ -403,10 +413,21 @@ fn plot_run(
         d.kappa,
         d.alpha_r,
         d.fk,
-        if d.element == ElementKind::Dynamic {
-            format!(", mu {}", d.mu)
-        } else {
-            String::new()
+        {
+            let mut extra = String::new();
+            if d.element == ElementKind::Dynamic {
+                extra += &format!(", mu {}", d.mu);
+            }
+            if let Some(k0) = d.kappa0 {
+                extra += &format!(", kappa0 {k0}");
+            }
+            if let Some(m0) = d.mu0 {
+                extra += &format!(", mu0 {m0}");
+            }
+            if d.zeta > 0.0 {
+                extra += &format!(", zeta {}", d.zeta);
+            }
+            extra
         }
     );
     let mut disp = Panel::new("element displ. (x*)")
