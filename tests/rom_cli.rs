@@ -145,6 +145,7 @@ fn bad_input_exits_with_status_2_and_names_the_parameter() {
         (&["--zeta", "-1"], "zeta"),
         (&["--kappa0", "0"], "kappa0"),
         (&["--mu0", "1"], "mu0"),
+        (&["--zeta", "0.1"], "zeta"),
     ];
     for (extra, needle) in cases {
         let mut args = base.to_vec();

@@ -118,6 +118,13 @@ impl Dimensionless {
                             .into(),
                     });
                 }
+                if self.kappa0.is_none() && self.zeta > 0.0 {
+                    return Err(RomError::Invalid {
+                        message: "zeta applies to the dynamic element or to the static element's \
+                                  attached structure (give kappa0)"
+                            .into(),
+                    });
+                }
                 if self.gamma > 0.0 || self.gamma0 > 0.0 {
                     return Err(RomError::Invalid {
                         message: "gamma and gamma0 apply to the dynamic element only".into(),
