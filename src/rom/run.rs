@@ -72,6 +72,9 @@ pub struct Sample {
 pub struct EnergyBalance {
     /// Work done on the element by the thermal loading.
     pub work_thermal: f64,
+    /// Gross thermal work: the sum over the analytic pieces of `|work of the piece|` (the
+    /// scale of the residual when heating and cooling cancel in `work_thermal`).
+    pub work_gross: f64,
     /// Kinetic energy at the start and at the end.
     pub kinetic_start: f64,
     /// Kinetic energy at the end.
@@ -89,7 +92,7 @@ pub struct EnergyBalance {
     pub jump_release: f64,
     /// The balance residual.
     pub residual: f64,
-    /// `|residual| / max(|work_thermal|, total dissipated)`.
+    /// `|residual| / max(|work_thermal|, work_gross, total dissipated)`.
     pub relative_residual: f64,
 }
 

@@ -606,6 +606,7 @@ impl<'m> RomSimulator<'m> {
             wd += integral_of_product(&terms(a), &terms(b), s_stop);
         }
         self.energy.work_thermal += wth;
+        self.energy.work_gross += wth.abs();
         self.energy.damping += wd;
         if let Phase::Slip { force, .. } = self.phase {
             let z0 = piece.state(&sys.modal, 0.0);
@@ -659,6 +660,7 @@ impl<'m> RomSimulator<'m> {
             let scale = e
                 .work_thermal
                 .abs()
+                .max(e.work_gross)
                 .max(e.friction.abs() + e.damping.abs() + e.jump_release.abs())
                 .max(f64::MIN_POSITIVE);
             e.relative_residual = e.residual.abs() / scale;
