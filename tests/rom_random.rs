@@ -78,7 +78,8 @@ fn random_models_balance_energy_and_obey_the_switching_rules() {
                 SlipEnd::RunEnd => assert_eq!(k + 1, run.slips.len()),
             }
             let after_reversal = k > 0 && run.slips[k - 1].end == SlipEnd::Reversal;
-            if !after_reversal && !(k == 0 && s.t == 0.0) {
+            let at_start = k == 0 && s.t == 0.0;
+            if !(after_reversal || at_start) {
                 assert!(
                     (s.force_before * s.direction - 1.0).abs() < 1e-9,
                     "case {case}: {s:?}"
