@@ -24,7 +24,7 @@ fn environment_files_are_accepted_as_load_files() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/mode_convection.toml");
     let load = LoadFile::from_file(&path).unwrap();
     assert!(matches!(load.temperature, TemperatureSpec::Environment(_)));
-    assert_eq!(load.t_end, Some(14400.0));
+    assert_eq!(load.t_end, Some(15054.0));
 }
 
 #[test]

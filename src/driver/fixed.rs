@@ -145,13 +145,16 @@ impl<'a> Runner<'a> {
         self.temperatures_at(t + h);
         let ahead = qs.node_displacements(&qs.placement(&self.channels, &slips));
         self.temperatures_at(t);
+        let mut forces = Vec::new();
+        qs.joint_forces(&qs.solve(&self.channels, &slips), &slips, &mut forces);
         let now = qs.node_displacements(&qs.placement(&self.channels, &slips));
         let v: Vec<[f64; 3]> = now
             .iter()
             .zip(&ahead)
             .map(|(a, b)| [(b[0] - a[0]) / h, (b[1] - a[1]) / h, (b[2] - a[2]) / h])
             .collect();
-        self.world.place_quasi_static(t, &self.channels, &now, &v)?;
+        self.world
+            .place_quasi_static(t, &self.channels, &now, &v, &forces)?;
         for (k, &id) in self.accel_ids.iter().enumerate() {
             self.last_v[k] = v[id.0];
         }

@@ -44,29 +44,37 @@ impl Default for MultirateOptions {
             scan_dt: 0.5,
             lead_steps: 20,
             settle_fraction: 1e-6,
-            max_window: 0.5,
+            max_window: 0.05,
             static_sample_every: 1,
         }
     }
 }
 
-struct Search<'q> {
-    qs: &'q QuasiStatic,
+struct Search {
+    qs: QuasiStatic,
     limits: Vec<f64>,
     forces: Vec<f64>,
+    /// Per joint: rapier's settled holding force minus the quasi-static one, measured at
+    /// the end of the last window (the two models agree to ~1e-4 of Fs; without this a
+    /// crossing predicted a hair early would open windows in which nothing slips).
+    bias: Vec<f64>,
 }
 
-impl Search<'_> {
-    /// Largest `|F| / Fs` over the joints at time `t`.
-    fn utilisation(&mut self, r: &mut Runner<'_>, t: f64, slips: &[f64]) -> f64 {
+impl Search {
+    /// Largest `|F| / Fs` over the joints at time `t` (with the cables' slack/taut set
+    /// settled for that time).
+    fn utilisation(&mut self, r: &mut Runner<'_>, t: f64, slips: &[f64]) -> Result<f64, DriverError> {
         r.temperatures_at(t);
+        self.qs.settle_cables(&r.channels, slips)?;
         let u = self.qs.solve(&r.channels, slips);
         self.qs.joint_forces(&u, slips, &mut self.forces);
-        self.forces
+        Ok(self
+            .forces
             .iter()
+            .zip(&self.bias)
             .zip(&self.limits)
-            .map(|(f, fs)| f.abs() / fs)
-            .fold(0.0, f64::max)
+            .map(|((f, b), fs)| (f + b).abs() / fs)
+            .fold(0.0, f64::max))
     }
 }
 
@@ -100,7 +108,7 @@ pub fn run_multirate(
     let dt = scene.model.solver().dt;
     let t_end = opts.t_end;
     let mut search = Search {
-        qs: &qs,
+        qs,
         limits: scene
             .model
             .joints()
@@ -108,10 +116,13 @@ pub fn run_multirate(
             .map(|j| j.law.static_limit())
             .collect(),
         forces: Vec::new(),
+        bias: vec![0.0; scene.model.joints().len()],
     };
     let mut breaks: Vec<f64> = field.breakpoints().to_vec();
     breaks.retain(|t| *t > 0.0 && *t < t_end);
-    r.place(&qs, 0.0)?;
+    let initial = r.slips();
+    search.utilisation(&mut r, 0.0, &initial)?;
+    r.place(&search.qs, 0.0)?;
     let mut t = 0.0;
     let mut divergence = None;
     let mut scan_count: u64 = 0;
@@ -120,32 +131,20 @@ pub fn run_multirate(
         let slips = r.slips();
         let mut t0 = t;
         let mut crossing = None;
-        if search.utilisation(&mut r, t0, &slips) >= 1.0 {
+        if search.utilisation(&mut r, t0, &slips)? >= 1.0 {
             crossing = Some(t0);
         }
         while crossing.is_none() && t0 < t_end {
             let next_break = breaks.iter().copied().find(|b| *b > t0 + 1e-12);
             let t1 = (t0 + mr.scan_dt).min(t_end).min(next_break.unwrap_or(f64::INFINITY));
-            let u1 = search.utilisation(&mut r, t1, &slips);
+            let u1 = search.utilisation(&mut r, t1, &slips)?;
             scan_count += 1;
-            if let Some((i, tension)) = qs.min_cable_tension(
-                &qs.solve(&r.channels, &slips),
-                &r.channels,
-            ) {
-                if tension <= 0.0 {
-                    return Err(DriverError::Input {
-                        message: format!(
-                            "cable (scene member {i}) goes slack at t = {t1} s during a quasi-static interval; the multi-rate driver keeps cables taut: use --integrator fixed for this load"
-                        ),
-                    });
-                }
-            }
             if u1 >= 1.0 {
                 // Bisect the crossing in (t0, t1].
                 let (mut lo, mut hi) = (t0, t1);
                 while hi - lo > 1e-9 * t_end.max(1.0) && hi - lo > 0.25 * dt.min(hi - lo) {
                     let mid = 0.5 * (lo + hi);
-                    if search.utilisation(&mut r, mid, &slips) >= 1.0 {
+                    if search.utilisation(&mut r, mid, &slips)? >= 1.0 {
                         hi = mid;
                     } else {
                         lo = mid;
@@ -166,12 +165,14 @@ pub fn run_multirate(
         }
         let Some(tb) = crossing else {
             // No more slips: end in the quasi-static state at t_end.
-            r.place(&qs, t_end)?;
+            search.utilisation(&mut r, t_end, &slips)?;
+            r.place(&search.qs, t_end)?;
             break;
         };
         // Dynamic window.
         let start = (tb - mr.lead_steps as f64 * dt).max(t);
-        r.place(&qs, start)?;
+        search.utilisation(&mut r, start, &slips)?;
+        r.place(&search.qs, start)?;
         let events_before = r.world.events().len();
         let mut peak_ke: f64 = 0.0;
         let mut k: u64 = 0;
@@ -194,6 +195,18 @@ pub fn run_multirate(
             if (slipped && all_stuck && settled) || tk - start >= mr.max_window {
                 t = tk;
                 break;
+            }
+        }
+        // Calibrate the quasi-static forces against the settled scene.
+        if r.world.joints().iter().all(|(_, j)| !j.state().is_slipping()) {
+            let slips = r.slips();
+            let _ = search.utilisation(&mut r, t, &slips)?;
+            for (b, ((_, j), f)) in search
+                .bias
+                .iter_mut()
+                .zip(r.world.joints().iter().zip(&search.forces))
+            {
+                *b = j.force() - f;
             }
         }
         progress(t, t_end, r.world.events().len());

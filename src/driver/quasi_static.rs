@@ -32,8 +32,12 @@ struct JointRow {
 pub struct QuasiStatic {
     dof_of: Vec<Option<usize>>,
     ndof: usize,
-    /// Inverse stiffness.
+    /// Inverse stiffness for the current set of taut cables.
     kinv: DMatrix<f64>,
+    /// Stiffness without the cables.
+    k_base: DMatrix<f64>,
+    /// Which cables are taut.
+    taut: Vec<bool>,
     /// Load per unit temperature change of each channel (ndof x channels).
     thermal: DMatrix<f64>,
     /// Load of the cable pretensions.
@@ -41,6 +45,8 @@ pub struct QuasiStatic {
     joints: Vec<JointRow>,
     /// Penalty stiffness of rigid anchors (N/m).
     penalty: f64,
+    /// Unsettled taut-cable iterations.
+    unsettled: u64,
     /// Cable members: (member index, a dof, b dof, axis, k, alpha L, channel, P0).
     cables: Vec<(usize, Option<usize>, Option<usize>, [f64; 3], f64, f64, usize, f64)>,
 }
@@ -109,7 +115,9 @@ impl QuasiStatic {
         for (i, m) in model.members().iter().enumerate() {
             let Some((_, u)) = model.member_geometry(i) else { continue };
             let (a, b) = (dof_of[m.a.0], dof_of[m.b.0]);
-            add(a, b, u, m.stiffness);
+            if m.kind == MemberKind::Strut {
+                add(a, b, u, m.stiffness);
+            }
             let n_per_k = m.stiffness * m.thermal_elongation;
             let p0 = match m.kind {
                 MemberKind::Strut => 0.0,
@@ -162,31 +170,132 @@ impl QuasiStatic {
         for i in 0..ndof {
             k[(i, i)] += REGULARISATION * kmax;
         }
-        let kinv = if ndof == 0 {
-            DMatrix::zeros(0, 0)
-        } else {
-            k.cholesky()
-                .ok_or_else(|| DriverError::Input {
-                    message: "the quasi-static stiffness is singular (a mechanism: a node held by no member, support or suspension in some direction); use --integrator fixed".into(),
-                })?
-                .inverse()
-        };
-        Ok(Self {
+        let taut = vec![true; cables.len()];
+        let mut qs = Self {
             dof_of,
             ndof,
-            kinv,
+            kinv: DMatrix::zeros(0, 0),
+            k_base: k,
+            taut,
             thermal,
             pretension,
             joints,
             penalty: PENALTY * kmax,
+            unsettled: 0,
             cables,
-        })
+        };
+        qs.refactor()?;
+        Ok(qs)
+    }
+
+    /// Invert the stiffness of the current taut set.
+    fn refactor(&mut self) -> Result<(), DriverError> {
+        let mut k = self.k_base.clone();
+        for (c, &(_, a, b, u, kc, _, _, _)) in self.cables.iter().enumerate() {
+            if !self.taut[c] {
+                continue;
+            }
+            for p in 0..3 {
+                for q in 0..3 {
+                    let v = kc * u[p] * u[q];
+                    if let Some(a) = a {
+                        k[(a + p, a + q)] += v;
+                    }
+                    if let Some(b) = b {
+                        k[(b + p, b + q)] += v;
+                    }
+                    if let (Some(a), Some(b)) = (a, b) {
+                        k[(a + p, b + q)] -= v;
+                        k[(b + p, a + q)] -= v;
+                    }
+                }
+            }
+        }
+        self.kinv = if self.ndof == 0 {
+            DMatrix::zeros(0, 0)
+        } else {
+            k.cholesky()
+                .ok_or_else(|| DriverError::Input {
+                    message: "the quasi-static stiffness is singular (a mechanism: a node held by no member, support or suspension in some direction, e.g. after cables went slack); use --integrator fixed".into(),
+                })?
+                .inverse()
+        };
+        Ok(())
+    }
+
+    /// Tension of cable `c` in state `u` if it were taut (N).
+    fn cable_tension(&self, c: usize, u: &DVector<f64>, delta_t: &[f64]) -> f64 {
+        let (_, a, b, axis, k, al, ch, p0) = self.cables[c];
+        let get = |d: Option<usize>| d.map_or([0.0; 3], |d| [u[d], u[d + 1], u[d + 2]]);
+        let (ua, ub) = (get(a), get(b));
+        let e = dot([ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]], axis);
+        k * (e - al * delta_t[ch]) + p0
+    }
+
+    /// Find the set of taut cables consistent with `delta_t` and `slips` (active-set
+    /// iteration: a taut cable in compression goes slack, a slack one stretched beyond its
+    /// rest length becomes taut). Returns whether the set changed.
+    pub fn settle_cables(&mut self, delta_t: &[f64], slips: &[f64]) -> Result<bool, DriverError> {
+        let mut changed = false;
+        for _ in 0..4 * self.cables.len().max(1) {
+            let u = self.solve(delta_t, slips);
+            // Flip the worst violation first; a small tolerance keeps a cable at zero
+            // tension from chattering between the two sets.
+            let mut flip: Option<(usize, f64)> = None;
+            for c in 0..self.cables.len() {
+                let n = self.cable_tension(c, &u, delta_t);
+                let violation = if self.taut[c] { -n } else { n };
+                let tol = 1e-3 * self.cables[c].7.abs() + 1e-9;
+                if violation > tol && flip.is_none_or(|(_, v)| violation > v) {
+                    flip = Some((c, violation));
+                }
+            }
+            let flip = flip.map(|(c, _)| c);
+            match flip {
+                Some(c) => {
+                    self.taut[c] = !self.taut[c];
+                    self.refactor()?;
+                    changed = true;
+                }
+                None => return Ok(changed),
+            }
+        }
+        // No consistent set within the iteration budget (near a mechanism: slack
+        // diagonals leave shear modes held only by the regularisation): keep the last set
+        // and count it; the dynamic windows resolve slack exactly.
+        self.unsettled += 1;
+        Ok(changed)
+    }
+
+    /// How often the taut-cable iteration ended without a consistent set.
+    pub fn unsettled_cable_sets(&self) -> u64 {
+        self.unsettled
+    }
+
+    /// Number of slack cables.
+    pub fn slack_cables(&self) -> usize {
+        self.taut.iter().filter(|t| !**t).count()
     }
 
     /// Displacements (one vector per DOF) for channel temperature changes `delta_t` and
     /// joint slips `slips` (the stuck anchors' `dx`).
     pub fn solve(&self, delta_t: &[f64], slips: &[f64]) -> DVector<f64> {
         let mut f = &self.thermal * DVector::from_column_slice(delta_t) + &self.pretension;
+        // Slack cables carry nothing: remove their thermal and pretension loads.
+        for (c, &(_, a, b, axis, k, al, ch, p0)) in self.cables.iter().enumerate() {
+            if self.taut[c] {
+                continue;
+            }
+            let n0 = k * al * delta_t[ch] - p0;
+            for p in 0..3 {
+                if let Some(a) = a {
+                    f[a + p] += n0 * axis[p];
+                }
+                if let Some(b) = b {
+                    f[b + p] -= n0 * axis[p];
+                }
+            }
+        }
         for (j, &slip) in self.joints.iter().zip(slips) {
             let d = slip - j.initial_slip;
             for p in 0..3 {
@@ -257,16 +366,12 @@ impl QuasiStatic {
         }
     }
 
-    /// The smallest cable tension (N) in state `u`, with the cable's member index.
+    /// The smallest tension (N) of the taut cables in state `u`, with the cable's scene
+    /// member index.
     pub fn min_cable_tension(&self, u: &DVector<f64>, delta_t: &[f64]) -> Option<(usize, f64)> {
-        let get = |d: Option<usize>| d.map_or([0.0; 3], |d| [u[d], u[d + 1], u[d + 2]]);
-        self.cables
-            .iter()
-            .map(|&(i, a, b, axis, k, al, ch, p0)| {
-                let (ua, ub) = (get(a), get(b));
-                let e = dot([ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]], axis);
-                (i, k * (e - al * delta_t[ch]) + p0)
-            })
+        (0..self.cables.len())
+            .filter(|&c| self.taut[c])
+            .map(|c| (self.cables[c].0, self.cable_tension(c, u, delta_t)))
             .min_by(|x, y| x.1.total_cmp(&y.1))
     }
 

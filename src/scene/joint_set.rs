@@ -461,6 +461,13 @@ impl CreakJoint {
 
     /// Record the stored energy of the last stuck step (called by the pipeline with the
     /// previous step's total when a breakaway is seen).
+    /// Set the holding force of a stuck joint placed in a quasi-static state (N), so that
+    /// an event breaking away in the first step reports the right force before.
+    pub(crate) fn set_holding_force(&mut self, force: f64) {
+        self.force = force;
+        self.velocity = 0.0;
+    }
+
     pub(crate) fn set_pending_energy(&mut self, stored_before: f64) {
         if self.pending.is_some() && self.pending_energy.is_nan() {
             self.pending_energy = stored_before;

@@ -148,7 +148,8 @@ impl CreakWorld {
     /// reference position plus `displacements[node]` (m) moving at `velocities[node]`
     /// (m/s: the slow quasi-static motion; zeros for rest), members at the rest
     /// elongations of `delta_t` (K per channel), friction joints stuck at their current
-    /// anchors. Used by the multi-rate driver between dynamic windows; the energy ledger
+    /// anchors holding `holding_forces` (N, one per joint, as the quasi-static model
+    /// computes them). Used by the multi-rate driver between dynamic windows; the energy ledger
     /// books the quasi-static thermal work exactly. Only for [`AssemblyMode::ImpulseOnly`]
     /// scenes (multibody links are positioned by their tree, not by their bodies).
     pub fn place_quasi_static(
@@ -157,6 +158,7 @@ impl CreakWorld {
         delta_t: &[f64],
         displacements: &[[f64; 3]],
         velocities: &[[f64; 3]],
+        holding_forces: &[f64],
     ) -> Result<(), SceneError> {
         if self.model.solver().assembly != AssemblyMode::ImpulseOnly {
             return Err(SceneError::BadTopology {
@@ -197,6 +199,9 @@ impl CreakWorld {
                 );
                 b.set_linvel(Vector::new(v[0], v[1], v[2]), true);
             }
+        }
+        for (j, f) in self.creak.joints_mut().as_mut_slice().iter_mut().zip(holding_forces) {
+            j.set_holding_force(*f);
         }
         self.creak.place(
             time,

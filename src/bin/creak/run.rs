@@ -50,7 +50,7 @@ pub struct RunArgs {
     #[arg(long)]
     scan_dt: Option<f64>,
     /// Multirate: longest dynamic window (s).
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = 0.05)]
     max_window: f64,
     /// No progress bar.
     #[arg(long)]
