@@ -4,7 +4,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use crate::scenario::TemperatureField;
-use crate::scene::{CreakWorld, LoweredScene, NodeId};
+use crate::scene::{CreakWorld, JointRow, LoweredScene, NodeId};
 use crate::structure::Structure;
 
 use super::output::{write_json, EventRecord, HistoryRow, HistoryWriter, RunSummary};
@@ -161,9 +161,17 @@ impl<'a> Runner<'a> {
         Ok(())
     }
 
-    /// The joints' current slips.
+    /// The joints' current slips: the anchor a stuck joint holds (what the quasi-static
+    /// model must reproduce exactly), the measured slip otherwise.
     pub(crate) fn slips(&self) -> Vec<f64> {
-        self.world.joints().iter().map(|(_, j)| j.slip()).collect()
+        self.world
+            .joints()
+            .iter()
+            .map(|(_, j)| match j.row() {
+                JointRow::Anchor { slip } => slip,
+                _ => j.slip(),
+            })
+            .collect()
     }
 
     /// One dynamic step to `t`; returns a divergence message instead of failing.

@@ -33,6 +33,18 @@ pub struct RunSettings {
     pub dt: f64,
     /// Solver substeps per step.
     pub substeps: usize,
+    /// Structural damping ratio (-) reached at `damping_frequency_hz`, applied as
+    /// stiffness-proportional member damping; zero for none.
+    pub damping_ratio: f64,
+    /// Frequency (Hz) at which the damping ratio holds.
+    pub damping_frequency_hz: f64,
+}
+
+impl RunSettings {
+    /// The stiffness-proportional damping coefficient `beta = 2 zeta / omega` (s).
+    pub fn damping_beta(&self) -> f64 {
+        2.0 * self.damping_ratio / (2.0 * std::f64::consts::PI * self.damping_frequency_hz)
+    }
 }
 
 impl Default for RunSettings {
@@ -40,6 +52,8 @@ impl Default for RunSettings {
         Self {
             dt: 1e-5,
             substeps: 4,
+            damping_ratio: 0.0,
+            damping_frequency_hz: 1000.0,
         }
     }
 }
@@ -83,6 +97,8 @@ struct RawTemperature {
 struct RawRun {
     dt: Option<f64>,
     substeps: Option<usize>,
+    damping_ratio: Option<f64>,
+    damping_frequency_hz: Option<f64>,
 }
 
 impl LoadFile {
@@ -167,6 +183,18 @@ impl LoadFile {
                     return Err(range("run.dt", dt, "(0, 1] s"));
                 }
                 run.dt = dt;
+            }
+            if let Some(z) = r.damping_ratio {
+                if !(0.0..1.0).contains(&z) {
+                    return Err(range("run.damping_ratio", z, "[0, 1)"));
+                }
+                run.damping_ratio = z;
+            }
+            if let Some(f) = r.damping_frequency_hz {
+                if !(f.is_finite() && f > 0.0) {
+                    return Err(range("run.damping_frequency_hz", f, "(0, inf) Hz"));
+                }
+                run.damping_frequency_hz = f;
             }
             if let Some(n) = r.substeps {
                 if !(1..=64).contains(&n) {

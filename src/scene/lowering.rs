@@ -46,11 +46,29 @@ impl LoweredScene {
     }
 }
 
-/// Lower `structure` to a scene with `solver` settings.
+/// Lower `structure` to a scene with `solver` settings (undamped members).
 pub fn scene_from_structure(
     structure: &Structure,
     solver: SolverSettings,
 ) -> Result<LoweredScene, SceneError> {
+    scene_from_structure_damped(structure, solver, 0.0)
+}
+
+/// Lower `structure` with stiffness-proportional (Rayleigh `beta`) member damping:
+/// every member and cable gets `c = beta k` (N s/m), i.e. a damping ratio
+/// `beta omega / 2` in a mode of angular frequency `omega`.
+pub fn scene_from_structure_damped(
+    structure: &Structure,
+    solver: SolverSettings,
+    beta: f64,
+) -> Result<LoweredScene, SceneError> {
+    if !(beta.is_finite() && beta >= 0.0) {
+        return Err(SceneError::OutOfRange {
+            parameter: "stiffness-proportional damping beta".into(),
+            value: beta,
+            range: "[0, inf) s",
+        });
+    }
     let n = structure.nodes().len();
     let mut mass: Vec<f64> = structure.nodes().iter().map(|x| x.mass).collect();
     for m in structure.members() {
@@ -112,7 +130,8 @@ pub fn scene_from_structure(
         }
         b.add_member(
             Member::strut(id(m.a), id(m.b), m.axial_stiffness())
-                .thermal(m.section.cte * m.length, i),
+                .thermal(m.section.cte * m.length, i)
+                .damping(beta * m.axial_stiffness()),
         );
     }
     let mut cable_channels = Vec::new();
@@ -129,7 +148,9 @@ pub fn scene_from_structure(
             Pretension::RestLength(_) => k * c.preload_elongation(),
         };
         cable_members.push(b.add_member(
-            Member::cable(id(c.a), id(c.b), k, p0.max(0.0)).thermal(c.section.cte * c.length, members + j),
+            Member::cable(id(c.a), id(c.b), k, p0.max(0.0))
+                .thermal(c.section.cte * c.length, members + j)
+                .damping(beta * k),
         ));
     }
     for j in structure.friction_joints() {

@@ -66,7 +66,7 @@ pub use error::SceneError;
 pub use events::SlipEvent;
 pub use joint_set::{CreakJoint, CreakJointBuilder, CreakJointHandle, CreakJointSet, JointRow};
 pub use linear::LinearTruss;
-pub use lowering::{scene_from_structure, LoweredScene};
+pub use lowering::{scene_from_structure, scene_from_structure_damped, LoweredScene};
 pub use model::{
     AssemblyMode, FrictionJointModel, Lateral, Member, MemberKind, Node, NodeId, SceneModel,
     SolverSettings, Support, Suspension,

@@ -8,7 +8,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use thermal_creak::driver::{run_fixed, run_multirate, DriverError, FixedRunOptions, MultirateOptions};
 use thermal_creak::scenario::{LoadFile, TemperatureField};
-use thermal_creak::scene::{scene_from_structure, SolverSettings};
+use thermal_creak::scene::{scene_from_structure_damped, SolverSettings};
 
 use crate::{usage, CliError};
 
@@ -81,7 +81,8 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         pgs_iterations: args.pgs_iterations,
         ..SolverSettings::default()
     };
-    let scene = scene_from_structure(&structure, solver).map_err(usage)?;
+    let scene =
+        scene_from_structure_damped(&structure, solver, load.run.damping_beta()).map_err(usage)?;
     if !scene.partial_supports.is_empty() && !args.quiet {
         eprintln!(
             "creak: note: partially fixed nodes are free in the scene (held only by their members): {}",
