@@ -1,0 +1,75 @@
+//! The multi-rate driver against brute force, and anchors across quasi-static intervals.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn run(integrator: &str, out: &Path) -> (serde_json::Value, serde_json::Value) {
+    let status = Command::new(env!("CARGO_BIN_EXE_creak"))
+        .current_dir(root())
+        .args([
+            "run",
+            "urdf/creak_element.urdf",
+            "--load",
+            "scenarios/creak_element_ramp.toml",
+            "--quiet",
+            "--integrator",
+            integrator,
+            "--out",
+        ])
+        .arg(out)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let read = |f: &str| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(out.join(f)).unwrap()).unwrap()
+    };
+    (read("events.json"), read("summary.json"))
+}
+
+#[test]
+fn multirate_and_fixed_give_the_same_events_on_the_creak_element() {
+    let dir = tempfile::tempdir().unwrap();
+    let (fixed, fs) = run("fixed", &dir.path().join("fixed"));
+    let (multi, ms) = run("multirate", &dir.path().join("multi"));
+    assert_eq!(ms["integrator"], "multirate");
+    let (a, b) = (fixed.as_array().unwrap(), multi.as_array().unwrap());
+    assert_eq!(a.len(), b.len());
+    assert!(a.len() >= 5);
+    let window = fs["simulated_seconds"].as_f64().unwrap();
+    for (x, y) in a.iter().zip(b) {
+        assert_eq!(x["joint"], y["joint"]);
+        assert_eq!(x["direction"], y["direction"]);
+        let dt = (x["t"].as_f64().unwrap() - y["t"].as_f64().unwrap()).abs();
+        assert!(dt < 1e-3 * window, "breakaway {} vs {}", x["t"], y["t"]);
+        let (sx, sy) = (x["step"].as_f64().unwrap(), y["step"].as_f64().unwrap());
+        assert!(((sx - sy) / sx).abs() < 0.02, "step {sx} vs {sy}");
+    }
+    // The multirate run steps the dynamics only inside windows.
+    assert!(ms["steps"].as_u64().unwrap() < fs["steps"].as_u64().unwrap());
+}
+
+#[test]
+fn stuck_anchors_keep_their_offsets_exactly_across_quasi_static_intervals() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("multi");
+    run("multirate", &out);
+    let mut rdr = csv::Reader::from_path(out.join("histories.csv")).unwrap();
+    let headers = rdr.headers().unwrap().clone();
+    let col = |name: &str| headers.iter().position(|h| h == name).unwrap();
+    let (slip, ke) = (col("slip_element_m"), col("kinetic_J"));
+    let rows: Vec<csv::StringRecord> = rdr.records().map(|r| r.unwrap()).collect();
+    // Quasi-static rows (no kinetic energy) following each other hold the same slip, bit
+    // for bit; there are many of them.
+    let mut pairs = 0;
+    for w in rows.windows(2) {
+        if w[0][ke].parse::<f64>().unwrap() == 0.0 && w[1][ke].parse::<f64>().unwrap() == 0.0 {
+            assert_eq!(&w[0][slip], &w[1][slip], "slip drifted in a quasi-static interval");
+            pairs += 1;
+        }
+    }
+    assert!(pairs > 100, "only {pairs} consecutive quasi-static rows");
+}
