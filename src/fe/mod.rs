@@ -75,14 +75,17 @@ pub fn check_stability(s: &Structure) -> Result<(), FeError> {
     }
 }
 
-/// Describe the free mode of a singular stiffness: for up to 3000 equations the
+/// Up to this many equations a mechanism's free mode is found by a dense eigen solve.
+pub const MECHANISM_DENSE_LIMIT: usize = 1200;
+
+/// Describe the free mode of a singular stiffness: for up to [`MECHANISM_DENSE_LIMIT`] equations the
 /// eigenvector of the smallest eigenvalue of the diagonally scaled matrix, otherwise the
 /// DOF whose pivot vanished.
 pub fn describe_mechanism(model: &Model<'_>, k: &SkylineMatrix, equation: usize) -> StructureError {
     let s = model.structure();
     let n = model.equations();
     let mut shape = vec![0.0; n];
-    if n <= 3000 {
+    if n <= MECHANISM_DENSE_LIMIT {
         let mut d = k.to_dense();
         let scale: Vec<f64> = (0..n)
             .map(|i| {
