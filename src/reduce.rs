@@ -12,8 +12,12 @@
 //!   grounded spring when the far end is fixed);
 //! * `x1t = l(u_th)` from the thermal solution of the pin side, `x2t = sum a_i alpha_i dT_i
 //!   L_i`, `alpha_r = x2t / x1t`;
-//! * `m1` = modal mass, normalised to unit interface displacement, of the pin-side mode with
-//!   the largest mass-weighted MAC against the slip shape K1^-1 l; `omega^2 = k1 / m1`;
+//! * `m1` = the Rayleigh-Ritz mass of the static slip shape psi = k1 K1^-1 l normalised to
+//!   unit interface displacement, `psi^T M1 psi`, so that `omega^2 = k1 / m1` is its Rayleigh
+//!   quotient. When the slip shape is a mode this is that mode's modal mass; the pin-side
+//!   mode (group) with the largest mass-weighted MAC against the slip shape is reported
+//!   with its own interface mass (`m1_mode`). For a cantilever tip it gives the spec's
+//!   0.24 m l;
 //! * `m2` = the mass matching the slipping path's first axial mode (fixed far end, slider
 //!   mass M_s at the tip): `m2 = m_path / beta^2` with `beta tan beta = m_path / M_s`
 //!   (`4 m_path / pi^2` for a massless slider);
@@ -29,6 +33,11 @@ use crate::fe::{
     self, ElementMask, FeError, MassModel, Model, StaticsOptions, ThermalLoad, SINGULAR_PIVOT,
 };
 use crate::structure::{FrictionJointId, Structure};
+
+/// Relative eigenvalue spread within which modes are grouped as (near-)degenerate: the
+/// slip shape is projected on the group's subspace (symmetric trusses have pairs whose
+/// eigenvectors an eigensolver may rotate arbitrarily).
+pub const NEAR_DEGENERATE: f64 = 1e-3;
 
 /// Options of a reduction.
 #[derive(Clone, Debug, PartialEq)]
@@ -88,8 +97,12 @@ pub struct CreakElementParams {
     pub fk_force: f64,
     /// fk = Fk / Fs.
     pub fk: f64,
-    /// Pin mass m1, kg.
+    /// Pin mass m1, kg: Rayleigh-Ritz mass of the static slip shape normalised to unit
+    /// interface displacement (equals the closest mode's interface mass when the slip
+    /// shape is a mode; for a cantilever tip it is the classic 0.24 m l).
     pub m1: f64,
+    /// Interface mass of the pin-side mode (group) closest to the slip shape, kg.
+    pub m1_mode: f64,
     /// Slider mass m2, kg.
     pub m2: f64,
     /// mu = m2 / m1.
@@ -285,13 +298,13 @@ pub fn reduce(
     let fmax = pairs.iter().map(|p| p.0.max(0.0)).fold(0.0, f64::max);
     let mut attached = Vec::new();
     let mut best: Option<(f64, f64, f64)> = None; // (mac, interface mass, hz)
-                                                  // Degenerate modes (symmetric trusses) are taken together: the slip shape is projected
+                                                  // (Near-)degenerate modes (symmetric trusses) are taken together: the slip shape is projected
                                                   // on their subspace, so the choice does not depend on the eigensolver's basis.
     let mut i = 0;
     while i < pairs.len() {
         let mut jn = i + 1;
         while jn < pairs.len()
-            && (pairs[jn].0 - pairs[i].0).abs() <= 1e-6 * pairs[i].0.abs().max(1e-300)
+            && (pairs[jn].0 - pairs[i].0).abs() <= NEAR_DEGENERATE * pairs[i].0.abs().max(1e-300)
         {
             jn += 1;
         }
@@ -324,8 +337,11 @@ pub fn reduce(
         i = jn;
     }
     attached.truncate(opts.attached_modes);
-    let (pin_mode_mac, m1, pin_mode_hz) =
+    let (pin_mode_mac, m1_mode, pin_mode_hz) =
         best.ok_or_else(|| FeError::Eigen("no pin-side mode found".into()))?;
+    // Rayleigh-Ritz on the static slip shape psi = k1 K1^-1 l (l^T psi = 1, psi^T K psi = k1).
+    let m_phi = mmat.mul_vec(&phi_s);
+    let m1: f64 = k1 * k1 * phi_s.iter().zip(&m_phi).map(|(a, b)| a * b).sum::<f64>();
     // Slider mass from the slipping path's first axial mode.
     let m_path: f64 = ps.iter().map(|p| p.mass).sum();
     let tip: f64 = (0..s.nodes().len())
@@ -365,6 +381,7 @@ pub fn reduce(
         fk_force: j.kinetic_force,
         fk: j.friction_ratio(),
         m1,
+        m1_mode,
         m2,
         mu: m2 / m1,
         omega: (k1 / m1).sqrt(),

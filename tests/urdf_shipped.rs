@@ -225,6 +225,37 @@ fn petal_is_a_tenth_of_a_hertz_and_slips_at_its_tip() {
     )
     .unwrap();
     assert!(r.kappa > 1e5, "kappa {}", r.kappa);
+    // Spec E's Rayleigh-Ritz reduction of a cantilever slipping at its tip:
+    // q_t = alpha dT_m l^2 / (2 h) for dT_m = 2 K through h = 0.1 m (exact for the truss).
+    let qt = 20e-6 * 2.0 * 64.0 / (2.0 * 0.1);
+    assert!(
+        (r.x1t.abs() - qt).abs() < 1e-9 * qt,
+        "x1t {} vs {qt}",
+        r.x1t
+    );
+    // K = 3 E I / l^3 with I = 4 A (h/2)^2 of the longerons; the truss is a little softer
+    // (diagonal shear flexibility): within 5 %.
+    let e = s
+        .member(s.member_by_name("longeron_b0_c0").unwrap())
+        .section
+        .youngs_modulus;
+    let a = std::f64::consts::PI * 0.004f64.powi(2) / 4.0;
+    let k_rr = 3.0 * e * 4.0 * a * 0.05f64.powi(2) / 512.0;
+    assert!(r.k1 < k_rr && r.k1 > 0.95 * k_rr, "k1 {} vs {k_rr}", r.k1);
+    // M = sum of m phi^2 with the cubic shape phi = (3 xi^2 - xi^3)/2: frames of four 0.2 kg
+    // fittings plus 0.24 of the member mass (latch excluded): within 5 %.
+    let phi = |xi: f64| (3.0 * xi * xi - xi.powi(3)) / 2.0;
+    let frames: f64 = (1..=8).map(|k| 0.8 * phi(k as f64 / 8.0).powi(2)).sum();
+    let members: f64 = s
+        .members()
+        .iter()
+        .filter(|m| m.group != "latch")
+        .map(|m| m.mass())
+        .sum();
+    let m_rr = frames + 0.24 * members;
+    assert!((r.m1 - m_rr).abs() < 0.05 * m_rr, "m1 {} vs {m_rr}", r.m1);
+    // The element's omega is close to the petal's 0.628 rad/s.
+    assert!((r.omega - 0.628).abs() < 0.05 * 0.628, "omega {}", r.omega);
     assert!(r.alpha_r.abs() < 1e-12);
     assert!(r.x1t.abs() > 0.0);
     assert!((r.fk - 0.5).abs() < 1e-12);

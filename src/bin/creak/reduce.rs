@@ -68,7 +68,7 @@ pub fn run(args: ReduceArgs) -> Result<(), CliError> {
         let v = json!({
             "joint": args.joint,
             "kappa": r.kappa, "alpha_r": finite(r.alpha_r), "fk": r.fk, "mu": r.mu, "omega": r.omega,
-            "k1": r.k1, "k2": r.k2, "fs": r.fs, "fk_force": r.fk_force, "m1": r.m1, "m2": r.m2,
+            "k1": r.k1, "k2": r.k2, "fs": r.fs, "fk_force": r.fk_force, "m1": r.m1, "m1_mode": r.m1_mode, "m2": r.m2,
             "x_star": r.x_star, "x1t": r.x1t, "x2t": r.x2t, "xi1t": r.xi1t,
             "xi1t_cr": finite(r.xi1t_cr), "critical_load_factor": finite(r.critical_load_factor),
             "pin_mode_hz": r.pin_mode_hz, "pin_mode_mac": r.pin_mode_mac,
@@ -93,9 +93,10 @@ pub fn run(args: ReduceArgs) -> Result<(), CliError> {
             r.fs, r.fk_force, r.fk, r.x_star
         );
         println!(
-            "  m1 {:.6e} kg (pin mode {:.3} Hz, MAC {:.3}), m2 {:.6e} kg, mu {:.6}",
-            r.m1, r.pin_mode_hz, r.pin_mode_mac, r.m2, r.mu
+            "  m1 {:.6e} kg (Ritz; closest pin mode {:.3} Hz, MAC {:.3}, interface mass {:.6e} kg)",
+            r.m1, r.pin_mode_hz, r.pin_mode_mac, r.m1_mode
         );
+        println!("  m2 {:.6e} kg, mu {:.6}", r.m2, r.mu);
         println!("  omega {:.6e} rad/s", r.omega);
         println!(
             "  xi1t per load {:.6}, xi1t_cr {:.6}: first slip at {:.6} x the load",
