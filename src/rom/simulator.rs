@@ -556,15 +556,24 @@ impl<'m> RomSimulator<'m> {
             self.segment_end() - self.t
         };
         let h = (1e-6 * scale).min(0.5 * (self.segment_end() - self.t));
-        if !(h > 0.0) {
+        if h.is_nan() || h <= 0.0 {
             return Ok(None);
         }
         let zh = piece.state(&stick.modal, h);
-        Ok(Some(ModalPiece::eval(&stick.obs.hold, &zh, &values(&piece.w, h))))
+        Ok(Some(ModalPiece::eval(
+            &stick.obs.hold,
+            &zh,
+            &values(&piece.w, h),
+        )))
     }
 
     /// Exact work and dissipation integrals, friction work and samples over `[0, s_stop]` of a piece.
-    fn accumulate(&mut self, sys: &PhaseSystem, piece: &ModalPiece, s_stop: f64) -> Result<(), RomError> {
+    fn accumulate(
+        &mut self,
+        sys: &PhaseSystem,
+        piece: &ModalPiece,
+        s_stop: f64,
+    ) -> Result<(), RomError> {
         if let Some(dt) = self.opts.sample_dt {
             loop {
                 let tk = self.next_sample as f64 * dt;
@@ -597,6 +606,7 @@ impl<'m> RomSimulator<'m> {
             wd += integral_of_product(&terms(a), &terms(b), s_stop);
         }
         self.energy.work_thermal += wth;
+        self.energy.work_gross += wth.abs();
         self.energy.damping += wd;
         if let Phase::Slip { force, .. } = self.phase {
             let z0 = piece.state(&sys.modal, 0.0);
@@ -650,6 +660,7 @@ impl<'m> RomSimulator<'m> {
             let scale = e
                 .work_thermal
                 .abs()
+                .max(e.work_gross)
                 .max(e.friction.abs() + e.damping.abs() + e.jump_release.abs())
                 .max(f64::MIN_POSITIVE);
             e.relative_residual = e.residual.abs() / scale;
