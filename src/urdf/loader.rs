@@ -597,7 +597,12 @@ fn parse(text: &str, file: &str) -> R<(Structure, Located)> {
     // Member ends from joints; friction joints.
     let mut friction_joints: Vec<usize> = Vec::new();
     for (ji, j) in joints.iter().enumerate() {
-        let rs = rs_joints[j.name.as_str()];
+        let rs = *rs_joints.get(j.name.as_str()).ok_or_else(|| {
+            cx.node_err(
+                j.x,
+                LoadErrorKind::Urdf(format!("urdf-rs did not read joint `{}`", j.name)),
+            )
+        })?;
         let (kp, kc) = (links[j.parent].kind, links[j.child].kind);
         let jt = &rs.joint_type;
         let bad = |msg: String| {
@@ -951,7 +956,12 @@ fn parse(text: &str, file: &str) -> R<(Structure, Located)> {
         let j = &joints[ji];
         let f = j.friction.unwrap_or(j.x);
         cx.check_attrs(f, FRICTION_ATTRS)?;
-        let rs = rs_joints[j.name.as_str()];
+        let rs = *rs_joints.get(j.name.as_str()).ok_or_else(|| {
+            cx.node_err(
+                j.x,
+                LoadErrorKind::Urdf(format!("urdf-rs did not read joint `{}`", j.name)),
+            )
+        })?;
         let axis_local = Vector3::new(rs.axis.xyz[0], rs.axis.xyz[1], rs.axis.xyz[2]);
         if axis_local.norm().is_nan() || axis_local.norm() <= 0.0 {
             return Err(cx.node_err(
