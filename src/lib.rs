@@ -17,6 +17,7 @@
 pub mod driver;
 pub mod fe;
 pub mod friction;
+pub mod catalog;
 pub mod instruments;
 pub mod load;
 pub mod plot;

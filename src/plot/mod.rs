@@ -1,5 +1,6 @@
 //! Small reusable plotting helpers on plotters' bitmap backend: stacked time-series
-//! panels sharing a time axis ([`TimeSeriesFigure`]) and x-y line plots ([`XyPlot`]).
+//! panels sharing a time axis ([`TimeSeriesFigure`]), x-y line plots ([`XyPlot`]) and
+//! heat maps with a colour bar ([`Heatmap`], for spectrograms).
 //!
 //! ```no_run
 //! use thermal_creak::plot::{Panel, TimeSeriesFigure};
@@ -13,8 +14,11 @@
 //!     .unwrap();
 //! ```
 
+mod heatmap;
 mod time_series;
 mod xy;
+
+pub use heatmap::Heatmap;
 
 pub use time_series::{Panel, Series, TimeSeriesFigure};
 pub use xy::XyPlot;

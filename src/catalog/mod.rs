@@ -1,0 +1,103 @@
+//! Event catalogue of a run directory: what each slip did, where it was felt and when.
+//!
+//! [`Catalog::build`] reads a run directory written by [`crate::driver::run_fixed`]
+//! (`events.json`, `histories.csv`, `summary.json` if present) and, for every slip event,
+//! collects the joint, time, each temperature group's temperature at breakaway (linear
+//! interpolation of the histories), step, direction, duration and released energy, and
+//! per acceleration sensor (the `acc_<node>_<x|y|z>_m_s2` columns of one node) in a window
+//! around the event:
+//!
+//! * the peak magnitude `|a - a0|` of the acceleration, where `a0` is the mean of each
+//!   component over the window's pre-trigger part (the quasi-static acceleration; zero if
+//!   the window starts at the event), and the time of that peak;
+//! * the arrival time: the first time `|a - a0|` exceeds
+//!   [`CatalogOptions::arrival_fraction`] of that peak (linearly interpolated between
+//!   samples), and the arrival order across sensors (rank 1 = first);
+//! * dominant frequencies: local maxima of the root-sum-square over components of the
+//!   Hann-windowed amplitude spectra ([`crate::signal::AmplitudeSpectrum`],
+//!   [`crate::signal::dominant_frequencies`]).
+//!
+//! The window runs from [`CatalogOptions::pre`] before to [`CatalogOptions::post`] after
+//! breakaway and is cut at the next event's breakaway (any joint), so that one event's
+//! window never holds another's response.
+//!
+//! Per run it counts events per joint and direction and relates the event rate to the
+//! temperature history: events per kelvin of total variation of the mean group temperature
+//! (the plain mean of the `T_<group>_K` columns) and events per hour.
+//!
+//! [`Catalog::write`] stores `catalog.json` and `events.csv` (one row per event, units in
+//! the header); [`plots::write_plots`] draws the figures into `DIR/plots/`.
+
+mod build;
+mod histories;
+pub mod plots;
+mod write;
+
+pub use build::{
+    Catalog, CatalogEvent, CatalogOptions, JointCount, RunEvent, RunFigures, SensorResponse,
+};
+pub use histories::{Histories, SensorColumns};
+
+use std::path::PathBuf;
+
+/// Errors building, writing or plotting a catalogue.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum CatalogError {
+    /// A file could not be read or written.
+    #[error("{}: {message}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// What happened.
+        message: String,
+    },
+    /// A results file is malformed (bad number, wrong field count, invalid JSON).
+    #[error("{}:{line}{}: {message}", path.display(), if column.is_empty() { String::new() } else { format!(": column `{column}`") })]
+    Malformed {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// The column (name in a CSV, number in JSON; empty if unknown).
+        column: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A column the catalogue needs is not in the file.
+    #[error("{}: no column `{column}`", path.display())]
+    MissingColumn {
+        /// The file.
+        path: PathBuf,
+        /// The missing column.
+        column: String,
+    },
+    /// An event names a joint the structure does not have.
+    #[error("{}: event {index} names joint `{joint}`, which is not a friction joint of structure `{structure}`", path.display())]
+    UnknownJoint {
+        /// The events file.
+        path: PathBuf,
+        /// 0-based event index.
+        index: usize,
+        /// The joint name.
+        joint: String,
+        /// The structure.
+        structure: String,
+    },
+    /// An option outside its range.
+    #[error("catalogue option `{option}` = {value} is outside its allowed range {range}")]
+    OutOfRange {
+        /// The option.
+        option: &'static str,
+        /// The value.
+        value: f64,
+        /// The allowed range.
+        range: String,
+    },
+    /// A plot could not be drawn.
+    #[error(transparent)]
+    Plot(#[from] crate::plot::PlotError),
+    /// A filter or spectrum could not be computed.
+    #[error(transparent)]
+    Signal(#[from] crate::signal::SignalError),
+}

@@ -1,0 +1,273 @@
+//! The figures of a catalogued run, written as PNG into `DIR/plots/`.
+//!
+//! * `temperatures.png`: every temperature group's history, slip events marked;
+//! * `forces.png`: each joint's interface force against its `±Fs`;
+//! * `slip.png`: each joint's relative displacement (µm);
+//! * `event_<n>_response.png`: the sensors' acceleration components around a chosen
+//!   event (the first and the one that released the most energy), time from breakaway;
+//! * `event_<n>_bandpass.png`: the same sensors' dominant component, raw and band-passed
+//!   (5th-order Butterworth, 5 Hz to 8 kHz with the upper edge clipped to 0.45 of the
+//!   sample rate, applied forward and backward for zero phase);
+//! * `spectrogram_<node>.png`: short-time FFT of a sensor's dominant component (dB
+//!   re the largest amplitude);
+//! * `events_vs_temperature.png`: cumulative event count against the mean temperature.
+
+use std::path::{Path, PathBuf};
+
+use crate::plot::{Heatmap, Panel, TimeSeriesFigure, XyPlot};
+use crate::signal::{Butterworth, FilterKind, Spectrogram};
+use crate::structure::Structure;
+
+use super::build::{mean_temperature, window_rows};
+use super::{Catalog, CatalogError, Histories, SensorColumns};
+
+/// Band-pass edges of the filtered-response plots (Hz).
+pub const BAND: (f64, f64) = (5.0, 8000.0);
+/// Order of the band-pass filter.
+pub const BAND_ORDER: usize = 5;
+/// At most this many sensors per figure (the first ones in the histories).
+pub const MAX_SENSORS: usize = 6;
+
+fn sanitize(s: &str) -> String {
+    s.chars()
+        .map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' })
+        .collect()
+}
+
+/// The component (0 = x, 1 = y, 2 = z) of `s` with the largest variance over `rows`.
+fn dominant_component(h: &Histories, s: &SensorColumns, rows: std::ops::Range<usize>) -> Option<usize> {
+    let mut best: Option<(usize, f64)> = None;
+    for (k, c) in s.components.iter().enumerate() {
+        let Some(c) = c else { continue };
+        let v: Vec<f64> = h.columns[*c][rows.clone()].iter().copied().filter(|x| x.is_finite()).collect();
+        if v.is_empty() {
+            continue;
+        }
+        let m = v.iter().sum::<f64>() / v.len() as f64;
+        let var = v.iter().map(|x| (x - m) * (x - m)).sum::<f64>();
+        if best.is_none_or(|(_, b)| var > b) {
+            best = Some((k, var));
+        }
+    }
+    best.map(|(k, _)| k)
+}
+
+const AXES: [&str; 3] = ["x", "y", "z"];
+
+/// Draw every figure of `catalog` (built from the run in `dir`) into `dir/plots/`;
+/// returns the files written. Figures without data (no temperature columns, no sensors,
+/// no events) are left out; a joint of `structure` without its `slip_`/`force_` columns
+/// is an error naming the file and column.
+pub fn write_plots(dir: &Path, structure: &Structure, catalog: &Catalog) -> Result<Vec<PathBuf>, CatalogError> {
+    let h = Histories::read(&dir.join("histories.csv"))?;
+    write_plots_from(&h, dir, structure, catalog)
+}
+
+/// [`write_plots`] with the histories already read.
+pub fn write_plots_from(
+    h: &Histories,
+    dir: &Path,
+    structure: &Structure,
+    catalog: &Catalog,
+) -> Result<Vec<PathBuf>, CatalogError> {
+    let out = dir.join("plots");
+    std::fs::create_dir_all(&out).map_err(|e| CatalogError::Io {
+        path: out.clone(),
+        message: e.to_string(),
+    })?;
+    let mut written = Vec::new();
+    let time = h.time();
+    let event_times: Vec<f64> = catalog.events.iter().map(|e| e.event.t).collect();
+    let label = format!("slip event ({})", event_times.len());
+    let name = &catalog.structure;
+
+    // Temperatures.
+    let groups = h.temperature_columns();
+    if !groups.is_empty() && !h.is_empty() {
+        let mut panel = Panel::new("temperature (K)");
+        for (g, c) in &groups {
+            panel = panel.series(g.as_str(), time, &h.columns[*c]);
+        }
+        let p = out.join("temperatures.png");
+        TimeSeriesFigure::new(format!("{name}: temperature groups"))
+            .x_label("time (s)")
+            .panel(panel)
+            .events(event_times.clone())
+            .event_label(label.as_str())
+            .size(1400, 420)
+            .save_png(&p)?;
+        written.push(p);
+    }
+
+    // Forces and slip per joint.
+    let joints = structure.friction_joints();
+    if !joints.is_empty() && !h.is_empty() {
+        let mut forces = TimeSeriesFigure::new(format!("{name}: interface forces against ±Fs"))
+            .x_label("time (s)")
+            .events(event_times.clone())
+            .event_label(label.as_str());
+        let mut slips = TimeSeriesFigure::new(format!("{name}: relative displacement at the joints"))
+            .x_label("time (s)")
+            .events(event_times.clone())
+            .event_label(label.as_str());
+        for j in joints {
+            let f = h.require(&format!("force_{}_N", j.name))?;
+            let s = h.require(&format!("slip_{}_m", j.name))?;
+            let fs = j.static_force;
+            let ends = [time[0], time[time.len() - 1]];
+            forces = forces.panel(
+                Panel::new(format!("{} force (N)", j.name))
+                    .series("interface force", time, f)
+                    .series(format!("+Fs = {fs} N"), &ends, &[fs, fs])
+                    .series(format!("−Fs = {} N", -fs), &ends, &[-fs, -fs]),
+            );
+            let um: Vec<f64> = s.iter().map(|v| v * 1e6).collect();
+            slips = slips.panel(Panel::new(format!("{} slip (µm)", j.name)).series("x1 − x2", time, &um));
+        }
+        let p = out.join("forces.png");
+        forces.save_png(&p)?;
+        written.push(p);
+        let p = out.join("slip.png");
+        slips.save_png(&p)?;
+        written.push(p);
+    }
+
+    let sensors: Vec<SensorColumns> = h.sensors().into_iter().take(MAX_SENSORS).collect();
+    let fs = h.sample_rate();
+
+    // Responses of the chosen events.
+    let filter = fs.and_then(|fs| {
+        let hi = BAND.1.min(0.45 * fs);
+        (hi > BAND.0).then(|| Butterworth::new(BAND_ORDER, FilterKind::BandPass(BAND.0, hi), fs)).and_then(Result::ok)
+    });
+    let filtered: Vec<[Option<Vec<f64>>; 3]> = match &filter {
+        Some(f) => sensors
+            .iter()
+            .map(|s| s.components.map(|c| c.map(|c| f.filtfilt(&h.columns[c]))))
+            .collect(),
+        None => Vec::new(),
+    };
+    if !sensors.is_empty() {
+        for &k in &catalog.chosen_events() {
+            let e = &catalog.events[k];
+            let rows = window_rows(time, e.window[0], e.window[1]);
+            if rows.len() < 2 {
+                continue;
+            }
+            let t_ms: Vec<f64> = time[rows.clone()].iter().map(|t| (t - e.event.t) * 1e3).collect();
+            let title = format!(
+                "{name}: event {} at {} (t = {:.6} s, {:.3e} J released)",
+                k + 1,
+                e.event.joint,
+                e.event.t,
+                e.event.energy_released
+            );
+            let mut fig = TimeSeriesFigure::new(title.clone())
+                .x_label("time from breakaway (ms)")
+                .events(vec![0.0])
+                .event_label("breakaway");
+            for s in &sensors {
+                let mut panel = Panel::new(format!("{} accel. (m/s²)", s.node));
+                for (a, c) in s.components.iter().enumerate() {
+                    if let Some(c) = c {
+                        panel = panel.series(format!("a_{}", AXES[a]), &t_ms, &h.columns[*c][rows.clone()]);
+                    }
+                }
+                fig = fig.panel(panel);
+            }
+            let p = out.join(format!("event_{}_response.png", k + 1));
+            fig.save_png(&p)?;
+            written.push(p);
+
+            if let (Some(f), false) = (&filter, filtered.is_empty()) {
+                let hi = match f.kind {
+                    FilterKind::BandPass(_, hi) => hi,
+                    _ => BAND.1,
+                };
+                let mut fig = TimeSeriesFigure::new(format!(
+                    "event {}: raw and band-passed {}–{:.0} Hz (Butterworth order {BAND_ORDER}, zero phase)",
+                    k + 1,
+                    BAND.0,
+                    hi
+                ))
+                .x_label("time from breakaway (ms)")
+                .events(vec![0.0])
+                .event_label("breakaway");
+                for (s, fcomp) in sensors.iter().zip(&filtered) {
+                    let Some(a) = dominant_component(h, s, rows.clone()) else { continue };
+                    let (Some(c), Some(y)) = (s.components[a], &fcomp[a]) else { continue };
+                    fig = fig.panel(
+                        Panel::new(format!("{} a_{} (m/s²)", s.node, AXES[a]))
+                            .series("raw", &t_ms, &h.columns[c][rows.clone()])
+                            .series("band-passed", &t_ms, &y[rows.clone()]),
+                    );
+                }
+                let p = out.join(format!("event_{}_bandpass.png", k + 1));
+                fig.save_png(&p)?;
+                written.push(p);
+            }
+        }
+    }
+
+    // Spectrograms.
+    if let Some(fs) = fs {
+        let n = h.len();
+        let mut window = 64usize;
+        while window * 2 <= 1024 && window * 2 * 16 <= n {
+            window *= 2;
+        }
+        if n >= window {
+            for s in sensors.iter().take(4) {
+                let Some(a) = dominant_component(h, s, 0..n) else { continue };
+                let Some(c) = s.components[a] else { continue };
+                let x: Vec<f64> = h.columns[c].iter().map(|v| if v.is_finite() { *v } else { 0.0 }).collect();
+                let sg = Spectrogram::new(&x, fs, window, (window / 4).max(1))?;
+                let max = sg.amplitude.iter().flatten().fold(0.0f64, |m, v| m.max(*v));
+                if !(max > 0.0) {
+                    continue;
+                }
+                let db: Vec<Vec<f64>> = sg
+                    .amplitude
+                    .iter()
+                    .map(|fr| fr.iter().map(|v| (20.0 * (v / max).log10()).max(-80.0)).collect())
+                    .collect();
+                let t: Vec<f64> = sg.times.iter().map(|x| x + time[0]).collect();
+                let p = out.join(format!("spectrogram_{}.png", sanitize(&s.node)));
+                Heatmap::new(format!(
+                    "{name}: spectrogram of {} a_{} ({window}-point Hann frames, {:.0} Hz sampling)",
+                    s.node, AXES[a], fs
+                ))
+                .labels("time (s)", "frequency (Hz)", "amplitude (dB re max)")
+                .data(&t, &sg.frequency, db)
+                .z_range(-80.0, 0.0)
+                .save_png(&p)?;
+                written.push(p);
+            }
+        }
+    }
+
+    // Cumulative events against the mean temperature.
+    if !catalog.events.is_empty() {
+        let mean = mean_temperature(h);
+        let mut pts: Vec<(f64, f64)> = catalog
+            .events
+            .iter()
+            .map(|e| super::histories::interpolate(time, &mean, e.event.t))
+            .enumerate()
+            .map(|(i, temp)| (temp, (i + 1) as f64))
+            .filter(|(t, _)| t.is_finite())
+            .collect();
+        if !pts.is_empty() {
+            pts.sort_by(|a, b| a.1.total_cmp(&b.1));
+            let (x, y): (Vec<f64>, Vec<f64>) = pts.into_iter().unzip();
+            let p = out.join("events_vs_temperature.png");
+            XyPlot::new(format!("{name}: cumulative slip events against mean temperature"))
+                .labels("mean group temperature at breakaway (K)", "cumulative events")
+                .series("events", &x, &y)
+                .points(true)
+                .save_png(&p)?;
+            written.push(p);
+        }
+    }
+    Ok(written)
+}
