@@ -150,7 +150,17 @@ pub fn write_plots_from(
     if !sensors.is_empty() {
         for &k in &catalog.chosen_events() {
             let e = &catalog.events[k];
-            let rows = window_rows(time, e.window[0], e.window[1]);
+            // Show a sixth of the window before breakaway (where the legend sits), but
+            // never the previous event's response.
+            let span = e.window[1] - e.event.t;
+            let previous = catalog
+                .events
+                .iter()
+                .map(|x| x.event.t)
+                .filter(|&t| t < e.event.t)
+                .fold(f64::NEG_INFINITY, f64::max);
+            let start = (e.event.t - span / 5.0).min(e.window[0]).max(previous);
+            let rows = window_rows(time, start, e.window[1]);
             if rows.len() < 2 {
                 continue;
             }

@@ -181,7 +181,15 @@ impl Heatmap {
             .map_err(|e| be(&e))?
             .set_secondary_coord(0.0..1.0, lo..hi);
         let zs = hi - lo;
-        let zfmt = move |v: &f64| tick(*v, zs);
+        let zdigits = (1.0 - zs.log10().floor()).clamp(0.0, 8.0) as usize;
+        let zfmt = move |v: &f64| {
+            let v = if v.abs() <= 1e-9 * zs { 0.0 } else { *v };
+            if v != 0.0 && !(1e-3..1e5).contains(&v.abs()) {
+                format!("{v:.2e}")
+            } else {
+                format!("{v:.zdigits$}")
+            }
+        };
         cb.configure_mesh()
             .disable_mesh()
             .disable_x_axis()

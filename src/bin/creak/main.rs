@@ -11,6 +11,8 @@ mod run;
 mod thermal;
 mod generate;
 mod modes;
+mod plot;
+mod report;
 mod reduce;
 mod statics;
 
@@ -47,6 +49,10 @@ enum Command {
     Reduce(reduce::ReduceArgs),
     /// Write truss URDF files (box trusses, reference structures).
     Generate(generate::GenerateArgs),
+    /// Regenerate a run directory's plots (temperatures, forces, slip, event responses, spectrograms).
+    Plot(plot::PlotArgs),
+    /// Event catalogue, plots and a self-contained HTML report of a run directory.
+    Report(report::ReportArgs),
 }
 
 fn main() {
@@ -61,6 +67,8 @@ fn main() {
         Command::Modes(a) => modes::run(a),
         Command::Reduce(a) => reduce::run(a),
         Command::Generate(a) => generate::run(a),
+        Command::Plot(a) => plot::run(a),
+        Command::Report(a) => report::run(a),
     };
     if let Err(e) = result {
         eprintln!("creak: {e}");

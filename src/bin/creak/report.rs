@@ -1,0 +1,94 @@
+//! `creak report DIR`: catalogue, plots and a self-contained HTML report of a run.
+
+use std::path::PathBuf;
+
+use clap::Args;
+
+use crate::plot::{catalog, check_dir, classify, draw};
+use crate::{usage, CliError};
+
+/// Write DIR/report.html (self-contained: images inlined) from a run directory. Builds
+/// the event catalogue (catalog.json, events.csv) and the plots first when they are
+/// missing (or with --rebuild); that needs --structure.
+#[derive(Args, Debug)]
+#[command(after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak report out/element --structure urdf/creak_element.urdf --title \"Creak element, 10 K ramp\"")]
+pub struct ReportArgs {
+    /// The run directory (written by `creak run`).
+    pub dir: PathBuf,
+    /// The structure the run was made with (needed to build a missing catalogue or plots).
+    #[arg(long)]
+    pub structure: Option<PathBuf>,
+    /// Report title (default: the structure name and the directory).
+    #[arg(long)]
+    pub title: Option<String>,
+    /// Rebuild the catalogue and the plots even if they exist.
+    #[arg(long)]
+    pub rebuild: bool,
+    /// Print nothing on success.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+fn has_plots(dir: &std::path::Path) -> bool {
+    std::fs::read_dir(dir.join("plots")).is_ok_and(|mut r| {
+        r.any(|e| {
+            e.is_ok_and(|e| {
+                e.path()
+                    .extension()
+                    .is_some_and(|x| x.eq_ignore_ascii_case("png"))
+            })
+        })
+    })
+}
+
+/// Run `creak report`.
+pub fn run(args: ReportArgs) -> Result<(), CliError> {
+    check_dir(&args.dir)?;
+    let need_catalog = args.rebuild || !args.dir.join("catalog.json").is_file();
+    let need_plots = args.rebuild || !has_plots(&args.dir);
+    let mut name = None;
+    if need_catalog || need_plots {
+        let Some(file) = &args.structure else {
+            return Err(usage(anyhow::anyhow!(
+                "{} has no {}; give --structure FILE to build {}",
+                args.dir.display(),
+                if need_catalog { "catalog.json" } else { "plots" },
+                if need_catalog { "the catalogue" } else { "them" },
+            )));
+        };
+        let structure = thermal_creak::urdf::load_file(file).map_err(usage)?;
+        let cat = catalog(&args.dir, &structure)?;
+        if need_catalog {
+            let files = cat.write(&args.dir).map_err(classify)?;
+            if !args.quiet {
+                for f in &files {
+                    println!("wrote {}", f.display());
+                }
+            }
+        }
+        if need_plots {
+            let files = draw(&args.dir, &structure, &cat)?;
+            if !args.quiet {
+                println!("wrote {} plots into {}", files.len(), args.dir.join("plots").display());
+            }
+        }
+        name = Some(cat.structure.clone());
+    }
+    let name = name.or_else(|| {
+        let text = std::fs::read_to_string(args.dir.join("summary.json")).ok()?;
+        let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+        v.get("structure")?.as_str().map(str::to_string)
+    });
+    let title = args.title.clone().unwrap_or_else(|| match &name {
+        Some(n) => format!("{n}: thermal creak run {}", args.dir.display()),
+        None => format!("Thermal creak run {}", args.dir.display()),
+    });
+    let out = thermal_creak::report::write_report(&args.dir, &title).map_err(|e| match e {
+        e @ thermal_creak::report::ReportError::Json { .. } => usage(e),
+        e => e.into(),
+    })?;
+    if !args.quiet {
+        println!("report: {}", out.display());
+    }
+    Ok(())
+}
