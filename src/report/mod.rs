@@ -4,7 +4,10 @@
 //! object: shown as a table of its scalar fields, nested keys dotted), `events.json` (an
 //! array of event objects: the event table, one column per key), and every PNG in the
 //! directory and its `plots/` folder (inlined as data URIs) — and writes
-//! `DIR/report.html`, readable offline with no other file.
+//! `DIR/report.html`, readable offline with no other file. When `summary.json` is there
+//! the report opens with the run's inputs (structure, load file, integrator, dt,
+//! substeps); when `catalog.json` (the [`crate::catalog`]) is there it adds the
+//! catalogue's per-run figures, the event counts per joint and the sensor responses.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -144,6 +147,125 @@ fn images(dir: &Path) -> Result<Vec<(String, String)>, ReportError> {
     Ok(found)
 }
 
+fn row(html: &mut String, key: &str, value: &str) {
+    let _ = writeln!(
+        html,
+        "<tr><td class=\"k\">{}</td><td>{}</td></tr>",
+        escape(key),
+        escape(value)
+    );
+}
+
+/// The run's inputs (structure, load file, integrator, dt, substeps) from `summary.json`.
+fn inputs_section(html: &mut String, summary: &Value) {
+    const KEYS: [(&str, &str); 8] = [
+        ("structure", "structure"),
+        ("load", "load file"),
+        ("integrator", "integrator"),
+        ("dt", "time step dt (s)"),
+        ("substeps", "solver substeps"),
+        ("steps", "steps"),
+        ("simulated_seconds", "simulated time (s)"),
+        ("status", "status"),
+    ];
+    html.push_str("<h2>Inputs</h2>\n<table id=\"inputs\">\n");
+    for (key, label) in KEYS {
+        let value = summary.get(key).map_or_else(|| "–".to_string(), scalar);
+        row(html, label, &value);
+    }
+    html.push_str("</table>\n");
+}
+
+fn opt_number(v: Option<&Value>) -> String {
+    v.map_or_else(|| "–".to_string(), scalar)
+}
+
+/// The catalogue's per-run figures, per-joint counts and per-event sensor responses
+/// (`catalog.json`, as written by [`crate::catalog::Catalog::write`]).
+fn catalog_section(html: &mut String, c: &Value) {
+    html.push_str("<h2>Event catalogue</h2>\n");
+    let run = c.get("run");
+    let get = |k: &str| run.and_then(|r| r.get(k));
+    html.push_str("<table id=\"catalog-run\">\n");
+    for (key, label) in [
+        ("events", "events"),
+        ("duration_s", "recorded time (s)"),
+        ("mean_temperature_start_k", "mean temperature at start (K)"),
+        ("mean_temperature_end_k", "mean temperature at end (K)"),
+        ("mean_temperature_change_k", "net change of mean temperature (K)"),
+        ("mean_temperature_variation_k", "total variation of mean temperature (K)"),
+        ("temperature_rate_k_per_h", "mean |dT/dt| (K/h)"),
+        ("events_per_kelvin", "events per K of temperature change"),
+        ("events_per_hour", "events per hour"),
+        ("event_temperature_range_k", "mean temperature range at events (K)"),
+        ("energy_released", "energy released, all events (J)"),
+    ] {
+        row(html, label, &opt_number(get(key)));
+    }
+    if let Some(k) = get("largest_event").and_then(Value::as_u64) {
+        row(html, "largest event (most energy released)", &format!("#{}", k + 1));
+    }
+    if let Some(f) = c.get("sample_rate_hz") {
+        row(html, "history sample rate (Hz)", &scalar(f));
+    }
+    html.push_str("</table>\n");
+    if let Some(joints) = get("per_joint").and_then(Value::as_array) {
+        html.push_str(
+            "<h3>Events per joint</h3>\n<table id=\"joint-counts\">\n<tr><th>joint</th><th>Fs (N)</th><th>positive</th><th>negative</th><th>total</th><th>energy released (J)</th></tr>\n",
+        );
+        for j in joints {
+            let cell = |k: &str| escape(&opt_number(j.get(k)));
+            let _ = writeln!(
+                html,
+                "<tr><td class=\"k\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                cell("joint"),
+                cell("static_force"),
+                cell("positive"),
+                cell("negative"),
+                cell("total"),
+                cell("energy_released")
+            );
+        }
+        html.push_str("</table>\n");
+    }
+    let events = c.get("events").and_then(Value::as_array);
+    if let Some(events) = events.filter(|e| !e.is_empty()) {
+        html.push_str(
+            "<h3>Sensor responses</h3>\n<p>Peak acceleration magnitude (pre-event mean removed), arrival at the threshold fraction of the peak, arrival rank and dominant frequencies in each event's window. One row per event and sensor; all events are in <code>events.csv</code>.</p>\n<table id=\"sensor-responses\">\n<tr><th>event</th><th>joint</th><th>t (s)</th><th>sensor</th><th>peak (m/s²)</th><th>arrival (s)</th><th>rank</th><th>dominant frequencies (Hz)</th></tr>\n",
+        );
+        for e in events {
+            let idx = e.get("index").and_then(Value::as_u64).map_or(0, |i| i + 1);
+            let joint = e.get("joint").map(scalar).unwrap_or_default();
+            let t = opt_number(e.get("t"));
+            for s in e.get("sensors").and_then(Value::as_array).into_iter().flatten() {
+                let freqs = s
+                    .get("dominant_frequencies")
+                    .and_then(Value::as_array)
+                    .map(|a| {
+                        a.iter()
+                            .filter_map(|p| p.get("frequency").and_then(Value::as_f64))
+                            .map(|f| format!("{f:.1}"))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    })
+                    .unwrap_or_default();
+                let _ = writeln!(
+                    html,
+                    "<tr class=\"sensor\"><td>{idx}</td><td class=\"k\">{}</td><td>{}</td><td class=\"k\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                    escape(&joint),
+                    escape(&t),
+                    escape(&opt_number(s.get("node"))),
+                    escape(&opt_number(s.get("peak"))),
+                    escape(&opt_number(s.get("arrival_time"))),
+                    escape(&opt_number(s.get("arrival_rank"))),
+                    escape(&freqs)
+                );
+            }
+        }
+        html.push_str("</table>\n");
+    }
+}
+
 /// Write `dir/report.html` from the run's results; returns its path.
 pub fn write_report(dir: &Path, title: &str) -> Result<PathBuf, ReportError> {
     let summary = read_json(&dir.join("summary.json"))?;
@@ -157,6 +279,13 @@ body{{font-family:sans-serif;margin:2em;max-width:1200px}}table{{border-collapse
 td,th{{border:1px solid #bbb;padding:3px 8px;text-align:right;font-size:13px}}th{{background:#eee}}\
 td.k{{text-align:left}}img{{max-width:100%;border:1px solid #ddd;margin:0.5em 0}}</style></head>\n<body>\n<h1>{t}</h1>\n"
     );
+    if let Some(v) = &summary {
+        inputs_section(&mut html, v);
+    }
+    let catalog = read_json(&dir.join("catalog.json"))?;
+    if let Some(c) = &catalog {
+        catalog_section(&mut html, c);
+    }
     html.push_str("<h2>Summary</h2>\n");
     match &summary {
         Some(v) => {
