@@ -118,7 +118,10 @@ fn dominant_frequency_arrival_order_and_run_figures_are_computed() {
         assert_eq!(e.arrival_order, ["early", "late"], "event {}", e.index);
         let early = &e.sensors[1];
         let late = &e.sensors[0];
-        assert_eq!((early.node.as_str(), early.arrival_rank), ("early", Some(1)));
+        assert_eq!(
+            (early.node.as_str(), early.arrival_rank),
+            ("early", Some(1))
+        );
         assert_eq!((late.node.as_str(), late.arrival_rank), ("late", Some(2)));
         // Arrival delay within one sample of the known 0.5 ms.
         let dt = late.arrival_time.unwrap() - early.arrival_time.unwrap();
@@ -128,8 +131,16 @@ fn dominant_frequency_arrival_order_and_run_figures_are_computed() {
         assert!((0.0..2.0 / FS).contains(&lag), "arrival lag {lag}");
         // Peak of a*exp(-s/tau)*sin: at the first crest, a*exp(-1/(4 f tau)) = 0.983 a.
         let crest = (-1.0 / (4.0 * F0 * TAU)).exp();
-        assert!((early.peak - 5.0 * crest).abs() < 0.01 * 5.0, "{}", early.peak);
-        assert!((late.peak - 2.0 * crest).abs() < 0.01 * 2.0, "{}", late.peak);
+        assert!(
+            (early.peak - 5.0 * crest).abs() < 0.01 * 5.0,
+            "{}",
+            early.peak
+        );
+        assert!(
+            (late.peak - 2.0 * crest).abs() < 0.01 * 2.0,
+            "{}",
+            late.peak
+        );
         assert_eq!(early.component_peaks[1], Some(0.0));
         assert!((early.component_peaks[0].unwrap() - early.peak).abs() < 1e-12);
         for s in [early, late] {
@@ -173,11 +184,21 @@ fn dominant_frequency_arrival_order_and_run_figures_are_computed() {
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), 3);
     let header: Vec<&str> = lines[0].split(',').collect();
-    for col in ["t_s", "energy_released_J", "T_pin_path_K", "peak_early_m_s2", "arrival_late_s", "f1_early_Hz"] {
+    for col in [
+        "t_s",
+        "energy_released_J",
+        "T_pin_path_K",
+        "peak_early_m_s2",
+        "arrival_late_s",
+        "f1_early_Hz",
+    ] {
         assert!(header.contains(&col), "{col} not in {header:?}");
     }
     let row: Vec<&str> = lines[2].split(',').collect();
-    let rank = header.iter().position(|h| *h == "arrival_rank_late").unwrap();
+    let rank = header
+        .iter()
+        .position(|h| *h == "arrival_rank_late")
+        .unwrap();
     assert_eq!(row[rank], "2");
     let f1 = header.iter().position(|h| *h == "f1_early_Hz").unwrap();
     assert!((row[f1].parse::<f64>().unwrap() - F0).abs() < 10.0);
@@ -211,7 +232,11 @@ fn plots_are_written_for_every_figure() {
     }
     for f in &files {
         let bytes = std::fs::read(f).unwrap();
-        assert!(bytes.starts_with(b"\x89PNG") && bytes.len() > 5000, "{}", f.display());
+        assert!(
+            bytes.starts_with(b"\x89PNG") && bytes.len() > 5000,
+            "{}",
+            f.display()
+        );
     }
 }
 
@@ -232,7 +257,9 @@ fn a_run_without_events_is_catalogued_and_plotted() {
     let csv = std::fs::read_to_string(dir.path().join("events.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1);
     let files = plots::write_plots(dir.path(), &s, &cat).unwrap();
-    assert!(files.iter().all(|f| !f.to_string_lossy().contains("event_")));
+    assert!(files
+        .iter()
+        .all(|f| !f.to_string_lossy().contains("event_")));
     assert!(files.iter().any(|f| f.ends_with("plots/forces.png")));
 }
 
@@ -257,7 +284,10 @@ fn missing_and_malformed_inputs_are_typed_errors_naming_file_and_column() {
     let dir = tempfile::tempdir().unwrap();
     write_run(dir.path(), Some("t_s"));
     let e = Catalog::build(dir.path(), &s, &opts).unwrap_err();
-    assert!(matches!(&e, CatalogError::MissingColumn { column, .. } if column == "t_s"), "{e}");
+    assert!(
+        matches!(&e, CatalogError::MissingColumn { column, .. } if column == "t_s"),
+        "{e}"
+    );
     assert!(e.to_string().contains("histories.csv"), "{e}");
 
     // A bad number on line 4.
@@ -281,18 +311,29 @@ fn missing_and_malformed_inputs_are_typed_errors_naming_file_and_column() {
     write_run(dir.path(), None);
     std::fs::write(
         dir.path().join("events.json"),
-        format!("[{}]", event(T1, 1.0, 1e-4).replace("\"element\"", "\"nope\"")),
+        format!(
+            "[{}]",
+            event(T1, 1.0, 1e-4).replace("\"element\"", "\"nope\"")
+        ),
     )
     .unwrap();
-    let e = Catalog::build(dir.path(), &s, &opts).unwrap_err().to_string();
+    let e = Catalog::build(dir.path(), &s, &opts)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("events.json") && e.contains("`nope`"), "{e}");
 
     // Invalid JSON names the position; no events file names the file.
-    std::fs::write(dir.path().join("events.json"), "[{\"joint\": \"element\",\n \"t\": }]").unwrap();
+    std::fs::write(
+        dir.path().join("events.json"),
+        "[{\"joint\": \"element\",\n \"t\": }]",
+    )
+    .unwrap();
     let e = Catalog::build(dir.path(), &s, &opts).unwrap_err();
     assert!(matches!(&e, CatalogError::Malformed { line: 2, .. }), "{e}");
     std::fs::remove_file(dir.path().join("events.json")).unwrap();
-    let e = Catalog::build(dir.path(), &s, &opts).unwrap_err().to_string();
+    let e = Catalog::build(dir.path(), &s, &opts)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("events.json"), "{e}");
 
     // Options out of range.
@@ -301,5 +342,11 @@ fn missing_and_malformed_inputs_are_typed_errors_naming_file_and_column() {
         ..CatalogOptions::default()
     };
     let e = Catalog::build(dir.path(), &s, &bad).unwrap_err();
-    assert!(matches!(e, CatalogError::OutOfRange { option: "arrival_fraction", .. }));
+    assert!(matches!(
+        e,
+        CatalogError::OutOfRange {
+            option: "arrival_fraction",
+            ..
+        }
+    ));
 }

@@ -374,7 +374,10 @@ impl Catalog {
             event_temperature_range_k: (!event_temps.is_empty()).then(|| {
                 [
                     event_temps.iter().copied().fold(f64::INFINITY, f64::min),
-                    event_temps.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                    event_temps
+                        .iter()
+                        .copied()
+                        .fold(f64::NEG_INFINITY, f64::max),
                 ]
             }),
             energy_released: events.iter().map(|e| e.energy_released).sum(),
@@ -559,4 +562,3 @@ fn sensor_response(
         dominant_frequencies: dominant,
     }
 }
-

@@ -30,16 +30,30 @@ pub const MAX_SENSORS: usize = 6;
 
 fn sanitize(s: &str) -> String {
     s.chars()
-        .map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
         .collect()
 }
 
 /// The component (0 = x, 1 = y, 2 = z) of `s` with the largest variance over `rows`.
-fn dominant_component(h: &Histories, s: &SensorColumns, rows: std::ops::Range<usize>) -> Option<usize> {
+fn dominant_component(
+    h: &Histories,
+    s: &SensorColumns,
+    rows: std::ops::Range<usize>,
+) -> Option<usize> {
     let mut best: Option<(usize, f64)> = None;
     for (k, c) in s.components.iter().enumerate() {
         let Some(c) = c else { continue };
-        let v: Vec<f64> = h.columns[*c][rows.clone()].iter().copied().filter(|x| x.is_finite()).collect();
+        let v: Vec<f64> = h.columns[*c][rows.clone()]
+            .iter()
+            .copied()
+            .filter(|x| x.is_finite())
+            .collect();
         if v.is_empty() {
             continue;
         }
@@ -58,7 +72,11 @@ const AXES: [&str; 3] = ["x", "y", "z"];
 /// returns the files written. Figures without data (no temperature columns, no sensors,
 /// no events) are left out; a joint of `structure` without its `slip_`/`force_` columns
 /// is an error naming the file and column.
-pub fn write_plots(dir: &Path, structure: &Structure, catalog: &Catalog) -> Result<Vec<PathBuf>, CatalogError> {
+pub fn write_plots(
+    dir: &Path,
+    structure: &Structure,
+    catalog: &Catalog,
+) -> Result<Vec<PathBuf>, CatalogError> {
     let h = Histories::read(&dir.join("histories.csv"))?;
     write_plots_from(&h, dir, structure, catalog)
 }
@@ -106,10 +124,11 @@ pub fn write_plots_from(
             .x_label("time (s)")
             .events(event_times.clone())
             .event_label(label.as_str());
-        let mut slips = TimeSeriesFigure::new(format!("{name}: relative displacement at the joints"))
-            .x_label("time (s)")
-            .events(event_times.clone())
-            .event_label(label.as_str());
+        let mut slips =
+            TimeSeriesFigure::new(format!("{name}: relative displacement at the joints"))
+                .x_label("time (s)")
+                .events(event_times.clone())
+                .event_label(label.as_str());
         for j in joints {
             let f = h.require(&format!("force_{}_N", j.name))?;
             let s = h.require(&format!("slip_{}_m", j.name))?;
@@ -122,7 +141,11 @@ pub fn write_plots_from(
                     .series(format!("−Fs = {} N", -fs), &ends, &[-fs, -fs]),
             );
             let um: Vec<f64> = s.iter().map(|v| v * 1e6).collect();
-            slips = slips.panel(Panel::new(format!("{} slip (µm)", j.name)).series("x1 − x2", time, &um));
+            slips = slips.panel(Panel::new(format!("{} slip (µm)", j.name)).series(
+                "x1 − x2",
+                time,
+                &um,
+            ));
         }
         let p = out.join("forces.png");
         forces.save_png(&p)?;
@@ -138,7 +161,9 @@ pub fn write_plots_from(
     // Responses of the chosen events.
     let filter = fs.and_then(|fs| {
         let hi = BAND.1.min(0.45 * fs);
-        (hi > BAND.0).then(|| Butterworth::new(BAND_ORDER, FilterKind::BandPass(BAND.0, hi), fs)).and_then(Result::ok)
+        (hi > BAND.0)
+            .then(|| Butterworth::new(BAND_ORDER, FilterKind::BandPass(BAND.0, hi), fs))
+            .and_then(Result::ok)
     });
     let filtered: Vec<[Option<Vec<f64>>; 3]> = match &filter {
         Some(f) => sensors
@@ -164,7 +189,10 @@ pub fn write_plots_from(
             if rows.len() < 2 {
                 continue;
             }
-            let t_ms: Vec<f64> = time[rows.clone()].iter().map(|t| (t - e.event.t) * 1e3).collect();
+            let t_ms: Vec<f64> = time[rows.clone()]
+                .iter()
+                .map(|t| (t - e.event.t) * 1e3)
+                .collect();
             let title = format!(
                 "{name}: event {} at {} (t = {:.6} s, {:.3e} J released)",
                 k + 1,
@@ -180,7 +208,11 @@ pub fn write_plots_from(
                 let mut panel = Panel::new(format!("{} accel. (m/s²)", s.node));
                 for (a, c) in s.components.iter().enumerate() {
                     if let Some(c) = c {
-                        panel = panel.series(format!("a_{}", AXES[a]), &t_ms, &h.columns[*c][rows.clone()]);
+                        panel = panel.series(
+                            format!("a_{}", AXES[a]),
+                            &t_ms,
+                            &h.columns[*c][rows.clone()],
+                        );
                     }
                 }
                 fig = fig.panel(panel);
@@ -204,8 +236,12 @@ pub fn write_plots_from(
                 .events(vec![0.0])
                 .event_label("breakaway");
                 for (s, fcomp) in sensors.iter().zip(&filtered) {
-                    let Some(a) = dominant_component(h, s, rows.clone()) else { continue };
-                    let (Some(c), Some(y)) = (s.components[a], &fcomp[a]) else { continue };
+                    let Some(a) = dominant_component(h, s, rows.clone()) else {
+                        continue;
+                    };
+                    let (Some(c), Some(y)) = (s.components[a], &fcomp[a]) else {
+                        continue;
+                    };
                     fig = fig.panel(
                         Panel::new(format!("{} a_{} (m/s²)", s.node, AXES[a]))
                             .series("raw", &t_ms, &h.columns[c][rows.clone()])
@@ -228,9 +264,14 @@ pub fn write_plots_from(
         }
         if n >= window {
             for s in sensors.iter().take(4) {
-                let Some(a) = dominant_component(h, s, 0..n) else { continue };
+                let Some(a) = dominant_component(h, s, 0..n) else {
+                    continue;
+                };
                 let Some(c) = s.components[a] else { continue };
-                let x: Vec<f64> = h.columns[c].iter().map(|v| if v.is_finite() { *v } else { 0.0 }).collect();
+                let x: Vec<f64> = h.columns[c]
+                    .iter()
+                    .map(|v| if v.is_finite() { *v } else { 0.0 })
+                    .collect();
                 let sg = Spectrogram::new(&x, fs, window, (window / 4).max(1))?;
                 let max = sg.amplitude.iter().flatten().fold(0.0f64, |m, v| m.max(*v));
                 if !(max > 0.0) {
@@ -239,7 +280,11 @@ pub fn write_plots_from(
                 let db: Vec<Vec<f64>> = sg
                     .amplitude
                     .iter()
-                    .map(|fr| fr.iter().map(|v| (20.0 * (v / max).log10()).max(-80.0)).collect())
+                    .map(|fr| {
+                        fr.iter()
+                            .map(|v| (20.0 * (v / max).log10()).max(-80.0))
+                            .collect()
+                    })
                     .collect();
                 let t: Vec<f64> = sg.times.iter().map(|x| x + time[0]).collect();
                 let p = out.join(format!("spectrogram_{}.png", sanitize(&s.node)));
@@ -271,11 +316,16 @@ pub fn write_plots_from(
             pts.sort_by(|a, b| a.1.total_cmp(&b.1));
             let (x, y): (Vec<f64>, Vec<f64>) = pts.into_iter().unzip();
             let p = out.join("events_vs_temperature.png");
-            XyPlot::new(format!("{name}: cumulative slip events against mean temperature"))
-                .labels("mean group temperature at breakaway (K)", "cumulative events")
-                .series("events", &x, &y)
-                .points(true)
-                .save_png(&p)?;
+            XyPlot::new(format!(
+                "{name}: cumulative slip events against mean temperature"
+            ))
+            .labels(
+                "mean group temperature at breakaway (K)",
+                "cumulative events",
+            )
+            .series("events", &x, &y)
+            .points(true)
+            .save_png(&p)?;
             written.push(p);
         }
     }

@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 use super::{Catalog, CatalogError};
 
 fn opt(v: Option<f64>) -> String {
-    v.filter(|x| x.is_finite()).map_or_else(String::new, |x| format!("{x}"))
+    v.filter(|x| x.is_finite())
+        .map_or_else(String::new, |x| format!("{x}"))
 }
 
 impl Catalog {

@@ -34,7 +34,11 @@ const VIRIDIS: [(u8, u8, u8); 9] = [
 
 /// Viridis colour at `u` in [0, 1] (clamped).
 pub(crate) fn viridis(u: f64) -> RGBColor {
-    let u = if u.is_finite() { u.clamp(0.0, 1.0) } else { 0.0 };
+    let u = if u.is_finite() {
+        u.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let s = u * (VIRIDIS.len() - 1) as f64;
     let k = (s.floor() as usize).min(VIRIDIS.len() - 2);
     let f = s - k as f64;
@@ -163,7 +167,10 @@ impl Heatmap {
                 let (cx, cy) = (*self.x.get(ix)?, *self.y.get(iy)?);
                 let c = viridis((v - lo) / (hi - lo));
                 Some(Rectangle::new(
-                    [(cx - dx / 2.0, cy - dy / 2.0), (cx + dx / 2.0, cy + dy / 2.0)],
+                    [
+                        (cx - dx / 2.0, cy - dy / 2.0),
+                        (cx + dx / 2.0, cy + dy / 2.0),
+                    ],
                     c.filled(),
                 ))
             })

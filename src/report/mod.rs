@@ -192,18 +192,31 @@ fn catalog_section(html: &mut String, c: &Value) {
         ("duration_s", "recorded time (s)"),
         ("mean_temperature_start_k", "mean temperature at start (K)"),
         ("mean_temperature_end_k", "mean temperature at end (K)"),
-        ("mean_temperature_change_k", "net change of mean temperature (K)"),
-        ("mean_temperature_variation_k", "total variation of mean temperature (K)"),
+        (
+            "mean_temperature_change_k",
+            "net change of mean temperature (K)",
+        ),
+        (
+            "mean_temperature_variation_k",
+            "total variation of mean temperature (K)",
+        ),
         ("temperature_rate_k_per_h", "mean |dT/dt| (K/h)"),
         ("events_per_kelvin", "events per K of temperature change"),
         ("events_per_hour", "events per hour"),
-        ("event_temperature_range_k", "mean temperature range at events (K)"),
+        (
+            "event_temperature_range_k",
+            "mean temperature range at events (K)",
+        ),
         ("energy_released", "energy released, all events (J)"),
     ] {
         row(html, label, &opt_number(get(key)));
     }
     if let Some(k) = get("largest_event").and_then(Value::as_u64) {
-        row(html, "largest event (most energy released)", &format!("#{}", k + 1));
+        row(
+            html,
+            "largest event (most energy released)",
+            &format!("#{}", k + 1),
+        );
     }
     if let Some(f) = c.get("sample_rate_hz") {
         row(html, "history sample rate (Hz)", &scalar(f));
@@ -237,7 +250,12 @@ fn catalog_section(html: &mut String, c: &Value) {
             let idx = e.get("index").and_then(Value::as_u64).map_or(0, |i| i + 1);
             let joint = e.get("joint").map(scalar).unwrap_or_default();
             let t = opt_number(e.get("t"));
-            for s in e.get("sensors").and_then(Value::as_array).into_iter().flatten() {
+            for s in e
+                .get("sensors")
+                .and_then(Value::as_array)
+                .into_iter()
+                .flatten()
+            {
                 let freqs = s
                     .get("dominant_frequencies")
                     .and_then(Value::as_array)

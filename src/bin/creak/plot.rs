@@ -12,7 +12,9 @@ use crate::{usage, CliError};
 /// Regenerate every plot of a run directory from its saved results (events.json,
 /// histories.csv) into DIR/plots/.
 #[derive(Args, Debug)]
-#[command(after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak plot out/element --structure urdf/creak_element.urdf")]
+#[command(
+    after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak plot out/element --structure urdf/creak_element.urdf"
+)]
 pub struct PlotArgs {
     /// The run directory (written by `creak run`).
     pub dir: PathBuf,

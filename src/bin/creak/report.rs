@@ -11,7 +11,9 @@ use crate::{usage, CliError};
 /// the event catalogue (catalog.json, events.csv) and the plots first when they are
 /// missing (or with --rebuild); that needs --structure.
 #[derive(Args, Debug)]
-#[command(after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak report out/element --structure urdf/creak_element.urdf --title \"Creak element, 10 K ramp\"")]
+#[command(
+    after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak report out/element --structure urdf/creak_element.urdf --title \"Creak element, 10 K ramp\""
+)]
 pub struct ReportArgs {
     /// The run directory (written by `creak run`).
     pub dir: PathBuf,
@@ -52,8 +54,16 @@ pub fn run(args: ReportArgs) -> Result<(), CliError> {
             return Err(usage(anyhow::anyhow!(
                 "{} has no {}; give --structure FILE to build {}",
                 args.dir.display(),
-                if need_catalog { "catalog.json" } else { "plots" },
-                if need_catalog { "the catalogue" } else { "them" },
+                if need_catalog {
+                    "catalog.json"
+                } else {
+                    "plots"
+                },
+                if need_catalog {
+                    "the catalogue"
+                } else {
+                    "them"
+                },
             )));
         };
         let structure = thermal_creak::urdf::load_file(file).map_err(usage)?;
@@ -69,7 +79,11 @@ pub fn run(args: ReportArgs) -> Result<(), CliError> {
         if need_plots {
             let files = draw(&args.dir, &structure, &cat)?;
             if !args.quiet {
-                println!("wrote {} plots into {}", files.len(), args.dir.join("plots").display());
+                println!(
+                    "wrote {} plots into {}",
+                    files.len(),
+                    args.dir.join("plots").display()
+                );
             }
         }
         name = Some(cat.structure.clone());
