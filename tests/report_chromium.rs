@@ -139,6 +139,8 @@ fn report_renders_in_headless_chromium_with_events_and_images() {
     assert_eq!(table_rows(&html, "events"), 11);
     assert!(html.contains("scenarios/creak_element_ramp.toml"));
     assert!(html.contains("<title>Creak element &lt;ramp&gt;</title>"));
+    assert_eq!(table_rows(&html, "joint-counts"), 2);
+    assert_eq!(table_rows(&html, "sensor-responses"), 11);
 
     if !chromium_available() {
         if std::env::var_os("CI").is_some() {

@@ -272,7 +272,9 @@ pub fn write_plots_from(
                     .iter()
                     .map(|v| if v.is_finite() { *v } else { 0.0 })
                     .collect();
-                let sg = Spectrogram::new(&x, fs, window, (window / 4).max(1))?;
+                // At most ~600 frames: long histories get a larger hop, not a wider image.
+                let hop = (window / 4).max((n - window) / 600 + 1);
+                let sg = Spectrogram::new(&x, fs, window, hop)?;
                 let max = sg.amplitude.iter().flatten().fold(0.0f64, |m, v| m.max(*v));
                 if !(max > 0.0) {
                     continue;
