@@ -14,20 +14,20 @@
 
 #![warn(missing_docs)]
 
+pub mod catalog;
 pub mod driver;
 pub mod fe;
 pub mod friction;
-pub mod catalog;
+pub mod generate;
 pub mod instruments;
 pub mod load;
 pub mod plot;
+pub mod reduce;
 pub mod report;
 pub mod rom;
 pub mod scenario;
 pub mod scene;
 pub mod signal;
-pub mod generate;
-pub mod reduce;
 pub mod structure;
 pub mod thermal;
 pub mod urdf;

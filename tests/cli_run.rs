@@ -23,13 +23,26 @@ fn run_writes_events_histories_and_summary_and_is_bit_identical() {
         let out = dir.path().join(format!("run{k}"));
         let status = creak()
             .current_dir(root())
-            .args(["run", "urdf/creak_element.urdf", "--load", "scenarios/creak_element_ramp.toml", "--quiet", "--out"])
+            .args([
+                "run",
+                "urdf/creak_element.urdf",
+                "--load",
+                "scenarios/creak_element_ramp.toml",
+                "--quiet",
+                "--out",
+            ])
             .arg(&out)
             .status()
             .unwrap();
         assert!(status.success());
         let summary = json(&out.join("summary.json"));
-        for key in ["simulated_seconds", "wall_seconds", "steps", "events", "energy"] {
+        for key in [
+            "simulated_seconds",
+            "wall_seconds",
+            "steps",
+            "events",
+            "energy",
+        ] {
             assert!(summary.get(key).is_some(), "summary lacks {key}");
         }
         // dT ramps at 10 K/s to 10 K; slips at 2 K then every 2 A_c = 0.8 K (kappa/mu = 1).
@@ -44,10 +57,18 @@ fn run_writes_events_histories_and_summary_and_is_bit_identical() {
             std::fs::read(out.join("histories.csv")).unwrap(),
         ));
     }
-    assert!(outputs[0] == outputs[1], "two runs of the same input differ");
+    assert!(
+        outputs[0] == outputs[1],
+        "two runs of the same input differ"
+    );
     let header = String::from_utf8(outputs[0].1.clone()).unwrap();
     let header = header.lines().next().unwrap();
-    assert!(header.starts_with("t_s,") && header.contains("slip_element_m") && header.contains("force_element_N"), "{header}");
+    assert!(
+        header.starts_with("t_s,")
+            && header.contains("slip_element_m")
+            && header.contains("force_element_N"),
+        "{header}"
+    );
 }
 
 #[test]
@@ -55,11 +76,22 @@ fn compare_reproduces_the_rom_within_the_acceptance_bounds() {
     let dir = tempfile::tempdir().unwrap();
     let out = creak()
         .current_dir(root())
-        .args(["compare", "urdf/creak_element.urdf", "--load", "scenarios/creak_element_ramp.toml", "--json", "--out"])
+        .args([
+            "compare",
+            "urdf/creak_element.urdf",
+            "--load",
+            "scenarios/creak_element_ramp.toml",
+            "--json",
+            "--out",
+        ])
         .arg(dir.path())
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let e = &v["errors"];
     assert_eq!(e["count_rapier"], e["count_rom"]);
@@ -80,10 +112,22 @@ fn compare_reproduces_the_rom_within_the_acceptance_bounds() {
 fn thermal_at_time_gives_member_and_fitting_temperatures() {
     let out = creak()
         .current_dir(root())
-        .args(["thermal", "urdf/ipex.urdf", "--env", "scenarios/ipex_sunrise.toml", "--at", "100", "--json"])
+        .args([
+            "thermal",
+            "urdf/ipex.urdf",
+            "--env",
+            "scenarios/ipex_sunrise.toml",
+            "--at",
+            "100",
+            "--json",
+        ])
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["t"].as_f64(), Some(100.0));
     let members = v["members"].as_array().unwrap();
@@ -92,14 +136,21 @@ fn thermal_at_time_gives_member_and_fitting_temperatures() {
     assert!(fittings.iter().all(|f| f["group"] == "fitting"));
     // Sunrise at 40 s: by 100 s the black graphite longerons are warmer than the -35 degC start.
     let longeron = members.iter().find(|m| m["group"] == "longeron").unwrap();
-    assert!(longeron["temperature_k"].as_f64().unwrap() > 238.15 + 1.0, "{longeron}");
+    assert!(
+        longeron["temperature_k"].as_f64().unwrap() > 238.15 + 1.0,
+        "{longeron}"
+    );
 }
 
 #[test]
 fn bad_inputs_exit_with_status_2_and_name_the_problem() {
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("bad.toml");
-    std::fs::write(&bad, "t_end = 1\n[temperature]\nuniform = \"ramp:rate=1\"\n[run]\nsubsteps = 0\n").unwrap();
+    std::fs::write(
+        &bad,
+        "t_end = 1\n[temperature]\nuniform = \"ramp:rate=1\"\n[run]\nsubsteps = 0\n",
+    )
+    .unwrap();
     let out = creak()
         .current_dir(root())
         .args(["run", "urdf/creak_element.urdf", "--load"])
@@ -110,10 +161,21 @@ fn bad_inputs_exit_with_status_2_and_name_the_problem() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("run.substeps") && err.contains("bad.toml"), "{err}");
+    assert!(
+        err.contains("run.substeps") && err.contains("bad.toml"),
+        "{err}"
+    );
     let out = creak()
         .current_dir(root())
-        .args(["compare", "urdf/creak_element.urdf", "--load", "scenarios/creak_element_ramp.toml", "--joint", "nope", "--out"])
+        .args([
+            "compare",
+            "urdf/creak_element.urdf",
+            "--load",
+            "scenarios/creak_element_ramp.toml",
+            "--joint",
+            "nope",
+            "--out",
+        ])
         .arg(dir.path().join("c"))
         .output()
         .unwrap();
@@ -121,7 +183,14 @@ fn bad_inputs_exit_with_status_2_and_name_the_problem() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("nope"));
     let out = creak()
         .current_dir(root())
-        .args(["thermal", "urdf/ipex.urdf", "--env", "scenarios/missing.toml", "--at", "1"])
+        .args([
+            "thermal",
+            "urdf/ipex.urdf",
+            "--env",
+            "scenarios/missing.toml",
+            "--at",
+            "1",
+        ])
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));

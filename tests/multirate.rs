@@ -67,7 +67,10 @@ fn stuck_anchors_keep_their_offsets_exactly_across_quasi_static_intervals() {
     let mut pairs = 0;
     for w in rows.windows(2) {
         if w[0][ke].parse::<f64>().unwrap() == 0.0 && w[1][ke].parse::<f64>().unwrap() == 0.0 {
-            assert_eq!(&w[0][slip], &w[1][slip], "slip drifted in a quasi-static interval");
+            assert_eq!(
+                &w[0][slip], &w[1][slip],
+                "slip drifted in a quasi-static interval"
+            );
             pairs += 1;
         }
     }

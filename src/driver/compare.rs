@@ -116,9 +116,10 @@ pub fn rom_for_joint(
             ),
         })?;
     let p = reduce(structure, id, &ReduceOptions::default()).map_err(fe)?;
-    let element = CreakElement::dynamic(p.k1, p.k2, p.m1, p.m2).map_err(|e| DriverError::Input {
-        message: e.to_string(),
-    })?;
+    let element =
+        CreakElement::dynamic(p.k1, p.k2, p.m1, p.m2).map_err(|e| DriverError::Input {
+            message: e.to_string(),
+        })?;
     let model = CreakModel::builder(element)
         .coulomb(p.fs, p.fk_force)
         .x1t(delta_t.scaled(p.x1t))
@@ -204,28 +205,38 @@ pub fn compare(
             message: e.to_string(),
         })?;
     let scene = scene_from_structure(structure, solver)?;
-    let field = TemperatureField::new(structure, load, Some(t_end)).map_err(|e| DriverError::Input {
-        message: e.to_string(),
-    })?;
+    let field =
+        TemperatureField::new(structure, load, Some(t_end)).map_err(|e| DriverError::Input {
+            message: e.to_string(),
+        })?;
     let opts = FixedRunOptions {
         t_end,
         load_name: load.path.display().to_string(),
         ..FixedRunOptions::default()
     };
     let rapier_dir = out.join("rapier");
-    run_fixed(structure, &scene, &field, &opts, &rapier_dir, &mut |_, _, _| {})?;
+    run_fixed(
+        structure,
+        &scene,
+        &field,
+        &opts,
+        &rapier_dir,
+        &mut |_, _, _| {},
+    )?;
     let jid = structure
         .friction_joint_by_name(joint)
         .map(|j| j.index())
         .unwrap_or(0);
-    let text = std::fs::read_to_string(rapier_dir.join("events.json")).map_err(|e| DriverError::Io {
-        path: rapier_dir.join("events.json"),
-        message: e.to_string(),
-    })?;
-    let events: Vec<serde_json::Value> = serde_json::from_str(&text).map_err(|e| DriverError::Io {
-        path: rapier_dir.join("events.json"),
-        message: e.to_string(),
-    })?;
+    let text =
+        std::fs::read_to_string(rapier_dir.join("events.json")).map_err(|e| DriverError::Io {
+            path: rapier_dir.join("events.json"),
+            message: e.to_string(),
+        })?;
+    let events: Vec<serde_json::Value> =
+        serde_json::from_str(&text).map_err(|e| DriverError::Io {
+            path: rapier_dir.join("events.json"),
+            message: e.to_string(),
+        })?;
     let name = &structure.friction_joints()[jid].name;
     let rapier: Vec<CompareSlip> = events
         .iter()

@@ -132,8 +132,12 @@ impl<'a> Runner<'a> {
     pub(crate) fn temperatures_at(&mut self, t: f64) {
         self.field.member_temperatures(t, &mut self.tm);
         self.field.cable_temperatures(t, &mut self.tc);
-        self.scene
-            .channel_values(self.field.reference(), &self.tm, &self.tc, &mut self.channels);
+        self.scene.channel_values(
+            self.field.reference(),
+            &self.tm,
+            &self.tc,
+            &mut self.channels,
+        );
     }
 
     /// Place the world in the quasi-static state of `qs` at `t` with the world's slips,
@@ -193,13 +197,21 @@ impl<'a> Runner<'a> {
         for (k, &id) in self.accel_ids.iter().enumerate() {
             let v = self.world.node_velocity(id).unwrap_or([0.0; 3]);
             let lv = self.last_v[k];
-            self.accel[k] = [(v[0] - lv[0]) / dt, (v[1] - lv[1]) / dt, (v[2] - lv[2]) / dt];
+            self.accel[k] = [
+                (v[0] - lv[0]) / dt,
+                (v[1] - lv[1]) / dt,
+                (v[2] - lv[2]) / dt,
+            ];
             self.last_v[k] = v;
         }
         if write {
             self.joint_rows.clear();
-            self.joint_rows
-                .extend(self.world.joints().iter().map(|(_, j)| (j.slip(), j.force())));
+            self.joint_rows.extend(
+                self.world
+                    .joints()
+                    .iter()
+                    .map(|(_, j)| (j.slip(), j.force())),
+            );
             self.write_row(t, energy.kinetic, energy.stored)?;
         }
         Ok(None)
@@ -210,7 +222,8 @@ impl<'a> Runner<'a> {
         self.temperatures_at(t);
         let slips = self.slips();
         self.joint_rows.clear();
-        self.joint_rows.extend(slips.iter().copied().zip(forces.iter().copied()));
+        self.joint_rows
+            .extend(slips.iter().copied().zip(forces.iter().copied()));
         self.accel.iter_mut().for_each(|a| *a = [0.0; 3]);
         let stored = self.world.energy().stored;
         self.write_row(t, 0.0, stored)
@@ -265,7 +278,12 @@ impl<'a> Runner<'a> {
             structure: self.structure.name().to_string(),
             load: self.opts.load_name.clone(),
             integrator: integrator.into(),
-            status: if divergence.is_some() { "diverged" } else { "completed" }.into(),
+            status: if divergence.is_some() {
+                "diverged"
+            } else {
+                "completed"
+            }
+            .into(),
             simulated_seconds: self.world.time(),
             wall_seconds: self.started.elapsed().as_secs_f64(),
             steps: self.world.steps(),

@@ -10,7 +10,9 @@ mod multirate;
 mod output;
 mod quasi_static;
 
-pub use compare::{compare, compare_slips, rom_for_joint, CompareErrors, CompareSlip, Comparison, ElementSummary};
+pub use compare::{
+    compare, compare_slips, rom_for_joint, CompareErrors, CompareSlip, Comparison, ElementSummary,
+};
 pub use fixed::{run_fixed, FixedRunOptions, Progress};
 pub use multirate::{run_multirate, MultirateOptions};
 pub use output::{EventRecord, RunSummary};

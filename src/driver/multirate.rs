@@ -63,7 +63,12 @@ struct Search {
 impl Search {
     /// Largest `|F| / Fs` over the joints at time `t` (with the cables' slack/taut set
     /// settled for that time).
-    fn utilisation(&mut self, r: &mut Runner<'_>, t: f64, slips: &[f64]) -> Result<f64, DriverError> {
+    fn utilisation(
+        &mut self,
+        r: &mut Runner<'_>,
+        t: f64,
+        slips: &[f64],
+    ) -> Result<f64, DriverError> {
         r.temperatures_at(t);
         self.qs.settle_cables(&r.channels, slips)?;
         let u = self.qs.solve(&r.channels, slips);
@@ -136,7 +141,9 @@ pub fn run_multirate(
         }
         while crossing.is_none() && t0 < t_end {
             let next_break = breaks.iter().copied().find(|b| *b > t0 + 1e-12);
-            let t1 = (t0 + mr.scan_dt).min(t_end).min(next_break.unwrap_or(f64::INFINITY));
+            let t1 = (t0 + mr.scan_dt)
+                .min(t_end)
+                .min(next_break.unwrap_or(f64::INFINITY));
             let u1 = search.utilisation(&mut r, t1, &slips)?;
             scan_count += 1;
             if u1 >= 1.0 {
@@ -189,7 +196,11 @@ pub fn run_multirate(
             k += 1;
             let ke = r.world.energy().kinetic;
             peak_ke = peak_ke.max(ke);
-            let all_stuck = r.world.joints().iter().all(|(_, j)| !j.state().is_slipping());
+            let all_stuck = r
+                .world
+                .joints()
+                .iter()
+                .all(|(_, j)| !j.state().is_slipping());
             let slipped = r.world.events().len() > events_before;
             let settled = ke <= mr.settle_fraction * peak_ke || peak_ke == 0.0;
             if (slipped && all_stuck && settled) || tk - start >= mr.max_window {
@@ -198,7 +209,11 @@ pub fn run_multirate(
             }
         }
         // Calibrate the quasi-static forces against the settled scene.
-        if r.world.joints().iter().all(|(_, j)| !j.state().is_slipping()) {
+        if r.world
+            .joints()
+            .iter()
+            .all(|(_, j)| !j.state().is_slipping())
+        {
             let slips = r.slips();
             let _ = search.utilisation(&mut r, t, &slips)?;
             for (b, ((_, j), f)) in search

@@ -122,7 +122,11 @@ pub(crate) struct HistoryRow<'a> {
 }
 
 impl HistoryWriter {
-    pub(crate) fn create(dir: &Path, structure: &Structure, accel_names: &[String]) -> Result<Self, DriverError> {
+    pub(crate) fn create(
+        dir: &Path,
+        structure: &Structure,
+        accel_names: &[String],
+    ) -> Result<Self, DriverError> {
         use std::io::Write;
         let path = dir.join("histories.csv");
         let io = |e: std::io::Error| DriverError::Io {
@@ -174,7 +178,11 @@ impl HistoryWriter {
         self.row.clear();
         let _ = write!(self.row, "{}", r.t);
         for (s, n) in &self.sums {
-            let _ = write!(self.row, ",{}", if *n > 0 { s / *n as f64 } else { f64::NAN });
+            let _ = write!(
+                self.row,
+                ",{}",
+                if *n > 0 { s / *n as f64 } else { f64::NAN }
+            );
         }
         for (slip, force) in r.joints {
             let _ = write!(self.row, ",{slip},{force}");

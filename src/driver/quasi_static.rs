@@ -47,8 +47,24 @@ pub struct QuasiStatic {
     penalty: f64,
     /// Unsettled taut-cable iterations.
     unsettled: u64,
-    /// Cable members: (member index, a dof, b dof, axis, k, alpha L, channel, P0).
-    cables: Vec<(usize, Option<usize>, Option<usize>, [f64; 3], f64, f64, usize, f64)>,
+    /// The cable members.
+    cables: Vec<CableRow>,
+}
+
+/// A cable of the scene as the quasi-static model sees it.
+#[derive(Clone, Copy, Debug)]
+struct CableRow {
+    /// Scene member index.
+    member: usize,
+    a: Option<usize>,
+    b: Option<usize>,
+    axis: [f64; 3],
+    k: f64,
+    /// Free thermal elongation per kelvin (m/K).
+    al: f64,
+    channel: usize,
+    /// Pretension (N).
+    p0: f64,
 }
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
@@ -56,7 +72,11 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 }
 
 fn perpendiculars(s: [f64; 3]) -> ([f64; 3], [f64; 3]) {
-    let t = if s[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
+    let t = if s[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
     let c = |a: [f64; 3], b: [f64; 3]| {
         [
             a[1] * b[2] - a[2] * b[1],
@@ -113,7 +133,9 @@ impl QuasiStatic {
         let mut pretension = DVector::zeros(ndof);
         let mut cables = Vec::new();
         for (i, m) in model.members().iter().enumerate() {
-            let Some((_, u)) = model.member_geometry(i) else { continue };
+            let Some((_, u)) = model.member_geometry(i) else {
+                continue;
+            };
             let (a, b) = (dof_of[m.a.0], dof_of[m.b.0]);
             if m.kind == MemberKind::Strut {
                 add(a, b, u, m.stiffness);
@@ -134,7 +156,16 @@ impl QuasiStatic {
                 }
             }
             if let MemberKind::Cable { pretension } = m.kind {
-                cables.push((i, a, b, u, m.stiffness, m.thermal_elongation, m.channel, pretension));
+                cables.push(CableRow {
+                    member: i,
+                    a,
+                    b,
+                    axis: u,
+                    k: m.stiffness,
+                    al: m.thermal_elongation,
+                    channel: m.channel,
+                    p0: pretension,
+                });
             }
         }
         for s in model.suspensions() {
@@ -191,7 +222,8 @@ impl QuasiStatic {
     /// Invert the stiffness of the current taut set.
     fn refactor(&mut self) -> Result<(), DriverError> {
         let mut k = self.k_base.clone();
-        for (c, &(_, a, b, u, kc, _, _, _)) in self.cables.iter().enumerate() {
+        for (c, cr) in self.cables.iter().enumerate() {
+            let (a, b, u, kc) = (cr.a, cr.b, cr.axis, cr.k);
             if !self.taut[c] {
                 continue;
             }
@@ -225,7 +257,16 @@ impl QuasiStatic {
 
     /// Tension of cable `c` in state `u` if it were taut (N).
     fn cable_tension(&self, c: usize, u: &DVector<f64>, delta_t: &[f64]) -> f64 {
-        let (_, a, b, axis, k, al, ch, p0) = self.cables[c];
+        let CableRow {
+            a,
+            b,
+            axis,
+            k,
+            al,
+            channel: ch,
+            p0,
+            ..
+        } = self.cables[c];
         let get = |d: Option<usize>| d.map_or([0.0; 3], |d| [u[d], u[d + 1], u[d + 2]]);
         let (ua, ub) = (get(a), get(b));
         let e = dot([ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]], axis);
@@ -245,7 +286,7 @@ impl QuasiStatic {
             for c in 0..self.cables.len() {
                 let n = self.cable_tension(c, &u, delta_t);
                 let violation = if self.taut[c] { -n } else { n };
-                let tol = 1e-3 * self.cables[c].7.abs() + 1e-9;
+                let tol = 1e-3 * self.cables[c].p0.abs() + 1e-9;
                 if violation > tol && flip.is_none_or(|(_, v)| violation > v) {
                     flip = Some((c, violation));
                 }
@@ -282,7 +323,8 @@ impl QuasiStatic {
     pub fn solve(&self, delta_t: &[f64], slips: &[f64]) -> DVector<f64> {
         let mut f = &self.thermal * DVector::from_column_slice(delta_t) + &self.pretension;
         // Slack cables carry nothing: remove their thermal and pretension loads.
-        for (c, &(_, a, b, axis, k, al, ch, p0)) in self.cables.iter().enumerate() {
+        for (c, cr) in self.cables.iter().enumerate() {
+            let (a, b, axis, k, al, ch, p0) = (cr.a, cr.b, cr.axis, cr.k, cr.al, cr.channel, cr.p0);
             if self.taut[c] {
                 continue;
             }
@@ -336,7 +378,11 @@ impl QuasiStatic {
             let rel = [p[0] - s_now[0], p[1] - s_now[1], p[2] - s_now[2]];
             let along = dot(rel, j.axis);
             let target = if lateral_locked {
-                [p[0] - d * j.axis[0], p[1] - d * j.axis[1], p[2] - d * j.axis[2]]
+                [
+                    p[0] - d * j.axis[0],
+                    p[1] - d * j.axis[1],
+                    p[2] - d * j.axis[2],
+                ]
             } else {
                 let c = along - d;
                 [
@@ -371,7 +417,7 @@ impl QuasiStatic {
     pub fn min_cable_tension(&self, u: &DVector<f64>, delta_t: &[f64]) -> Option<(usize, f64)> {
         (0..self.cables.len())
             .filter(|&c| self.taut[c])
-            .map(|c| (self.cables[c].0, self.cable_tension(c, u, delta_t)))
+            .map(|c| (self.cables[c].member, self.cable_tension(c, u, delta_t)))
             .min_by(|x, y| x.1.total_cmp(&y.1))
     }
 

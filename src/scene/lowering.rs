@@ -39,7 +39,13 @@ pub struct LoweredScene {
 
 impl LoweredScene {
     /// Temperature changes per channel (K) from member and cable temperatures (K).
-    pub fn channel_values(&self, reference: f64, members: &[f64], cables: &[f64], out: &mut Vec<f64>) {
+    pub fn channel_values(
+        &self,
+        reference: f64,
+        members: &[f64],
+        cables: &[f64],
+        out: &mut Vec<f64>,
+    ) {
         out.clear();
         out.extend(members.iter().map(|t| t - reference));
         out.extend(cables.iter().map(|t| t - reference));
@@ -100,7 +106,10 @@ pub fn scene_from_structure_damped(
         } else {
             if mass[i] <= 0.0 {
                 return Err(SceneError::OutOfRange {
-                    parameter: format!("node `{}` mass (fitting + half the attached members)", node.name),
+                    parameter: format!(
+                        "node `{}` mass (fitting + half the attached members)",
+                        node.name
+                    ),
                     value: mass[i],
                     range: "(0, inf) kg for a free node",
                 });
@@ -147,11 +156,13 @@ pub fn scene_from_structure_damped(
             Pretension::Force(p) => p,
             Pretension::RestLength(_) => k * c.preload_elongation(),
         };
-        cable_members.push(b.add_member(
-            Member::cable(id(c.a), id(c.b), k, p0.max(0.0))
-                .thermal(c.section.cte * c.length, members + j)
-                .damping(beta * k),
-        ));
+        cable_members.push(
+            b.add_member(
+                Member::cable(id(c.a), id(c.b), k, p0.max(0.0))
+                    .thermal(c.section.cte * c.length, members + j)
+                    .damping(beta * k),
+            ),
+        );
     }
     for j in structure.friction_joints() {
         let law = Coulomb::new(j.static_force, j.kinetic_force).map_err(|e| {
@@ -167,8 +178,9 @@ pub fn scene_from_structure_damped(
             }
         })?;
         let a = j.axis.into_inner();
-        let mut fj = FrictionJointModel::new(id(j.pin), id(j.slider), [a.x, a.y, a.z], Box::new(law))
-            .initial_slip(j.initial_offset);
+        let mut fj =
+            FrictionJointModel::new(id(j.pin), id(j.slider), [a.x, a.y, a.z], Box::new(law))
+                .initial_slip(j.initial_offset);
         if let Some(k) = j.tangential_stiffness {
             fj = fj.tangential_stiffness(k);
         }

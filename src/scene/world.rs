@@ -193,14 +193,17 @@ impl CreakWorld {
                     what: "node rigid body",
                 })?;
                 let p = node.position;
-                b.set_translation(
-                    Vector::new(p[0] + u[0], p[1] + u[1], p[2] + u[2]),
-                    true,
-                );
+                b.set_translation(Vector::new(p[0] + u[0], p[1] + u[1], p[2] + u[2]), true);
                 b.set_linvel(Vector::new(v[0], v[1], v[2]), true);
             }
         }
-        for (j, f) in self.creak.joints_mut().as_mut_slice().iter_mut().zip(holding_forces) {
+        for (j, f) in self
+            .creak
+            .joints_mut()
+            .as_mut_slice()
+            .iter_mut()
+            .zip(holding_forces)
+        {
             j.set_holding_force(*f);
         }
         self.creak.place(

@@ -16,7 +16,9 @@ use crate::{usage, CliError};
 /// Run a structure's rapier scene and the reduced-order creak model of one of its joints
 /// under the same (uniform, prescribed) load, and compare their slips.
 #[derive(Args, Debug)]
-#[command(after_help = "Example:\n  creak compare urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/cmp --json")]
+#[command(
+    after_help = "Example:\n  creak compare urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/cmp --json"
+)]
 pub struct CompareArgs {
     /// The structure (URDF with the creak: extension).
     file: PathBuf,
@@ -44,7 +46,8 @@ pub struct CompareArgs {
 }
 
 fn read_columns(path: &Path, names: &[String]) -> anyhow::Result<Vec<Vec<f64>>> {
-    let mut rdr = csv::Reader::from_path(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut rdr =
+        csv::Reader::from_path(path).with_context(|| format!("reading {}", path.display()))?;
     let headers = rdr.headers()?.clone();
     let idx: Vec<usize> = names
         .iter()
@@ -75,12 +78,18 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
             .friction_joints()
             .first()
             .map(|j| j.name.clone())
-            .ok_or_else(|| usage(anyhow::anyhow!("`{}` has no friction joint", structure.name())))?,
+            .ok_or_else(|| {
+                usage(anyhow::anyhow!(
+                    "`{}` has no friction joint",
+                    structure.name()
+                ))
+            })?,
     };
-    let t_end = args
-        .t_end
-        .or(load.t_end)
-        .ok_or_else(|| usage(anyhow::anyhow!("no end time: give --t-end or `t_end` in the load file")))?;
+    let t_end = args.t_end.or(load.t_end).ok_or_else(|| {
+        usage(anyhow::anyhow!(
+            "no end time: give --t-end or `t_end` in the load file"
+        ))
+    })?;
     let solver = SolverSettings {
         dt: args.dt.unwrap_or(load.run.dt),
         substeps: args.substeps.unwrap_or(load.run.substeps),
@@ -112,25 +121,33 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
     let hist = args.out.join("rapier").join("histories.csv");
     let cols = read_columns(
         &hist,
-        &["t_s".into(), format!("slip_{}_m", c.joint), format!("force_{}_N", c.joint)],
+        &[
+            "t_s".into(),
+            format!("slip_{}_m", c.joint),
+            format!("force_{}_N", c.joint),
+        ],
     )?;
     let rt: Vec<f64> = c.rom_run.samples.iter().map(|s| s.t).collect();
     let rdx: Vec<f64> = c.rom_run.samples.iter().map(|s| s.dx).collect();
     let rf: Vec<f64> = c.rom_run.samples.iter().map(|s| s.force).collect();
-    TimeSeriesFigure::new(format!("{} / {}: rapier vs reduced-order model", structure.name(), c.joint))
-        .x_label("time (s)")
-        .panel(
-            Panel::new("slip dx (m)")
-                .series("rapier", &cols[0], &cols[1])
-                .series("ROM", &rt, &rdx),
-        )
-        .panel(
-            Panel::new("interface force (N)")
-                .series("rapier", &cols[0], &cols[2])
-                .series("ROM", &rt, &rf),
-        )
-        .events(c.rapier.iter().map(|s| s.t).collect())
-        .save_png(args.out.join("compare.png"))?;
+    TimeSeriesFigure::new(format!(
+        "{} / {}: rapier vs reduced-order model",
+        structure.name(),
+        c.joint
+    ))
+    .x_label("time (s)")
+    .panel(
+        Panel::new("slip dx (m)")
+            .series("rapier", &cols[0], &cols[1])
+            .series("ROM", &rt, &rdx),
+    )
+    .panel(
+        Panel::new("interface force (N)")
+            .series("rapier", &cols[0], &cols[2])
+            .series("ROM", &rt, &rf),
+    )
+    .events(c.rapier.iter().map(|s| s.t).collect())
+    .save_png(args.out.join("compare.png"))?;
     if args.json {
         println!("{text}");
     } else {

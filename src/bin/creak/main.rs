@@ -6,15 +6,15 @@
 mod check;
 mod cli_error;
 mod compare;
-mod rom;
-mod run;
-mod thermal;
 mod generate;
 mod modes;
 mod plot;
-mod report;
 mod reduce;
+mod report;
+mod rom;
+mod run;
 mod statics;
+mod thermal;
 
 use clap::{Parser, Subcommand};
 

@@ -6,7 +6,9 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 
-use thermal_creak::driver::{run_fixed, run_multirate, DriverError, FixedRunOptions, MultirateOptions};
+use thermal_creak::driver::{
+    run_fixed, run_multirate, DriverError, FixedRunOptions, MultirateOptions,
+};
 use thermal_creak::scenario::{LoadFile, TemperatureField};
 use thermal_creak::scene::{scene_from_structure_damped, SolverSettings};
 
@@ -14,7 +16,9 @@ use crate::{usage, CliError};
 
 /// Run the rapier stick-slip scene of a structure under a load (or environment) file.
 #[derive(Args, Debug)]
-#[command(after_help = "Examples:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak run urdf/ipex.urdf --load scenarios/ipex_cooldown.toml --t-end 2 --dt 1e-5 --substeps 4 --out out/ipex --quiet")]
+#[command(
+    after_help = "Examples:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak run urdf/ipex.urdf --load scenarios/ipex_cooldown.toml --t-end 2 --dt 1e-5 --substeps 4 --out out/ipex --quiet"
+)]
 pub struct RunArgs {
     /// The structure (URDF with the creak: extension).
     file: PathBuf,
@@ -124,7 +128,15 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
                 max_window: args.max_window,
                 ..MultirateOptions::default()
             };
-            run_multirate(&structure, &scene, &field, &opts, &mr, &args.out, &mut progress)
+            run_multirate(
+                &structure,
+                &scene,
+                &field,
+                &opts,
+                &mr,
+                &args.out,
+                &mut progress,
+            )
         }
     };
     if let Some(b) = &bar {
