@@ -4,116 +4,115 @@
   node links = fittings; member/cable links span the two node links they join.
   Spec C: MODE deployable truss, 4 bays, 0.81 m x 0.2 m x 0.2 m, square batten frames,
   crossing stainless cable diagonals in the side faces, suspended on soft springs.
+  Thermal optics and areas (assumed, not in spec C): Lexan emissivity 0.9, absorptivity 0.6;
+  stainless cables emissivity 0.12, absorptivity 0.4 (spec D's values); bare aluminium
+  fittings emissivity 0.1, absorptivity 0.2, surface 2.28e-3 m^2 (a 19.5 mm cube of 0.02 kg).
   T_ref = 22 degC (laboratory) assumed.
   Suspension: springs of 24.173849064044884 N/m per direction at the 8 end-frame nodes give 2 Hz rigid-body modes for the 1.2246615001801233 kg truss.
   Cable pretension 236.376480593033 N (installation force, ends held) scaled so that the mean assembled cable tension is 111 N at T_ref.
 -->
 <robot name="mode" xmlns:creak="https://thermal-creak.dev/urdf/1">
-  <!-- Thermal optics and areas (assumed, not in spec C): Lexan emissivity 0.9,
-       absorptivity 0.6 (polycarbonate); stainless cables emissivity 0.12, absorptivity 0.4
-       (the IPEX values of spec D); bare aluminium fittings emissivity 0.1, absorptivity
-       0.2, surface 2.28e-3 m^2 (a 19.5 mm cube of 0.02 kg of aluminium). -->
   <creak:structure t_ref="295.15" boundary="supported"/>
   <!-- Fittings: aluminium corner fittings, 20 g each assumed. -->
   <link name="f0_c0">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f0_c1">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f0_c2">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f0_c3">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f1_c0">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f1_c1">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f1_c2">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f1_c3">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f2_c0">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f2_c1">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f2_c2">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f2_c3">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f3_c0">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f3_c1">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f3_c2">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f3_c3">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f4_c0">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f4_c1">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f4_c2">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f4_c3">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
     <creak:fitting mass="0.02" group="fitting"/>
-    <creak:thermal specific_heat="962" conductivity="200" mass="0.02" surface_area="0.00228" emissivity="0.1" absorptivity="0.2"/>
+    <creak:thermal specific_heat="962" conductivity="200" absorptivity="0.2" emissivity="0.1" surface_area="0.00228" mass="0.02"/>
   </link>
   <link name="f0_c0_end_bay_longeron_pin">
     <visual><geometry><sphere radius="0.00776"/></geometry></visual>
@@ -123,441 +122,441 @@
     <visual><origin xyz="0 0.1 0" rpy="0 1.5707963267948966 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 0.1 0" rpy="0 1.5707963267948966 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f0_s1">
     <visual><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f0_s2">
     <visual><origin xyz="0 0.1 0" rpy="0 1.5707963267948966 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 0.1 0" rpy="0 1.5707963267948966 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f0_s3">
     <visual><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="frame_diagonal_f0">
     <visual><origin xyz="0 0.1 0.1" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.28284271247461906"/></geometry></visual>
     <collision><origin xyz="0 0.1 0.1" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.28284271247461906"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.28284271247461906"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f1_s0">
     <visual><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f1_s1">
     <visual><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f1_s2">
     <visual><origin xyz="0 0.1 0" rpy="0 1.5707963267948966 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 0.1 0" rpy="0 1.5707963267948966 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f1_s3">
     <visual><origin xyz="0 0 -0.1" rpy="0 3.141592653589793 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 0 -0.1" rpy="0 3.141592653589793 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="frame_diagonal_f1">
     <visual><origin xyz="0 0.1 0.1" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.28284271247461906"/></geometry></visual>
     <collision><origin xyz="0 0.1 0.1" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.28284271247461906"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.28284271247461906"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f2_s0">
     <visual><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f2_s1">
     <visual><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f2_s2">
     <visual><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f2_s3">
     <visual><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="frame_diagonal_f2">
     <visual><origin xyz="0 0.1 0.1" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.28284271247461906"/></geometry></visual>
     <collision><origin xyz="0 0.1 0.1" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.28284271247461906"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.28284271247461906"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f3_s0">
     <visual><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f3_s1">
     <visual><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f3_s2">
     <visual><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f3_s3">
     <visual><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="frame_diagonal_f3">
     <visual><origin xyz="0 0.1 0.1" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.28284271247461906"/></geometry></visual>
     <collision><origin xyz="0 0.1 0.1" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.28284271247461906"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.28284271247461906"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f4_s0">
     <visual><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f4_s1">
     <visual><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f4_s2">
     <visual><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 -0.1 0" rpy="0 1.5707963267948966 -1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="batten_f4_s3">
     <visual><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></visual>
     <collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><cylinder radius="0.00485" length="0.2"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.2"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="frame_diagonal_f4">
     <visual><origin xyz="0 0.1 0.1" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.28284271247461906"/></geometry></visual>
     <collision><origin xyz="0 0.1 0.1" rpy="0 0.7853981633974483 1.5707963267948966"/><geometry><cylinder radius="0.00485" length="0.28284271247461906"/></geometry></collision>
     <creak:member group="batten" youngs_modulus="2400000000" diameter="0.0097" cte="0.0000625" density="1200" length="0.28284271247461906"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <!-- Longerons: Lexan rods with aluminium knee and end fittings, effective CTE 42e-6 /K (spec). Assumed: E = 2.4 GPa (typical Lexan), rho = 1200, diameter 0.0097 m sized for an Euler load of ~250 N over one bay (0.2025 m, pinned-pinned). -->
   <link name="longeron_b0_c0">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="longeron_b0_c1">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="longeron_b0_c2">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="longeron_b0_c3">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <!-- Diagonals: stainless 304 cables, CTE 14.5e-6 (spec); E = 193 GPa, rho = 8000 and a 1 mm diameter assumed. -->
   <link name="diagonal_b0_s0_p">
     <visual><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b0_s0_m">
     <visual><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b0_s1_p">
     <visual><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b0_s1_m">
     <visual><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b0_s2_p">
     <visual><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b0_s2_m">
     <visual><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b0_s3_p">
     <visual><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b0_s3_m">
     <visual><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="longeron_b1_c0">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="longeron_b1_c1">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="longeron_b1_c2">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="longeron_b1_c3">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="diagonal_b1_s0_p">
     <visual><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b1_s0_m">
     <visual><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b1_s1_p">
     <visual><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b1_s1_m">
     <visual><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b1_s2_p">
     <visual><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b1_s2_m">
     <visual><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b1_s3_p">
     <visual><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b1_s3_m">
     <visual><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="longeron_b2_c0">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="longeron_b2_c1">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="longeron_b2_c2">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="longeron_b2_c3">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="diagonal_b2_s0_p">
     <visual><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b2_s0_m">
     <visual><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b2_s1_p">
     <visual><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b2_s1_m">
     <visual><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b2_s2_p">
     <visual><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b2_s2_m">
     <visual><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b2_s3_p">
     <visual><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b2_s3_m">
     <visual><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="longeron_b3_c0">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="longeron_b3_c1">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="longeron_b3_c2">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="longeron_b3_c3">
     <visual><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.00485" length="0.2025"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="2400000000" diameter="0.0097" cte="0.000042" density="1200" length="0.2025"/>
-    <creak:thermal specific_heat="1300" conductivity="0.2" diameter="0.0097" emissivity="0.9" absorptivity="0.6"/>
+    <creak:thermal specific_heat="1300" conductivity="0.2" absorptivity="0.6" emissivity="0.9" diameter="0.0097"/>
   </link>
   <link name="diagonal_b3_s0_p">
     <visual><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b3_s0_m">
     <visual><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b3_s1_p">
     <visual><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b3_s1_m">
     <visual><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b3_s2_p">
     <visual><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 -0.1 0" rpy="0 1.5707963267948966 -0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b3_s2_m">
     <visual><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0.1 0" rpy="0 1.5707963267948966 0.779187063144582"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b3_s3_p">
     <visual><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 -0.1" rpy="0 2.3499833899394784 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <link name="diagonal_b3_s3_m">
     <visual><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></visual>
     <collision><origin xyz="0.10125 0 0.1" rpy="0 0.7916092636503146 0"/><geometry><cylinder radius="0.0005" length="0.28461596933411876"/></geometry></collision>
     <creak:cable group="diagonal" youngs_modulus="193000000000" diameter="0.001" cte="0.0000145" density="8000" length="0.28461596933411876" pretension="236.376480593033"/>
-    <creak:thermal specific_heat="628" conductivity="16" diameter="0.001" emissivity="0.12" absorptivity="0.4"/>
+    <creak:thermal specific_heat="628" conductivity="16" absorptivity="0.4" emissivity="0.12" diameter="0.001"/>
   </link>
   <!-- Test-day-7 source: the pin joint of an end-bay longeron slipping axially (fk 0.95 from the spec). Fs = 200 N is assumed: above the ~125 N longeron preload so the joint sticks at T_ref. -->
   <joint name="end_bay_longeron_pin" type="prismatic">

@@ -52,6 +52,8 @@ fn mode() -> Result<TrussLayout, GenerateError> {
             specific_heat: Some(1300.0),
             conductivity: Some(0.2),
             diameter: Some(d),
+            emissivity: Some(0.9),
+            absorptivity: Some(0.6),
             ..Default::default()
         },
         ..Default::default()
@@ -65,6 +67,8 @@ fn mode() -> Result<TrussLayout, GenerateError> {
             specific_heat: Some(628.0),
             conductivity: Some(16.0),
             diameter: Some(1.0e-3),
+            emissivity: Some(0.12),
+            absorptivity: Some(0.4),
             ..Default::default()
         },
         ..Default::default()
@@ -85,6 +89,9 @@ fn mode() -> Result<TrussLayout, GenerateError> {
         specific_heat: Some(962.0),
         conductivity: Some(200.0),
         mass: Some(0.02),
+        surface_area: Some(0.00228),
+        emissivity: Some(0.1),
+        absorptivity: Some(0.2),
         ..Default::default()
     };
     p.boundary = BoxBoundary::Suspended { frequency_hz: 2.0 };
@@ -107,6 +114,12 @@ fn mode() -> Result<TrussLayout, GenerateError> {
             "Spec C: MODE deployable truss, 4 bays, 0.81 m x 0.2 m x 0.2 m, square batten frames,"
                 .to_string(),
             "crossing stainless cable diagonals in the side faces, suspended on soft springs."
+                .to_string(),
+            "Thermal optics and areas (assumed, not in spec C): Lexan emissivity 0.9, absorptivity 0.6;"
+                .to_string(),
+            "stainless cables emissivity 0.12, absorptivity 0.4 (spec D's values); bare aluminium"
+                .to_string(),
+            "fittings emissivity 0.1, absorptivity 0.2, surface 2.28e-3 m^2 (a 19.5 mm cube of 0.02 kg)."
                 .to_string(),
             "T_ref = 22 degC (laboratory) assumed.".to_string(),
         ],
