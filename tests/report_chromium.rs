@@ -26,6 +26,10 @@ fn run_element(out: &Path) {
             "--load",
             "scenarios/creak_element_ramp.toml",
             "--quiet",
+            // Uniformly sampled histories (the catalogue's spectra assume them) with a
+            // largest event distinct from the first, so both get response plots.
+            "--integrator",
+            "fixed",
             "--out",
         ])
         .arg(out)
