@@ -4,6 +4,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use crate::scene::linear_add_axial as add_axial;
 use crate::scene::{Lateral, MemberKind, SceneModel, Support};
 
 use super::DriverError;
@@ -112,21 +113,7 @@ impl QuasiStatic {
             .max(1e-300);
         let mut k = DMatrix::zeros(ndof, ndof);
         let mut add = |a: Option<usize>, b: Option<usize>, u: [f64; 3], kk: f64| {
-            for p in 0..3 {
-                for q in 0..3 {
-                    let v = kk * u[p] * u[q];
-                    if let Some(a) = a {
-                        k[(a + p, a + q)] += v;
-                    }
-                    if let Some(b) = b {
-                        k[(b + p, b + q)] += v;
-                    }
-                    if let (Some(a), Some(b)) = (a, b) {
-                        k[(a + p, b + q)] -= v;
-                        k[(b + p, a + q)] -= v;
-                    }
-                }
-            }
+            add_axial(&mut k, a, b, u, kk)
         };
         let channels = model.channels();
         let mut thermal = DMatrix::zeros(ndof, channels);
@@ -223,24 +210,8 @@ impl QuasiStatic {
     fn refactor(&mut self) -> Result<(), DriverError> {
         let mut k = self.k_base.clone();
         for (c, cr) in self.cables.iter().enumerate() {
-            let (a, b, u, kc) = (cr.a, cr.b, cr.axis, cr.k);
-            if !self.taut[c] {
-                continue;
-            }
-            for p in 0..3 {
-                for q in 0..3 {
-                    let v = kc * u[p] * u[q];
-                    if let Some(a) = a {
-                        k[(a + p, a + q)] += v;
-                    }
-                    if let Some(b) = b {
-                        k[(b + p, b + q)] += v;
-                    }
-                    if let (Some(a), Some(b)) = (a, b) {
-                        k[(a + p, b + q)] -= v;
-                        k[(b + p, a + q)] -= v;
-                    }
-                }
+            if self.taut[c] {
+                add_axial(&mut k, cr.a, cr.b, cr.axis, cr.k);
             }
         }
         self.kinv = if self.ndof == 0 {

@@ -45,21 +45,7 @@ impl LinearTruss {
             }
         }
         let mut add_axial = |a: Option<usize>, b: Option<usize>, u: [f64; 3], kk: f64| {
-            for p in 0..3 {
-                for q in 0..3 {
-                    let v = kk * u[p] * u[q];
-                    if let Some(a) = a {
-                        k[(a + p, a + q)] += v;
-                    }
-                    if let Some(b) = b {
-                        k[(b + p, b + q)] += v;
-                    }
-                    if let (Some(a), Some(b)) = (a, b) {
-                        k[(a + p, b + q)] -= v;
-                        k[(b + p, a + q)] -= v;
-                    }
-                }
-            }
+            add_axial(&mut k, a, b, u, kk)
         };
         for (i, m) in model.members().iter().enumerate() {
             if let Some((_, u)) = model.member_geometry(i) {
@@ -251,4 +237,30 @@ fn perpendiculars(s: [f64; 3]) -> ([f64; 3], [f64; 3]) {
         s[0] * t1[1] - s[1] * t1[0],
     ];
     (t1, t2)
+}
+
+/// Add an axial spring `kk` along unit `u` between the 3-DOF blocks starting at `a` and
+/// `b` (`None`: grounded) to the dense stiffness `k`.
+pub(crate) fn add_axial(
+    k: &mut DMatrix<f64>,
+    a: Option<usize>,
+    b: Option<usize>,
+    u: [f64; 3],
+    kk: f64,
+) {
+    for p in 0..3 {
+        for q in 0..3 {
+            let v = kk * u[p] * u[q];
+            if let Some(a) = a {
+                k[(a + p, a + q)] += v;
+            }
+            if let Some(b) = b {
+                k[(b + p, b + q)] += v;
+            }
+            if let (Some(a), Some(b)) = (a, b) {
+                k[(a + p, b + q)] -= v;
+                k[(b + p, a + q)] -= v;
+            }
+        }
+    }
 }

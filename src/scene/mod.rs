@@ -65,6 +65,7 @@ pub use energy::EnergyLedger;
 pub use error::SceneError;
 pub use events::SlipEvent;
 pub use joint_set::{CreakJoint, CreakJointBuilder, CreakJointHandle, CreakJointSet, JointRow};
+pub(crate) use linear::add_axial as linear_add_axial;
 pub use linear::LinearTruss;
 pub use lowering::{scene_from_structure, scene_from_structure_damped, LoweredScene};
 pub use model::{
