@@ -63,7 +63,7 @@ pub fn run(args: ThermalArgs) -> Result<(), CliError> {
             .with_context(|| format!("writing {}", path.display()))?;
     }
     if let Some(path) = &args.plot {
-        // Mean, min and max per group.
+        // Mean per group (the CSV has every node).
         let mut groups: BTreeMap<String, Vec<usize>> = BTreeMap::new();
         for (i, n) in network.nodes().iter().enumerate() {
             groups.entry(n.group.clone()).or_default().push(i);
@@ -82,18 +82,10 @@ pub fn run(args: ThermalArgs) -> Result<(), CliError> {
             };
             let mean = stat(&|v| v.iter().sum::<f64>() / v.len() as f64);
             panel = panel.series(format!("{g} (mean of {})", idx.len()), &times, &mean);
-            if idx.len() > 1 {
-                let lo = stat(&|v| v.iter().cloned().fold(f64::INFINITY, f64::min));
-                let hi = stat(&|v| v.iter().cloned().fold(f64::NEG_INFINITY, f64::max));
-                panel = panel.series(format!("{g} min"), &times, &lo).series(
-                    format!("{g} max"),
-                    &times,
-                    &hi,
-                );
-            }
         }
-        TimeSeriesFigure::new(format!("{}: {}", structure.name(), env.title))
+        TimeSeriesFigure::new(format!("{}: {} (group means)", structure.name(), env.title))
             .x_label("time (s)")
+            .size(1400, 700)
             .panel(panel)
             .save_png(path)?;
     }
