@@ -76,3 +76,68 @@ fn stuck_anchors_keep_their_offsets_exactly_across_quasi_static_intervals() {
     }
     assert!(pairs > 100, "only {pairs} consecutive quasi-static rows");
 }
+
+fn run_mode(integrator: &str, out: &Path) -> (Vec<serde_json::Value>, f64) {
+    let status = Command::new(env!("CARGO_BIN_EXE_creak"))
+        .current_dir(root())
+        .args([
+            "run",
+            "urdf/mode.urdf",
+            "--load",
+            "scenarios/mode_heating_fast.toml",
+            "--quiet",
+            "--integrator",
+            integrator,
+            "--out",
+        ])
+        .arg(out)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let events: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("events.json")).unwrap()).unwrap();
+    let mut rdr = csv::Reader::from_path(out.join("histories.csv")).unwrap();
+    let acc: Vec<usize> = rdr
+        .headers()
+        .unwrap()
+        .iter()
+        .enumerate()
+        .filter(|(_, h)| h.starts_with("acc_"))
+        .map(|(i, _)| i)
+        .collect();
+    let peak = rdr
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            acc.iter()
+                .map(|&i| r[i].parse::<f64>().unwrap().abs())
+                .fold(0.0, f64::max)
+        })
+        .fold(0.0, f64::max);
+    (events.as_array().unwrap().clone(), peak)
+}
+
+#[test]
+fn multirate_matches_fixed_on_a_time_compressed_mode_heating() {
+    let dir = tempfile::tempdir().unwrap();
+    let (fixed, peak_f) = run_mode("fixed", &dir.path().join("fixed"));
+    let (multi, peak_m) = run_mode("multirate", &dir.path().join("multi"));
+    assert_eq!(fixed.len(), multi.len());
+    assert!(fixed.len() >= 4, "{} slips", fixed.len());
+    let window = 1.5;
+    for (x, y) in fixed.iter().zip(&multi) {
+        assert_eq!(x["joint"], y["joint"]);
+        assert_eq!(x["direction"], y["direction"]);
+        let (sx, sy) = (x["step"].as_f64().unwrap(), y["step"].as_f64().unwrap());
+        assert!(((sx - sy) / sx).abs() < 0.02, "step {sx} vs {sy}");
+    }
+    // The first breakaway starts from rest in both runs; later ones start, in the fixed
+    // run, from a structure still ringing from the previous slip (its low modes decay over
+    // seconds), which the multi-rate driver does not carry across its quasi-static phase.
+    let dt0 = (fixed[0]["t"].as_f64().unwrap() - multi[0]["t"].as_f64().unwrap()).abs();
+    assert!(dt0 < 1e-3 * window, "first breakaway differs by {dt0} s");
+    assert!(
+        ((peak_f - peak_m) / peak_f).abs() < 0.05,
+        "peak acceleration {peak_f} vs {peak_m}"
+    );
+}

@@ -182,6 +182,11 @@ pub fn run_multirate(
         r.place(&search.qs, start)?;
         let events_before = r.world.events().len();
         let mut peak_ke: f64 = 0.0;
+        // Mean holding force of each joint (and mean time) over the stuck steps after the
+        // window's last slip: the calibration below averages out the ringing.
+        let nj = search.bias.len();
+        let mut mean_force = vec![0.0; nj];
+        let (mut mean_t, mut samples) = (0.0, 0usize);
         let mut k: u64 = 0;
         loop {
             let tk = start + (k + 1) as f64 * dt;
@@ -203,25 +208,43 @@ pub fn run_multirate(
                 .all(|(_, j)| !j.state().is_slipping());
             let slipped = r.world.events().len() > events_before;
             let settled = ke <= mr.settle_fraction * peak_ke || peak_ke == 0.0;
+            if slipped && all_stuck {
+                if r.world
+                    .joints()
+                    .iter()
+                    .any(|(_, j)| j.pending_event().is_some())
+                {
+                    mean_force.iter_mut().for_each(|f| *f = 0.0);
+                    (mean_t, samples) = (0.0, 0);
+                } else {
+                    for (m, (_, j)) in mean_force.iter_mut().zip(r.world.joints().iter()) {
+                        *m += j.force();
+                    }
+                    mean_t += tk;
+                    samples += 1;
+                }
+            }
             if (slipped && all_stuck && settled) || tk - start >= mr.max_window {
                 t = tk;
                 break;
             }
         }
-        // Calibrate the quasi-static forces against the settled scene.
-        if r.world
-            .joints()
-            .iter()
-            .all(|(_, j)| !j.state().is_slipping())
+        // Calibrate the quasi-static forces against the scene's mean holding forces.
+        if samples > 0
+            && r.world
+                .joints()
+                .iter()
+                .all(|(_, j)| !j.state().is_slipping())
         {
+            let tm = mean_t / samples as f64;
             let slips = r.slips();
-            let _ = search.utilisation(&mut r, t, &slips)?;
-            for (b, ((_, j), f)) in search
+            let _ = search.utilisation(&mut r, tm, &slips)?;
+            for (b, (m, f)) in search
                 .bias
                 .iter_mut()
-                .zip(r.world.joints().iter().zip(&search.forces))
+                .zip(mean_force.iter().zip(&search.forces))
             {
-                *b = j.force() - f;
+                *b = m / samples as f64 - f;
             }
         }
         progress(t, t_end, r.world.events().len());
