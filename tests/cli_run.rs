@@ -95,7 +95,7 @@ fn compare_reproduces_the_rom_within_the_acceptance_bounds() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let e = &v["errors"];
     assert_eq!(e["count_rapier"], e["count_rom"]);
-    assert!(e["count_rom"].as_u64().unwrap() >= 5);
+    assert!(e["count_rom"].as_u64().unwrap() >= min_slips, "{load}: {e}");
     assert!(e["first_slip_rel"].as_f64().unwrap() < 0.005, "{e}");
     assert!(e["step_rel_max"].as_f64().unwrap() < 0.02, "{e}");
     assert_eq!(e["direction_mismatches"], 0);

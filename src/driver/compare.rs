@@ -198,7 +198,7 @@ pub fn compare(
         .run(
             t_end,
             RunOptions::default()
-                .initial(Initial::Rest)
+                .initial(Initial::Steady)
                 .sample_dt(t_end / 4000.0),
         )
         .map_err(|e| DriverError::Input {
