@@ -73,6 +73,15 @@ fn run_writes_events_histories_and_summary_and_is_bit_identical() {
 
 #[test]
 fn compare_reproduces_the_rom_within_the_acceptance_bounds() {
+    for (load, min_slips) in [
+        ("scenarios/creak_element_ramp.toml", 5),
+        ("scenarios/creak_element_exp.toml", 2),
+    ] {
+        compare_case(load, min_slips);
+    }
+}
+
+fn compare_case(load: &str, min_slips: u64) {
     let dir = tempfile::tempdir().unwrap();
     let out = creak()
         .current_dir(root())
@@ -80,7 +89,7 @@ fn compare_reproduces_the_rom_within_the_acceptance_bounds() {
             "compare",
             "urdf/creak_element.urdf",
             "--load",
-            "scenarios/creak_element_ramp.toml",
+            load,
             "--json",
             "--out",
         ])
