@@ -26,6 +26,9 @@ pub struct LoweredScene {
     pub model: SceneModel,
     /// Temperature channel of each member (structure order).
     pub member_channels: Vec<usize>,
+    /// Scene member index of each structure member (`None`: between two fixed nodes,
+    /// omitted from the scene).
+    pub member_scene_index: Vec<Option<usize>>,
     /// Temperature channel of each cable (structure order).
     pub cable_channels: Vec<usize>,
     /// Scene member index of each cable (structure order; `usize::MAX` for a cable
@@ -131,17 +134,21 @@ pub fn scene_from_structure_damped(
     }
     let members = structure.members().len();
     let mut member_channels = Vec::with_capacity(members);
+    let mut member_scene_index = Vec::with_capacity(members);
     for (i, m) in structure.members().iter().enumerate() {
         member_channels.push(i);
         if fixed[m.a.index()] && fixed[m.b.index()] {
             // Between two fixed nodes: it loads only the supports, not the scene.
+            member_scene_index.push(None);
             continue;
         }
-        b.add_member(
-            Member::strut(id(m.a), id(m.b), m.axial_stiffness())
-                .thermal(m.section.cte * m.length, i)
-                .damping(beta * m.axial_stiffness()),
-        );
+        member_scene_index.push(Some(
+            b.add_member(
+                Member::strut(id(m.a), id(m.b), m.axial_stiffness())
+                    .thermal(m.section.cte * m.length, i)
+                    .damping(beta * m.axial_stiffness()),
+            ),
+        ));
     }
     let mut cable_channels = Vec::new();
     let mut cable_members = Vec::new();
@@ -193,6 +200,7 @@ pub fn scene_from_structure_damped(
     Ok(LoweredScene {
         model,
         member_channels,
+        member_scene_index,
         cable_channels,
         cable_members,
         partial_supports,
