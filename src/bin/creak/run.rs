@@ -10,7 +10,7 @@ use thermal_creak::driver::{
     run_fixed, run_multirate, DriverError, FixedRunOptions, MultirateOptions,
 };
 use thermal_creak::scenario::{LoadFile, TemperatureField};
-use thermal_creak::scene::{scene_from_structure_damped, SolverSettings};
+use thermal_creak::scene::{scene_from_structure_damped, AssemblyMode, SolverSettings};
 
 use crate::{usage, CliError};
 
@@ -50,6 +50,10 @@ pub struct RunArgs {
     /// fixed (every step at dt: the brute-force reference).
     #[arg(long, value_enum, default_value_t = Integrator::Multirate)]
     integrator: Integrator,
+    /// rapier assembly: impulse joints only (fast, the default) or a multibody spanning
+    /// tree with the loop closures and friction joints as impulse joints.
+    #[arg(long, value_enum, default_value_t = Assembly::Impulse)]
+    assembly: Assembly,
     /// Multirate: quasi-static scan step (s; default: 1/2000 of the run, at most 0.5 s).
     #[arg(long)]
     scan_dt: Option<f64>,
@@ -59,6 +63,12 @@ pub struct RunArgs {
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum Assembly {
+    Impulse,
+    Multibody,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -83,6 +93,10 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         dt,
         substeps,
         pgs_iterations: args.pgs_iterations,
+        assembly: match args.assembly {
+            Assembly::Impulse => AssemblyMode::ImpulseOnly,
+            Assembly::Multibody => AssemblyMode::MultibodyTree,
+        },
         ..SolverSettings::default()
     };
     let scene =
@@ -99,6 +113,9 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         sample_every: args.sample_every,
         accel_nodes: args.accel.clone(),
         load_name: args.load.display().to_string(),
+        // Quasi-static placement positions bodies directly, which a multibody tree does
+        // not allow: that assembly starts from the reference state.
+        start_in_equilibrium: args.assembly == Assembly::Impulse,
         ..FixedRunOptions::default()
     };
     let show = !args.quiet && std::io::stderr().is_terminal();
