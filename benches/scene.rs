@@ -1,5 +1,6 @@
-//! Microseconds per step of the 9-bay box truss scene (148 members, 36 free nodes) under a
-//! slow thermal ramp, in both assembly modes, at dt = 1e-5 s, 4 substeps x 4 PGS iterations.
+//! Microseconds per step of the 9-bay box truss scene (148 members, 36 free nodes) and of
+//! the shipped IPEX and MODE structures (lowered from their URDF files) under a slow
+//! thermal ramp, in both assembly modes, at dt = 1e-5 s, 4 substeps x 4 PGS iterations.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use thermal_creak::scene::reference::{box_truss, BoxTrussSpec};
@@ -33,6 +34,36 @@ fn bench(c: &mut Criterion) {
                 w.step(&[10.0 * t, 20.0 * t]).expect("step");
             })
         });
+    }
+    group.finish();
+    let mut group = c.benchmark_group("urdf_scene_step");
+    group.sample_size(10);
+    for file in ["ipex", "mode"] {
+        let path = format!("{}/urdf/{file}.urdf", env!("CARGO_MANIFEST_DIR"));
+        let s = thermal_creak::urdf::load_file(&path).expect("structure");
+        for (name, assembly) in [
+            ("impulse_only", AssemblyMode::ImpulseOnly),
+            ("multibody_tree", AssemblyMode::MultibodyTree),
+        ] {
+            let solver = SolverSettings {
+                dt: 1e-5,
+                substeps: 4,
+                pgs_iterations: 4,
+                stabilization_iterations: 1,
+                assembly,
+            };
+            let scene = thermal_creak::scene::scene_from_structure(&s, solver).expect("scene");
+            let mut w = CreakWorld::new(&scene.model).expect("world");
+            let n = scene.model.channels();
+            let mut k = 0u64;
+            group.bench_function(format!("{file}_{name}"), |b| {
+                b.iter(|| {
+                    k += 1;
+                    let dt = vec![1e-4 * k as f64; n];
+                    w.step(&dt).expect("step");
+                })
+            });
+        }
     }
     group.finish();
 }
