@@ -205,3 +205,53 @@ fn bad_inputs_exit_with_status_2_and_name_the_problem() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("missing.toml"));
 }
+
+#[test]
+fn thermal_snapshot_drives_the_statics() {
+    let dir = tempfile::tempdir().unwrap();
+    let temps = dir.path().join("ipex_120.csv");
+    let status = creak()
+        .current_dir(root())
+        .args([
+            "thermal",
+            "urdf/ipex.urdf",
+            "--env",
+            "scenarios/ipex_sunrise.toml",
+            "--at",
+            "120",
+            "--temps-out",
+        ])
+        .arg(&temps)
+        .output()
+        .unwrap()
+        .status;
+    assert!(status.success());
+    let out = creak()
+        .current_dir(root())
+        .args(["statics", "urdf/ipex.urdf", "--json", "--temps"])
+        .arg(&temps)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    // Non-uniform temperatures after sunrise: the joint's thermal force differs from the
+    // uniform -35 degC shadow state's.
+    let shadow = creak()
+        .current_dir(root())
+        .args(["statics", "urdf/ipex.urdf", "--json", "--delta-t"])
+        .arg(format!("{}", 238.15 - 293.15))
+        .output()
+        .unwrap();
+    let w: serde_json::Value = serde_json::from_slice(&shadow.stdout).unwrap();
+    let f = v["joints"][0]["interface_force"].as_f64().unwrap();
+    let f0 = w["joints"][0]["interface_force"].as_f64().unwrap();
+    assert!(f.is_finite() && (f - f0).abs() > 1.0, "{f} vs {f0}");
+    assert_eq!(
+        v["members"].as_array().unwrap().len(),
+        w["members"].as_array().unwrap().len()
+    );
+}

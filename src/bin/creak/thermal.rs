@@ -35,6 +35,10 @@ pub struct ThermalArgs {
     /// Plot the temperature histories per group (PNG).
     #[arg(long)]
     plot: Option<PathBuf>,
+    /// Write the member and cable temperatures (K) at the end time as `name,temperature`
+    /// CSV, the input of `creak statics --temps`.
+    #[arg(long)]
+    temps_out: Option<PathBuf>,
     /// Print JSON on stdout.
     #[arg(long)]
     json: bool,
@@ -90,6 +94,16 @@ pub fn run(args: ThermalArgs) -> Result<(), CliError> {
             .save_png(path)?;
     }
     let last = solution.temperatures_at(end);
+    if let Some(path) = &args.temps_out {
+        let mut text = String::from("name,temperature_k\n");
+        for (m, &i) in structure.members().iter().zip(&map.members) {
+            text.push_str(&format!("{},{}\n", m.name, last[i]));
+        }
+        for (c, &i) in structure.cables().iter().zip(&map.cables) {
+            text.push_str(&format!("{},{}\n", c.name, last[i]));
+        }
+        std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))?;
+    }
     let item =
         |name: &str, group: &str, t: f64| json!({"name": name, "group": group, "temperature_k": t});
     let members: Vec<_> = structure
