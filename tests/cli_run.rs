@@ -76,6 +76,7 @@ fn compare_reproduces_the_rom_within_the_acceptance_bounds() {
     for (load, min_slips) in [
         ("scenarios/creak_element_ramp.toml", 5),
         ("scenarios/creak_element_exp.toml", 2),
+        ("scenarios/creak_element_groups.toml", 5),
     ] {
         compare_case(load, min_slips);
     }
@@ -254,4 +255,34 @@ fn thermal_snapshot_drives_the_statics() {
         v["members"].as_array().unwrap().len(),
         w["members"].as_array().unwrap().len()
     );
+}
+
+#[test]
+fn compare_accepts_a_thermal_environment() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = creak()
+        .current_dir(root())
+        .args([
+            "compare",
+            "urdf/mode.urdf",
+            "--load",
+            "scenarios/mode_convection.toml",
+            "--t-end",
+            "0.01",
+            "--json",
+            "--out",
+        ])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    // 10 ms of a chamber day: nothing slips in either model.
+    assert_eq!(v["errors"]["count_rapier"], 0);
+    assert_eq!(v["errors"]["count_rom"], 0);
+    assert!(v["element"]["x1t_per_k"].as_f64().unwrap().is_finite());
 }

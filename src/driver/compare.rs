@@ -33,7 +33,7 @@ pub struct CompareErrors {
     pub count_rapier: usize,
     /// Slips in the ROM run.
     pub count_rom: usize,
-    /// Relative error of the first breakaway's thermal load (temperature change).
+    /// Relative error of the pin's thermal displacement `x1t` at the first breakaway.
     pub first_slip_rel: Option<f64>,
     /// Largest relative error of the paired steps.
     pub step_rel_max: Option<f64>,
@@ -101,6 +101,16 @@ pub fn rom_for_joint(
     joint: &str,
     delta_t: &LoadProfile,
 ) -> Result<(CreakModel, CreakElementParams), DriverError> {
+    rom_for_joint_with(structure, joint, |p| (delta_t.scaled(p.x1t), None))
+}
+
+/// The dynamic creak element of `joint`, with thermal displacements from `loads(params)`:
+/// `(x1t, Some(x2t))`, or `(x1t, None)` for `x2t = alpha_r x1t`.
+fn rom_for_joint_with(
+    structure: &Structure,
+    joint: &str,
+    loads: impl FnOnce(&CreakElementParams) -> (LoadProfile, Option<LoadProfile>),
+) -> Result<(CreakModel, CreakElementParams), DriverError> {
     let id = structure
         .friction_joint_by_name(joint)
         .ok_or_else(|| DriverError::Input {
@@ -120,14 +130,17 @@ pub fn rom_for_joint(
         CreakElement::dynamic(p.k1, p.k2, p.m1, p.m2).map_err(|e| DriverError::Input {
             message: e.to_string(),
         })?;
-    let model = CreakModel::builder(element)
+    let (x1t, x2t) = loads(&p);
+    let builder = CreakModel::builder(element)
         .coulomb(p.fs, p.fk_force)
-        .x1t(delta_t.scaled(p.x1t))
-        .alpha_r(p.alpha_r)
-        .build()
-        .map_err(|e| DriverError::Input {
-            message: e.to_string(),
-        })?;
+        .x1t(x1t);
+    let builder = match x2t {
+        Some(x2t) => builder.x2t(x2t),
+        None => builder.alpha_r(p.alpha_r),
+    };
+    let model = builder.build().map_err(|e| DriverError::Input {
+        message: e.to_string(),
+    })?;
     Ok((model, p))
 }
 
@@ -172,8 +185,9 @@ pub fn compare_slips(
     }
 }
 
-/// Run the rapier scene of `structure` (into `out/rapier`) and the ROM of `joint` under a
-/// load file with a uniform prescribed temperature history, and compare their slips.
+/// Run the rapier scene of `structure` (into `out/rapier`) and the ROM of `joint` under the
+/// same load file (uniform or per-group histories, or a thermal environment), and compare
+/// their slips (the first-slip error is on the pin's thermal displacement `x1t`).
 pub fn compare(
     structure: &Structure,
     joint: &str,
@@ -182,18 +196,29 @@ pub fn compare(
     solver: SolverSettings,
     out: &Path,
 ) -> Result<Comparison, DriverError> {
-    let uniform = match &load.temperature {
-        TemperatureSpec::Prescribed { uniform: Some(u), groups } if groups.is_empty() => u.clone(),
+    let field =
+        TemperatureField::new(structure, load, Some(t_end)).map_err(|e| DriverError::Input {
+            message: e.to_string(),
+        })?;
+    let (model, p, x1t_profile) = match &load.temperature {
+        TemperatureSpec::Prescribed {
+            uniform: Some(u),
+            groups,
+        } if groups.is_empty() => {
+            let (model, p) = rom_for_joint(structure, joint, u)?;
+            let x1t = u.scaled(p.x1t);
+            (model, p, x1t)
+        }
         _ => {
-            return Err(DriverError::Input {
-                message: format!(
-                    "{}: the comparison needs a uniform prescribed temperature history (`temperature.uniform`, no groups or environment): the reduced-order model has one thermal load",
-                    load.path.display()
-                ),
-            })
+            // Per-group histories or a thermal environment: x1t and x2t are linear in the
+            // member and cable temperature changes; their influence coefficients come from
+            // one reduction per unit temperature change, then the histories are sampled.
+            let (x1t, x2t) = thermal_displacements(structure, joint, &field, t_end)?;
+            let x1 = x1t.clone();
+            let (model, p) = rom_for_joint_with(structure, joint, move |_| (x1t, Some(x2t)))?;
+            (model, p, x1)
         }
     };
-    let (model, p) = rom_for_joint(structure, joint, &uniform)?;
     let rom_run = model
         .run(
             t_end,
@@ -256,7 +281,7 @@ pub fn compare(
             direction: s.direction,
         })
         .collect();
-    let errors = compare_slips(&rapier, &rom, |t| uniform.value(t));
+    let errors = compare_slips(&rapier, &rom, |t| x1t_profile.value(t));
     Ok(Comparison {
         joint: name.clone(),
         element: ElementSummary {
@@ -277,4 +302,77 @@ pub fn compare(
         errors,
         rom_run,
     })
+}
+
+/// Sampled `x1t(t)`, `x2t(t)` of `joint` under `field` (2000 intervals plus the field's
+/// breakpoints), from per-channel influence coefficients.
+fn thermal_displacements(
+    structure: &Structure,
+    joint: &str,
+    field: &TemperatureField,
+    t_end: f64,
+) -> Result<(LoadProfile, LoadProfile), DriverError> {
+    use crate::fe::ThermalLoad;
+    use crate::load::Table;
+    let id = structure
+        .friction_joint_by_name(joint)
+        .ok_or_else(|| DriverError::Input {
+            message: format!(
+                "`{joint}` is not a friction joint of `{}`",
+                structure.name()
+            ),
+        })?;
+    let (nm, nc) = (structure.members().len(), structure.cables().len());
+    let mut a = Vec::with_capacity(nm + nc);
+    for c in 0..nm + nc {
+        let mut load = ThermalLoad {
+            members: vec![0.0; nm],
+            cables: vec![0.0; nc],
+            uniform: None,
+        };
+        if c < nm {
+            load.members[c] = 1.0;
+        } else {
+            load.cables[c - nm] = 1.0;
+        }
+        let opts = ReduceOptions {
+            load: Some(load),
+            attached_modes: 0,
+            ..ReduceOptions::default()
+        };
+        let p = reduce(structure, id, &opts).map_err(fe)?;
+        a.push((p.x1t, p.x2t));
+    }
+    let mut times: Vec<f64> = (0..=2000).map(|k| t_end * k as f64 / 2000.0).collect();
+    times.extend(
+        field
+            .breakpoints()
+            .iter()
+            .copied()
+            .filter(|t| *t > 0.0 && *t < t_end),
+    );
+    times.sort_by(f64::total_cmp);
+    times.dedup_by(|x, y| (*x - *y).abs() < 1e-12 * t_end);
+    let reference = field.reference();
+    let (mut tm, mut tc) = (Vec::new(), Vec::new());
+    let (mut x1, mut x2) = (Vec::new(), Vec::new());
+    for &t in &times {
+        field.member_temperatures(t, &mut tm);
+        field.cable_temperatures(t, &mut tc);
+        let (mut s1, mut s2) = (0.0, 0.0);
+        for (dt, (c1, c2)) in tm.iter().chain(&tc).map(|x| x - reference).zip(&a) {
+            s1 += c1 * dt;
+            s2 += c2 * dt;
+        }
+        x1.push(s1);
+        x2.push(s2);
+    }
+    let table = |v: Vec<f64>| {
+        Table::new(times.clone(), v)
+            .map(LoadProfile::Table)
+            .map_err(|e| DriverError::Input {
+                message: e.to_string(),
+            })
+    };
+    Ok((table(x1)?, table(x2)?))
 }
