@@ -25,6 +25,9 @@ pub struct FixedRunOptions {
     /// Stop when stored + kinetic energy exceeds this multiple of
     /// `max(|thermal work|, initial energy, 1e-12 J)` (energy blow-up).
     pub energy_bound: f64,
+    /// Stop when a laterally locked friction joint opens across its slip axis by more than
+    /// this (m): the loop-closure error of the scene's only hard constraints.
+    pub closure_bound: f64,
     /// Start in static equilibrium with the temperatures at `t = 0` (otherwise the scene
     /// starts in its reference state and the `t = 0` temperatures load it suddenly).
     pub start_in_equilibrium: bool,
@@ -38,6 +41,7 @@ impl Default for FixedRunOptions {
             accel_nodes: Vec::new(),
             load_name: String::new(),
             energy_bound: 1e3,
+            closure_bound: 1e-4,
             start_in_equilibrium: true,
         }
     }
@@ -193,6 +197,14 @@ impl<'a> Runner<'a> {
                 energy.thermal_work
             )));
         }
+        if let Some((j, gap)) = self.closure_error() {
+            if gap > self.opts.closure_bound {
+                return Ok(Some(format!(
+                    "loop-closure error: friction joint {j} opened {gap:.3e} m across its slip axis (bound {:.1e} m)",
+                    self.opts.closure_bound
+                )));
+            }
+        }
         let dt = self.world.model().solver().dt;
         for (k, &id) in self.accel_ids.iter().enumerate() {
             let v = self.world.node_velocity(id).unwrap_or([0.0; 3]);
@@ -215,6 +227,34 @@ impl<'a> Runner<'a> {
             self.write_row(t, energy.kinetic, energy.stored)?;
         }
         Ok(None)
+    }
+
+    /// The largest lateral opening (m) of a laterally locked friction joint, and its index.
+    fn closure_error(&self) -> Option<(usize, f64)> {
+        let model = self.world.model();
+        let mut worst: Option<(usize, f64)> = None;
+        for (i, j) in model.joints().iter().enumerate() {
+            if j.lateral != crate::scene::Lateral::Locked {
+                continue;
+            }
+            let (Some(p), Some(s)) = (
+                self.world.node_displacement(j.pin),
+                self.world.node_displacement(j.slider),
+            ) else {
+                continue;
+            };
+            let r = [p[0] - s[0], p[1] - s[1], p[2] - s[2]];
+            let a = j.axis;
+            let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+            let along = (r[0] * a[0] + r[1] * a[1] + r[2] * a[2]) / n;
+            let lat = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - along * along)
+                .max(0.0)
+                .sqrt();
+            if worst.is_none_or(|(_, w)| lat > w) {
+                worst = Some((i, lat));
+            }
+        }
+        worst
     }
 
     /// A history row with explicit joint forces (quasi-static phases).
