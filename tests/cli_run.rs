@@ -11,6 +11,17 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// Run `creak ARGS` in the crate root, require success and parse its JSON stdout.
+fn creak_json(args: &[&str]) -> serde_json::Value {
+    let out = creak().current_dir(root()).args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
 fn json(path: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
@@ -84,25 +95,16 @@ fn compare_reproduces_the_rom_within_the_acceptance_bounds() {
 
 fn compare_case(load: &str, min_slips: u64) {
     let dir = tempfile::tempdir().unwrap();
-    let out = creak()
-        .current_dir(root())
-        .args([
-            "compare",
-            "urdf/creak_element.urdf",
-            "--load",
-            load,
-            "--json",
-            "--out",
-        ])
-        .arg(dir.path())
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let extra = dir.path().to_str().unwrap().to_string();
+    let v = creak_json(&[
+        "compare",
+        "urdf/creak_element.urdf",
+        "--load",
+        load,
+        "--json",
+        "--out",
+        &extra,
+    ]);
     let e = &v["errors"];
     assert_eq!(e["count_rapier"], e["count_rom"]);
     assert!(e["count_rom"].as_u64().unwrap() >= min_slips, "{load}: {e}");
@@ -120,25 +122,15 @@ fn compare_case(load: &str, min_slips: u64) {
 
 #[test]
 fn thermal_at_time_gives_member_and_fitting_temperatures() {
-    let out = creak()
-        .current_dir(root())
-        .args([
-            "thermal",
-            "urdf/ipex.urdf",
-            "--env",
-            "scenarios/ipex_sunrise.toml",
-            "--at",
-            "100",
-            "--json",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = creak_json(&[
+        "thermal",
+        "urdf/ipex.urdf",
+        "--env",
+        "scenarios/ipex_sunrise.toml",
+        "--at",
+        "100",
+        "--json",
+    ]);
     assert_eq!(v["t"].as_f64(), Some(100.0));
     let members = v["members"].as_array().unwrap();
     let fittings = v["fittings"].as_array().unwrap();
@@ -260,27 +252,18 @@ fn thermal_snapshot_drives_the_statics() {
 #[test]
 fn compare_accepts_a_thermal_environment() {
     let dir = tempfile::tempdir().unwrap();
-    let out = creak()
-        .current_dir(root())
-        .args([
-            "compare",
-            "urdf/mode.urdf",
-            "--load",
-            "scenarios/mode_convection.toml",
-            "--t-end",
-            "0.01",
-            "--json",
-            "--out",
-        ])
-        .arg(dir.path())
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let extra = dir.path().to_str().unwrap().to_string();
+    let v = creak_json(&[
+        "compare",
+        "urdf/mode.urdf",
+        "--load",
+        "scenarios/mode_convection.toml",
+        "--t-end",
+        "0.01",
+        "--json",
+        "--out",
+        &extra,
+    ]);
     // 10 ms of a chamber day: nothing slips in either model.
     assert_eq!(v["errors"]["count_rapier"], 0);
     assert_eq!(v["errors"]["count_rom"], 0);

@@ -31,10 +31,8 @@ fn ipex_scene_settles_on_the_linear_statics_member_forces() {
         .iter()
         .map(|j| j.initial_offset)
         .collect();
-    let u = qs.placement(&channels, &slips);
+    let (u, forces) = qs.placement_and_forces(&channels, &slips);
     let mut world = CreakWorld::new(&scene.model).unwrap();
-    let mut forces = Vec::new();
-    qs.joint_forces(&qs.solve(&channels, &slips), &slips, &mut forces);
     let zero = vec![[0.0; 3]; scene.model.nodes().len()];
     world
         .place_quasi_static(0.0, &channels, &qs.node_displacements(&u), &zero, &forces)
@@ -111,9 +109,8 @@ fn ipex_scene_rings_at_the_fe_natural_frequencies() {
         .iter()
         .map(|j| j.initial_offset)
         .collect();
-    let u0 = qs.node_displacements(&qs.placement(&channels, &slips));
-    let mut forces = Vec::new();
-    qs.joint_forces(&qs.solve(&channels, &slips), &slips, &mut forces);
+    let (u0, forces) = qs.placement_and_forces(&channels, &slips);
+    let u0 = qs.node_displacements(&u0);
     let zero = vec![[0.0; 3]; scene.model.nodes().len()];
     // The two lowest modes (the first bending pair of the lumped-mass model).
     for k in [0usize, 1] {

@@ -153,9 +153,8 @@ impl<'a> Runner<'a> {
         self.temperatures_at(t + h);
         let ahead = qs.node_displacements(&qs.placement(&self.channels, &slips));
         self.temperatures_at(t);
-        let mut forces = Vec::new();
-        qs.joint_forces(&qs.solve(&self.channels, &slips), &slips, &mut forces);
-        let now = qs.node_displacements(&qs.placement(&self.channels, &slips));
+        let (u, forces) = qs.placement_and_forces(&self.channels, &slips);
+        let now = qs.node_displacements(&u);
         let v: Vec<[f64; 3]> = now
             .iter()
             .zip(&ahead)

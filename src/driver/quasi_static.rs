@@ -46,8 +46,6 @@ pub struct QuasiStatic {
     joints: Vec<JointRow>,
     /// Penalty stiffness of rigid anchors (N/m).
     penalty: f64,
-    /// Unsettled taut-cable iterations.
-    unsettled: u64,
     /// The cable members.
     cables: Vec<CableRow>,
 }
@@ -55,8 +53,6 @@ pub struct QuasiStatic {
 /// A cable of the scene as the quasi-static model sees it.
 #[derive(Clone, Copy, Debug)]
 struct CableRow {
-    /// Scene member index.
-    member: usize,
     a: Option<usize>,
     b: Option<usize>,
     axis: [f64; 3],
@@ -144,7 +140,6 @@ impl QuasiStatic {
             }
             if let MemberKind::Cable { pretension } = m.kind {
                 cables.push(CableRow {
-                    member: i,
                     a,
                     b,
                     axis: u,
@@ -199,7 +194,6 @@ impl QuasiStatic {
             pretension,
             joints,
             penalty: PENALTY * kmax,
-            unsettled: 0,
             cables,
         };
         qs.refactor()?;
@@ -273,20 +267,9 @@ impl QuasiStatic {
             }
         }
         // No consistent set within the iteration budget (near a mechanism: slack
-        // diagonals leave shear modes held only by the regularisation): keep the last set
-        // and count it; the dynamic windows resolve slack exactly.
-        self.unsettled += 1;
+        // diagonals leave shear modes held only by the regularisation): keep the last set;
+        // the dynamic windows resolve slack exactly.
         Ok(changed)
-    }
-
-    /// How often the taut-cable iteration ended without a consistent set.
-    pub fn unsettled_cable_sets(&self) -> u64 {
-        self.unsettled
-    }
-
-    /// Number of slack cables.
-    pub fn slack_cables(&self) -> usize {
-        self.taut.iter().filter(|t| !**t).count()
     }
 
     /// Displacements (one vector per DOF) for channel temperature changes `delta_t` and
@@ -326,9 +309,17 @@ impl QuasiStatic {
     /// [`QuasiStatic::solve`] with every rigid joint projected onto its anchor: the
     /// state to place a rapier scene in.
     pub fn placement(&self, delta_t: &[f64], slips: &[f64]) -> DVector<f64> {
+        self.placement_and_forces(delta_t, slips).0
+    }
+
+    /// The placement state (per-node displacements) and the joints' holding forces, from
+    /// one solve.
+    pub fn placement_and_forces(&self, delta_t: &[f64], slips: &[f64]) -> (DVector<f64>, Vec<f64>) {
         let mut u = self.solve(delta_t, slips);
+        let mut forces = Vec::new();
+        self.joint_forces(&u, slips, &mut forces);
         self.project(&mut u, slips);
-        u
+        (u, forces)
     }
 
     /// Move each joint's slider so that the joint's relative displacement is exactly its
@@ -383,25 +374,11 @@ impl QuasiStatic {
         }
     }
 
-    /// The smallest tension (N) of the taut cables in state `u`, with the cable's scene
-    /// member index.
-    pub fn min_cable_tension(&self, u: &DVector<f64>, delta_t: &[f64]) -> Option<(usize, f64)> {
-        (0..self.cables.len())
-            .filter(|&c| self.taut[c])
-            .map(|c| (self.cables[c].member, self.cable_tension(c, u, delta_t)))
-            .min_by(|x, y| x.1.total_cmp(&y.1))
-    }
-
     /// Per-node displacement vectors (fixed nodes zero).
     pub fn node_displacements(&self, u: &DVector<f64>) -> Vec<[f64; 3]> {
         self.dof_of
             .iter()
             .map(|d| d.map_or([0.0; 3], |d| [u[d], u[d + 1], u[d + 2]]))
             .collect()
-    }
-
-    /// Number of DOFs.
-    pub fn dofs(&self) -> usize {
-        self.ndof
     }
 }
