@@ -131,11 +131,18 @@ fn multirate_matches_fixed_on_a_time_compressed_mode_heating() {
         let (sx, sy) = (x["step"].as_f64().unwrap(), y["step"].as_f64().unwrap());
         assert!(((sx - sy) / sx).abs() < 0.02, "step {sx} vs {sy}");
     }
-    // The first breakaway starts from rest in both runs; later ones start, in the fixed
-    // run, from a structure still ringing from the previous slip (its low modes decay over
-    // seconds), which the multi-rate driver does not carry across its quasi-static phase.
-    let dt0 = (fixed[0]["t"].as_f64().unwrap() - multi[0]["t"].as_f64().unwrap()).abs();
-    assert!(dt0 < 1e-3 * window, "first breakaway differs by {dt0} s");
+    // Every breakaway, not only the first: later ones start, in the fixed run, from a
+    // structure still ringing from the previous slip (its low modes decay over seconds);
+    // the multi-rate driver carries that ringing across its quasi-static phases as modes.
+    for (x, y) in fixed.iter().zip(&multi) {
+        let d = (x["t"].as_f64().unwrap() - y["t"].as_f64().unwrap()).abs();
+        assert!(
+            d < 1e-3 * window,
+            "breakaway {} vs {}: {d} s apart",
+            x["t"],
+            y["t"]
+        );
+    }
     assert!(
         ((peak_f - peak_m) / peak_f).abs() < 0.05,
         "peak acceleration {peak_f} vs {peak_m}"

@@ -9,6 +9,7 @@ use crate::structure::Structure;
 
 use super::output::{write_json, EventRecord, HistoryRow, HistoryWriter, RunSummary};
 use super::quasi_static::QuasiStatic;
+use super::ringing::Ringing;
 use super::DriverError;
 
 /// Options of [`run_fixed`] and [`super::run_multirate`].
@@ -148,18 +149,32 @@ impl<'a> Runner<'a> {
     /// moving at the quasi-static velocity (the forced response of the thermal load:
     /// starting from rest would ring the structure by `rate / omega`).
     pub(crate) fn place(&mut self, qs: &QuasiStatic, t: f64) -> Result<(), DriverError> {
+        self.place_with(qs, t, None)
+    }
+
+    /// [`Runner::place`] plus the residual vibration `ring` carried from the last window.
+    pub(crate) fn place_with(
+        &mut self,
+        qs: &QuasiStatic,
+        t: f64,
+        ring: Option<&Ringing>,
+    ) -> Result<(), DriverError> {
         let slips = self.slips();
         let h = self.world.model().solver().dt;
         self.temperatures_at(t + h);
-        let ahead = qs.node_displacements(&qs.placement(&self.channels, &slips));
+        let ahead = qs.placement(&self.channels, &slips);
         self.temperatures_at(t);
-        let (u, forces) = qs.placement_and_forces(&self.channels, &slips);
+        let (mut u, mut forces) = qs.placement_and_forces(&self.channels, &slips);
+        let mut v = (ahead - &u) / h;
+        if let Some(ring) = ring {
+            let (ru, rv) = ring.state(t, qs.ndof());
+            u += ru;
+            qs.project(&mut u, &slips);
+            v += rv;
+            ring.add_forces(t, &mut forces);
+        }
         let now = qs.node_displacements(&u);
-        let v: Vec<[f64; 3]> = now
-            .iter()
-            .zip(&ahead)
-            .map(|(a, b)| [(b[0] - a[0]) / h, (b[1] - a[1]) / h, (b[2] - a[2]) / h])
-            .collect();
+        let v = qs.node_displacements(&v);
         self.world
             .place_quasi_static(t, &self.channels, &now, &v, &forces)?;
         for (k, &id) in self.accel_ids.iter().enumerate() {

@@ -9,6 +9,7 @@ mod fixed;
 mod multirate;
 mod output;
 mod quasi_static;
+mod ringing;
 
 pub use compare::{
     compare, compare_slips, rom_for_joint, CompareErrors, CompareSlip, Comparison, ElementSummary,

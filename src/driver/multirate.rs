@@ -13,12 +13,15 @@
 use std::path::Path;
 
 use crate::scenario::TemperatureField;
-use crate::scene::LoweredScene;
+use nalgebra::DVector;
+
+use crate::scene::{LoweredScene, NodeId};
 use crate::structure::Structure;
 
 use super::fixed::{FixedRunOptions, Progress, Runner};
 use super::output::RunSummary;
 use super::quasi_static::QuasiStatic;
+use super::ringing::Ringing;
 use super::DriverError;
 
 /// Options of the multi-rate driver (beyond [`FixedRunOptions`]).
@@ -53,16 +56,22 @@ impl Default for MultirateOptions {
 struct Search {
     qs: QuasiStatic,
     limits: Vec<f64>,
+    /// Quasi-static holding forces plus bias at the last evaluation (N).
+    quasi: Vec<f64>,
+    /// `quasi` plus the carried ringing (N).
     forces: Vec<f64>,
     /// Per joint: rapier's settled holding force minus the quasi-static one, measured at
     /// the end of the last window (the two models agree to ~1e-4 of Fs; without this a
     /// crossing predicted a hair early would open windows in which nothing slips).
     bias: Vec<f64>,
+    /// Residual vibration carried from the last window.
+    ring: Option<Ringing>,
+    bound: Vec<f64>,
 }
 
 impl Search {
     /// Largest `|F| / Fs` over the joints at time `t` (with the cables' slack/taut set
-    /// settled for that time).
+    /// settled for that time), the carried ringing included.
     fn utilisation(
         &mut self,
         r: &mut Runner<'_>,
@@ -72,16 +81,86 @@ impl Search {
         r.temperatures_at(t);
         self.qs.settle_cables(&r.channels, slips)?;
         let u = self.qs.solve(&r.channels, slips);
-        self.qs.joint_forces(&u, slips, &mut self.forces);
+        self.qs.joint_forces(&u, slips, &mut self.quasi);
+        self.quasi
+            .iter_mut()
+            .zip(&self.bias)
+            .for_each(|(f, b)| *f += b);
+        self.forces.clone_from(&self.quasi);
+        if let Some(ring) = &self.ring {
+            ring.add_forces(t, &mut self.forces);
+        }
         Ok(self
             .forces
             .iter()
-            .zip(&self.bias)
             .zip(&self.limits)
-            .map(|((f, b), fs)| (f + b).abs() / fs)
+            .map(|(f, fs)| f.abs() / fs)
             .fold(0.0, f64::max))
     }
+
+    /// Whether the ringing cannot lift any joint to `Fs` on `[t, t1]`, given the
+    /// quasi-static forces `qa` at `t` and `qb` at `t1` (the quasi-static force is taken
+    /// as monotonic over the interval, as the scan assumes anyway).
+    fn ringing_clear(&mut self, t: f64, qa: &[f64], qb: &[f64]) -> bool {
+        let Some(ring) = &self.ring else {
+            return true;
+        };
+        ring.force_bound(t, &mut self.bound);
+        qa.iter()
+            .zip(qb)
+            .zip(&self.bound)
+            .zip(&self.limits)
+            .all(|(((a, b), r), fs)| a.abs().max(b.abs()) + r < *fs)
+    }
 }
+
+/// The scene's state minus the quasi-static state at `t` (displacement and velocity per
+/// DOF), with the world's slips.
+fn residual(r: &mut Runner<'_>, qs: &QuasiStatic, t: f64) -> (DVector<f64>, DVector<f64>) {
+    let slips = r.slips();
+    let h = r.world.model().solver().dt;
+    r.temperatures_at(t + h);
+    let ahead = qs.placement(&r.channels, &slips);
+    r.temperatures_at(t);
+    let now = qs.placement(&r.channels, &slips);
+    let n = r.world.model().nodes().len();
+    let (mut u, mut v) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    for i in 0..n {
+        u.push(r.world.node_displacement(NodeId(i)).unwrap_or([0.0; 3]));
+        v.push(r.world.node_velocity(NodeId(i)).unwrap_or([0.0; 3]));
+    }
+    let vq = (ahead - &now) / h;
+    (qs.dof_vector(&u) - now, qs.dof_vector(&v) - vq)
+}
+
+impl Search {
+    /// The largest step from `t` over which no joint's force (last evaluated at `t`) can
+    /// reach Fs: each joint's margin over a bound of its rate, the quasi-static rate
+    /// taken from `qa`, `qb` a span `span` apart plus the ringing's rate bound.
+    fn safe_step(&mut self, t: f64, qa: &[f64], qb: &[f64], span: f64) -> f64 {
+        let Some(ring) = &self.ring else {
+            return f64::INFINITY;
+        };
+        ring.rate_bound(t, &mut self.bound);
+        self.forces
+            .iter()
+            .zip(qa.iter().zip(qb))
+            .zip(self.bound.iter().zip(&self.limits))
+            .map(|((f, (a, b)), (r, fs))| {
+                let margin = (fs - f.abs()).max(0.0);
+                margin / ((b - a).abs() / span + r).max(1e-300)
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+/// Holding-force tolerance of the carried ringing, relative to `Fs`: modes below it are
+/// dropped (a force error `e Fs` moves a breakaway by `e Fs / (dF/dt)`).
+const RING_TOLERANCE: f64 = 1e-5;
+
+/// Samples per period of the shortest carried mode when scanning for a breakaway the
+/// ringing may cause.
+const RING_SAMPLES_PER_PERIOD: f64 = 32.0;
 
 /// Run `structure`'s scene through `field` with the multi-rate driver; the results are
 /// written as by [`super::run_fixed`] (`summary.json` says `multirate`).
@@ -120,9 +199,13 @@ pub fn run_multirate(
             .iter()
             .map(|j| j.law.static_limit())
             .collect(),
+        quasi: Vec::new(),
         forces: Vec::new(),
         bias: vec![0.0; scene.model.joints().len()],
+        ring: None,
+        bound: Vec::new(),
     };
+    let substep = dt / scene.model.solver().substeps.max(1) as f64;
     let mut breaks: Vec<f64> = field.breakpoints().to_vec();
     breaks.retain(|t| *t > 0.0 && *t < t_end);
     let initial = r.slips();
@@ -139,6 +222,7 @@ pub fn run_multirate(
         if search.utilisation(&mut r, t0, &slips)? >= 1.0 {
             crossing = Some(t0);
         }
+        let mut q0 = search.quasi.clone();
         while crossing.is_none() && t0 < t_end {
             let next_break = breaks.iter().copied().find(|b| *b > t0 + 1e-12);
             let t1 = (t0 + mr.scan_dt)
@@ -146,9 +230,37 @@ pub fn run_multirate(
                 .min(next_break.unwrap_or(f64::INFINITY));
             let u1 = search.utilisation(&mut r, t1, &slips)?;
             scan_count += 1;
-            if u1 >= 1.0 {
-                // Bisect the crossing in (t0, t1].
-                let (mut lo, mut hi) = (t0, t1);
+            let q1 = search.quasi.clone();
+            let mut bracket = (u1 >= 1.0).then_some((t0, t1));
+            // The carried ringing may reach Fs inside the interval: where its bound does
+            // not rule that out, step by the largest step on which the forces cannot reach
+            // Fs (margin over a bound of their rate), but never finer than a fraction of the
+            // shortest carried period.
+            let (mut a, mut qa) = (t0, q0.clone());
+            let span = (t1 - t0).max(1e-300);
+            let mut fresh = false;
+            while bracket.is_none() && !search.ringing_clear(a, &qa, &q1) {
+                if !fresh {
+                    search.utilisation(&mut r, a, &slips)?;
+                }
+                let floor = search
+                    .ring
+                    .as_ref()
+                    .map_or(f64::INFINITY, |g| g.shortest_period())
+                    / RING_SAMPLES_PER_PERIOD;
+                let step = search.safe_step(a, &qa, &q1, span).max(floor);
+                let b = (a + step).min(t1);
+                if search.utilisation(&mut r, b, &slips)? >= 1.0 {
+                    bracket = Some((a, b));
+                }
+                if b >= t1 {
+                    break;
+                }
+                (a, qa, fresh) = (b, search.quasi.clone(), true);
+            }
+            if let Some((lo0, hi0)) = bracket {
+                // Bisect the crossing in (lo, hi].
+                let (mut lo, mut hi) = (lo0, hi0);
                 while hi - lo > 1e-9 * t_end.max(1.0) && hi - lo > 0.25 * dt.min(hi - lo) {
                     let mid = 0.5 * (lo + hi);
                     if search.utilisation(&mut r, mid, &slips)? >= 1.0 {
@@ -163,30 +275,36 @@ pub fn run_multirate(
                 crossing = Some(hi);
             } else {
                 if scan_count % mr.static_sample_every == 0 {
+                    search.utilisation(&mut r, t1, &slips)?;
                     let forces = search.forces.clone();
                     r.write_static_row(t1, &forces)?;
                 }
+                if let Some(ring) = &mut search.ring {
+                    ring.prune(t1);
+                    if ring.is_empty() {
+                        search.ring = None;
+                    }
+                }
                 progress(t1, t_end, r.world.events().len());
                 t0 = t1;
+                q0 = q1;
             }
         }
         let Some(tb) = crossing else {
             // No more slips: end in the quasi-static state at t_end.
             search.utilisation(&mut r, t_end, &slips)?;
-            r.place(&search.qs, t_end)?;
+            r.place_with(&search.qs, t_end, search.ring.as_ref())?;
             break;
         };
         // Dynamic window.
         let start = (tb - mr.lead_steps as f64 * dt).max(t);
         search.utilisation(&mut r, start, &slips)?;
-        r.place(&search.qs, start)?;
+        r.place_with(&search.qs, start, search.ring.as_ref())?;
         let events_before = r.world.events().len();
         let mut peak_ke: f64 = 0.0;
-        // Mean holding force of each joint (and mean time) over the stuck steps after the
-        // window's last slip: the calibration below averages out the ringing.
-        let nj = search.bias.len();
-        let mut mean_force = vec![0.0; nj];
-        let (mut mean_t, mut samples) = (0.0, 0usize);
+        // Holding forces of the joints over the stuck steps after the window's last slip
+        // (with their times): the calibration below averages them.
+        let mut samples: Vec<(f64, Vec<f64>)> = Vec::new();
         let mut k: u64 = 0;
         loop {
             let tk = start + (k + 1) as f64 * dt;
@@ -208,43 +326,63 @@ pub fn run_multirate(
                 .all(|(_, j)| !j.state().is_slipping());
             let slipped = r.world.events().len() > events_before;
             let settled = ke <= mr.settle_fraction * peak_ke || peak_ke == 0.0;
-            if slipped && all_stuck {
-                if r.world
+            // Stuck steps after the window's last slip (every step if nothing slipped:
+            // a window in which nothing slips recalibrates too).
+            if !all_stuck
+                || r.world
                     .joints()
                     .iter()
                     .any(|(_, j)| j.pending_event().is_some())
-                {
-                    mean_force.iter_mut().for_each(|f| *f = 0.0);
-                    (mean_t, samples) = (0.0, 0);
-                } else {
-                    for (m, (_, j)) in mean_force.iter_mut().zip(r.world.joints().iter()) {
-                        *m += j.force();
-                    }
-                    mean_t += tk;
-                    samples += 1;
-                }
+            {
+                samples.clear();
+            } else {
+                samples.push((tk, r.world.joints().iter().map(|(_, j)| j.force()).collect()));
             }
-            if (slipped && all_stuck && settled) || tk - start >= mr.max_window {
+            // A window only ends with every joint stuck: the quasi-static phase and the
+            // carried ringing assume it.
+            if all_stuck && ((slipped && settled) || tk - start >= mr.max_window) {
                 t = tk;
                 break;
             }
         }
-        // Calibrate the quasi-static forces against the scene's mean holding forces.
-        if samples > 0
-            && r.world
-                .joints()
-                .iter()
-                .all(|(_, j)| !j.state().is_slipping())
-        {
-            let tm = mean_t / samples as f64;
-            let slips = r.slips();
+        // Carry the residual vibration into the quasi-static phase.
+        let slips = r.slips();
+        search.utilisation(&mut r, t, &slips)?;
+        search.ring = None;
+        let (resid, resid_v) = residual(&mut r, &search.qs, t);
+        let ring = Ringing::new(
+            &search.qs,
+            &resid,
+            &resid_v,
+            t,
+            substep,
+            &search.limits,
+            RING_TOLERANCE,
+        );
+        search.ring = (!ring.is_empty()).then_some(ring);
+        // Calibrate the quasi-static forces against the scene's mean holding forces, less
+        // the carried ringing.
+        if !samples.is_empty() {
+            let n = samples.len() as f64;
+            let tm = samples.iter().map(|(t, _)| t).sum::<f64>() / n;
+            let nj = search.bias.len();
+            let mut mean = vec![0.0; nj];
+            let mut ring_f = vec![0.0; nj];
+            for (tk, f) in &samples {
+                ring_f.iter_mut().for_each(|x| *x = 0.0);
+                if let Some(ring) = &search.ring {
+                    ring.add_forces_before(*tk, 10.0, &mut ring_f);
+                }
+                for ((m, f), g) in mean.iter_mut().zip(f).zip(&ring_f) {
+                    *m += (f - g) / n;
+                }
+            }
+            let ring = search.ring.take();
+            search.bias.iter_mut().for_each(|b| *b = 0.0);
             let _ = search.utilisation(&mut r, tm, &slips)?;
-            for (b, (m, f)) in search
-                .bias
-                .iter_mut()
-                .zip(mean_force.iter().zip(&search.forces))
-            {
-                *b = m / samples as f64 - f;
+            search.ring = ring;
+            for (b, (m, f)) in search.bias.iter_mut().zip(mean.iter().zip(&search.quasi)) {
+                *b = m - f;
             }
         }
         progress(t, t_end, r.world.events().len());

@@ -48,6 +48,10 @@ pub struct QuasiStatic {
     penalty: f64,
     /// The cable members.
     cables: Vec<CableRow>,
+    /// Lumped mass of each DOF (kg).
+    mass: Vec<f64>,
+    /// Viscous damping matrix without the cables (N s/m).
+    c_base: DMatrix<f64>,
 }
 
 /// A cable of the scene as the quasi-static model sees it.
@@ -62,6 +66,8 @@ struct CableRow {
     channel: usize,
     /// Pretension (N).
     p0: f64,
+    /// Axial damping (N s/m).
+    c: f64,
 }
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
@@ -107,6 +113,13 @@ impl QuasiStatic {
             .map(|m| m.stiffness)
             .fold(0.0, f64::max)
             .max(1e-300);
+        let mut mass = vec![0.0; ndof];
+        for (i, n) in model.nodes().iter().enumerate() {
+            if let Some(d) = dof_of[i] {
+                mass[d..d + 3].iter_mut().for_each(|m| *m = n.mass);
+            }
+        }
+        let mut c_base = DMatrix::zeros(ndof, ndof);
         let mut k = DMatrix::zeros(ndof, ndof);
         let mut add = |a: Option<usize>, b: Option<usize>, u: [f64; 3], kk: f64| {
             add_axial(&mut k, a, b, u, kk)
@@ -122,6 +135,7 @@ impl QuasiStatic {
             let (a, b) = (dof_of[m.a.0], dof_of[m.b.0]);
             if m.kind == MemberKind::Strut {
                 add(a, b, u, m.stiffness);
+                add_axial(&mut c_base, a, b, u, m.damping);
             }
             let n_per_k = m.stiffness * m.thermal_elongation;
             let p0 = match m.kind {
@@ -147,6 +161,7 @@ impl QuasiStatic {
                     al: m.thermal_elongation,
                     channel: m.channel,
                     p0: pretension,
+                    c: m.damping,
                 });
             }
         }
@@ -155,6 +170,7 @@ impl QuasiStatic {
                 let mut u = [0.0; 3];
                 u[d] = 1.0;
                 add(dof_of[s.node.0], None, u, s.stiffness);
+                add_axial(&mut c_base, dof_of[s.node.0], None, u, s.damping);
             }
         }
         let mut joints = Vec::new();
@@ -195,19 +211,56 @@ impl QuasiStatic {
             joints,
             penalty: PENALTY * kmax,
             cables,
+            mass,
+            c_base,
         };
         qs.refactor()?;
         Ok(qs)
     }
 
-    /// Invert the stiffness of the current taut set.
-    fn refactor(&mut self) -> Result<(), DriverError> {
+    /// Stiffness (N/m, with the penalty anchors) and viscous damping (N s/m) matrices of
+    /// the current taut set, and the lumped mass of each DOF (kg): the linear dynamics of
+    /// the stuck structure about its quasi-static state.
+    pub(crate) fn dynamics(&self) -> (DMatrix<f64>, DMatrix<f64>, &[f64]) {
         let mut k = self.k_base.clone();
-        for (c, cr) in self.cables.iter().enumerate() {
-            if self.taut[c] {
+        let mut c = self.c_base.clone();
+        for (i, cr) in self.cables.iter().enumerate() {
+            if self.taut[i] {
                 add_axial(&mut k, cr.a, cr.b, cr.axis, cr.k);
+                add_axial(&mut c, cr.a, cr.b, cr.axis, cr.c);
             }
         }
+        (k, c, &self.mass)
+    }
+
+    /// Number of DOFs (three per free node).
+    pub(crate) fn ndof(&self) -> usize {
+        self.ndof
+    }
+
+    /// The DOF vector of per-node vectors (fixed nodes dropped).
+    pub(crate) fn dof_vector(&self, nodes: &[[f64; 3]]) -> DVector<f64> {
+        let mut u = DVector::zeros(self.ndof);
+        for (d, v) in self.dof_of.iter().zip(nodes) {
+            if let Some(d) = *d {
+                u[d] = v[0];
+                u[d + 1] = v[1];
+                u[d + 2] = v[2];
+            }
+        }
+        u
+    }
+
+    /// Holding force of each joint (N) per unit of the displacement shape `phi` (a mode
+    /// shape: the joints' anchors do not move).
+    pub(crate) fn shape_forces(&self, phi: &DVector<f64>, out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(self.joints.iter().map(|j| j.stiffness * self.rel(j, phi)));
+    }
+
+    /// Invert the stiffness of the current taut set.
+    fn refactor(&mut self) -> Result<(), DriverError> {
+        let k = self.dynamics().0;
         self.kinv = if self.ndof == 0 {
             DMatrix::zeros(0, 0)
         } else {
@@ -326,7 +379,7 @@ impl QuasiStatic {
     /// anchor (slip axis) and zero across it (locked lateral directions): the penalty
     /// springs leave residuals of `F / k_penalty` that a rigid rapier anchor would correct
     /// in one substep with a large impulse.
-    fn project(&self, u: &mut DVector<f64>, slips: &[f64]) {
+    pub(crate) fn project(&self, u: &mut DVector<f64>, slips: &[f64]) {
         for (j, &slip) in self.joints.iter().zip(slips) {
             if j.stiffness < self.penalty {
                 continue; // a physical tangential spring: its deflection is real

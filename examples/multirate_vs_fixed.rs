@@ -1,0 +1,150 @@
+//! The multi-rate acceptance on a window brute force can afford: runs a structure through
+//! a load file with the `fixed` and the `multirate` integrators in one process and prints
+//! the events side by side against the acceptance criteria (same count and joints,
+//! breakaway times within 0.1 % of the window, steps within 2 %, per-event peak sensor
+//! accelerations within 5 %) and the wall-time ratio.
+//!
+//! `cargo run --release --example multirate_vs_fixed -- urdf/mode.urdf scenarios/mode_heating_60s.toml [OUT]`
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use thermal_creak::driver::{run_fixed, run_multirate, FixedRunOptions, MultirateOptions};
+use thermal_creak::scenario::{LoadFile, TemperatureField};
+use thermal_creak::scene::{scene_from_structure_damped, SolverSettings};
+
+/// Per-event peak |acceleration| over the accelerometer columns of `histories.csv`, in
+/// `[t, t + span]` after each breakaway.
+fn event_peaks(dir: &Path, times: &[f64], span: f64) -> Vec<f64> {
+    let mut rdr = csv::Reader::from_path(dir.join("histories.csv")).expect("histories.csv");
+    let cols: Vec<usize> = rdr
+        .headers()
+        .expect("header")
+        .iter()
+        .enumerate()
+        .filter(|(_, h)| h.starts_with("acc_"))
+        .map(|(i, _)| i)
+        .collect();
+    let mut peaks = vec![0.0f64; times.len()];
+    for row in rdr.records() {
+        let row = row.expect("row");
+        let t: f64 = row[0].parse().expect("time");
+        for (p, &tb) in peaks.iter_mut().zip(times) {
+            if t >= tb && t <= tb + span {
+                for &c in &cols {
+                    *p = p.max(row[c].parse::<f64>().expect("value").abs());
+                }
+            }
+        }
+    }
+    peaks
+}
+
+fn events(dir: &Path) -> Vec<serde_json::Value> {
+    let text = std::fs::read_to_string(dir.join("events.json")).expect("events.json");
+    serde_json::from_str::<serde_json::Value>(&text)
+        .expect("json")
+        .as_array()
+        .expect("array")
+        .clone()
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.len() < 2 {
+        eprintln!("usage: multirate_vs_fixed URDF LOAD.toml [OUT]");
+        std::process::exit(2);
+    }
+    let out = PathBuf::from(args.get(2).map_or("out/multirate_vs_fixed", |s| s.as_str()));
+    let s = thermal_creak::urdf::load_file(&args[0]).unwrap_or_else(|e| {
+        eprintln!("{e}");
+        std::process::exit(2)
+    });
+    let l = LoadFile::from_file(Path::new(&args[1])).unwrap_or_else(|e| {
+        eprintln!("{e}");
+        std::process::exit(2)
+    });
+    let t_end = l.t_end.expect("the load file must give t_end");
+    let solver = SolverSettings {
+        dt: l.run.dt,
+        substeps: l.run.substeps,
+        ..SolverSettings::default()
+    };
+    let scene = scene_from_structure_damped(&s, solver, l.run.damping_beta()).expect("scene");
+    let field = TemperatureField::new(&s, &l, Some(t_end)).expect("field");
+    let opts = FixedRunOptions {
+        t_end,
+        load_name: args[1].clone(),
+        ..FixedRunOptions::default()
+    };
+    let t0 = Instant::now();
+    let m = run_multirate(
+        &s,
+        &scene,
+        &field,
+        &opts,
+        &MultirateOptions::default(),
+        &out.join("multirate"),
+        &mut |_, _, _| {},
+    )
+    .expect("multirate run");
+    let wall_m = t0.elapsed().as_secs_f64();
+    eprintln!("multirate: {} events in {wall_m:.2} s; now the fixed run ({} steps)", m.events, (t_end / l.run.dt).round());
+    let t0 = Instant::now();
+    let f = run_fixed(&s, &scene, &field, &opts, &out.join("fixed"), &mut |_, _, _| {})
+        .expect("fixed run");
+    let wall_f = t0.elapsed().as_secs_f64();
+    let (ef, em) = (events(&out.join("fixed")), events(&out.join("multirate")));
+    let tf: Vec<f64> = ef.iter().map(|e| e["t"].as_f64().unwrap_or(f64::NAN)).collect();
+    let tm: Vec<f64> = em.iter().map(|e| e["t"].as_f64().unwrap_or(f64::NAN)).collect();
+    let pf = event_peaks(&out.join("fixed"), &tf, 0.02);
+    let pm = event_peaks(&out.join("multirate"), &tm, 0.02);
+    println!(
+        "{} + {}: {t_end} s; fixed {} events in {wall_f:.1} s ({} steps), multirate {} events in {wall_m:.2} s ({} steps): speed-up {:.0}x",
+        args[0],
+        args[1],
+        f.events,
+        f.steps,
+        m.events,
+        m.steps,
+        wall_f / wall_m
+    );
+    println!("| # | joint | t fixed (s) | t multirate (s) | dt / window | step fixed (m) | step error | peak acc fixed (m/s^2) | peak error |");
+    println!("|---|---|---|---|---|---|---|---|---|");
+    let (mut worst_t, mut worst_s, mut worst_p, mut same_joints) = (0.0f64, 0.0f64, 0.0f64, true);
+    for (i, (x, y)) in ef.iter().zip(&em).enumerate() {
+        let dtw = (tm[i] - tf[i]) / t_end;
+        let (sx, sy) = (x["step"].as_f64().unwrap_or(0.0), y["step"].as_f64().unwrap_or(0.0));
+        let se = (sy - sx) / sx;
+        let pe = (pm[i] - pf[i]) / pf[i];
+        same_joints &= x["joint"] == y["joint"] && x["direction"] == y["direction"];
+        worst_t = worst_t.max(dtw.abs());
+        worst_s = worst_s.max(se.abs());
+        worst_p = worst_p.max(pe.abs());
+        println!(
+            "| {} | {} | {:.5} | {:.5} | {:+.4} % | {:.4e} | {:+.3} % | {:.4e} | {:+.2} % |",
+            i + 1,
+            x["joint"].as_str().unwrap_or("?"),
+            tf[i],
+            tm[i],
+            100.0 * dtw,
+            sx,
+            100.0 * se,
+            pf[i],
+            100.0 * pe
+        );
+    }
+    let pass = ef.len() == em.len() && same_joints && worst_t < 1e-3 && worst_s < 0.02 && worst_p < 0.05;
+    println!(
+        "events {} vs {}, same joints and directions: {same_joints}; worst breakaway {:.4} % of the window (< 0.1 %), step {:.3} % (< 2 %), peak acceleration {:.2} % (< 5 %): {}",
+        ef.len(),
+        em.len(),
+        100.0 * worst_t,
+        100.0 * worst_s,
+        100.0 * worst_p,
+        if pass { "PASS" } else { "FAIL" }
+    );
+    if !pass {
+        std::process::exit(1);
+    }
+}

@@ -1,0 +1,340 @@
+//! Residual vibration carried across a quasi-static phase.
+//!
+//! A dynamic window ends once every joint has re-stuck and the kinetic energy has decayed
+//! (or the window reached its maximum length), but a lightly damped truss keeps ringing in
+//! its low modes for seconds, and that ringing moves the next breakaway (the holding
+//! force oscillates about its quasi-static value). While every joint is stuck the
+//! structure is linear, so the residual motion (the scene's state minus the quasi-static
+//! state at the end of the window) is carried as a superposition of the stuck structure's
+//! damped modes: mass-normalised modes of the quasi-static stiffness (penalty anchors
+//! included) with the lumped masses, modal damping `phi^T C phi` from the members' and
+//! suspensions' dampers, and each mode's eigenvalue mapped through the scene's backward
+//! Euler substep (`z = 1 / (1 - h s)`, so the carried ringing decays and detunes exactly
+//! as rapier's would). The driver adds the modal holding forces to the quasi-static ones
+//! when it searches the next breakaway and places the scene with the modal displacement
+//! and velocity at the next window's start.
+//!
+//! Modes that the substep damps by more than half per substep (the stiff anchor and
+//! lateral-lock modes: constraints, not vibration) and modes whose holding-force
+//! amplitude falls below `tolerance * Fs` at every joint are dropped.
+
+use nalgebra::{Complex, DMatrix, DVector, SymmetricEigen};
+
+use super::quasi_static::QuasiStatic;
+
+/// One carried mode.
+#[derive(Clone, Debug)]
+struct Mode {
+    /// Mass-normalised shape (per DOF).
+    shape: DVector<f64>,
+    /// Decay rate (1/s).
+    sigma: f64,
+    /// Damped angular frequency (rad/s).
+    omega: f64,
+    /// Coordinate and rate at `t0`.
+    q0: f64,
+    v0: f64,
+    /// Holding force of each joint per unit coordinate (N).
+    gains: Vec<f64>,
+}
+
+impl Mode {
+    /// Coordinate and rate at `tau` after `t0`.
+    fn at(&self, tau: f64) -> (f64, f64) {
+        let (s, w) = (self.sigma, self.omega);
+        let e = (-s * tau).exp();
+        let (sn, cs) = (w * tau).sin_cos();
+        let b = (self.v0 + s * self.q0) / w;
+        let q = e * (self.q0 * cs + b * sn);
+        let v = e * ((-s * self.q0 + w * b) * cs + (-s * b - w * self.q0) * sn);
+        (q, v)
+    }
+
+    /// Envelope of the coordinate at `tau` after `t0`.
+    fn envelope(&self, tau: f64) -> f64 {
+        let b = (self.v0 + self.sigma * self.q0) / self.omega;
+        (self.q0.hypot(b)) * (-self.sigma * tau).exp()
+    }
+
+    /// Largest `|gain| envelope / Fs` over the joints.
+    fn significance(&self, tau: f64, limits: &[f64]) -> f64 {
+        let a = self.envelope(tau);
+        self.gains
+            .iter()
+            .zip(limits)
+            .map(|(g, fs)| (g * a).abs() / fs)
+            .fold(0.0, f64::max)
+    }
+}
+
+/// The residual vibration of a stuck structure (see the module documentation).
+#[derive(Clone, Debug)]
+pub(crate) struct Ringing {
+    t0: f64,
+    modes: Vec<Mode>,
+    limits: Vec<f64>,
+    tolerance: f64,
+}
+
+impl Ringing {
+    /// The ringing of the residual displacement `r` and velocity `rv` (per DOF, the scene's
+    /// state minus the quasi-static one) at `t0`, for a scene integrated with substep `h`.
+    /// `limits` are the joints' static limits (N).
+    pub(crate) fn new(
+        qs: &QuasiStatic,
+        r: &DVector<f64>,
+        rv: &DVector<f64>,
+        t0: f64,
+        h: f64,
+        limits: &[f64],
+        tolerance: f64,
+    ) -> Self {
+        let mut ringing = Self {
+            t0,
+            modes: Vec::new(),
+            limits: limits.to_vec(),
+            tolerance,
+        };
+        let n = qs.ndof();
+        if n == 0 || !(h > 0.0) {
+            return ringing;
+        }
+        let (k, c, mass) = qs.dynamics();
+        if mass.iter().any(|m| !(*m > 0.0)) {
+            return ringing; // massless DOFs: no vibration to carry
+        }
+        let sq: Vec<f64> = mass.iter().map(|m| m.sqrt()).collect();
+        let a = DMatrix::from_fn(n, n, |i, j| k[(i, j)] / (sq[i] * sq[j]));
+        let eig = SymmetricEigen::new(a);
+        let mut gains = Vec::new();
+        for (m, &lambda) in eig.eigenvalues.iter().enumerate() {
+            let y = eig.eigenvectors.column(m);
+            let shape = DVector::from_fn(n, |i, _| y[i] / sq[i]);
+            let q0: f64 = (0..n).map(|i| y[i] * sq[i] * r[i]).sum();
+            let v0: f64 = (0..n).map(|i| y[i] * sq[i] * rv[i]).sum();
+            let cm = (&c * &shape).dot(&shape);
+            let w2 = lambda.max(0.0);
+            // Continuous root s of s^2 + c s + w^2 = 0 (upper half plane), then the
+            // backward-Euler substep's z = 1 / (1 - h s) and s_eff = ln z / h.
+            let disc = w2 - 0.25 * cm * cm;
+            if !(disc > 0.0) {
+                continue; // overdamped: decays without ringing
+            }
+            let s = Complex::new(-0.5 * cm, disc.sqrt());
+            let z = Complex::new(1.0, 0.0) / (Complex::new(1.0, 0.0) - s * h);
+            if z.norm() < 0.5 {
+                continue; // a constraint-like mode the substep kills at once
+            }
+            let s_eff = z.ln() / h;
+            if !(s_eff.im > 0.0) {
+                continue;
+            }
+            qs.shape_forces(&shape, &mut gains);
+            let mode = Mode {
+                shape,
+                sigma: -s_eff.re,
+                omega: s_eff.im,
+                q0,
+                v0,
+                gains: gains.clone(),
+            };
+            if mode.significance(0.0, limits) > tolerance {
+                ringing.modes.push(mode);
+            }
+        }
+        ringing
+    }
+
+    /// Whether nothing is carried.
+    pub(crate) fn is_empty(&self) -> bool {
+        self.modes.is_empty()
+    }
+
+    /// Number of carried modes.
+    #[cfg(test)]
+    pub(crate) fn len(&self) -> usize {
+        self.modes.len()
+    }
+
+    /// Drop the modes that have become insignificant by `t`.
+    pub(crate) fn prune(&mut self, t: f64) {
+        let tau = t - self.t0;
+        let (limits, tol) = (&self.limits, self.tolerance);
+        self.modes.retain(|m| m.significance(tau, limits) > tol);
+    }
+
+    /// Add the ringing holding forces at `t` (N) to `out`.
+    pub(crate) fn add_forces(&self, t: f64, out: &mut [f64]) {
+        let tau = t - self.t0;
+        for m in &self.modes {
+            let q = m.at(tau).0;
+            for (o, g) in out.iter_mut().zip(&m.gains) {
+                *o += g * q;
+            }
+        }
+    }
+
+    /// Add the ringing holding forces at `t <= t0` (N) to `out`, propagating backward only
+    /// the modes that grow by less than `max_growth` on the way; returns whether every mode
+    /// was included.
+    pub(crate) fn add_forces_before(&self, t: f64, max_growth: f64, out: &mut [f64]) -> bool {
+        let tau = t - self.t0;
+        let mut all = true;
+        for m in &self.modes {
+            if (-m.sigma * tau).exp() > max_growth {
+                all = false;
+                continue;
+            }
+            let q = m.at(tau).0;
+            for (o, g) in out.iter_mut().zip(&m.gains) {
+                *o += g * q;
+            }
+        }
+        all
+    }
+
+    /// Upper bound of the ringing holding force of each joint over `[t, inf)` (N).
+    pub(crate) fn force_bound(&self, t: f64, out: &mut Vec<f64>) {
+        out.clear();
+        out.resize(self.limits.len(), 0.0);
+        let tau = (t - self.t0).max(0.0);
+        for m in &self.modes {
+            let a = m.envelope(tau);
+            for (o, g) in out.iter_mut().zip(&m.gains) {
+                *o += (g * a).abs();
+            }
+        }
+    }
+
+    /// Upper bound of the rate of the ringing holding force of each joint over
+    /// `[t, inf)` (N/s).
+    pub(crate) fn rate_bound(&self, t: f64, out: &mut Vec<f64>) {
+        out.clear();
+        out.resize(self.limits.len(), 0.0);
+        let tau = (t - self.t0).max(0.0);
+        for m in &self.modes {
+            let a = m.envelope(tau) * (m.omega + m.sigma);
+            for (o, g) in out.iter_mut().zip(&m.gains) {
+                *o += (g * a).abs();
+            }
+        }
+    }
+
+    /// Shortest period (s) of the carried modes.
+    pub(crate) fn shortest_period(&self) -> f64 {
+        self.modes
+            .iter()
+            .map(|m| 2.0 * std::f64::consts::PI / m.omega)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Residual displacement and velocity (per DOF) at `t`.
+    pub(crate) fn state(&self, t: f64, n: usize) -> (DVector<f64>, DVector<f64>) {
+        let tau = t - self.t0;
+        let (mut u, mut v) = (DVector::zeros(n), DVector::zeros(n));
+        for m in &self.modes {
+            let (q, qd) = m.at(tau);
+            u.axpy(q, &m.shape, 1.0);
+            v.axpy(qd, &m.shape, 1.0);
+        }
+        (u, v)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::driver::fixed::{FixedRunOptions, Runner};
+    use crate::scenario::{LoadFile, TemperatureField};
+    use crate::scene::{scene_from_structure_damped, SolverSettings};
+
+    /// The carried ringing against the rapier scene itself: MODE placed stuck in its
+    /// quasi-static state plus a velocity kick that rings every mode, then stepped; the
+    /// quasi-static force plus the modal prediction must follow rapier's holding force far
+    /// better than the quasi-static force alone.
+    #[test]
+    fn carried_ringing_follows_the_stuck_rapier_scene() {
+        let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+        let s = crate::urdf::load_file(root.join("urdf/mode.urdf")).unwrap();
+        let l = LoadFile::from_file(&root.join("scenarios/mode_heating_fast.toml")).unwrap();
+        let solver = SolverSettings {
+            dt: l.run.dt,
+            substeps: l.run.substeps,
+            ..SolverSettings::default()
+        };
+        let scene = scene_from_structure_damped(&s, solver, l.run.damping_beta()).unwrap();
+        let field = TemperatureField::new(&s, &l, Some(1.5)).unwrap();
+        let opts = FixedRunOptions {
+            t_end: 1.5,
+            ..FixedRunOptions::default()
+        };
+        let dir = tempfile::tempdir().unwrap();
+        let mut r = Runner::new(&s, &scene, &field, &opts, dir.path()).unwrap();
+        let qs = QuasiStatic::new(&scene.model).unwrap();
+        let limits: Vec<f64> = scene
+            .model
+            .joints()
+            .iter()
+            .map(|j| j.law.static_limit())
+            .collect();
+        let n = qs.ndof();
+        let kick = DVector::from_fn(n, |i, _| 1e-2 * ((i as f64) * 0.7).sin());
+        let h = solver.dt / solver.substeps as f64;
+        let t0 = 0.2; // the first slip is at 0.52 s
+        let ring = Ringing::new(&qs, &DVector::zeros(n), &kick, t0, h, &limits, 1e-9);
+        assert!(ring.len() > 10, "{} modes", ring.len());
+        r.place_with(&qs, t0, Some(&ring)).unwrap();
+        let slips = r.slips();
+        let (mut err_ring, mut err_qs, mut amplitude) = (0.0f64, 0.0f64, 0.0f64);
+        let mut f = Vec::new();
+        for k in 1..=3000 {
+            let t = t0 + k as f64 * solver.dt;
+            assert!(r.step(t, false).unwrap().is_none());
+            let rapier = r.world.joints().iter().next().unwrap().1.force();
+            let u = qs.solve(&r.channels, &slips);
+            qs.joint_forces(&u, &slips, &mut f);
+            let quasi = f[0];
+            ring.add_forces(t, &mut f);
+            if k > 20 {
+                err_ring = err_ring.max((f[0] - rapier).abs());
+                err_qs = err_qs.max((quasi - rapier).abs());
+                amplitude = amplitude.max((f[0] - quasi).abs());
+            }
+        }
+        eprintln!(
+            "ringing amplitude {amplitude:.3} N; max error: with the modes {err_ring:.2e} N, quasi-static alone {err_qs:.3} N"
+        );
+        assert!(amplitude > 0.5, "ringing amplitude {amplitude} N");
+        assert!(
+            err_ring < 0.05 * err_qs,
+            "ringing model error {err_ring} N, quasi-static alone {err_qs} N"
+        );
+    }
+
+    #[test]
+    fn a_mode_follows_its_damped_free_vibration() {
+        let m = Mode {
+            shape: DVector::from_element(1, 1.0),
+            sigma: 0.3,
+            omega: 7.0,
+            q0: 0.2,
+            v0: -1.1,
+            gains: vec![1.0],
+        };
+        // Check the ODE q'' + 2 sigma q' + (sigma^2 + omega^2) q = 0 and the start values by
+        // finite differences.
+        let (q, v) = m.at(0.0);
+        assert!((q - 0.2).abs() < 1e-15 && (v + 1.1).abs() < 1e-14);
+        let d = 1e-4;
+        for tau in [0.1, 0.7, 2.3] {
+            let (qm, vm) = m.at(tau - d);
+            let (q, v) = m.at(tau);
+            let (qp, vp) = m.at(tau + d);
+            assert!(((qp - qm) / (2.0 * d) - v).abs() < 1e-6);
+            let acc = (vp - vm) / (2.0 * d);
+            let res = acc + 2.0 * 0.3 * v + (0.09 + 49.0) * q;
+            assert!(res.abs() < 1e-5, "residual {res}");
+            assert!(q.abs() <= m.envelope(tau) * (1.0 + 1e-12));
+        }
+    }
+}
