@@ -7,9 +7,9 @@ use serde::Serialize;
 use crate::fe::FeError;
 use crate::load::LoadProfile;
 use crate::reduce::{reduce, CreakElementParams, ReduceOptions};
-use crate::rom::{CreakElement, CreakModel, Initial, RomRun, RunOptions};
+use crate::rom::{CreakElement, CreakModel, ElementKind, Initial, RomRun, RunOptions};
 use crate::scenario::{LoadFile, TemperatureField, TemperatureSpec};
-use crate::scene::{scene_from_structure, SolverSettings};
+use crate::scene::{scene_from_structure, AssemblyMode, SolverSettings};
 use crate::structure::Structure;
 
 use super::fixed::{run_fixed, FixedRunOptions};
@@ -43,6 +43,104 @@ pub struct CompareErrors {
     pub direction_mismatches: usize,
 }
 
+/// `omega h` at and above which an element counts as inertia-free at the scene's
+/// resolution (the static regime), with `h = dt / substeps` and `omega` the lower of
+/// the element's two path frequencies `sqrt(k1/m1)`, `sqrt(k2/m2)`.
+///
+/// Why `omega h` and not the masses alone: an undamped element does not become the
+/// static element as its masses shrink (its slip overshoots to `2 A_c` for `kappa/mu = 1`
+/// whatever the mass scale), and a physical damper in parallel arrests the slip early
+/// instead. What is static is an element whose inertia is negligible *at the time scale
+/// the run resolves*: in the scene's backward-Euler springs the inertia of a path enters
+/// against its stiffness as `m / (k h^2) = 1 / (omega h)^2`, and the free ring of a path
+/// decays by `1 / sqrt(1 + (omega h)^2)` per substep. At `omega h >= 10` the inertia is
+/// at most 1 % of the stiffness and a ring is gone within two substeps, so a slip is the
+/// static jump to `|F| = Fk` (measured: `A_c` to 0.05 %). Below 1 the scene resolves the
+/// element's dynamics (numerical damping ratio `omega h / 2`) and the dynamic element is
+/// the reference; in between the scene is neither (measured at `omega h = 2.5`: steps of
+/// 1.45 `A_c`).
+pub const STATIC_OMEGA_H: f64 = 10.0;
+
+/// Which reduced-order element a comparison runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RomChoice {
+    /// The static element when the element is inertia-free at the scene's resolution
+    /// (`omega h >= STATIC_OMEGA_H`, see [`STATIC_OMEGA_H`]), the dynamic one otherwise.
+    #[default]
+    Auto,
+    /// The static (massless) element.
+    Static,
+    /// The dynamic element with the reduced masses `m1, m2`.
+    Dynamic,
+}
+
+/// Options of [`compare_with`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CompareOptions {
+    /// Solver settings of the rapier scene (its `assembly` unless `auto_assembly`).
+    pub solver: SolverSettings,
+    /// The reduced-order element.
+    pub rom: RomChoice,
+    /// Choose the assembly from the element kind: the multibody tree for a static
+    /// element (`omega h >> 1`, where PGS on impulse joints does not converge), impulse
+    /// joints only for a dynamic one.
+    pub auto_assembly: bool,
+}
+
+impl Default for CompareOptions {
+    /// Default solver settings, automatic element and assembly.
+    fn default() -> Self {
+        Self {
+            solver: SolverSettings::default(),
+            rom: RomChoice::Auto,
+            auto_assembly: true,
+        }
+    }
+}
+
+/// How a comparison was set up: the element kind, the scene's assembly, and the numbers
+/// the automatic choice looked at.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CompareSetup {
+    /// The reduced-order element that was run.
+    pub rom_element: ElementKind,
+    /// The scene's assembly: `"impulse"` or `"multibody"`.
+    pub assembly: &'static str,
+    /// `omega1 h = sqrt(k1/m1) dt / substeps` of the pin path.
+    pub omega_h_pin: f64,
+    /// `omega2 h = sqrt(k2/m2) dt / substeps` of the slider path.
+    pub omega_h_slider: f64,
+    /// Why this element (the rule, or that it was asked for).
+    pub reason: String,
+}
+
+/// The element kind for `choice` given the reduced element `p` and the scene's substep
+/// `h` (s), with the reason.
+pub fn choose_element(choice: RomChoice, p: &CreakElementParams, h: f64) -> (ElementKind, String) {
+    let w1 = (p.k1 / p.m1).sqrt() * h;
+    let w2 = (p.k2 / p.m2).sqrt() * h;
+    let w = w1.min(w2);
+    match choice {
+        RomChoice::Static => (ElementKind::Static, "asked for (--rom static)".into()),
+        RomChoice::Dynamic => (ElementKind::Dynamic, "asked for (--rom dynamic)".into()),
+        RomChoice::Auto if w >= STATIC_OMEGA_H => (
+            ElementKind::Static,
+            format!("omega h = {w:.3} >= {STATIC_OMEGA_H}: inertia-free at the scene's resolution"),
+        ),
+        RomChoice::Auto if w > 1.0 => (
+            ElementKind::Dynamic,
+            format!(
+                "omega h = {w:.3} is between the dynamic (<= 1) and static (>= {STATIC_OMEGA_H}) regimes: the scene resolves neither well; dynamic element"
+            ),
+        ),
+        RomChoice::Auto => (
+            ElementKind::Dynamic,
+            format!("omega h = {w:.3} <= 1: the scene resolves the element's dynamics"),
+        ),
+    }
+}
+
 /// The result of [`compare`].
 #[derive(Clone, Debug, Serialize)]
 pub struct Comparison {
@@ -50,6 +148,8 @@ pub struct Comparison {
     pub joint: String,
     /// Creak-element parameters of the joint (from `reduce`).
     pub element: ElementSummary,
+    /// Element kind and assembly used.
+    pub setup: CompareSetup,
     /// The rapier run's slips.
     pub rapier: Vec<CompareSlip>,
     /// The ROM's slips.
@@ -101,14 +201,20 @@ pub fn rom_for_joint(
     joint: &str,
     delta_t: &LoadProfile,
 ) -> Result<(CreakModel, CreakElementParams), DriverError> {
-    rom_for_joint_with(structure, joint, |p| (delta_t.scaled(p.x1t), None))
+    rom_for_joint_with(
+        structure,
+        joint,
+        |_| ElementKind::Dynamic,
+        |p| (delta_t.scaled(p.x1t), None),
+    )
 }
 
-/// The dynamic creak element of `joint`, with thermal displacements from `loads(params)`:
-/// `(x1t, Some(x2t))`, or `(x1t, None)` for `x2t = alpha_r x1t`.
+/// The creak element of `joint` of the kind `kind(params)`, with thermal displacements
+/// from `loads(params)`: `(x1t, Some(x2t))`, or `(x1t, None)` for `x2t = alpha_r x1t`.
 fn rom_for_joint_with(
     structure: &Structure,
     joint: &str,
+    kind: impl FnOnce(&CreakElementParams) -> ElementKind,
     loads: impl FnOnce(&CreakElementParams) -> (LoadProfile, Option<LoadProfile>),
 ) -> Result<(CreakModel, CreakElementParams), DriverError> {
     let id = structure
@@ -126,10 +232,13 @@ fn rom_for_joint_with(
             ),
         })?;
     let p = reduce(structure, id, &ReduceOptions::default()).map_err(fe)?;
-    let element =
-        CreakElement::dynamic(p.k1, p.k2, p.m1, p.m2).map_err(|e| DriverError::Input {
-            message: e.to_string(),
-        })?;
+    let element = match kind(&p) {
+        ElementKind::Static => CreakElement::static_element(p.k1, p.k2),
+        ElementKind::Dynamic => CreakElement::dynamic(p.k1, p.k2, p.m1, p.m2),
+    }
+    .map_err(|e| DriverError::Input {
+        message: e.to_string(),
+    })?;
     let (x1t, x2t) = loads(&p);
     let builder = CreakModel::builder(element)
         .coulomb(p.fs, p.fk_force)
@@ -187,7 +296,9 @@ pub fn compare_slips(
 
 /// Run the rapier scene of `structure` (into `out/rapier`) and the ROM of `joint` under the
 /// same load file (uniform or per-group histories, or a thermal environment), and compare
-/// their slips (the first-slip error is on the pin's thermal displacement `x1t`).
+/// their slips (the first-slip error is on the pin's thermal displacement `x1t`). The
+/// element kind and the assembly are chosen automatically ([`CompareOptions::default`]
+/// with `solver`).
 pub fn compare(
     structure: &Structure,
     joint: &str,
@@ -196,6 +307,35 @@ pub fn compare(
     solver: SolverSettings,
     out: &Path,
 ) -> Result<Comparison, DriverError> {
+    let opts = CompareOptions {
+        solver,
+        ..CompareOptions::default()
+    };
+    compare_with(structure, joint, load, t_end, &opts, out)
+}
+
+/// [`compare`] with explicit options: the reduced-order element (static, dynamic or
+/// chosen by [`STATIC_OMEGA_H`]) and the scene's assembly.
+///
+/// The multibody assembly cannot be placed in quasi-static equilibrium, so it starts
+/// from the reference state with the `t = 0` temperatures applied at once (in the
+/// static regime that settles within a few substeps without overshoot).
+pub fn compare_with(
+    structure: &Structure,
+    joint: &str,
+    load: &LoadFile,
+    t_end: f64,
+    options: &CompareOptions,
+    out: &Path,
+) -> Result<Comparison, DriverError> {
+    let h = options.solver.substep_dt();
+    let mut chosen = None;
+    let choose = |p: &CreakElementParams| {
+        let c = choose_element(options.rom, p, h);
+        let k = c.0;
+        chosen = Some(c);
+        k
+    };
     let field =
         TemperatureField::new(structure, load, Some(t_end)).map_err(|e| DriverError::Input {
             message: e.to_string(),
@@ -205,7 +345,8 @@ pub fn compare(
             uniform: Some(u),
             groups,
         } if groups.is_empty() => {
-            let (model, p) = rom_for_joint(structure, joint, u)?;
+            let (model, p) =
+                rom_for_joint_with(structure, joint, choose, |p| (u.scaled(p.x1t), None))?;
             let x1t = u.scaled(p.x1t);
             (model, p, x1t)
         }
@@ -215,7 +356,8 @@ pub fn compare(
             // one reduction per unit temperature change, then the histories are sampled.
             let (x1t, x2t) = thermal_displacements(structure, joint, &field, t_end)?;
             let x1 = x1t.clone();
-            let (model, p) = rom_for_joint_with(structure, joint, move |_| (x1t, Some(x2t)))?;
+            let (model, p) =
+                rom_for_joint_with(structure, joint, choose, move |_| (x1t, Some(x2t)))?;
             (model, p, x1)
         }
     };
@@ -229,14 +371,29 @@ pub fn compare(
         .map_err(|e| DriverError::Input {
             message: e.to_string(),
         })?;
+    let (rom_element, reason) = chosen.unwrap_or((ElementKind::Dynamic, String::new()));
+    let mut solver = options.solver;
+    if options.auto_assembly {
+        solver.assembly = match rom_element {
+            ElementKind::Static => AssemblyMode::MultibodyTree,
+            ElementKind::Dynamic => AssemblyMode::ImpulseOnly,
+        };
+    }
+    let setup = CompareSetup {
+        rom_element,
+        assembly: match solver.assembly {
+            AssemblyMode::MultibodyTree => "multibody",
+            AssemblyMode::ImpulseOnly => "impulse",
+        },
+        omega_h_pin: (p.k1 / p.m1).sqrt() * h,
+        omega_h_slider: (p.k2 / p.m2).sqrt() * h,
+        reason,
+    };
     let scene = scene_from_structure(structure, solver)?;
-    let field =
-        TemperatureField::new(structure, load, Some(t_end)).map_err(|e| DriverError::Input {
-            message: e.to_string(),
-        })?;
     let opts = FixedRunOptions {
         t_end,
         load_name: load.path.display().to_string(),
+        start_in_equilibrium: solver.assembly == AssemblyMode::ImpulseOnly,
         ..FixedRunOptions::default()
     };
     let rapier_dir = out.join("rapier");
@@ -297,6 +454,7 @@ pub fn compare(
             mu: p.mu,
             omega: p.omega,
         },
+        setup,
         rapier,
         rom,
         errors,

@@ -11,7 +11,9 @@ mod output;
 mod quasi_static;
 
 pub use compare::{
-    compare, compare_slips, rom_for_joint, CompareErrors, CompareSlip, Comparison, ElementSummary,
+    choose_element, compare, compare_slips, compare_with, rom_for_joint, CompareErrors,
+    CompareOptions, CompareSetup, CompareSlip, Comparison, ElementSummary, RomChoice,
+    STATIC_OMEGA_H,
 };
 pub use fixed::{run_fixed, FixedRunOptions, Progress};
 pub use multirate::{run_multirate, MultirateOptions};

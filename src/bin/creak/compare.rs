@@ -3,21 +3,21 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
-use clap::Args;
+use clap::{Args, ValueEnum};
 use serde_json::json;
 
-use thermal_creak::driver::{compare, DriverError};
+use thermal_creak::driver::{compare_with, CompareOptions, DriverError, RomChoice};
 use thermal_creak::plot::{Panel, TimeSeriesFigure};
 use thermal_creak::scenario::LoadFile;
-use thermal_creak::scene::SolverSettings;
+use thermal_creak::scene::{AssemblyMode, SolverSettings};
 
 use crate::{usage, CliError};
 
 /// Run a structure's rapier scene and the reduced-order creak model of one of its joints
-/// under the same (uniform, prescribed) load, and compare their slips.
+/// under the same load, and compare their slips.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Example:\n  creak compare urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/cmp --json"
+    after_help = "Examples:\n  creak compare urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/cmp --json\n  creak compare urdf/creak_element_static.urdf --load scenarios/creak_element_exp.toml --rom static --assembly multibody --out out/cmp_static\n\nWith --rom auto the static (massless) element is used when the element is inertia-free at\nthe scene's resolution (omega h >= 10 for both paths, h = dt / substeps), the dynamic one\notherwise; --assembly auto takes the multibody tree for a static element (impulse joints\ndo not converge at omega h >> 1) and impulse joints for a dynamic one."
 )]
 pub struct CompareArgs {
     /// The structure (URDF with the creak: extension).
@@ -37,12 +37,35 @@ pub struct CompareArgs {
     /// Substeps (default: the load file's `run.substeps`).
     #[arg(long)]
     substeps: Option<usize>,
+    /// PGS iterations per substep.
+    #[arg(long, default_value_t = 4)]
+    pgs_iterations: usize,
+    /// Reduced-order element: static (massless), dynamic (reduced masses), or auto.
+    #[arg(long, value_enum, default_value_t = Rom::Auto)]
+    rom: Rom,
+    /// rapier assembly: impulse joints only, multibody tree, or auto (from the element).
+    #[arg(long, value_enum, default_value_t = Assembly::Auto)]
+    assembly: Assembly,
     /// Output directory: compare.json, compare.png and the rapier run in rapier/.
     #[arg(long)]
     out: PathBuf,
     /// Print the comparison as JSON on stdout.
     #[arg(long)]
     json: bool,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum Rom {
+    Auto,
+    Static,
+    Dynamic,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum Assembly {
+    Auto,
+    Impulse,
+    Multibody,
 }
 
 fn read_columns(path: &Path, names: &[String]) -> anyhow::Result<Vec<Vec<f64>>> {
@@ -93,9 +116,23 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
     let solver = SolverSettings {
         dt: args.dt.unwrap_or(load.run.dt),
         substeps: args.substeps.unwrap_or(load.run.substeps),
+        pgs_iterations: args.pgs_iterations,
+        assembly: match args.assembly {
+            Assembly::Multibody => AssemblyMode::MultibodyTree,
+            Assembly::Auto | Assembly::Impulse => AssemblyMode::ImpulseOnly,
+        },
         ..SolverSettings::default()
     };
-    let c = match compare(&structure, &joint, &load, t_end, solver, &args.out) {
+    let options = CompareOptions {
+        solver,
+        rom: match args.rom {
+            Rom::Auto => RomChoice::Auto,
+            Rom::Static => RomChoice::Static,
+            Rom::Dynamic => RomChoice::Dynamic,
+        },
+        auto_assembly: args.assembly == Assembly::Auto,
+    };
+    let c = match compare_with(&structure, &joint, &load, t_end, &options, &args.out) {
         Ok(c) => c,
         Err(e @ DriverError::Input { .. }) | Err(e @ DriverError::OutOfRange { .. }) => {
             return Err(usage(e))
@@ -110,6 +147,7 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
         "dt": solver.dt,
         "substeps": solver.substeps,
         "element": c.element,
+        "setup": c.setup,
         "rapier": {"slips": c.rapier},
         "rom": {"slips": c.rom},
         "errors": c.errors,
@@ -154,9 +192,12 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
         let e = &c.errors;
         let pct = |x: Option<f64>| x.map_or("n/a".to_string(), |v| format!("{:.3} %", 100.0 * v));
         println!(
-            "{} / {}: rapier {} slips, ROM {} slips; first slip {}, steps {} (max), intervals {} (max); results in {}",
+            "{} / {}: {:?} element ({}), {} assembly: rapier {} slips, ROM {} slips; first slip {}, steps {} (max), intervals {} (max); results in {}",
             structure.name(),
             c.joint,
+            c.setup.rom_element,
+            c.setup.reason,
+            c.setup.assembly,
             e.count_rapier,
             e.count_rom,
             pct(e.first_slip_rel),
