@@ -234,6 +234,31 @@ pub(crate) fn assemble(model: &SceneModel) -> Result<Assembled, SceneError> {
         }
     }
 
+    // Ground locks of partially fixed nodes: an impulse joint from the ground (frame at the
+    // node's reference position, world axes) to the node body with only the fixed
+    // translations locked.
+    for r in &model.restraints {
+        let (b, _) = attach(r.node.0);
+        let p = model.nodes[r.node.0].position;
+        let mut mask = JointAxesMask::empty();
+        for (axis, bit) in [
+            JointAxesMask::LIN_X,
+            JointAxesMask::LIN_Y,
+            JointAxesMask::LIN_Z,
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            if r.fixed[axis] {
+                mask |= bit;
+            }
+        }
+        let j = GenericJointBuilder::new(mask)
+            .local_frame1(Pose::from_translation(Vector::new(p[0], p[1], p[2])))
+            .build();
+        impulse_joints.insert(ground, b, j, true);
+    }
+
     for (i, fj) in model.joints.iter().enumerate() {
         let (bs, rs) = attach(fj.slider.0);
         let (bp, rp) = attach(fj.pin.0);

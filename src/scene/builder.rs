@@ -1,9 +1,13 @@
 //! Building a [`SceneModel`] node by node and element by element.
 
 use super::model::{
-    FrictionJointModel, Lateral, Member, MemberKind, Node, NodeId, SceneModel, SolverSettings,
-    Support, Suspension,
+    FrictionJointModel, Lateral, Member, MemberKind, Node, NodeId, Restraint, SceneModel,
+    SolverSettings, Support, Suspension,
 };
+
+/// Reference length of the strut that realises a one-directional ground spring (m): its
+/// anchor sits this far from the node, against the spring's direction.
+pub const GROUND_SPRING_LENGTH: f64 = 1.0;
 use super::SceneError;
 use crate::friction::FrictionLaw;
 
@@ -30,6 +34,7 @@ pub struct SceneModelBuilder {
     nodes: Vec<Node>,
     members: Vec<Member>,
     suspensions: Vec<Suspension>,
+    restraints: Vec<Restraint>,
     joints: Vec<FrictionJointModel>,
     channels: Option<usize>,
     solver: SolverSettings,
@@ -153,6 +158,40 @@ impl SceneModelBuilder {
         self.suspensions.len() - 1
     }
 
+    /// Add a spring of stiffness `stiffness` (N/m) and viscous damping `damping` (N s/m)
+    /// from `node` to the ground along the unit `direction` only (one axis of an
+    /// anisotropic support spring). It is a thermally inert strut from a new fixed anchor
+    /// node at `position - GROUND_SPRING_LENGTH * direction` to `node`: the linearised
+    /// axial force `k (u . direction)` of the small-strain model, exactly a spring on
+    /// that axis, so every consumer of the model (scene, linear and quasi-static models)
+    /// sees it as a member. Returns the strut's member index. A zero `direction` makes a
+    /// zero-length member, which [`SceneModelBuilder::build`] rejects.
+    pub fn add_ground_spring(
+        &mut self,
+        node: NodeId,
+        direction: [f64; 3],
+        stiffness: f64,
+        damping: f64,
+    ) -> usize {
+        let p = self.nodes.get(node.0).map_or([0.0; 3], |n| n.position);
+        let l = dist(direction, [0.0; 3]);
+        let d = if l.is_finite() && l > 0.0 {
+            [direction[0] / l, direction[1] / l, direction[2] / l]
+        } else {
+            [0.0; 3]
+        };
+        let g = GROUND_SPRING_LENGTH;
+        let anchor = self.add_fixed_node([p[0] - g * d[0], p[1] - g * d[1], p[2] - g * d[2]]);
+        self.add_member(Member::strut(anchor, node, stiffness).damping(damping))
+    }
+
+    /// Lock the world translations of `node` marked in `fixed` (x, y, z) to the ground
+    /// (a roller or slotted support); returns the restraint's index.
+    pub fn add_restraint(&mut self, node: NodeId, fixed: [bool; 3]) -> usize {
+        self.restraints.push(Restraint { node, fixed });
+        self.restraints.len() - 1
+    }
+
     /// Add a friction joint; returns its index (the order of the world's creak joints).
     pub fn add_friction_joint(&mut self, joint: FrictionJointModel) -> usize {
         self.joints.push(joint);
@@ -244,6 +283,22 @@ impl SceneModelBuilder {
             positive(&format!("{el}.stiffness"), s.stiffness)?;
             non_negative(&format!("{el}.damping"), s.damping)?;
         }
+        for (i, r) in self.restraints.iter().enumerate() {
+            let el = format!("restraint[{i}]");
+            check_node(&el, r.node)?;
+            if self.nodes[r.node.0].support != Support::Free {
+                return Err(SceneError::BadTopology {
+                    element: el,
+                    message: format!("node {} is already fixed", r.node.0),
+                });
+            }
+            if !r.fixed.iter().any(|f| *f) {
+                return Err(SceneError::BadTopology {
+                    element: el,
+                    message: "locks no axis (at least one of x, y, z must be fixed)".into(),
+                });
+            }
+        }
         let mut joints = self.joints.clone();
         for (i, j) in joints.iter_mut().enumerate() {
             let el = format!("friction_joint[{i}]");
@@ -278,6 +333,7 @@ impl SceneModelBuilder {
             nodes: self.nodes.clone(),
             members: self.members.clone(),
             suspensions: self.suspensions.clone(),
+            restraints: self.restraints.clone(),
             joints,
             channels,
             solver: self.solver,
@@ -437,6 +493,37 @@ mod tests {
         assert!(w.step(&[0.0, 1.0]).is_ok());
         let f = w.member_force(0).unwrap();
         assert!(f.is_finite());
+    }
+
+    #[test]
+    fn rejects_bad_restraints_and_ground_springs() {
+        let mut b = SceneModelBuilder::new();
+        let g = b.add_fixed_node([0.0; 3]);
+        let n = b.add_node([1.0, 0.0, 0.0], 1.0);
+        b.add_member(Member::strut(g, n, 1e3));
+        b.add_restraint(g, [true, false, false]);
+        assert!(
+            matches!(b.build(), Err(SceneError::BadTopology { element, .. }) if element == "restraint[0]")
+        );
+        let mut b = SceneModelBuilder::new();
+        let n = b.add_node([1.0, 0.0, 0.0], 1.0);
+        b.add_restraint(n, [false; 3]);
+        assert!(matches!(b.build(), Err(SceneError::BadTopology { .. })));
+        let mut b = SceneModelBuilder::new();
+        let n = b.add_node([1.0, 0.0, 0.0], 1.0);
+        b.add_ground_spring(n, [0.0; 3], 1e3, 0.0);
+        assert!(matches!(b.build(), Err(SceneError::BadTopology { .. })));
+        // A good one: anchor one metre against the direction, member index returned.
+        let mut b = SceneModelBuilder::new();
+        let n = b.add_node([1.0, 2.0, 3.0], 1.0);
+        let m = b.add_ground_spring(n, [0.0, 0.0, 2.0], 1e3, 1.0);
+        b.add_restraint(n, [true, true, false]);
+        let model = b.build().unwrap();
+        assert_eq!(m, 0);
+        assert_eq!(model.nodes()[1].position, [1.0, 2.0, 2.0]);
+        assert_eq!(model.nodes()[1].support, Support::Fixed);
+        assert_eq!(model.member_geometry(0).unwrap().1, [0.0, 0.0, 1.0]);
+        assert_eq!(model.restraints().len(), 1);
     }
 
     #[test]

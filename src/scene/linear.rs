@@ -8,7 +8,8 @@ use super::model::{MemberKind, SceneModel, Support};
 use super::SceneError;
 
 /// The linearised truss: friction joints stuck (modelled as rigid along the slip axis
-/// and, when laterally locked, across it, by a penalty stiffness), cables taut.
+/// and, when laterally locked, across it, by a penalty stiffness), ground locks of
+/// partially fixed nodes by the same penalty, cables taut.
 #[derive(Clone, Debug)]
 pub struct LinearTruss {
     /// Map from free-node DOF index to (node, direction).
@@ -57,6 +58,15 @@ impl LinearTruss {
                 let mut u = [0.0; 3];
                 u[d] = 1.0;
                 add_axial(dof_of[s.node.0], None, u, s.stiffness);
+            }
+        }
+        for r in model.restraints() {
+            for d in 0..3 {
+                if r.fixed[d] {
+                    let mut u = [0.0; 3];
+                    u[d] = 1.0;
+                    add_axial(dof_of[r.node.0], None, u, joint_stiffness);
+                }
             }
         }
         for j in model.joints() {

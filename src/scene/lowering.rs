@@ -2,11 +2,17 @@
 //!
 //! * Nodes: the structure's nodes, with the fitting mass plus half the mass of every
 //!   member and cable attached (lumped mass matrix, as in `fe`'s lumped model). A node
-//!   whose three DOFs are fixed becomes a fixed (ground) node. Partially fixed nodes are
-//!   free in the scene: the restraint is only reproduced where the structure's members
-//!   already hold the node (it is reported by [`LoweredScene::partial_supports`]).
-//! * Supports with springs become suspensions (isotropic: the mean of the non-zero
-//!   spring rates; reported in [`LoweredScene::anisotropic_springs`] when they differ).
+//!   whose three DOFs are fixed becomes a fixed (ground) node. A node with some but not
+//!   all DOFs fixed (a roller) stays free with a [`Restraint`](super::Restraint) locking
+//!   the fixed translations to the ground (listed in [`LoweredScene::partial_supports`]).
+//! * Support springs: equal rates on all three axes of an otherwise free node become one
+//!   isotropic suspension; any other combination (different rates, springs on some axes
+//!   only, springs on the free axes of a roller) becomes one ground spring per axis with
+//!   a non-zero rate that is not fixed
+//!   ([`SceneModelBuilder::add_ground_spring`](super::SceneModelBuilder::add_ground_spring);
+//!   such nodes are listed in [`LoweredScene::anisotropic_springs`]). Their anchor nodes
+//!   and struts come after the structure's nodes, members and cables, so structure node
+//!   `i` is scene node `i`.
 //! * Members are struts of stiffness `E A / L`, cables tension-only with the structure's
 //!   pretension; each member and cable reads its own temperature channel: channel `i` for
 //!   member `i`, `members + j` for cable `j`, in kelvin of change from `T_ref`.
@@ -34,10 +40,14 @@ pub struct LoweredScene {
     /// Scene member index of each cable (structure order; `usize::MAX` for a cable
     /// between two fixed nodes, which the scene omits like such members).
     pub cable_members: Vec<usize>,
-    /// Names of nodes with some but not all DOFs fixed (free in the scene).
+    /// Names of nodes with some but not all DOFs fixed (free nodes with a ground lock of
+    /// the fixed translations).
     pub partial_supports: Vec<String>,
-    /// Names of nodes whose support springs differ per axis (made isotropic).
+    /// Names of nodes whose support springs are not one isotropic rate (one ground spring
+    /// per axis with a rate).
     pub anisotropic_springs: Vec<String>,
+    /// Scene member index of every per-axis ground spring: `(structure node, axis, member)`.
+    pub ground_springs: Vec<(usize, usize, usize)>,
 }
 
 impl LoweredScene {
@@ -63,8 +73,8 @@ pub fn scene_from_structure(
     scene_from_structure_damped(structure, solver, 0.0)
 }
 
-/// Lower `structure` with stiffness-proportional (Rayleigh `beta`) member damping:
-/// every member and cable gets `c = beta k` (N s/m), i.e. a damping ratio
+/// Lower `structure` with stiffness-proportional (Rayleigh `beta`) damping: every member,
+/// cable and support spring gets `c = beta k` (N s/m), i.e. a damping ratio
 /// `beta omega / 2` in a mode of angular frequency `omega`.
 pub fn scene_from_structure_damped(
     structure: &Structure,
@@ -88,18 +98,18 @@ pub fn scene_from_structure_damped(
         mass[c.a.index()] += 0.5 * c.mass();
         mass[c.b.index()] += 0.5 * c.mass();
     }
-    let mut fixed = vec![false; n];
-    let mut partial_supports = Vec::new();
-    let mut anisotropic_springs = Vec::new();
+    // Fixed DOFs per node (a node may appear in more than one support).
+    let mut dofs = vec![[false; 3]; n];
     for s in structure.supports() {
         let f = s.fixed.as_array();
-        let name = &structure.node(s.node).name;
-        if f.iter().all(|x| *x) {
-            fixed[s.node.index()] = true;
-        } else if f.iter().any(|x| *x) {
-            partial_supports.push(name.clone());
+        for (d, x) in dofs[s.node.index()].iter_mut().zip(f) {
+            *d |= x;
         }
     }
+    let fixed: Vec<bool> = dofs.iter().map(|f| f.iter().all(|x| *x)).collect();
+    let mut partial_supports = Vec::new();
+    let mut anisotropic_springs = Vec::new();
+    let mut ground_springs = Vec::new();
     let mut b = SceneModel::builder();
     let mut ids = Vec::with_capacity(n);
     for (i, node) in structure.nodes().iter().enumerate() {
@@ -121,16 +131,34 @@ pub fn scene_from_structure_damped(
         });
     }
     let id = |n: crate::structure::NodeId| -> NodeId { ids[n.index()] };
+    for (i, f) in dofs.iter().enumerate() {
+        if f.iter().any(|x| *x) && !fixed[i] {
+            partial_supports.push(structure.nodes()[i].name.clone());
+            b.add_restraint(ids[i], *f);
+        }
+    }
+    // Spring rates per node and axis (summed over supports), on the DOFs left free.
+    let mut springs = vec![[0.0f64; 3]; n];
     for s in structure.supports() {
-        let k: Vec<f64> = s.springs.iter().copied().filter(|k| *k > 0.0).collect();
-        if k.is_empty() || fixed[s.node.index()] {
+        let i = s.node.index();
+        for d in 0..3 {
+            if !dofs[i][d] && s.springs[d] > 0.0 {
+                springs[i][d] += s.springs[d];
+            }
+        }
+    }
+    let mut per_axis = Vec::new();
+    for (i, k) in springs.iter().enumerate() {
+        if fixed[i] || k.iter().all(|x| *x <= 0.0) {
             continue;
         }
-        let mean = k.iter().sum::<f64>() / k.len() as f64;
-        if k.len() < 3 || k.iter().any(|x| (x - mean).abs() > 1e-9 * mean) {
-            anisotropic_springs.push(structure.node(s.node).name.clone());
+        let isotropic = k.iter().all(|x| (x - k[0]).abs() <= 1e-12 * k[0]);
+        if isotropic {
+            b.add_suspension(ids[i], k[0], beta * k[0]);
+        } else {
+            anisotropic_springs.push(structure.nodes()[i].name.clone());
+            per_axis.push((i, *k));
         }
-        b.add_suspension(id(s.node), mean, 0.0);
     }
     let members = structure.members().len();
     let mut member_channels = Vec::with_capacity(members);
@@ -171,6 +199,18 @@ pub fn scene_from_structure_damped(
             ),
         );
     }
+    // Per-axis ground springs after the members and cables (their anchors after the
+    // structure's nodes), so structure indices stay scene indices.
+    for (i, k) in per_axis {
+        for (d, &kd) in k.iter().enumerate() {
+            if kd > 0.0 {
+                let mut dir = [0.0; 3];
+                dir[d] = 1.0;
+                let m = b.add_ground_spring(ids[i], dir, kd, beta * kd);
+                ground_springs.push((i, d, m));
+            }
+        }
+    }
     for j in structure.friction_joints() {
         let law = Coulomb::new(j.static_force, j.kinetic_force).map_err(|e| {
             let crate::friction::FrictionError::OutOfRange {
@@ -205,5 +245,6 @@ pub fn scene_from_structure_damped(
         cable_members,
         partial_supports,
         anisotropic_springs,
+        ground_springs,
     })
 }

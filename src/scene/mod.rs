@@ -60,7 +60,7 @@ pub mod reference;
 mod thermal;
 mod world;
 
-pub use builder::SceneModelBuilder;
+pub use builder::{SceneModelBuilder, GROUND_SPRING_LENGTH};
 pub use energy::EnergyLedger;
 pub use error::SceneError;
 pub use events::SlipEvent;
@@ -69,8 +69,8 @@ pub(crate) use linear::add_axial as linear_add_axial;
 pub use linear::LinearTruss;
 pub use lowering::{scene_from_structure, scene_from_structure_damped, LoweredScene};
 pub use model::{
-    AssemblyMode, FrictionJointModel, Lateral, Member, MemberKind, Node, NodeId, SceneModel,
-    SolverSettings, Support, Suspension,
+    AssemblyMode, FrictionJointModel, Lateral, Member, MemberKind, Node, NodeId, Restraint,
+    SceneModel, SolverSettings, Support, Suspension,
 };
 pub use pipeline::CreakPipeline;
 pub use thermal::{JointRef, ThermalMember, ThermalMemberHandle, ThermalMemberSet};

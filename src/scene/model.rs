@@ -65,7 +65,9 @@ pub struct Member {
 }
 
 /// A soft isotropic spring from a node to its reference position on the ground (e.g. the
-/// bungee suspension of a free-free test article).
+/// bungee suspension of a free-free test article). A spring along one direction only
+/// (anisotropic supports) is a grounded strut, see
+/// [`SceneModelBuilder::add_ground_spring`](super::SceneModelBuilder::add_ground_spring).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Suspension {
     /// The suspended node (must be free).
@@ -74,6 +76,17 @@ pub struct Suspension {
     pub stiffness: f64,
     /// Viscous damping in each direction (N s/m), `>= 0`.
     pub damping: f64,
+}
+
+/// A ground lock of some of the translations of a free node: a roller, slotted or
+/// partially fixed support. The locked world axes are hard constraints (an impulse joint
+/// to the ground body with only those translations locked); the others stay free.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Restraint {
+    /// The restrained node (must be free).
+    pub node: NodeId,
+    /// Which world translations (x, y, z) are locked; at least one.
+    pub fixed: [bool; 3],
 }
 
 /// Whether a friction joint also holds the two nodes together across the slip axis.
@@ -172,6 +185,7 @@ pub struct SceneModel {
     pub(crate) nodes: Vec<Node>,
     pub(crate) members: Vec<Member>,
     pub(crate) suspensions: Vec<Suspension>,
+    pub(crate) restraints: Vec<Restraint>,
     pub(crate) joints: Vec<FrictionJointModel>,
     pub(crate) channels: usize,
     pub(crate) solver: SolverSettings,
@@ -196,6 +210,11 @@ impl SceneModel {
     /// The suspension springs.
     pub fn suspensions(&self) -> &[Suspension] {
         &self.suspensions
+    }
+
+    /// The ground locks of partially fixed nodes.
+    pub fn restraints(&self) -> &[Restraint] {
+        &self.restraints
     }
 
     /// The friction joints in insertion order (the order of the world's creak joints).

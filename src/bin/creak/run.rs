@@ -101,12 +101,6 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     };
     let scene =
         scene_from_structure_damped(&structure, solver, load.run.damping_beta()).map_err(usage)?;
-    if !scene.partial_supports.is_empty() && !args.quiet {
-        eprintln!(
-            "creak: note: partially fixed nodes are free in the scene (held only by their members): {}",
-            scene.partial_supports.join(", ")
-        );
-    }
     let field = TemperatureField::new(&structure, &load, Some(t_end)).map_err(usage)?;
     let opts = FixedRunOptions {
         t_end,
