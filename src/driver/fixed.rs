@@ -246,9 +246,10 @@ impl<'a> Runner<'a> {
             let a = j.axis;
             let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
             let along = (r[0] * a[0] + r[1] * a[1] + r[2] * a[2]) / n;
-            let lat = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - along * along)
-                .max(0.0)
-                .sqrt();
+            // The component across the axis directly (not sqrt(|r|^2 - along^2), which
+            // loses the opening to round-off once the joint has slipped).
+            let perp = [0, 1, 2].map(|c| r[c] - along * a[c] / n);
+            let lat = (perp[0] * perp[0] + perp[1] * perp[1] + perp[2] * perp[2]).sqrt();
             if worst.is_none_or(|(_, w)| lat > w) {
                 worst = Some((i, lat));
             }
