@@ -2,7 +2,8 @@
 
 use rapier3d_f64::prelude::{
     GenericJoint, GenericJointBuilder, ImpulseJointSet, IntegrationParameters, JointAxesMask,
-    MultibodyJointSet, Pose, RigidBodyHandle, RigidBodySet, Rotation, Vector,
+    MultibodyJointSet, Pose, RigidBody, RigidBodyAdditionalMassProps, RigidBodyHandle,
+    RigidBodySet, Rotation, Vector,
 };
 
 use super::energy::EnergyLedger;
@@ -182,11 +183,17 @@ impl CreakPipeline {
     }
 
     /// Kinetic energy of all dynamic bodies.
+    ///
+    /// rapier computes a body's mass (`RigidBody::mass`) from its colliders and
+    /// additional mass properties only inside `PhysicsPipeline::step`; before the first
+    /// step a body given its mass by `additional_mass_properties` reports zero. The
+    /// additional mass is used then, so that the energy of bodies set moving before the
+    /// first step (a quasi-static placement) is counted.
     pub fn kinetic_energy(bodies: &RigidBodySet) -> f64 {
         bodies
             .iter()
             .filter(|(_, b)| b.is_dynamic())
-            .map(|(_, b)| 0.5 * b.mass() * b.linvel().length_squared())
+            .map(|(_, b)| 0.5 * body_mass(b) * b.linvel().length_squared())
             .sum()
     }
 
@@ -305,6 +312,19 @@ impl CreakPipeline {
         self.last_stored = stored;
         self.step += 1;
         Ok(())
+    }
+}
+
+/// The mass of a body (kg), also before rapier's first step computed it.
+fn body_mass(b: &RigidBody) -> f64 {
+    let m = b.mass();
+    if m > 0.0 {
+        return m;
+    }
+    match b.mass_properties().additional_local_mprops.as_deref() {
+        Some(RigidBodyAdditionalMassProps::MassProps(p)) => p.mass(),
+        Some(RigidBodyAdditionalMassProps::Mass(m)) => *m,
+        None => 0.0,
     }
 }
 

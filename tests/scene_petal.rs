@@ -1,0 +1,140 @@
+//! The petal scenario (scenarios/petal_groups.toml on urdf/petal.urdf): the numbers its
+//! comments quote, and short runs of the rapier scene under it.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use thermal_creak::fe::{statics, StaticsOptions, ThermalLoad};
+use thermal_creak::reduce::{reduce, ReduceOptions};
+use thermal_creak::structure::Structure;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn petal() -> Structure {
+    thermal_creak::urdf::load_file(root().join("urdf/petal.urdf")).unwrap()
+}
+
+/// x1t (m) at the tip latch for member temperature changes `dt(member)` (K).
+fn x1t(s: &Structure, dt: impl Fn(&thermal_creak::structure::Member) -> f64) -> f64 {
+    let load = ThermalLoad {
+        members: s.members().iter().map(dt).collect(),
+        cables: vec![0.0; s.cables().len()],
+        uniform: None,
+    };
+    let j = s.friction_joint_by_name("tip_latch").unwrap();
+    let opts = ReduceOptions {
+        load: Some(load),
+        attached_modes: 0,
+        ..ReduceOptions::default()
+    };
+    reduce(s, j, &opts).unwrap().x1t
+}
+
+#[test]
+fn the_scenario_comments_hold() {
+    let s = petal();
+    let j = s.friction_joint_by_name("tip_latch").unwrap();
+    let p = reduce(&s, j, &ReduceOptions::default()).unwrap();
+    assert!((p.x_star - 0.134).abs() < 1e-3, "x* {}", p.x_star);
+    // Through-thickness difference: top longerons +1/2, bottom -1/2 per K of dT_m gives
+    // the spec's alpha l^2 / (2 h) at the tip.
+    let q = x1t(&s, |m| {
+        let (za, zb) = (s.node(m.a).position.z, s.node(m.b).position.z);
+        match m.group.as_str() {
+            "longeron" if za > 0.05 && zb > 0.05 => 0.5,
+            "longeron" if za < 0.05 && zb < 0.05 => -0.5,
+            _ => 0.0,
+        }
+    });
+    let spec = 2e-5 * 8.0f64.powi(2) / (2.0 * 0.1);
+    assert!((q.abs() / spec - 1.0).abs() < 1e-3, "q_t {q} vs {spec}");
+    let dt_first = p.x_star * p.xi1t_cr / q.abs();
+    assert!(
+        (dt_first - 21.0).abs() < 0.1,
+        "first slip at dT_m = {dt_first}"
+    );
+    // Whole groups: tiny tip displacements (the groups do not separate the faces).
+    for (g, expect) in [
+        ("longeron", 4.1e-8),
+        ("batten", -1.0e-6),
+        ("diagonal", -4.2e-8),
+    ] {
+        let x = x1t(&s, |m| if m.group == g { 1.0 } else { 0.0 });
+        assert!((x / expect - 1.0).abs() < 0.05, "{g}: {x:e} m/K");
+    }
+    // The scenario at t = 600 s: the latch holds ~3900 times below Fs.
+    let t: f64 = 600.0;
+    let dt = |tau: f64| 40.0 * (1.0 - (-t / tau).exp());
+    let load = ThermalLoad {
+        members: s
+            .members()
+            .iter()
+            .map(|m| match m.group.as_str() {
+                "longeron" => dt(120.0),
+                "batten" => dt(300.0),
+                "diagonal" => dt(60.0),
+                _ => 0.0,
+            })
+            .collect(),
+        cables: vec![],
+        uniform: None,
+    };
+    let r = statics(&s, &load, &StaticsOptions::default()).unwrap();
+    let f = r.joints[0].interface_force;
+    assert!((f.abs() - 3.2e-5).abs() < 0.05e-5, "{f}");
+    assert!(r.joints[0].static_limit / f.abs() > 3800.0);
+}
+
+fn run(extra: &[&str], out: &Path) -> serde_json::Value {
+    let o = Command::new(env!("CARGO_BIN_EXE_creak"))
+        .current_dir(root())
+        .args([
+            "run",
+            "urdf/petal.urdf",
+            "--load",
+            "scenarios/petal_groups.toml",
+            "--quiet",
+            "--out",
+        ])
+        .arg(out)
+        .args(extra)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn the_petal_scene_runs_the_scenario_and_the_latch_holds() {
+    let dir = tempfile::tempdir().unwrap();
+    // The whole 600 s with the default multirate integrator (no slip: one scan).
+    let s = run(&[], &dir.path().join("multirate"));
+    assert_eq!(s["status"], "completed");
+    assert_eq!(s["events"], 0);
+    assert_eq!(s["simulated_seconds"].as_f64(), Some(600.0));
+    // A dynamic window of 0.2 s (2000 steps of the rapier scene from the quasi-static
+    // start): stable, no slip, energy balanced.
+    let s = run(
+        &["--integrator", "fixed", "--t-end", "0.2"],
+        &dir.path().join("fixed"),
+    );
+    assert_eq!(s["status"], "completed");
+    assert_eq!(s["events"], 0);
+    assert_eq!(s["steps"], 2000);
+    let rel = s["energy_residual_relative"].as_f64().unwrap();
+    assert!(rel.abs() < 0.01, "energy residual {rel}");
+    let text = std::fs::read_to_string(dir.path().join("fixed/histories.csv")).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let col = header
+        .iter()
+        .position(|h| *h == "force_tip_latch_N")
+        .unwrap();
+    let fmax = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(col).unwrap().parse::<f64>().unwrap().abs())
+        .fold(0.0, f64::max);
+    assert!(fmax < 1e-3 * 0.125, "largest latch force {fmax} N");
+}
