@@ -21,7 +21,9 @@
 //! # How the physics maps onto rapier
 //!
 //! Every free node is one dynamic rigid body with its rotations locked (a point mass);
-//! every fixed node is an anchor on one fixed ground body. A member is a joint between its
+//! every fixed node is an anchor on one fixed ground body; a partially fixed node (a
+//! roller) is a free body with a [`Restraint`]: an impulse joint to the ground locking only
+//! its fixed translations. A member is a joint between its
 //! two node bodies whose local X axis is the member axis and whose only row is an implicit
 //! spring of stiffness `k = E A / L` on that axis (a `ForceBased` position motor for an
 //! impulse joint, a per-DOF implicit spring for a multibody joint); its rest offset is
