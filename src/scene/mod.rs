@@ -21,7 +21,9 @@
 //! # How the physics maps onto rapier
 //!
 //! Every free node is one dynamic rigid body with its rotations locked (a point mass);
-//! every fixed node is an anchor on one fixed ground body. A member is a joint between its
+//! every fixed node is an anchor on one fixed ground body; a partially fixed node (a
+//! roller) is a free body with a [`Restraint`]: an impulse joint to the ground locking only
+//! its fixed translations. A member is a joint between its
 //! two node bodies whose local X axis is the member axis and whose only row is an implicit
 //! spring of stiffness `k = E A / L` on that axis (a `ForceBased` position motor for an
 //! impulse joint, a per-DOF implicit spring for a multibody joint); its rest offset is
@@ -60,7 +62,7 @@ pub mod reference;
 mod thermal;
 mod world;
 
-pub use builder::SceneModelBuilder;
+pub use builder::{SceneModelBuilder, GROUND_SPRING_LENGTH};
 pub use energy::EnergyLedger;
 pub use error::SceneError;
 pub use events::SlipEvent;
@@ -69,8 +71,8 @@ pub(crate) use linear::add_axial as linear_add_axial;
 pub use linear::LinearTruss;
 pub use lowering::{scene_from_structure, scene_from_structure_damped, LoweredScene};
 pub use model::{
-    AssemblyMode, FrictionJointModel, Lateral, Member, MemberKind, Node, NodeId, SceneModel,
-    SolverSettings, Support, Suspension,
+    AssemblyMode, FrictionJointModel, Lateral, Member, MemberKind, Node, NodeId, Restraint,
+    SceneModel, SolverSettings, Support, Suspension,
 };
 pub use pipeline::CreakPipeline;
 pub use thermal::{JointRef, ThermalMember, ThermalMemberHandle, ThermalMemberSet};
