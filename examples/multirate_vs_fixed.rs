@@ -89,14 +89,31 @@ fn main() {
     )
     .expect("multirate run");
     let wall_m = t0.elapsed().as_secs_f64();
-    eprintln!("multirate: {} events in {wall_m:.2} s; now the fixed run ({} steps)", m.events, (t_end / l.run.dt).round());
+    eprintln!(
+        "multirate: {} events in {wall_m:.2} s; now the fixed run ({} steps)",
+        m.events,
+        (t_end / l.run.dt).round()
+    );
     let t0 = Instant::now();
-    let f = run_fixed(&s, &scene, &field, &opts, &out.join("fixed"), &mut |_, _, _| {})
-        .expect("fixed run");
+    let f = run_fixed(
+        &s,
+        &scene,
+        &field,
+        &opts,
+        &out.join("fixed"),
+        &mut |_, _, _| {},
+    )
+    .expect("fixed run");
     let wall_f = t0.elapsed().as_secs_f64();
     let (ef, em) = (events(&out.join("fixed")), events(&out.join("multirate")));
-    let tf: Vec<f64> = ef.iter().map(|e| e["t"].as_f64().unwrap_or(f64::NAN)).collect();
-    let tm: Vec<f64> = em.iter().map(|e| e["t"].as_f64().unwrap_or(f64::NAN)).collect();
+    let tf: Vec<f64> = ef
+        .iter()
+        .map(|e| e["t"].as_f64().unwrap_or(f64::NAN))
+        .collect();
+    let tm: Vec<f64> = em
+        .iter()
+        .map(|e| e["t"].as_f64().unwrap_or(f64::NAN))
+        .collect();
     let pf = event_peaks(&out.join("fixed"), &tf, 0.02);
     let pm = event_peaks(&out.join("multirate"), &tm, 0.02);
     println!(
@@ -114,7 +131,10 @@ fn main() {
     let (mut worst_t, mut worst_s, mut worst_p, mut same_joints) = (0.0f64, 0.0f64, 0.0f64, true);
     for (i, (x, y)) in ef.iter().zip(&em).enumerate() {
         let dtw = (tm[i] - tf[i]) / t_end;
-        let (sx, sy) = (x["step"].as_f64().unwrap_or(0.0), y["step"].as_f64().unwrap_or(0.0));
+        let (sx, sy) = (
+            x["step"].as_f64().unwrap_or(0.0),
+            y["step"].as_f64().unwrap_or(0.0),
+        );
         let se = (sy - sx) / sx;
         let pe = (pm[i] - pf[i]) / pf[i];
         same_joints &= x["joint"] == y["joint"] && x["direction"] == y["direction"];
@@ -134,7 +154,8 @@ fn main() {
             100.0 * pe
         );
     }
-    let pass = ef.len() == em.len() && same_joints && worst_t < 1e-3 && worst_s < 0.02 && worst_p < 0.05;
+    let pass =
+        ef.len() == em.len() && same_joints && worst_t < 1e-3 && worst_s < 0.02 && worst_p < 0.05;
     println!(
         "events {} vs {}, same joints and directions: {same_joints}; worst breakaway {:.4} % of the window (< 0.1 %), step {:.3} % (< 2 %), peak acceleration {:.2} % (< 5 %): {}",
         ef.len(),

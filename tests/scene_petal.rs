@@ -114,6 +114,20 @@ fn the_petal_scene_runs_the_scenario_and_the_latch_holds() {
     assert_eq!(s["status"], "completed");
     assert_eq!(s["events"], 0);
     assert_eq!(s["simulated_seconds"].as_f64(), Some(600.0));
+    // Its quasi-static latch force at 600 s is the linear statics' -3.22e-5 N (above):
+    // the quasi-static model's regularisation must not stiffen the soft petal.
+    let text = std::fs::read_to_string(dir.path().join("multirate/histories.csv")).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let col = header
+        .iter()
+        .position(|h| *h == "force_tip_latch_N")
+        .unwrap();
+    let last = text.lines().last().unwrap();
+    let f: f64 = last.split(',').nth(col).unwrap().parse().unwrap();
+    assert!(
+        (f + 3.22e-5).abs() < 0.02e-5,
+        "quasi-static latch force {f} N"
+    );
     // A dynamic window of 0.2 s (2000 steps of the rapier scene from the quasi-static
     // start): stable, no slip, energy balanced.
     let s = run(

@@ -12,7 +12,7 @@ use crate::scenario::{LoadFile, TemperatureField, TemperatureSpec};
 use crate::scene::{scene_from_structure, AssemblyMode, SolverSettings};
 use crate::structure::Structure;
 
-use super::fixed::{run_fixed, FixedRunOptions};
+use super::fixed::{run_fixed, FixedRunOptions, Progress};
 use super::DriverError;
 
 /// One slip in a comparison.
@@ -311,10 +311,10 @@ pub fn compare(
         solver,
         ..CompareOptions::default()
     };
-    compare_with(structure, joint, load, t_end, &opts, out)
+    compare_with(structure, joint, load, t_end, &opts, out, &mut |_, _, _| {})
 }
 
-/// [`compare`] with explicit options: the reduced-order element (static, dynamic or
+/// [`compare`] with explicit options and a progress callback for the rapier run: the reduced-order element (static, dynamic or
 /// chosen by [`STATIC_OMEGA_H`]) and the scene's assembly.
 ///
 /// The multibody assembly cannot be placed in quasi-static equilibrium, so it starts
@@ -327,6 +327,7 @@ pub fn compare_with(
     t_end: f64,
     options: &CompareOptions,
     out: &Path,
+    progress: Progress<'_>,
 ) -> Result<Comparison, DriverError> {
     let h = options.solver.substep_dt();
     let mut chosen = None;
@@ -397,14 +398,7 @@ pub fn compare_with(
         ..FixedRunOptions::default()
     };
     let rapier_dir = out.join("rapier");
-    run_fixed(
-        structure,
-        &scene,
-        &field,
-        &opts,
-        &rapier_dir,
-        &mut |_, _, _| {},
-    )?;
+    run_fixed(structure, &scene, &field, &opts, &rapier_dir, progress)?;
     let jid = structure
         .friction_joint_by_name(joint)
         .map(|j| j.index())

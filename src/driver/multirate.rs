@@ -336,7 +336,10 @@ pub fn run_multirate(
             {
                 samples.clear();
             } else {
-                samples.push((tk, r.world.joints().iter().map(|(_, j)| j.force()).collect()));
+                samples.push((
+                    tk,
+                    r.world.joints().iter().map(|(_, j)| j.force()).collect(),
+                ));
             }
             // A window only ends with every joint stuck: the quasi-static phase and the
             // carried ringing assume it.

@@ -52,6 +52,10 @@ pub struct QuasiStatic {
     mass: Vec<f64>,
     /// Viscous damping matrix without the cables (N s/m).
     c_base: DMatrix<f64>,
+    /// DOFs locked by restraints (rollers).
+    restrained: Vec<usize>,
+    /// Grounded stiffness added to every DOF when the stiffness is otherwise singular.
+    regularisation: f64,
 }
 
 /// A cable of the scene as the quasi-static model sees it.
@@ -173,6 +177,22 @@ impl QuasiStatic {
                 add_axial(&mut c_base, dof_of[s.node.0], None, u, s.damping);
             }
         }
+        // Roller-type restraints: the locked world axes of partially fixed nodes, held like
+        // the rigid anchors (and projected exactly on placement).
+        let mut restrained = Vec::new();
+        for rs in model.restraints() {
+            let Some(d0) = dof_of[rs.node.0] else {
+                continue;
+            };
+            for (d, &fixed) in rs.fixed.iter().enumerate() {
+                if fixed {
+                    let mut u = [0.0; 3];
+                    u[d] = 1.0;
+                    add(Some(d0), None, u, PENALTY * kmax);
+                    restrained.push(d0 + d);
+                }
+            }
+        }
         let mut joints = Vec::new();
         for j in model.joints() {
             let s = j.axis;
@@ -193,11 +213,16 @@ impl QuasiStatic {
                 lateral: j.lateral == Lateral::Locked,
             });
         }
-        // Regularise directions that no member holds (e.g. the lateral DOFs of a
-        // one-dimensional element whose partial supports the scene does not carry): they
-        // carry no load, so a tiny grounded stiffness leaves them at zero.
+        // Regularise directions that nothing holds (e.g. the lateral DOFs of a
+        // one-dimensional element): they carry no load, so a tiny grounded stiffness leaves
+        // them at zero. Only DOFs whose own stiffness is negligible get it, so that a soft
+        // structure (a petal's tip: ~1 N/m beside a 1e7 N/m latch) is not stiffened;
+        // [`QuasiStatic::refactor`] regularises every DOF if that is not enough.
+        let regularisation = REGULARISATION * kmax;
         for i in 0..ndof {
-            k[(i, i)] += REGULARISATION * kmax;
+            if k[(i, i)] < 1e-3 * kmax * REGULARISATION.sqrt() {
+                k[(i, i)] += regularisation;
+            }
         }
         let taut = vec![true; cables.len()];
         let mut qs = Self {
@@ -213,6 +238,8 @@ impl QuasiStatic {
             cables,
             mass,
             c_base,
+            restrained,
+            regularisation,
         };
         qs.refactor()?;
         Ok(qs)
@@ -258,18 +285,25 @@ impl QuasiStatic {
         out.extend(self.joints.iter().map(|j| j.stiffness * self.rel(j, phi)));
     }
 
-    /// Invert the stiffness of the current taut set.
+    /// Invert the stiffness of the current taut set (regularising every DOF if it is
+    /// singular as it stands: a mechanism of several DOFs).
     fn refactor(&mut self) -> Result<(), DriverError> {
-        let k = self.dynamics().0;
-        self.kinv = if self.ndof == 0 {
-            DMatrix::zeros(0, 0)
-        } else {
+        let mut k = self.dynamics().0;
+        if self.ndof == 0 {
+            self.kinv = DMatrix::zeros(0, 0);
+            return Ok(());
+        }
+        let chol = k.clone().cholesky().or_else(|| {
+            for i in 0..self.ndof {
+                k[(i, i)] += self.regularisation;
+            }
             k.cholesky()
-                .ok_or_else(|| DriverError::Input {
-                    message: "the quasi-static stiffness is singular (a mechanism: a node held by no member, support or suspension in some direction, e.g. after cables went slack); use --integrator fixed".into(),
-                })?
-                .inverse()
-        };
+        });
+        self.kinv = chol
+            .ok_or_else(|| DriverError::Input {
+                message: "the quasi-static stiffness is singular (a mechanism: a node held by no member, support or suspension in some direction, e.g. after cables went slack); use --integrator fixed".into(),
+            })?
+            .inverse();
         Ok(())
     }
 
@@ -380,6 +414,9 @@ impl QuasiStatic {
     /// springs leave residuals of `F / k_penalty` that a rigid rapier anchor would correct
     /// in one substep with a large impulse.
     pub(crate) fn project(&self, u: &mut DVector<f64>, slips: &[f64]) {
+        for &d in &self.restrained {
+            u[d] = 0.0;
+        }
         for (j, &slip) in self.joints.iter().zip(slips) {
             if j.stiffness < self.penalty {
                 continue; // a physical tangential spring: its deflection is real

@@ -75,6 +75,25 @@ pub fn escape(s: &str) -> String {
     out
 }
 
+/// An `events.json` key with its unit, for the event table's header.
+fn column_label(key: &str) -> String {
+    let unit = match key {
+        "t" | "stick_time" | "duration" => Some("s"),
+        "step" => Some("m"),
+        "force_before" | "force_after" => Some("N"),
+        "energy_released" | "friction_work" => Some("J"),
+        "direction" => None,
+        k if k.ends_with("_k") => return format!("{} (K)", &k[..k.len() - 2]),
+        k if k.ends_with("_m_s2") => return format!("{} (m/s²)", &k[..k.len() - 5]),
+        k if k.ends_with("_hz") => return format!("{} (Hz)", &k[..k.len() - 3]),
+        _ => None,
+    };
+    match unit {
+        Some(u) => format!("{key} ({u})"),
+        None => key.to_string(),
+    }
+}
+
 fn scalar(v: &Value) -> String {
     match v {
         Value::Null => "–".into(),
@@ -345,7 +364,7 @@ td.k{{text-align:left}}img{{max-width:100%;border:1px solid #ddd;margin:0.5em 0}
                 list.len()
             );
             for c in &columns {
-                let _ = write!(html, "<th>{}</th>", escape(c));
+                let _ = write!(html, "<th>{}</th>", escape(&column_label(c)));
             }
             html.push_str("</tr>\n");
             for (i, e) in list.iter().enumerate() {

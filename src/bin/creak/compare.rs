@@ -11,6 +11,7 @@ use thermal_creak::plot::{Panel, TimeSeriesFigure};
 use thermal_creak::scenario::LoadFile;
 use thermal_creak::scene::{AssemblyMode, SolverSettings};
 
+use crate::progress::Bar;
 use crate::{usage, CliError};
 
 /// Run a structure's rapier scene and the reduced-order creak model of one of its joints
@@ -52,6 +53,9 @@ pub struct CompareArgs {
     /// Print the comparison as JSON on stdout.
     #[arg(long)]
     json: bool,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -132,7 +136,18 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
         },
         auto_assembly: args.assembly == Assembly::Auto,
     };
-    let c = match compare_with(&structure, &joint, &load, t_end, &options, &args.out) {
+    let bar = Bar::new("rapier", args.quiet);
+    let result = compare_with(
+        &structure,
+        &joint,
+        &load,
+        t_end,
+        &options,
+        &args.out,
+        &mut |t, end, events| bar.update(t, end, events),
+    );
+    bar.finish();
+    let c = match result {
         Ok(c) => c,
         Err(e @ DriverError::Input { .. }) | Err(e @ DriverError::OutOfRange { .. }) => {
             return Err(usage(e))

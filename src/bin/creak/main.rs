@@ -9,6 +9,7 @@ mod compare;
 mod generate;
 mod modes;
 mod plot;
+mod progress;
 mod reduce;
 mod report;
 mod rom;

@@ -1,10 +1,8 @@
 //! `creak run`: a structure's rapier scene through a thermal history.
 
-use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
-use indicatif::{ProgressBar, ProgressStyle};
 
 use thermal_creak::driver::{
     run_fixed, run_multirate, DriverError, FixedRunOptions, MultirateOptions,
@@ -12,6 +10,7 @@ use thermal_creak::driver::{
 use thermal_creak::scenario::{LoadFile, TemperatureField};
 use thermal_creak::scene::{scene_from_structure_damped, AssemblyMode, SolverSettings};
 
+use crate::progress::Bar;
 use crate::{usage, CliError};
 
 /// Run the rapier stick-slip scene of a structure under a load (or environment) file.
@@ -112,25 +111,8 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         start_in_equilibrium: args.assembly == Assembly::Impulse,
         ..FixedRunOptions::default()
     };
-    let show = !args.quiet && std::io::stderr().is_terminal();
-    let bar = if show {
-        let b = ProgressBar::new(1000);
-        b.set_style(
-            ProgressStyle::with_template(
-                "{spinner} [{elapsed_precise}] {bar:40} {msg} (ETA {eta})",
-            )
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-        );
-        Some(b)
-    } else {
-        None
-    };
-    let mut progress = |t: f64, end: f64, events: usize| {
-        if let Some(b) = &bar {
-            b.set_position((1000.0 * t / end).min(1000.0) as u64);
-            b.set_message(format!("t = {t:.4} / {end} s, {events} events"));
-        }
-    };
+    let bar = Bar::new("run", args.quiet);
+    let mut progress = |t: f64, end: f64, events: usize| bar.update(t, end, events);
     let result = match args.integrator {
         Integrator::Fixed => run_fixed(&structure, &scene, &field, &opts, &args.out, &mut progress),
         Integrator::Multirate => {
@@ -150,9 +132,7 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
             )
         }
     };
-    if let Some(b) = &bar {
-        b.finish_and_clear();
-    }
+    bar.finish();
     match result {
         Ok(s) => {
             if !args.quiet {
