@@ -37,6 +37,9 @@ pub struct MultirateOptions {
     pub settle_fraction: f64,
     /// Longest window (s).
     pub max_window: f64,
+    /// A window in which nothing has slipped this many dynamic steps after the predicted
+    /// breakaway ends there.
+    pub miss_steps: u64,
     /// Write a quasi-static history row every this many scan steps.
     pub static_sample_every: u64,
 }
@@ -48,6 +51,7 @@ impl Default for MultirateOptions {
             lead_steps: 20,
             settle_fraction: 1e-6,
             max_window: 0.05,
+            miss_steps: 200,
             static_sample_every: 1,
         }
     }
@@ -342,8 +346,11 @@ pub fn run_multirate(
                 ));
             }
             // A window only ends with every joint stuck: the quasi-static phase and the
-            // carried ringing assume it.
-            if all_stuck && ((slipped && settled) || tk - start >= mr.max_window) {
+            // carried ringing assume it. One in which nothing slipped by `miss_steps` past
+            // the predicted breakaway ends there (the prediction was a hair early; the
+            // calibration below corrects it and the scan resumes).
+            let missed = !slipped && tk >= tb + mr.miss_steps as f64 * dt;
+            if all_stuck && ((slipped && settled) || missed || tk - start >= mr.max_window) {
                 t = tk;
                 break;
             }
