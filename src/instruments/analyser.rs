@@ -59,6 +59,9 @@ pub struct Record {
     pub sample_rate: f64,
     /// Channel names.
     pub channels: Vec<String>,
+    /// Channel units as column suffixes (`m_s2`, `strain`, `K`, `m`; empty if unknown),
+    /// one per channel or none.
+    pub units: Vec<String>,
     /// Index of the channel that triggered.
     pub trigger_channel: usize,
     /// Samples per channel: `data[channel][sample]`.
@@ -76,21 +79,37 @@ impl Record {
         self.len() == 0
     }
 
-    /// Write as CSV: two `#` header lines (trigger time, sample rate, trigger channel),
-    /// then `t_s` and one column per channel.
+    /// The column name of channel `c`: `name_unit` (or the name without a unit).
+    pub fn column_name(&self, c: usize) -> String {
+        match self.units.get(c).filter(|u| !u.is_empty()) {
+            Some(u) => format!("{}_{u}", self.channels[c]),
+            None => self.channels[c].clone(),
+        }
+    }
+
+    /// Write as CSV: a `#` metadata line (trigger time, sample rate, trigger channel and,
+    /// when known, the units), the header `t_s,<channel>_<unit>,...`, then one row per
+    /// sample.
     pub fn write_csv(&self, path: &Path) -> Result<(), InstrumentError> {
         let io = |e: std::io::Error| InstrumentError::Io {
             path: path.to_path_buf(),
             message: e.to_string(),
         };
         let mut f = std::io::BufWriter::new(std::fs::File::create(path).map_err(io)?);
-        writeln!(
+        write!(
             f,
             "# trigger_time_s={} sample_rate_hz={} trigger_channel={}",
             self.trigger_time, self.sample_rate, self.trigger_channel
         )
         .map_err(io)?;
-        writeln!(f, "t_s,{}", self.channels.join(",")).map_err(io)?;
+        if self.units.len() == self.channels.len() && !self.units.is_empty() {
+            write!(f, " units={}", self.units.join(",")).map_err(io)?;
+        }
+        writeln!(f).map_err(io)?;
+        let names: Vec<String> = (0..self.channels.len())
+            .map(|c| self.column_name(c))
+            .collect();
+        writeln!(f, "t_s,{}", names.join(",")).map_err(io)?;
         for k in 0..self.len() {
             write!(f, "{}", self.start_time + k as f64 / self.sample_rate).map_err(io)?;
             for ch in &self.data {
@@ -129,8 +148,34 @@ impl Record {
         let trigger_time = field("trigger_time_s")?;
         let sample_rate = field("sample_rate_hz")?;
         let trigger_channel = field("trigger_channel")? as usize;
-        let (_, header) = next("the column header")?;
-        let channels: Vec<String> = header.split(',').skip(1).map(str::to_string).collect();
+        let units: Vec<String> = meta
+            .split_whitespace()
+            .find_map(|kv| kv.strip_prefix("units="))
+            .map(|u| u.split(',').map(str::to_string).collect())
+            .unwrap_or_default();
+        let (hl, header) = next("the column header")?;
+        let columns: Vec<&str> = header.split(',').skip(1).collect();
+        if !units.is_empty() && units.len() != columns.len() {
+            return Err(bad(
+                hl,
+                format!(
+                    "{} columns but {} units in the metadata line",
+                    columns.len(),
+                    units.len()
+                ),
+            ));
+        }
+        let channels: Vec<String> = columns
+            .iter()
+            .enumerate()
+            .map(|(c, name)| match units.get(c).filter(|u| !u.is_empty()) {
+                Some(u) => name
+                    .strip_suffix(&format!("_{u}"))
+                    .unwrap_or(name)
+                    .to_string(),
+                None => name.to_string(),
+            })
+            .collect();
         let mut data = vec![Vec::new(); channels.len()];
         let mut start_time = None;
         for (i, line) in lines {
@@ -153,6 +198,7 @@ impl Record {
             start_time: start_time.unwrap_or(trigger_time),
             sample_rate,
             channels,
+            units,
             trigger_channel,
             data,
         })
@@ -170,6 +216,8 @@ struct Capture {
 pub struct TriggeredAnalyser {
     config: AnalyserConfig,
     channels: Vec<String>,
+    units: Vec<String>,
+    armed: Vec<bool>,
     pre: usize,
     ring: VecDeque<(f64, Vec<f64>)>,
     capture: Option<Capture>,
@@ -212,6 +260,8 @@ impl TriggeredAnalyser {
         let pre = (config.pre_trigger * config.record_points as f64).round() as usize;
         Ok(Self {
             config,
+            armed: vec![true; channels.len()],
+            units: Vec::new(),
             channels,
             pre,
             ring: VecDeque::with_capacity(pre + 1),
@@ -223,6 +273,43 @@ impl TriggeredAnalyser {
     /// The settings.
     pub fn config(&self) -> &AnalyserConfig {
         &self.config
+    }
+
+    /// Set the channel units written with the records (one per channel).
+    #[must_use]
+    pub fn with_units(mut self, units: Vec<String>) -> Self {
+        self.units = units;
+        self
+    }
+
+    /// Restrict [`TriggerSource::Any`] to the channels with `mask[c] == true` (all channels
+    /// by default); e.g. only the accelerometers, whose units the threshold is in.
+    #[must_use]
+    pub fn arm_only(mut self, mask: Vec<bool>) -> Self {
+        self.armed = (0..self.channels.len())
+            .map(|c| mask.get(c).copied().unwrap_or(false))
+            .collect();
+        self
+    }
+
+    /// Samples before the trigger in a record.
+    pub fn pre_trigger_points(&self) -> usize {
+        self.pre
+    }
+
+    /// `true` while a record is being captured.
+    pub fn is_capturing(&self) -> bool {
+        self.capture.is_some()
+    }
+
+    /// Forget the pre-trigger history (the ring buffer), e.g. after a jump of the
+    /// clock, so that no record joins samples from both sides of the jump. A capture in
+    /// progress is finished as it stands (shorter than N points).
+    pub fn clear_history(&mut self) {
+        self.ring.clear();
+        if let Some(cap) = self.capture.take() {
+            self.records.push(cap.record);
+        }
     }
 
     /// Feed one sample of every channel at time `t` (on the analyser's clock).
@@ -248,8 +335,14 @@ impl TriggeredAnalyser {
         }
         let armed = self.records.len() < self.config.max_records;
         let fired = armed.then(|| match self.config.source {
-            TriggerSource::Any => values.iter().position(|v| v.abs() > self.config.threshold),
-            TriggerSource::Channel(c) => (values[c].abs() > self.config.threshold).then_some(c),
+            TriggerSource::Any => values
+                .iter()
+                .zip(&self.armed)
+                .position(|(v, armed)| *armed && v.abs() > self.config.threshold),
+            TriggerSource::Channel(c) => values
+                .get(c)
+                .is_some_and(|v| v.abs() > self.config.threshold)
+                .then_some(c),
         });
         if let Some(Some(channel)) = fired {
             let mut data = vec![Vec::with_capacity(self.config.record_points); self.channels.len()];
@@ -269,6 +362,7 @@ impl TriggeredAnalyser {
                 start_time,
                 sample_rate: self.config.sample_rate,
                 channels: self.channels.clone(),
+                units: self.units.clone(),
                 trigger_channel: channel,
                 data,
             };
@@ -339,5 +433,64 @@ mod tests {
         assert_eq!(back.channels, recs[0].channels);
         assert_eq!(back.data[1][10], 1.0);
         assert!((back.start_time - recs[0].start_time).abs() < 1e-12);
+    }
+
+    fn config() -> AnalyserConfig {
+        AnalyserConfig {
+            sample_rate: 100.0,
+            record_points: 20,
+            pre_trigger: 0.25,
+            threshold: 0.5,
+            source: TriggerSource::Any,
+            max_records: 10,
+        }
+    }
+
+    #[test]
+    fn units_round_trip_and_arming_mask() {
+        let mut a = TriggeredAnalyser::new(config(), vec!["acc_1".into(), "temp".into()])
+            .unwrap()
+            .with_units(vec!["m_s2".into(), "K".into()])
+            .arm_only(vec![true, false]);
+        for k in 0..100 {
+            // The temperature channel is always above the threshold: it must not trigger.
+            let a1 = if k == 50 { 2.0 } else { 0.0 };
+            a.push(k as f64 / 100.0, &[a1, 293.0]);
+        }
+        let recs = a.finish();
+        assert_eq!(recs.len(), 1);
+        assert_eq!(recs[0].trigger_channel, 0);
+        assert_eq!(recs[0].len(), 20);
+        assert!((recs[0].trigger_time - 0.5).abs() < 1e-12);
+        assert!((recs[0].start_time - 0.45).abs() < 1e-12);
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("r.csv");
+        recs[0].write_csv(&p).unwrap();
+        let text = std::fs::read_to_string(&p).unwrap();
+        assert!(text.lines().nth(1).unwrap() == "t_s,acc_1_m_s2,temp_K", "{text}");
+        let back = Record::read_csv(&p).unwrap();
+        assert_eq!(back.channels, ["acc_1", "temp"]);
+        assert_eq!(back.units, ["m_s2", "K"]);
+        assert_eq!(back.data, recs[0].data);
+    }
+
+    #[test]
+    fn clearing_the_history_keeps_records_apart() {
+        let mut a = TriggeredAnalyser::new(config(), vec!["a".into()]).unwrap();
+        for k in 0..10 {
+            a.push(k as f64 / 100.0, &[0.1]);
+        }
+        a.clear_history();
+        // After a clock jump the pre-trigger part holds only samples after the jump.
+        a.push(5.0, &[0.0]);
+        a.push(5.01, &[1.0]);
+        assert!(a.is_capturing());
+        for k in 2..30 {
+            a.push(5.0 + k as f64 / 100.0, &[0.0]);
+        }
+        let recs = a.finish();
+        assert_eq!(recs.len(), 1);
+        assert!((recs[0].start_time - 5.0).abs() < 1e-12);
+        assert_eq!(recs[0].len(), 20);
     }
 }

@@ -11,7 +11,7 @@ mod sensor;
 pub use analyser::{AnalyserConfig, Record, TriggerSource, TriggeredAnalyser};
 pub use noise::NoiseSource;
 pub use resample::Resampler;
-pub use sensor::{ChannelProcessor, SensorKind, SensorSpec};
+pub use sensor::{valid_sensor_name, ChannelProcessor, SensorKind, SensorSpec, SENSOR_KINDS};
 
 use std::path::PathBuf;
 
@@ -28,6 +28,16 @@ pub enum InstrumentError {
         value: f64,
         /// Allowed range in words.
         range: String,
+    },
+    /// A sensor declaration with a bad field.
+    #[error("sensor `{sensor}`: `{field}` {message}")]
+    InvalidSensor {
+        /// The sensor's name.
+        sensor: String,
+        /// The field (`name`, `direction`, `at`, `band`, `filter_order`, `noise_rms`).
+        field: &'static str,
+        /// What is wrong.
+        message: String,
     },
     /// A record could not be written or read.
     #[error("{}: {message}", path.display())]

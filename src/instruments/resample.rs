@@ -48,6 +48,21 @@ impl Resampler {
         self.last = Some((t, values.to_vec()));
     }
 
+    /// The instrument clock rate (Hz).
+    pub fn rate(&self) -> f64 {
+        self.rate
+    }
+
+    /// Time of the next instrument sample to be emitted (s).
+    pub fn next_time(&self) -> f64 {
+        self.next_index as f64 / self.rate
+    }
+
+    /// Time of the last simulation sample fed (s), `None` after a skip.
+    pub fn last_time(&self) -> Option<f64> {
+        self.last.as_ref().map(|(t, _)| *t)
+    }
+
     /// Move the clock to `t` without emitting (e.g. across a quasi-static interval).
     pub fn skip_to(&mut self, t: f64) {
         self.next_index = (t * self.rate).ceil().max(0.0) as u64;
@@ -72,6 +87,27 @@ mod tests {
         for (k, (ts, v)) in got.iter().enumerate() {
             assert!((ts - k as f64 / 10.0).abs() < 1e-12);
             assert!((v - 2.0 * ts).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn skip_restarts_the_clock_without_bridging_the_gap() {
+        let mut r = Resampler::new(10.0, 0.0);
+        let mut got = Vec::new();
+        for t in [0.0, 0.15, 0.31] {
+            r.push(t, &[t], |ts, v| got.push((ts, v[0])));
+        }
+        assert_eq!(got.len(), 4);
+        r.skip_to(2.0);
+        assert!(r.last_time().is_none());
+        assert!((r.next_time() - 2.0).abs() < 1e-12);
+        r.push(2.0, &[20.0], |ts, v| got.push((ts, v[0])));
+        r.push(2.25, &[22.5], |ts, v| got.push((ts, v[0])));
+        // Nothing between 0.3 and 2.0; 2.0, 2.1, 2.2 from the new segment only.
+        let late: Vec<_> = got.iter().filter(|(t, _)| *t > 0.35).collect();
+        assert_eq!(late.len(), 3);
+        for (t, v) in late {
+            assert!((v - 10.0 * t).abs() < 1e-9, "{t} {v}");
         }
     }
 }

@@ -2,6 +2,8 @@
 
 use nalgebra::{Unit, Vector3};
 
+use crate::instruments::SensorSpec;
+
 use super::{
     Boundary, Buckling, Cable, CableId, Closure, FixedDofs, FrictionJoint, FrictionJointId, Member,
     MemberId, Node, NodeId, Pretension, Section, Structure, StructureError, Support, SupportId,
@@ -271,6 +273,7 @@ pub struct StructureBuilder {
     joints: Vec<FrictionJointDesc>,
     supports: Vec<SupportDesc>,
     closures: Vec<Closure>,
+    sensors: Vec<SensorSpec>,
 }
 
 impl StructureBuilder {
@@ -318,6 +321,11 @@ impl StructureBuilder {
     pub fn add_support(&mut self, support: SupportDesc) -> SupportId {
         self.supports.push(support);
         SupportId(self.supports.len() - 1)
+    }
+    /// Declare a sensor (resolved and validated on build; see
+    /// [`Structure::resolve_sensor`]).
+    pub fn add_sensor(&mut self, sensor: SensorSpec) {
+        self.sensors.push(sensor);
     }
     /// Record a loop closure (information only).
     pub fn add_closure(&mut self, closure: Closure) {
@@ -615,7 +623,7 @@ impl StructureBuilder {
             }
             _ => {}
         }
-        let s = Structure {
+        let mut s = Structure {
             name: self.name,
             reference_temperature: self.reference_temperature,
             boundary: self.boundary,
@@ -625,8 +633,21 @@ impl StructureBuilder {
             friction_joints: joints,
             supports,
             closures: self.closures,
+            sensors: Vec::new(),
         };
         check_connected(&s)?;
+        let mut sensor_names = std::collections::BTreeSet::new();
+        let mut sensors = Vec::with_capacity(self.sensors.len());
+        for spec in &self.sensors {
+            if !sensor_names.insert(spec.name.clone()) {
+                return Err(StructureError::DuplicateName {
+                    kind: "sensor",
+                    name: spec.name.clone(),
+                });
+            }
+            sensors.push(s.resolve_sensor(spec)?);
+        }
+        s.sensors = sensors;
         Ok(s)
     }
 }

@@ -29,7 +29,7 @@ pub enum StructureError {
     /// Two items of one kind share a name.
     #[error("duplicate {kind} name `{name}`")]
     DuplicateName {
-        /// `node`, `member` (members and cables share a namespace), `friction joint`.
+        /// `node`, `member` (members and cables share a namespace), `friction joint`, `sensor`.
         kind: &'static str,
         /// The repeated name.
         name: String,
@@ -109,5 +109,37 @@ pub enum StructureError {
         boundary: &'static str,
         /// Why.
         reason: &'static str,
+    },
+    /// A sensor whose link is not a node, member or cable of the structure.
+    #[error("sensor `{sensor}`: `{link}` is not a link (node, member or cable) of the structure")]
+    UnknownSensorLink {
+        /// The sensor.
+        sensor: String,
+        /// The link it names.
+        link: String,
+    },
+    /// A sensor on a link of a kind it cannot measure.
+    #[error("sensor `{sensor}`: a {kind} cannot sit on {link_kind} `{link}` (it needs {allowed})")]
+    SensorPlacement {
+        /// The sensor.
+        sensor: String,
+        /// The sensor kind (`strain_gauge`, ...).
+        kind: &'static str,
+        /// The link.
+        link: String,
+        /// What the link is (`node`, ...).
+        link_kind: &'static str,
+        /// What the sensor needs, in words.
+        allowed: &'static str,
+    },
+    /// A sensor declaration with a bad field.
+    #[error("sensor `{sensor}`: `{field}` {message}")]
+    InvalidSensor {
+        /// The sensor.
+        sensor: String,
+        /// The field (`name`, `direction`, `at`, `band`, `filter_order`, `noise_rms`).
+        field: &'static str,
+        /// What is wrong.
+        message: String,
     },
 }

@@ -31,6 +31,7 @@ mod friction_joint;
 mod handles;
 mod member;
 mod node;
+mod sensor;
 mod support;
 mod thermal;
 
@@ -43,6 +44,7 @@ pub use friction_joint::FrictionJoint;
 pub use handles::{CableId, FrictionJointId, MemberId, NodeId, SupportId};
 pub use member::{Buckling, Member, Section};
 pub use node::Node;
+pub use sensor::{Sensor, SensorTarget};
 pub use support::{FixedDofs, Support};
 pub use thermal::ThermalProps;
 
@@ -93,6 +95,7 @@ pub struct Structure {
     pub(crate) friction_joints: Vec<FrictionJoint>,
     pub(crate) supports: Vec<Support>,
     pub(crate) closures: Vec<Closure>,
+    pub(crate) sensors: Vec<Sensor>,
 }
 
 impl Structure {
