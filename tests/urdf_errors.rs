@@ -400,3 +400,176 @@ fn builder_reports_disconnected_structures() {
         other => panic!("{other:?}"),
     }
 }
+
+// ---- Sensors (creak:accelerometer, creak:strain_gauge, creak:thermocouple,
+// creak:displacement_gauge inside a link) ----
+
+const PIN_LINK: &str = "<link name=\"pin\"><creak:fitting mass=\"1\"/></link>";
+
+fn with_pin_sensor(xml: &str) -> String {
+    edit(
+        PIN_LINK,
+        &format!("<link name=\"pin\"><creak:fitting mass=\"1\"/>{xml}</link>"),
+    )
+}
+
+#[test]
+fn sensors_load_in_file_order_with_their_targets() {
+    use thermal_creak::instruments::SensorKind;
+    use thermal_creak::structure::SensorTarget;
+    let t = with_pin_sensor(
+        r#"<creak:accelerometer name="a_pin" direction="2 0 0" band="5 8000" filter_order="4" noise_rms="0.01"/><creak:thermocouple name="tc_pin" band="0 10"/>"#,
+    )
+    .replacen(
+        "density=\"100\" length=\"1\"/>",
+        "density=\"100\" length=\"1\"/>\n    <creak:strain_gauge name=\"sg1\"/><creak:displacement_gauge name=\"d1\" direction=\"1 0 0\" at=\"0.25\"/>",
+        1,
+    );
+    let s = load_str(&t, "test.urdf").unwrap();
+    let names: Vec<&str> = s.sensors().iter().map(|x| x.name()).collect();
+    assert_eq!(names, ["sg1", "d1", "a_pin", "tc_pin"]);
+    let a = s.sensor_by_name("a_pin").unwrap();
+    assert_eq!(a.spec.band, Some([5.0, 8000.0]));
+    assert_eq!(a.spec.filter_order, Some(4));
+    assert_eq!(a.spec.noise_rms, 0.01);
+    assert_eq!(a.direction, Some([1.0, 0.0, 0.0]));
+    assert_eq!(
+        a.target,
+        SensorTarget::Node(s.node_by_name("pin").unwrap())
+    );
+    assert!(matches!(
+        s.sensor_by_name("sg1").unwrap().target,
+        SensorTarget::Member(m) if m == s.member_by_name("bar1").unwrap()
+    ));
+    match s.sensor_by_name("d1").unwrap().target {
+        SensorTarget::Point { fraction, .. } => assert_eq!(fraction, 0.25),
+        t => panic!("{t:?}"),
+    }
+    assert!(matches!(
+        s.sensor_by_name("tc_pin").unwrap().spec.kind,
+        SensorKind::Thermocouple { ref link } if link == "pin"
+    ));
+}
+
+#[test]
+fn sensor_missing_name_or_direction() {
+    let t = with_pin_sensor(r#"<creak:accelerometer direction="1 0 0"/>"#);
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::MissingAttribute { element, attribute } if element == "creak:accelerometer" && attribute == "name"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "<creak:accelerometer", 0, 0));
+    let t = with_pin_sensor(r#"<creak:displacement_gauge name="d"/>"#);
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::MissingAttribute { attribute, .. } if attribute == "direction"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "<creak:displacement_gauge", 0, 0));
+}
+
+#[test]
+fn sensor_bad_values_are_placed_on_their_attribute() {
+    // Malformed numbers.
+    let t = with_pin_sensor(r#"<creak:accelerometer name="a" direction="1 0" />"#);
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::InvalidValue { attribute, .. } if attribute == "direction"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "1 0\"", 0, 0));
+    let t = with_pin_sensor(r#"<creak:accelerometer name="a" direction="1 0 0" band="5"/>"#);
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::InvalidValue { attribute, .. } if attribute == "band"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "band=\"5", 0, 6));
+    let t = with_pin_sensor(r#"<creak:thermocouple name="t" filter_order="two"/>"#);
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::InvalidValue { attribute, .. } if attribute == "filter_order"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "two", 0, 0));
+    // Out-of-range values.
+    for (xml, field, needle) in [
+        (
+            r#"<creak:accelerometer name="a" direction="0 0 0"/>"#,
+            "direction",
+            "0 0 0",
+        ),
+        (
+            r#"<creak:accelerometer name="a" direction="1 0 0" band="8000 5"/>"#,
+            "band",
+            "8000 5",
+        ),
+        (
+            r#"<creak:accelerometer name="a" direction="1 0 0" noise_rms="-1"/>"#,
+            "noise_rms",
+            "-1",
+        ),
+        (
+            r#"<creak:thermocouple name="t" filter_order="30"/>"#,
+            "filter_order",
+            "30",
+        ),
+        (
+            r#"<creak:thermocouple name="bad name"/>"#,
+            "name",
+            "bad name",
+        ),
+        (
+            r#"<creak:accelerometer name="a" direction="1 0 0" at="0.5"/>"#,
+            "at",
+            "0.5",
+        ),
+    ] {
+        let t = with_pin_sensor(xml);
+        let e = err(&t);
+        match &e.kind {
+            LoadErrorKind::Structure(StructureError::InvalidSensor { field: f, .. }) => {
+                assert_eq!(*f, field, "{e}")
+            }
+            k => panic!("{xml}: {k:?}"),
+        }
+        assert_eq!(at(&e), pos(&t, needle, 0, 0), "{xml}: {e}");
+        assert!(e.to_string().starts_with("test.urdf:"), "{e}");
+    }
+}
+
+#[test]
+fn sensor_unknown_attribute_wrong_link_and_duplicate() {
+    let t = with_pin_sensor(r#"<creak:strain_gauge name="s" direction="1 0 0"/>"#);
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::UnknownAttribute { element, attribute, .. } if element == "strain_gauge" && attribute == "direction"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "direction=", 0, 0));
+    // A strain gauge measures a member, not a node.
+    let t = with_pin_sensor(r#"<creak:strain_gauge name="s"/>"#);
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::Structure(StructureError::SensorPlacement { sensor, link, .. }) if sensor == "s" && link == "pin"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "<creak:strain_gauge", 0, 0));
+    let t = with_pin_sensor(
+        r#"<creak:thermocouple name="x"/><creak:accelerometer name="x" direction="1 0 0"/>"#,
+    );
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::Duplicate { what: "sensor", name, .. } if name == "x"),
+        "{e}"
+    );
+    assert_eq!(at(&e), pos(&t, "x\" direction", 0, 0));
+    // `sensor` is a URDF/SDF element name: the extension does not use it.
+    let t = with_pin_sensor(r#"<creak:sensor name="x"/>"#);
+    let e = err(&t);
+    assert!(
+        matches!(&e.kind, LoadErrorKind::UnexpectedElement { name, .. } if name == "sensor"),
+        "{e}"
+    );
+}

@@ -9,6 +9,8 @@ use crate::structure::Structure;
 
 use super::output::{write_json, EventRecord, HistoryRow, HistoryWriter, RunSummary};
 use super::quasi_static::QuasiStatic;
+use super::sensors::SensorSampler;
+use crate::instruments::Instrumentation;
 use super::DriverError;
 
 /// Options of [`run_fixed`] and [`super::run_multirate`].
@@ -31,6 +33,9 @@ pub struct FixedRunOptions {
     /// Start in static equilibrium with the temperatures at `t = 0` (otherwise the scene
     /// starts in its reference state and the `t = 0` temperatures load it suddenly).
     pub start_in_equilibrium: bool,
+    /// The virtual instruments (sensors and triggered analyser); `None`: the structure's
+    /// own sensors with the default analyser (nothing is recorded without sensors).
+    pub instruments: Option<Instrumentation>,
 }
 
 impl Default for FixedRunOptions {
@@ -43,6 +48,7 @@ impl Default for FixedRunOptions {
             energy_bound: 1e3,
             closure_bound: 1e-4,
             start_in_equilibrium: true,
+            instruments: None,
         }
     }
 }
@@ -66,6 +72,8 @@ pub(crate) struct Runner<'a> {
     joint_rows: Vec<(f64, f64)>,
     accel: Vec<[f64; 3]>,
     pub started: Instant,
+    sensors: Option<SensorSampler>,
+    sensor_row: Vec<f64>,
 }
 
 impl<'a> Runner<'a> {
@@ -113,7 +121,19 @@ impl<'a> Runner<'a> {
             accel_ids.push(NodeId(id.index()));
         }
         let world = CreakWorld::new(&scene.model)?;
-        let history = HistoryWriter::create(out, structure, &names)?;
+        let sensors = match &opts.instruments {
+            Some(i) => SensorSampler::new(structure, scene, i, scene.model.solver().dt)?,
+            None => SensorSampler::new(
+                structure,
+                scene,
+                &Instrumentation::of_structure(structure),
+                scene.model.solver().dt,
+            )?,
+        };
+        let sensor_columns = sensors
+            .as_ref()
+            .map_or_else(Vec::new, SensorSampler::column_names);
+        let history = HistoryWriter::create(out, structure, &names, &sensor_columns)?;
         Ok(Self {
             structure,
             scene,
@@ -129,6 +149,8 @@ impl<'a> Runner<'a> {
             channels: Vec::new(),
             joint_rows: Vec::new(),
             started: Instant::now(),
+            sensor_row: vec![0.0; sensor_columns.len()],
+            sensors,
         })
     }
 
@@ -165,6 +187,9 @@ impl<'a> Runner<'a> {
         for (k, &id) in self.accel_ids.iter().enumerate() {
             self.last_v[k] = v[id.0];
         }
+        if let Some(s) = &mut self.sensors {
+            s.on_place(t, &self.world, &v, &self.tm, &self.tc, self.field);
+        }
         Ok(())
     }
 
@@ -183,6 +208,13 @@ impl<'a> Runner<'a> {
 
     /// One dynamic step to `t`; returns a divergence message instead of failing.
     pub(crate) fn step(&mut self, t: f64, write: bool) -> Result<Option<String>, DriverError> {
+        if self.sensors.as_ref().is_some_and(SensorSampler::needs_start) {
+            let t0 = t - self.world.model().solver().dt;
+            self.temperatures_at(t0);
+            if let Some(s) = &mut self.sensors {
+                s.start_from_world(t0, &self.world, &self.tm, &self.tc, self.field);
+            }
+        }
         self.temperatures_at(t);
         if let Err(e) = self.world.step(&self.channels) {
             return Ok(Some(e.to_string()));
@@ -214,6 +246,11 @@ impl<'a> Runner<'a> {
                 (v[2] - lv[2]) / dt,
             ];
             self.last_v[k] = v;
+        }
+        if let Some(s) = &mut self.sensors {
+            s.on_step(t, &self.world, &self.tm, &self.tc, self.field);
+            self.sensor_row.clear();
+            self.sensor_row.extend_from_slice(s.values());
         }
         if write {
             self.joint_rows.clear();
@@ -264,6 +301,17 @@ impl<'a> Runner<'a> {
         self.joint_rows
             .extend(slips.iter().copied().zip(forces.iter().copied()));
         self.accel.iter_mut().for_each(|a| *a = [0.0; 3]);
+        if let Some(s) = &mut self.sensors {
+            s.static_values(
+                t,
+                &self.channels,
+                &slips,
+                &self.tm,
+                &self.tc,
+                self.field,
+                &mut self.sensor_row,
+            )?;
+        }
         let stored = self.world.energy().stored;
         self.write_row(t, 0.0, stored)
     }
@@ -275,6 +323,7 @@ impl<'a> Runner<'a> {
             cable_temps: &self.tc,
             joints: &self.joint_rows,
             accelerations: &self.accel,
+            sensors: &self.sensor_row,
             kinetic,
             stored,
         })
@@ -306,6 +355,9 @@ impl<'a> Runner<'a> {
             .map(|e| EventRecord::from_scene(e, self.structure, temp_at(e.breakaway_time)))
             .collect();
         write_json(&out.join("events.json"), &events)?;
+        if let Some(s) = self.sensors.take() {
+            s.finish(out, &events, self.world.time())?;
+        }
         let energy = *self.world.energy();
         let scale = energy
             .thermal_work

@@ -3,12 +3,19 @@
 //!
 //! [`run_fixed`] steps the scene at one `dt` from start to end (brute force: the
 //! reference, and the right choice for short windows).
+//!
+//! With sensors (declared in the structure file or given in
+//! [`FixedRunOptions::instruments`]) a run also writes the triggered analyser's records,
+//! `records/record_NNNN.csv` and `records/index.json`, and one `sensor_<name>_<unit>`
+//! column per sensor in `histories.csv` (see the `sensors` module source for the signal
+//! chain and how the multi-rate driver's gaps between windows are handled).
 
 mod compare;
 mod fixed;
 mod multirate;
 mod output;
 mod quasi_static;
+mod sensors;
 
 pub use compare::{
     compare, compare_slips, rom_for_joint, CompareErrors, CompareSlip, Comparison, ElementSummary,

@@ -100,7 +100,8 @@ pub(crate) fn write_json<T: Serialize>(path: &Path, value: &T) -> Result<(), Dri
 }
 
 /// Streams `histories.csv`: time, mean temperature per group, each joint's slip and
-/// interface force, chosen nodes' accelerations, kinetic and stored energy.
+/// interface force, chosen nodes' accelerations, each sensor's band-limited value
+/// (`sensor_<name>_<unit>`, no noise floor), kinetic and stored energy.
 pub(crate) struct HistoryWriter {
     path: std::path::PathBuf,
     out: std::io::BufWriter<std::fs::File>,
@@ -117,6 +118,7 @@ pub(crate) struct HistoryRow<'a> {
     pub cable_temps: &'a [f64],
     pub joints: &'a [(f64, f64)],
     pub accelerations: &'a [[f64; 3]],
+    pub sensors: &'a [f64],
     pub kinetic: f64,
     pub stored: f64,
 }
@@ -126,6 +128,7 @@ impl HistoryWriter {
         dir: &Path,
         structure: &Structure,
         accel_names: &[String],
+        sensor_columns: &[String],
     ) -> Result<Self, DriverError> {
         use std::io::Write;
         let path = dir.join("histories.csv");
@@ -149,6 +152,10 @@ impl HistoryWriter {
             for c in ["x", "y", "z"] {
                 header.push_str(&format!(",acc_{n}_{c}_m_s2"));
             }
+        }
+        for c in sensor_columns {
+            header.push(',');
+            header.push_str(c);
         }
         header.push_str(",kinetic_J,stored_J");
         writeln!(out, "{header}").map_err(io)?;
@@ -189,6 +196,9 @@ impl HistoryWriter {
         }
         for a in r.accelerations {
             let _ = write!(self.row, ",{},{},{}", a[0], a[1], a[2]);
+        }
+        for v in r.sensors {
+            let _ = write!(self.row, ",{v}");
         }
         let _ = write!(self.row, ",{},{}", r.kinetic, r.stored);
         writeln!(self.out, "{}", self.row).map_err(|e| DriverError::Io {

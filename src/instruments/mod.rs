@@ -4,11 +4,13 @@
 //! the laboratory and flight tests of `shared/spec/thermal-and-sensing.md`.
 
 mod analyser;
+mod instrumentation;
 mod noise;
 mod resample;
 mod sensor;
 
 pub use analyser::{AnalyserConfig, Record, TriggerSource, TriggeredAnalyser};
+pub use instrumentation::Instrumentation;
 pub use noise::NoiseSource;
 pub use resample::Resampler;
 pub use sensor::{valid_sensor_name, ChannelProcessor, SensorKind, SensorSpec, SENSOR_KINDS};

@@ -320,16 +320,35 @@ impl ChannelProcessor {
     /// Put the filter in its steady state for a constant input `x` (as after a long
     /// quiet interval) and return the steady output.
     pub fn settle(&mut self, x: f64) -> f64 {
-        let mut v = x;
+        self.settle_ramp(x, 0.0)
+    }
+
+    /// Put the filter in its steady state for the ramp input `x_k = x + slope k` (slope
+    /// per sample), ready to filter `x` next; returns the steady output for `x`
+    /// (`H(1) x - slope H'(1)` per section, `H` as a function of the delay `z^-1`: the
+    /// ramp's lag is included).
+    pub fn settle_ramp(&mut self, x: f64, slope: f64) -> f64 {
+        let (mut u, mut d) = (x, slope);
         if let Some(f) = &self.filter {
             for (s, (z1, z2)) in f.sections().iter().zip(self.state.iter_mut()) {
-                let y = v * (s.b[0] + s.b[1] + s.b[2]) / (1.0 + s.a[0] + s.a[1]);
-                *z2 = s.b[2] * v - s.a[1] * y;
-                *z1 = s.b[1] * v - s.a[0] * y + *z2;
-                v = y;
+                let [b0, b1, b2] = s.b;
+                let [a1, a2] = s.a;
+                let (n, den) = (b0 + b1 + b2, 1.0 + a1 + a2);
+                let (dn, dd) = (b1 + 2.0 * b2, a1 + 2.0 * a2);
+                let h = n / den;
+                let dh = (dn * den - n * dd) / (den * den);
+                let y = h * u - d * dh;
+                let dy = h * d;
+                // States before filtering u (transposed direct form II).
+                let z1_now = y - b0 * u;
+                let z1_next = (y + dy) - b0 * (u + d);
+                *z1 = z1_now;
+                *z2 = z1_next - b1 * u + a1 * y;
+                u = y;
+                d = dy;
             }
         }
-        v
+        u
     }
 }
 
@@ -379,6 +398,31 @@ mod tests {
         }
         let lp = ChannelProcessor::new(&accel("a").band(0.0, 10.0), 1e5, 0).unwrap();
         assert!((lp.dc_gain() - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn ramp_settled_filter_matches_a_long_filtered_ramp() {
+        // A 10 Hz low-pass at 10 kHz: run a ramp from far back, compare with settling.
+        let spec = accel("a").band(0.0, 10.0).filter_order(3);
+        let (x0, slope) = (2.0, 1e-3);
+        let mut long = ChannelProcessor::new(&spec, 1e4, 0).unwrap();
+        long.settle(x0 - slope * 50_000.0);
+        let mut y_long = 0.0;
+        for k in -50_000..=0 {
+            y_long = long.band_limit(x0 + slope * k as f64);
+        }
+        let mut fast = ChannelProcessor::new(&spec, 1e4, 0).unwrap();
+        let y_fast = fast.settle_ramp(x0, slope);
+        let lag = x0 - y_long;
+        assert!(lag > 0.3, "the ramp lags the low-pass by ~2/omega_c: {lag}");
+        assert!((y_fast - y_long).abs() < 1e-6 * lag, "{y_fast} vs {y_long}");
+        // Filtering x0 next gives the settled output, and it continues identically.
+        assert!((fast.band_limit(x0) - y_fast).abs() < 1e-9);
+        for k in 1..100 {
+            let x = x0 + slope * k as f64;
+            let (a, b) = (long.band_limit(x), fast.band_limit(x));
+            assert!((a - b).abs() < 1e-6 * lag, "{k}: {a} vs {b}");
+        }
     }
 
     #[test]

@@ -140,6 +140,23 @@ impl TemperatureField {
         }
     }
 
+    /// Temperature (K) at `t` of structural node `node`'s thermal fitting, when the field
+    /// is a solved environment whose network has that fitting (`None` otherwise).
+    pub fn fitting_temperature(&self, node: usize, t: f64) -> Option<f64> {
+        match &self.source {
+            Source::Solved { solution, map } => {
+                let i = (*map.fittings.get(node)?)?;
+                solution.temperatures_at(t).get(i).copied()
+            }
+            Source::Prescribed { .. } => None,
+        }
+    }
+
+    /// `true` when the field comes from a solved environment.
+    pub fn is_solved(&self) -> bool {
+        matches!(self.source, Source::Solved { .. })
+    }
+
     /// The thermal solution, when the field comes from an environment.
     pub fn thermal_solution(&self) -> Option<&ThermalSolution> {
         match &self.source {

@@ -4,10 +4,17 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
+use toml::Spanned;
 
+use crate::instruments::Instrumentation;
 use crate::load::{parse_spec, LoadProfile};
+use crate::structure::Structure;
 use crate::thermal::Environment;
 
+use super::instruments::{
+    instrumentation, parse_analyser, parse_sensors, AnalyserEntry, RawAnalyser, RawSensor,
+    SensorEntry,
+};
 use super::ScenarioError;
 
 /// What drives the temperatures.
@@ -71,6 +78,10 @@ pub struct LoadFile {
     pub temperature: TemperatureSpec,
     /// Integration settings.
     pub run: RunSettings,
+    /// `[[sensors]]`: sensors added to (or replacing by name) the structure's own.
+    pub sensors: Vec<SensorEntry>,
+    /// `[analyser]`: the triggered analyser (defaults when absent).
+    pub analyser: Option<AnalyserEntry>,
 }
 
 #[derive(Deserialize)]
@@ -81,6 +92,9 @@ struct RawLoad {
     t_end: Option<f64>,
     temperature: RawTemperature,
     run: Option<RawRun>,
+    #[serde(default)]
+    sensors: Vec<Spanned<RawSensor>>,
+    analyser: Option<Spanned<RawAnalyser>>,
 }
 
 #[derive(Deserialize)]
@@ -133,6 +147,8 @@ impl LoadFile {
                 t_end: Some(env.duration),
                 temperature: TemperatureSpec::Environment(Box::new(env)),
                 run: RunSettings::default(),
+                sensors: Vec::new(),
+                analyser: None,
             });
         }
         let raw: RawLoad = toml::from_str(text)
@@ -212,12 +228,32 @@ impl LoadFile {
             TemperatureSpec::Environment(e) => Some(e.duration),
             TemperatureSpec::Prescribed { .. } => None,
         });
+        let sensors = parse_sensors(raw.sensors, text, path)?;
+        let analyser = match raw.analyser {
+            Some(a) => Some(parse_analyser(a, text, path)?),
+            None => None,
+        };
         Ok(Self {
             path: path.to_path_buf(),
             title: raw.title,
             t_end,
             temperature,
             run,
+            sensors,
+            analyser,
         })
+    }
+
+    /// The run's instruments on `structure`: its own sensors, with this file's
+    /// `[[sensors]]` added or replacing them by name, and the `[analyser]` settings.
+    /// Errors (a link the structure does not have, a sensor that cannot sit on it, an
+    /// unknown trigger source) name this file, the line, column and key.
+    pub fn instrumentation(&self, structure: &Structure) -> Result<Instrumentation, ScenarioError> {
+        instrumentation(
+            &self.path,
+            structure,
+            &self.sensors,
+            self.analyser.as_ref(),
+        )
     }
 }

@@ -15,15 +15,33 @@
 //! [run]
 //! dt = 1e-5                          # s, dynamic step
 //! substeps = 4
+//!
+//! [[sensors]]                        # virtual instruments (see below), any number
+//! name = "a_tip"
+//! kind = "accelerometer"
+//! link = "tip"
+//! direction = [1.0, 0.0, 0.0]
+//! band = [5.0, 8000.0]
+//!
+//! [analyser]                         # the triggered analyser that records them
+//! sample_rate = 51200.0
+//! record_points = 4096
+//! pre_trigger = 0.1
 //! ```
+//!
+//! The `[[sensors]]` and `[analyser]` keys are described in `SensorEntry` /
+//! `AnalyserEntry` and `docs/urdf-extension.md` (sensors can also be declared in the
+//! structure file; the load file's entries add to them and replace them by name).
 //!
 //! An environment file (with `duration` and `[initial]`) is accepted wherever a load file
 //! is: it is read as `temperature.environment`.
 
 mod field;
+mod instruments;
 mod load_file;
 
 pub use field::TemperatureField;
+pub use instruments::{AnalyserEntry, SensorEntry};
 pub use load_file::{LoadFile, RunSettings, TemperatureSpec};
 
 use std::path::PathBuf;

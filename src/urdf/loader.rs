@@ -8,6 +8,7 @@ use roxmltree::{Document, Node as XNode};
 
 use super::{LoadError, LoadErrorKind, NAMESPACE, NAMESPACE_PREFIX};
 use crate::fe;
+use crate::instruments::{InstrumentError, SensorKind, SensorSpec, SENSOR_KINDS};
 use crate::structure::{
     Boundary, CableDesc, Closure, FixedDofs, FrictionJointDesc, MemberDesc, MemberId, NodeDesc,
     Section, Structure, StructureBuilder, StructureError, SupportDesc, ThermalProps,
@@ -52,11 +53,30 @@ pub fn load_str_unchecked(text: &str, file: &str) -> Result<Structure, LoadError
 struct Located {
     file: String,
     names: BTreeMap<String, (u32, u32)>,
+    sensors: BTreeMap<String, (u32, u32)>,
     robot: (u32, u32),
 }
 
 impl Located {
     fn structure_error(&self, e: StructureError) -> LoadError {
+        let sensor = match &e {
+            StructureError::UnknownSensorLink { sensor, .. }
+            | StructureError::SensorPlacement { sensor, .. }
+            | StructureError::InvalidSensor { sensor, .. } => self.sensors.get(sensor).copied(),
+            StructureError::DuplicateName {
+                kind: "sensor",
+                name,
+            } => self.sensors.get(name).copied(),
+            _ => None,
+        };
+        if let Some((line, column)) = sensor {
+            return LoadError {
+                file: self.file.clone(),
+                line,
+                column,
+                kind: LoadErrorKind::Structure(e),
+            };
+        }
         let name = match &e {
             StructureError::NonPhysical { item, .. }
             | StructureError::InvalidHandle { item, .. }
@@ -274,6 +294,7 @@ struct LinkInfo<'a, 'input> {
     body: Option<XNode<'a, 'input>>,
     fitting: Option<XNode<'a, 'input>>,
     thermal: Option<XNode<'a, 'input>>,
+    sensors: Vec<XNode<'a, 'input>>,
     world: Isometry3<f64>,
     parent_joint: Option<usize>,
     ends: Vec<(usize, usize)>, // (node link index, byte position of the connection)
@@ -373,6 +394,7 @@ fn parse(text: &str, file: &str) -> R<(Structure, Located)> {
     let mut located = Located {
         file: file.to_string(),
         names: BTreeMap::new(),
+        sensors: BTreeMap::new(),
         robot: cx.lc(robot),
     };
     // Pass 1a (roxmltree): names, duplicates, references.
@@ -394,7 +416,12 @@ fn parse(text: &str, file: &str) -> R<(Structure, Located)> {
         let mut kind = LinkKind::Node;
         let mut fitting = None;
         let mut thermal = None;
+        let mut sensors = Vec::new();
         for c in n.children().filter(is_creak) {
+            if SENSOR_KINDS.contains(&c.tag_name().name()) {
+                sensors.push(c);
+                continue;
+            }
             let slot = match c.tag_name().name() {
                 "member" => {
                     kind = LinkKind::Member;
@@ -411,7 +438,7 @@ fn parse(text: &str, file: &str) -> R<(Structure, Located)> {
                         c,
                         LoadErrorKind::UnexpectedElement {
                             name: other.to_string(),
-                            context: "in <link> (allowed: creak:member, creak:cable, creak:fitting, creak:thermal)".into(),
+                            context: "in <link> (allowed: creak:member, creak:cable, creak:fitting, creak:thermal, creak:accelerometer, creak:strain_gauge, creak:thermocouple, creak:displacement_gauge)".into(),
                         },
                     ))
                 }
@@ -445,6 +472,7 @@ fn parse(text: &str, file: &str) -> R<(Structure, Located)> {
             body,
             fitting,
             thermal,
+            sensors,
             world: Isometry3::identity(),
             parent_joint: None,
             ends: Vec::new(),
@@ -1163,8 +1191,173 @@ fn parse(text: &str, file: &str) -> R<(Structure, Located)> {
             SupportDesc::fixed(node, fixed).with_springs([springs.x, springs.y, springs.z]),
         );
     }
+    // Sensors, in file order.
+    let mut sensor_lines: BTreeMap<String, u32> = BTreeMap::new();
+    for l in &links {
+        for &c in &l.sensors {
+            let spec = sensor(&cx, c, l)?;
+            if let Some(&first_line) = sensor_lines.get(&spec.name) {
+                return Err(cx.at(
+                    cx.attr_pos(c, "name"),
+                    LoadErrorKind::Duplicate {
+                        what: "sensor",
+                        name: spec.name,
+                        first_line,
+                    },
+                ));
+            }
+            sensor_lines.insert(spec.name.clone(), cx.lc(c).0);
+            located.sensors.insert(spec.name.clone(), cx.lc(c));
+            b.add_sensor(spec);
+        }
+    }
     let s = b.build().map_err(|e| located.structure_error(e))?;
     Ok((s, located))
+}
+
+const POINT_SENSOR_ATTRS: &[&str] = &[
+    "name",
+    "direction",
+    "at",
+    "band",
+    "filter_order",
+    "noise_rms",
+];
+const SCALAR_SENSOR_ATTRS: &[&str] = &["name", "band", "filter_order", "noise_rms"];
+
+/// A `creak:accelerometer`, `creak:strain_gauge`, `creak:thermocouple` or
+/// `creak:displacement_gauge` inside link `l`.
+fn sensor(cx: &Ctx<'_, '_>, c: XNode<'_, '_>, l: &LinkInfo<'_, '_>) -> R<SensorSpec> {
+    let tag = c.tag_name().name();
+    let point = matches!(tag, "accelerometer" | "displacement_gauge");
+    cx.check_attrs(
+        c,
+        if point {
+            POINT_SENSOR_ATTRS
+        } else {
+            SCALAR_SENSOR_ATTRS
+        },
+    )?;
+    let name = cx.req_str(c, "name")?.to_string();
+    let link = l.name.clone();
+    let kind = if point {
+        let direction = cx.opt_vec3(c, "direction")?.ok_or_else(|| {
+            cx.node_err(
+                c,
+                LoadErrorKind::MissingAttribute {
+                    element: qualified(c),
+                    attribute: "direction".into(),
+                },
+            )
+        })?;
+        let direction = [direction.x, direction.y, direction.z];
+        let at = cx.opt_f64(c, "at")?;
+        if tag == "accelerometer" {
+            SensorKind::Accelerometer {
+                link,
+                at,
+                direction,
+            }
+        } else {
+            SensorKind::Displacement {
+                link,
+                at,
+                direction,
+            }
+        }
+    } else if tag == "strain_gauge" {
+        SensorKind::StrainGauge { link }
+    } else {
+        SensorKind::Thermocouple { link }
+    };
+    let band = match c.attribute("band") {
+        None => None,
+        Some(t) => {
+            let v: Vec<f64> = t
+                .split_whitespace()
+                .map(str::parse::<f64>)
+                .collect::<Result<_, _>>()
+                .unwrap_or_default();
+            if v.len() != 2 || !v.iter().all(|x| x.is_finite()) {
+                return Err(cx.at(
+                    cx.attr_pos(c, "band"),
+                    LoadErrorKind::InvalidValue {
+                        attribute: "band".into(),
+                        value: t.to_string(),
+                        expected: "two finite numbers `low high` (Hz; low 0 for a low-pass)",
+                    },
+                ));
+            }
+            Some([v[0], v[1]])
+        }
+    };
+    let filter_order = match c.attribute("filter_order") {
+        None => None,
+        Some(t) => Some(t.trim().parse::<usize>().map_err(|_| {
+            cx.at(
+                cx.attr_pos(c, "filter_order"),
+                LoadErrorKind::InvalidValue {
+                    attribute: "filter_order".into(),
+                    value: t.to_string(),
+                    expected: "a positive integer",
+                },
+            )
+        })?),
+    };
+    let spec = SensorSpec {
+        name,
+        kind,
+        band,
+        filter_order,
+        noise_rms: cx.opt_f64(c, "noise_rms")?.unwrap_or(0.0),
+    };
+    let structure_err = |field: &str, e: StructureError| {
+        cx.at(cx.attr_pos(c, field), LoadErrorKind::Structure(e))
+    };
+    if let Err(InstrumentError::InvalidSensor {
+        sensor,
+        field,
+        message,
+    }) = spec.validate()
+    {
+        return Err(structure_err(
+            field,
+            StructureError::InvalidSensor {
+                sensor,
+                field,
+                message,
+            },
+        ));
+    }
+    match l.kind {
+        LinkKind::Node if tag == "strain_gauge" => {
+            return Err(cx.node_err(
+                c,
+                LoadErrorKind::Structure(StructureError::SensorPlacement {
+                    sensor: spec.name,
+                    kind: "strain_gauge",
+                    link: l.name.clone(),
+                    link_kind: "node",
+                    allowed: "a member or cable link",
+                }),
+            ))
+        }
+        LinkKind::Node if spec.kind.at().is_some() => {
+            return Err(structure_err(
+                "at",
+                StructureError::InvalidSensor {
+                    sensor: spec.name,
+                    field: "at",
+                    message: format!(
+                        "places a sensor along a member or cable; `{}` is a node",
+                        l.name
+                    ),
+                },
+            ))
+        }
+        _ => {}
+    }
+    Ok(spec)
 }
 
 fn unreachable_node<T>(cx: &Ctx<'_, '_>, l: &LinkInfo<'_, '_>) -> R<T> {

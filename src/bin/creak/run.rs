@@ -43,7 +43,8 @@ pub struct RunArgs {
     /// Nodes whose accelerations go into the histories (default: every friction joint's pin).
     #[arg(long = "accel", value_name = "NODE")]
     accel: Vec<String>,
-    /// Output directory (events.json, histories.csv, summary.json).
+    /// Output directory (events.json, histories.csv, summary.json; with sensors also
+    /// records/record_NNNN.csv and records/index.json).
     #[arg(long)]
     out: PathBuf,
     /// Integrator: multirate (quasi-static between slips, dynamic windows around them) or
@@ -108,6 +109,7 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         );
     }
     let field = TemperatureField::new(&structure, &load, Some(t_end)).map_err(usage)?;
+    let instruments = load.instrumentation(&structure).map_err(usage)?;
     let opts = FixedRunOptions {
         t_end,
         sample_every: args.sample_every,
@@ -116,6 +118,7 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         // Quasi-static placement positions bodies directly, which a multibody tree does
         // not allow: that assembly starts from the reference state.
         start_in_equilibrium: args.assembly == Assembly::Impulse,
+        instruments: Some(instruments),
         ..FixedRunOptions::default()
     };
     let show = !args.quiet && std::io::stderr().is_terminal();

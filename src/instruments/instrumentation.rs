@@ -1,0 +1,53 @@
+//! The instruments of a run: resolved sensors and the analyser settings.
+
+use crate::structure::{Sensor, Structure};
+
+use super::{AnalyserConfig, SensorKind, TriggerSource};
+
+/// The sensors of a run and the analyser that records them. Built from the structure's
+/// own sensors ([`Instrumentation::of_structure`]) or from a run file, which adds to and
+/// overrides them by name ([`crate::scenario::LoadFile::instrumentation`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Instrumentation {
+    /// The channels, in order (the analyser's channel indices).
+    pub sensors: Vec<Sensor>,
+    /// The triggered analyser. [`TriggerSource::Any`] arms on the accelerometer channels
+    /// only (the threshold is in m/s²), or on every channel when there is no
+    /// accelerometer; [`TriggerSource::Channel`] on that channel.
+    pub analyser: AnalyserConfig,
+}
+
+impl Instrumentation {
+    /// The structure's declared sensors with the default analyser (51.2 kHz, 4096
+    /// points, 10 % pre-trigger, 0.01 g threshold on any accelerometer).
+    pub fn of_structure(structure: &Structure) -> Self {
+        Self {
+            sensors: structure.sensors().to_vec(),
+            analyser: AnalyserConfig::default(),
+        }
+    }
+
+    /// `true` without sensors (nothing is sampled or written).
+    pub fn is_empty(&self) -> bool {
+        self.sensors.is_empty()
+    }
+
+    /// The channels [`TriggerSource::Any`] arms on.
+    pub fn trigger_mask(&self) -> Vec<bool> {
+        match self.analyser.source {
+            TriggerSource::Channel(c) => (0..self.sensors.len()).map(|k| k == c).collect(),
+            TriggerSource::Any => {
+                let acc: Vec<bool> = self
+                    .sensors
+                    .iter()
+                    .map(|s| matches!(s.spec.kind, SensorKind::Accelerometer { .. }))
+                    .collect();
+                if acc.iter().any(|a| *a) {
+                    acc
+                } else {
+                    vec![true; self.sensors.len()]
+                }
+            }
+        }
+    }
+}
