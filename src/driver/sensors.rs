@@ -30,7 +30,7 @@
 //! cleared (no record holds samples from both sides of a skip), and the last
 //! pre-trigger length before the new window is fed again. `index.json` lists the
 //! quasi-static (padded) and skipped intervals, and each record lists the padded
-//! intervals it contains.
+//! intervals it contains. The quasi-static continuation never triggers the analyser.
 
 use std::path::Path;
 
@@ -459,6 +459,8 @@ impl SensorSampler {
         let mut raw = Vec::with_capacity(raw_b.len());
         let mut k: u64 = 1;
         let mut s = ta + self.dt;
+        // The quasi-static continuation is not measured dynamics: it never triggers.
+        self.analyser.set_trigger_enabled(false);
         // Pad: one record length after the last sample, and until a capture completes.
         while s < tb - 0.5 * self.dt
             && (s - ta <= record_span || self.analyser.is_capturing())
@@ -516,6 +518,7 @@ impl SensorSampler {
         self.quasi_static.push([ta, tb]);
         self.raw.copy_from_slice(&raw_b);
         self.feed(tb);
+        self.analyser.set_trigger_enabled(true);
     }
 
     /// Sensor values of a quasi-static history row at `t` (multi-rate driver between

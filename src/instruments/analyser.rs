@@ -218,6 +218,7 @@ pub struct TriggeredAnalyser {
     channels: Vec<String>,
     units: Vec<String>,
     armed: Vec<bool>,
+    enabled: bool,
     pre: usize,
     ring: VecDeque<(f64, Vec<f64>)>,
     capture: Option<Capture>,
@@ -261,6 +262,7 @@ impl TriggeredAnalyser {
         Ok(Self {
             config,
             armed: vec![true; channels.len()],
+            enabled: true,
             units: Vec::new(),
             channels,
             pre,
@@ -290,6 +292,13 @@ impl TriggeredAnalyser {
             .map(|c| mask.get(c).copied().unwrap_or(false))
             .collect();
         self
+    }
+
+    /// Enable or disable triggering (samples still fill the ring buffer and a capture in
+    /// progress continues): e.g. off while the samples are a synthetic quasi-static
+    /// continuation rather than measured dynamics.
+    pub fn set_trigger_enabled(&mut self, enabled: bool) {
+        self.enabled = enabled;
     }
 
     /// Samples before the trigger in a record.
@@ -333,7 +342,7 @@ impl TriggeredAnalyser {
             }
             return;
         }
-        let armed = self.records.len() < self.config.max_records;
+        let armed = self.enabled && self.records.len() < self.config.max_records;
         let fired = armed.then(|| match self.config.source {
             TriggerSource::Any => values
                 .iter()
@@ -480,6 +489,10 @@ mod tests {
         for k in 0..10 {
             a.push(k as f64 / 100.0, &[0.1]);
         }
+        a.clear_history();
+        a.set_trigger_enabled(false);
+        a.push(4.9, &[3.0]);
+        a.set_trigger_enabled(true);
         a.clear_history();
         // After a clock jump the pre-trigger part holds only samples after the jump.
         a.push(5.0, &[0.0]);
