@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::signal::{dominant_frequencies, AmplitudeSpectrum, Peak};
 use crate::structure::Structure;
 
-use super::histories::{interpolate, Histories, SensorColumns};
+use super::histories::{interpolate, uniform_resample, Histories, SensorColumns};
 use super::CatalogError;
 
 /// One slip event as read from `events.json` (the driver's event record).
@@ -105,23 +105,28 @@ impl CatalogOptions {
 /// One sensor's response to one event.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SensorResponse {
-    /// Sensor node.
+    /// Sensor node (`acc_` columns) or declared sensor name (`sensor_` columns).
     pub node: String,
+    /// Unit suffix of the values (`m_s2`, `strain`, `K`, `m`).
+    pub unit: String,
     /// Samples in the window.
     pub samples: usize,
-    /// Peak of `|a - a0|` in the window (m/s²).
+    /// Peak of `|a - a0|` in the window (in `unit`, m/s² for accelerations).
     pub peak: f64,
     /// Time of the peak (s).
     pub peak_time: Option<f64>,
-    /// Peak `|a_i - a0_i|` per component x, y, z (m/s²; `None` where the column is absent).
+    /// Peak `|a_i - a0_i|` per component x, y, z (`None` where the column is absent; a
+    /// declared sensor has its one channel as component 0).
     pub component_peaks: [Option<f64>; 3],
     /// First time `|a - a0|` exceeds the arrival fraction of the peak (s).
     pub arrival_time: Option<f64>,
-    /// Arrival rank across the event's sensors (1 = first; ties share the rank order of
-    /// the file).
+    /// Arrival rank across the event's acceleration sensors (1 = first; ties share the
+    /// rank order of the file).
     pub arrival_rank: Option<usize>,
     /// Dominant frequencies, largest first.
     pub dominant_frequencies: Vec<Peak>,
+    /// Sample rate of the uniform grid the spectrum was taken on (Hz).
+    pub spectrum_rate_hz: Option<f64>,
 }
 
 /// One catalogued event.
@@ -138,8 +143,8 @@ pub struct CatalogEvent {
     pub window: [f64; 2],
     /// Sensor responses, in the order of the histories' columns.
     pub sensors: Vec<SensorResponse>,
-    /// Sensor nodes by arrival (first first); sensors that never exceed the threshold
-    /// are left out.
+    /// Acceleration sensors by arrival (first first); sensors that never exceed the
+    /// threshold are left out.
     pub arrival_order: Vec<String>,
 }
 
@@ -206,8 +211,12 @@ pub struct Catalog {
     pub sample_rate_hz: Option<f64>,
     /// Temperature groups of the histories, in column order.
     pub groups: Vec<String>,
-    /// Sensor nodes of the histories, in column order.
+    /// Sensors of the histories (node or declared sensor names), in column order.
     pub sensors: Vec<String>,
+    /// Unit suffix of each sensor (`m_s2`, `strain`, `K`, `m`).
+    pub sensor_units: Vec<String>,
+    /// `true` when the sensors are the run's declared sensors (`sensor_` columns).
+    pub declared_sensors: bool,
     /// The options used.
     pub options: CatalogOptions,
     /// Per-run figures.
@@ -308,7 +317,7 @@ impl Catalog {
                 .map(|s| sensor_response(histories, s, e.t, start, end, opts))
                 .collect();
             let mut order: Vec<usize> = (0..responses.len())
-                .filter(|&i| responses[i].arrival_time.is_some())
+                .filter(|&i| responses[i].arrival_time.is_some() && sensors[i].is_acceleration())
                 .collect();
             order.sort_by(|&a, &b| {
                 let ta = responses[a].arrival_time.unwrap_or(f64::INFINITY);
@@ -395,6 +404,8 @@ impl Catalog {
             substeps: None,
             sample_rate_hz: histories.sample_rate(),
             groups: groups.into_iter().map(|(g, _)| g).collect(),
+            sensor_units: sensors.iter().map(|s| s.unit.clone()).collect(),
+            declared_sensors: sensors.iter().any(|s| s.declared),
             sensors: sensors.into_iter().map(|s| s.node).collect(),
             options: opts.clone(),
             run,
@@ -522,13 +533,21 @@ fn sensor_response(
         Some(t[i - 1] + (thr - m0) / (m1 - m0) * (t[i] - t[i - 1]))
     });
     let mut dominant = Vec::new();
-    if let (Some(fs), true) = (h.sample_rate(), n >= 4 && opts.peaks > 0) {
-        let spectra: Vec<AmplitudeSpectrum> = comps
+    let mut spectrum_rate = None;
+    if n >= 4 && opts.peaks > 0 {
+        // A uniform grid at the window's median row spacing (multi-rate histories are not
+        // evenly spaced).
+        let grids: Vec<(f64, Vec<f64>)> = comps
             .iter()
             .flatten()
-            .filter_map(|c| AmplitudeSpectrum::new(c, fs).ok())
+            .filter_map(|c| uniform_resample(t, c))
             .collect();
-        if let Some(first) = spectra.first() {
+        let spectra: Vec<AmplitudeSpectrum> = grids
+            .iter()
+            .filter(|(_, x)| x.len() >= 4)
+            .filter_map(|(fs, x)| AmplitudeSpectrum::new(x, *fs).ok())
+            .collect();
+        if let (Some(first), Some((fs, x))) = (spectra.first(), grids.first()) {
             let amplitude = (0..first.amplitude.len())
                 .map(|k| {
                     spectra
@@ -542,17 +561,19 @@ fn sensor_response(
                 frequency: first.frequency.clone(),
                 amplitude,
             };
-            let df = fs / n as f64;
+            let df = fs / x.len() as f64;
             dominant = dominant_frequencies(
                 &rss,
                 opts.peaks,
                 opts.min_frequency,
                 opts.separation_bins as f64 * df,
             );
+            spectrum_rate = Some(*fs);
         }
     }
     SensorResponse {
         node: s.node.clone(),
+        unit: s.unit.clone(),
         samples: n,
         peak,
         peak_time: peak_i.map(|i| t[i]),
@@ -560,5 +581,6 @@ fn sensor_response(
         arrival_time,
         arrival_rank: None,
         dominant_frequencies: dominant,
+        spectrum_rate_hz: spectrum_rate,
     }
 }

@@ -15,13 +15,38 @@ pub struct Histories {
     pub columns: Vec<Vec<f64>>,
 }
 
-/// One acceleration sensor: a node with its `acc_<node>_<x|y|z>_m_s2` columns.
+/// One sensor of the histories: a node with its `acc_<node>_<x|y|z>_m_s2` columns, or a
+/// declared sensor with its single `sensor_<name>_<unit>` column.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SensorColumns {
-    /// Node name.
+    /// Node name (`acc_` columns) or the declared sensor's name (`sensor_` column).
     pub node: String,
-    /// Column index of each component present (`None` if the file lacks it).
+    /// Column index of each component present (`None` if the file lacks it); a declared
+    /// sensor has its one column as component 0.
     pub components: [Option<usize>; 3],
+    /// Unit suffix of the columns: `m_s2`, `strain`, `K` or `m`.
+    pub unit: String,
+    /// `true` for a declared sensor (`sensor_` column).
+    pub declared: bool,
+}
+
+/// Unit suffixes of declared sensor columns (`sensor_<name>_<unit>`), in match order.
+pub const SENSOR_UNITS: &[&str] = &["m_s2", "strain", "K", "m"];
+
+impl SensorColumns {
+    /// `true` for an acceleration sensor (the ones ranked by arrival).
+    pub fn is_acceleration(&self) -> bool {
+        self.unit == "m_s2"
+    }
+
+    /// The unit for axis labels (`m/s²`, `-`, `K`, `m`).
+    pub fn unit_symbol(&self) -> &str {
+        match self.unit.as_str() {
+            "m_s2" => "m/s²",
+            "strain" => "-",
+            other => other,
+        }
+    }
 }
 
 impl Histories {
@@ -133,8 +158,41 @@ impl Histories {
             .collect()
     }
 
-    /// Acceleration sensors in order of first appearance.
+    /// The sensors the catalogue analyses: the declared sensors (`sensor_<name>_<unit>`
+    /// columns) when the run had any, else the acceleration nodes (`acc_` columns), in
+    /// column order.
     pub fn sensors(&self) -> Vec<SensorColumns> {
+        let declared = self.declared_sensors();
+        if declared.is_empty() {
+            self.node_sensors()
+        } else {
+            declared
+        }
+    }
+
+    /// Declared sensors, one `sensor_<name>_<unit>` column each, in column order.
+    pub fn declared_sensors(&self) -> Vec<SensorColumns> {
+        self.names
+            .iter()
+            .enumerate()
+            .filter_map(|(i, n)| {
+                let rest = n.strip_prefix("sensor_")?;
+                SENSOR_UNITS.iter().find_map(|u| {
+                    let name = rest.strip_suffix(&format!("_{u}"))?;
+                    (!name.is_empty()).then(|| SensorColumns {
+                        node: name.to_string(),
+                        components: [Some(i), None, None],
+                        unit: (*u).to_string(),
+                        declared: true,
+                    })
+                })
+            })
+            .collect()
+    }
+
+    /// Acceleration nodes (`acc_<node>_<x|y|z>_m_s2` columns) in order of first
+    /// appearance.
+    pub fn node_sensors(&self) -> Vec<SensorColumns> {
         let mut out: Vec<SensorColumns> = Vec::new();
         for (i, n) in self.names.iter().enumerate() {
             let Some(rest) = n.strip_prefix("acc_").and_then(|s| s.strip_suffix("_m_s2")) else {
@@ -157,6 +215,8 @@ impl Histories {
                     out.push(SensorColumns {
                         node: node.to_string(),
                         components,
+                        unit: "m_s2".into(),
+                        declared: false,
                     });
                 }
             }
@@ -180,6 +240,64 @@ impl Histories {
     pub fn at(&self, c: usize, t: f64) -> f64 {
         interpolate(self.time(), &self.columns[c], t)
     }
+
+    /// `true` when the rows are evenly spaced in time (to 1e-6 of the spacing); the
+    /// multi-rate driver's histories are not (dense in its dynamic windows, sparse
+    /// between them).
+    pub fn is_uniform(&self) -> bool {
+        is_uniform(self.time())
+    }
+}
+
+fn is_uniform(t: &[f64]) -> bool {
+    match median_spacing(t) {
+        Some(h) => t.windows(2).all(|w| ((w[1] - w[0]) - h).abs() <= 1e-6 * h),
+        None => true,
+    }
+}
+
+/// Median of the positive row spacings; `None` with fewer than two rows.
+pub(crate) fn median_spacing(t: &[f64]) -> Option<f64> {
+    let mut d: Vec<f64> = t
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .filter(|d| d.is_finite() && *d > 0.0)
+        .collect();
+    if d.is_empty() {
+        return None;
+    }
+    d.sort_by(f64::total_cmp);
+    Some(d[d.len() / 2])
+}
+
+/// Most samples [`uniform_resample`] produces.
+pub const MAX_RESAMPLED: usize = 1 << 20;
+
+/// The samples `(t, x)` on a uniform grid: as they are when already evenly spaced, else
+/// linearly interpolated from `t[0]` at the median spacing of the rows (the dense rate
+/// of a multi-rate history), at most [`MAX_RESAMPLED`] points. Returns the sample rate
+/// (Hz) and the samples; `None` with fewer than two rows. Non-finite values count as 0.
+pub fn uniform_resample(t: &[f64], x: &[f64]) -> Option<(f64, Vec<f64>)> {
+    let n = t.len().min(x.len());
+    let h = median_spacing(&t[..n])?;
+    let clean: Vec<f64> = x[..n]
+        .iter()
+        .map(|v| if v.is_finite() { *v } else { 0.0 })
+        .collect();
+    if is_uniform(&t[..n]) {
+        return Some((1.0 / h, clean));
+    }
+    let span = t[n - 1] - t[0];
+    let m = ((span / h).floor() as usize + 1).min(MAX_RESAMPLED);
+    let h = if m > 1 && (span / h).floor() as usize + 1 > MAX_RESAMPLED {
+        span / (m - 1) as f64
+    } else {
+        h
+    };
+    let out = (0..m)
+        .map(|k| interpolate(&t[..n], &clean, t[0] + k as f64 * h))
+        .collect();
+    Some((1.0 / h, out))
 }
 
 /// Linear interpolation of `y(x)` at `t`, clamped at the ends; NaN for empty data.

@@ -4,18 +4,24 @@
 //! (`events.json`, `histories.csv`, `summary.json` if present) and, for every slip event,
 //! collects the joint, time, each temperature group's temperature at breakaway (linear
 //! interpolation of the histories), step, direction, duration and released energy, and
-//! per acceleration sensor (the `acc_<node>_<x|y|z>_m_s2` columns of one node) in a window
-//! around the event:
+//! per sensor in a window around the event. The sensors are the run's declared sensors
+//! (the `sensor_<name>_<unit>` columns: accelerometers, strain gauges, thermocouples,
+//! displacement gauges, band-limited as declared) when it had any, else every
+//! acceleration node (the `acc_<node>_<x|y|z>_m_s2` columns of one node). Per sensor:
 //!
-//! * the peak magnitude `|a - a0|` of the acceleration, where `a0` is the mean of each
-//!   component over the window's pre-trigger part (the quasi-static acceleration; zero if
-//!   the window starts at the event), and the time of that peak;
+//! * the peak magnitude `|a - a0|`, where `a0` is the mean of each component over the
+//!   window's pre-trigger part (the quasi-static value; zero if the window starts at the
+//!   event), and the time of that peak;
 //! * the arrival time: the first time `|a - a0|` exceeds
 //!   [`CatalogOptions::arrival_fraction`] of that peak (linearly interpolated between
-//!   samples), and the arrival order across sensors (rank 1 = first);
+//!   samples), and the arrival order across the acceleration sensors (rank 1 = first;
+//!   strain, temperature and displacement channels get an arrival time but no rank);
 //! * dominant frequencies: local maxima of the root-sum-square over components of the
 //!   Hann-windowed amplitude spectra ([`crate::signal::AmplitudeSpectrum`],
-//!   [`crate::signal::dominant_frequencies`]).
+//!   [`crate::signal::dominant_frequencies`]) of the window resampled onto a uniform grid
+//!   at the median row spacing of the window ([`uniform_resample`]): the multi-rate
+//!   driver's histories are dense inside its dynamic windows and sparse between them, so
+//!   the file's mean row rate is not the sample rate of the rows around an event.
 //!
 //! The window runs from [`CatalogOptions::pre`] before to [`CatalogOptions::post`] after
 //! breakaway and is cut at the next event's breakaway (any joint), so that one event's
@@ -36,7 +42,7 @@ mod write;
 pub use build::{
     Catalog, CatalogEvent, CatalogOptions, JointCount, RunEvent, RunFigures, SensorResponse,
 };
-pub use histories::{Histories, SensorColumns};
+pub use histories::{uniform_resample, Histories, SensorColumns, MAX_RESAMPLED, SENSOR_UNITS};
 
 use std::path::PathBuf;
 

@@ -3,13 +3,16 @@
 //! * `temperatures.png`: every temperature group's history, slip events marked;
 //! * `forces.png`: each joint's interface force against its `±Fs`;
 //! * `slip.png`: each joint's relative displacement (µm);
-//! * `event_<n>_response.png`: the sensors' acceleration components around a chosen
-//!   event (the first and the one that released the most energy), time from breakaway;
-//! * `event_<n>_bandpass.png`: the same sensors' dominant component, raw and band-passed
-//!   (5th-order Butterworth, 5 Hz to 8 kHz with the upper edge clipped to 0.45 of the
-//!   sample rate, applied forward and backward for zero phase);
-//! * `spectrogram_<node>.png`: short-time FFT of a sensor's dominant component (dB
-//!   re the largest amplitude);
+//! * `event_<n>_response.png`: the sensors (declared sensors, else acceleration nodes'
+//!   components) around a chosen event (the first and the one that released the most
+//!   energy), time from breakaway;
+//! * `event_<n>_bandpass.png`: the acceleration sensors' dominant component, raw and
+//!   band-passed (5th-order Butterworth, 5 Hz to 8 kHz with the upper edge clipped to 0.45
+//!   of the sample rate, applied forward and backward for zero phase) on a uniform grid at
+//!   the window's row spacing;
+//! * `spectrogram_<node>.png`: short-time FFT of an acceleration sensor's dominant
+//!   component (dB re the largest amplitude): the whole history when its rows are evenly
+//!   spaced, else (multi-rate runs) the largest event's window resampled uniformly;
 //! * `events_vs_temperature.png`: cumulative event count against the mean temperature.
 
 use std::path::{Path, PathBuf};
@@ -19,7 +22,7 @@ use crate::signal::{Butterworth, FilterKind, Spectrogram};
 use crate::structure::Structure;
 
 use super::build::{mean_temperature, window_rows};
-use super::{Catalog, CatalogError, Histories, SensorColumns};
+use super::{uniform_resample, Catalog, CatalogError, Histories, SensorColumns};
 
 /// Band-pass edges of the filtered-response plots (Hz).
 pub const BAND: (f64, f64) = (5.0, 8000.0);
@@ -156,21 +159,14 @@ pub fn write_plots_from(
     }
 
     let sensors: Vec<SensorColumns> = h.sensors().into_iter().take(MAX_SENSORS).collect();
-    let fs = h.sample_rate();
-
-    // Responses of the chosen events.
-    let filter = fs.and_then(|fs| {
+    // Band-pass and spectrogram figures are for the acceleration sensors.
+    let accel: Vec<&SensorColumns> = sensors.iter().filter(|s| s.is_acceleration()).collect();
+    let uniform = h.is_uniform();
+    let band_filter = |fs: f64| {
         let hi = BAND.1.min(0.45 * fs);
         (hi > BAND.0)
             .then(|| Butterworth::new(BAND_ORDER, FilterKind::BandPass(BAND.0, hi), fs))
             .and_then(Result::ok)
-    });
-    let filtered: Vec<[Option<Vec<f64>>; 3]> = match &filter {
-        Some(f) => sensors
-            .iter()
-            .map(|s| s.components.map(|c| c.map(|c| f.filtfilt(&h.columns[c]))))
-            .collect(),
-        None => Vec::new(),
     };
     if !sensors.is_empty() {
         for &k in &catalog.chosen_events() {
@@ -205,14 +201,19 @@ pub fn write_plots_from(
                 .events(vec![0.0])
                 .event_label("breakaway");
             for s in &sensors {
-                let mut panel = Panel::new(format!("{} accel. (m/s²)", s.node));
+                let mut panel = if s.declared {
+                    Panel::new(format!("{} ({})", s.node, s.unit_symbol()))
+                } else {
+                    Panel::new(format!("{} accel. (m/s²)", s.node))
+                };
                 for (a, c) in s.components.iter().enumerate() {
                     if let Some(c) = c {
-                        panel = panel.series(
-                            format!("a_{}", AXES[a]),
-                            &t_ms,
-                            &h.columns[*c][rows.clone()],
-                        );
+                        let label = if s.declared {
+                            s.node.clone()
+                        } else {
+                            format!("a_{}", AXES[a])
+                        };
+                        panel = panel.series(label, &t_ms, &h.columns[*c][rows.clone()]);
                     }
                 }
                 fig = fig.panel(panel);
@@ -221,33 +222,54 @@ pub fn write_plots_from(
             fig.save_png(&p)?;
             written.push(p);
 
-            if let (Some(f), false) = (&filter, filtered.is_empty()) {
-                let hi = match f.kind {
-                    FilterKind::BandPass(_, hi) => hi,
-                    _ => BAND.1,
+            // Band-passed responses on a uniform grid at the window's row spacing (the
+            // multi-rate driver's rows are not evenly spaced).
+            let t_rows = &time[rows.clone()];
+            let Some((fs_w, _)) = uniform_resample(t_rows, t_rows) else {
+                continue;
+            };
+            let (Some(f), false) = (band_filter(fs_w), accel.is_empty()) else {
+                continue;
+            };
+            let hi = match f.kind {
+                FilterKind::BandPass(_, hi) => hi,
+                _ => BAND.1,
+            };
+            let mut fig = TimeSeriesFigure::new(format!(
+                "event {}: raw and band-passed {}–{:.0} Hz (Butterworth order {BAND_ORDER}, zero phase)",
+                k + 1,
+                BAND.0,
+                hi
+            ))
+            .x_label("time from breakaway (ms)")
+            .events(vec![0.0])
+            .event_label("breakaway");
+            let mut panels = 0;
+            for s in &accel {
+                let Some(a) = dominant_component(h, s, rows.clone()) else {
+                    continue;
                 };
-                let mut fig = TimeSeriesFigure::new(format!(
-                    "event {}: raw and band-passed {}–{:.0} Hz (Butterworth order {BAND_ORDER}, zero phase)",
-                    k + 1,
-                    BAND.0,
-                    hi
-                ))
-                .x_label("time from breakaway (ms)")
-                .events(vec![0.0])
-                .event_label("breakaway");
-                for (s, fcomp) in sensors.iter().zip(&filtered) {
-                    let Some(a) = dominant_component(h, s, rows.clone()) else {
-                        continue;
-                    };
-                    let (Some(c), Some(y)) = (s.components[a], &fcomp[a]) else {
-                        continue;
-                    };
-                    fig = fig.panel(
-                        Panel::new(format!("{} a_{} (m/s²)", s.node, AXES[a]))
-                            .series("raw", &t_ms, &h.columns[c][rows.clone()])
-                            .series("band-passed", &t_ms, &y[rows.clone()]),
-                    );
-                }
+                let Some(c) = s.components[a] else { continue };
+                let Some((fs, x)) = uniform_resample(t_rows, &h.columns[c][rows.clone()]) else {
+                    continue;
+                };
+                let y = f.filtfilt(&x);
+                let tg: Vec<f64> = (0..x.len())
+                    .map(|i| (t_rows[0] + i as f64 / fs - e.event.t) * 1e3)
+                    .collect();
+                let label = if s.declared {
+                    format!("{} (m/s²)", s.node)
+                } else {
+                    format!("{} a_{} (m/s²)", s.node, AXES[a])
+                };
+                fig = fig.panel(
+                    Panel::new(label)
+                        .series("raw", &t_ms, &h.columns[c][rows.clone()])
+                        .series("band-passed", &tg, &y),
+                );
+                panels += 1;
+            }
+            if panels > 0 {
                 let p = out.join(format!("event_{}_bandpass.png", k + 1));
                 fig.save_png(&p)?;
                 written.push(p);
@@ -255,51 +277,69 @@ pub fn write_plots_from(
         }
     }
 
-    // Spectrograms.
-    if let Some(fs) = fs {
-        let n = h.len();
-        let mut window = 64usize;
-        while window * 2 <= 1024 && window * 2 * 16 <= n {
-            window *= 2;
-        }
-        if n >= window {
-            for s in sensors.iter().take(4) {
-                let Some(a) = dominant_component(h, s, 0..n) else {
-                    continue;
-                };
-                let Some(c) = s.components[a] else { continue };
-                let x: Vec<f64> = h.columns[c]
-                    .iter()
-                    .map(|v| if v.is_finite() { *v } else { 0.0 })
-                    .collect();
-                // At most ~600 frames: long histories get a larger hop, not a wider image.
-                let hop = (window / 4).max((n - window) / 600 + 1);
-                let sg = Spectrogram::new(&x, fs, window, hop)?;
-                let max = sg.amplitude.iter().flatten().fold(0.0f64, |m, v| m.max(*v));
-                if !(max > 0.0) {
-                    continue;
-                }
-                let db: Vec<Vec<f64>> = sg
-                    .amplitude
-                    .iter()
-                    .map(|fr| {
-                        fr.iter()
-                            .map(|v| (20.0 * (v / max).log10()).max(-80.0))
-                            .collect()
-                    })
-                    .collect();
-                let t: Vec<f64> = sg.times.iter().map(|x| x + time[0]).collect();
-                let p = out.join(format!("spectrogram_{}.png", sanitize(&s.node)));
-                Heatmap::new(format!(
-                    "{name}: spectrogram of {} a_{} ({window}-point Hann frames, {:.0} Hz sampling)",
-                    s.node, AXES[a], fs
-                ))
-                .labels("time (s)", "frequency (Hz)", "amplitude (dB re max)")
-                .data(&t, &sg.frequency, db)
-                .z_range(-80.0, 0.0)
-                .save_png(&p)?;
-                written.push(p);
+    // Spectrograms: of the whole history when its rows are evenly spaced; of the largest
+    // event's window, resampled at its row spacing, when they are not (multi-rate runs).
+    let span = if uniform {
+        Some((0..h.len(), None))
+    } else {
+        catalog.run.largest_event.map(|k| {
+            let e = &catalog.events[k];
+            (window_rows(time, e.window[0], e.window[1]), Some(k))
+        })
+    };
+    if let Some((rows, event)) = span {
+        for s in accel.iter().take(4) {
+            let Some(a) = dominant_component(h, s, rows.clone()) else {
+                continue;
+            };
+            let Some(c) = s.components[a] else { continue };
+            let t_rows = &time[rows.clone()];
+            let Some((fs, x)) = uniform_resample(t_rows, &h.columns[c][rows.clone()]) else {
+                continue;
+            };
+            let n = x.len();
+            let mut window = 64usize;
+            while window * 2 <= 1024 && window * 2 * 16 <= n {
+                window *= 2;
             }
+            if n < window {
+                continue;
+            }
+            // At most ~600 frames: long histories get a larger hop, not a wider image.
+            let hop = (window / 4).max((n - window) / 600 + 1);
+            let sg = Spectrogram::new(&x, fs, window, hop)?;
+            let max = sg.amplitude.iter().flatten().fold(0.0f64, |m, v| m.max(*v));
+            if !(max > 0.0) {
+                continue;
+            }
+            let db: Vec<Vec<f64>> = sg
+                .amplitude
+                .iter()
+                .map(|fr| {
+                    fr.iter()
+                        .map(|v| (20.0 * (v / max).log10()).max(-80.0))
+                        .collect()
+                })
+                .collect();
+            let t: Vec<f64> = sg.times.iter().map(|x| x + t_rows[0]).collect();
+            let p = out.join(format!("spectrogram_{}.png", sanitize(&s.node)));
+            let what = if s.declared {
+                s.node.clone()
+            } else {
+                format!("{} a_{}", s.node, AXES[a])
+            };
+            let scope = match event {
+                Some(k) => format!(", event {} window resampled", k + 1),
+                None => String::new(),
+            };
+            Heatmap::new(format!(
+                "{name}: spectrogram of {what} ({window}-point Hann frames, {fs:.0} Hz sampling{scope})"
+            ))
+            .labels("time (s)", "frequency (Hz)", "amplitude (dB re max)")
+            .data(&t, &sg.frequency, db)
+            .z_range(-80.0, 0.0)
+            .save_png(&p)?;
+            written.push(p);
         }
     }
 

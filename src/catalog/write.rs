@@ -19,10 +19,11 @@ impl Catalog {
         for g in &self.groups {
             let _ = write!(s, ",T_{g}_K");
         }
-        for n in &self.sensors {
+        for (i, n) in self.sensors.iter().enumerate() {
+            let unit = self.sensor_units.get(i).map_or("m_s2", String::as_str);
             let _ = write!(
                 s,
-                ",peak_{n}_m_s2,peak_time_{n}_s,arrival_{n}_s,arrival_rank_{n},f1_{n}_Hz"
+                ",peak_{n}_{unit},peak_time_{n}_s,arrival_{n}_s,arrival_rank_{n},f1_{n}_Hz"
             );
         }
         s.push_str(",arrival_order\n");
