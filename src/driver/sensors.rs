@@ -22,9 +22,9 @@
 //! Between the multi-rate driver's dynamic windows nothing is stepped. When a window
 //! starts after a gap, the analyser is fed the quasi-static signal over the gap
 //! (accelerations zero, the other channels linear between the last dynamic value and the
-//! new window's quasi-static placement) at virtual steps of `dt`: for one record length
-//! after the last window, and until a capture in progress completes, so records are
-//! finished with the quasi-static value; then the clock skips ([`Resampler::skip_to`]),
+//! new window's quasi-static placement) at virtual steps of `dt` until a capture in
+//! progress completes, so records are finished with the quasi-static value; then the
+//! clock skips ([`Resampler::skip_to`]),
 //! the filters are put in their steady state for the quasi-static ramp
 //! ([`ChannelProcessor::settle_ramp`], lag included), the analyser's pre-trigger history is
 //! cleared (no record holds samples from both sides of a skip), and the last
@@ -453,7 +453,6 @@ impl SensorSampler {
             );
         };
         let cfg = &self.instruments.analyser;
-        let record_span = cfg.record_points as f64 / cfg.sample_rate;
         let tail = (self.analyser.pre_trigger_points() as f64 + 2.0) / cfg.sample_rate
             + 2.0 * self.dt;
         let mut raw = Vec::with_capacity(raw_b.len());
@@ -461,10 +460,8 @@ impl SensorSampler {
         let mut s = ta + self.dt;
         // The quasi-static continuation is not measured dynamics: it never triggers.
         self.analyser.set_trigger_enabled(false);
-        // Pad: one record length after the last sample, and until a capture completes.
-        while s < tb - 0.5 * self.dt
-            && (s - ta <= record_span || self.analyser.is_capturing())
-        {
+        // Pad until a capture in progress completes.
+        while s < tb - 0.5 * self.dt && self.analyser.is_capturing() {
             q(s, &mut raw);
             self.raw.copy_from_slice(&raw);
             self.feed(s);
