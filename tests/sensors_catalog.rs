@@ -37,7 +37,10 @@ fn burst(t: f64, t0: f64, a: f64) -> f64 {
 /// 0.5 ms before `T1` to 45 ms after it (the dynamic window).
 fn multirate_times() -> Vec<f64> {
     let (a, b) = (T1 - 0.5e-3, T1 + 45e-3);
-    let mut t: Vec<f64> = (0..).map(|k| k as f64 * 5e-3).take_while(|t| *t < a).collect();
+    let mut t: Vec<f64> = (0..)
+        .map(|k| k as f64 * 5e-3)
+        .take_while(|t| *t < a)
+        .collect();
     let k0 = (a * FS).ceil() as usize;
     let k1 = (b * FS).floor() as usize;
     t.extend((k0..=k1).map(|k| k as f64 / FS));
@@ -144,7 +147,11 @@ fn declared_sensors_on_a_multirate_history() {
     assert!((delay - DELAY).abs() < 1.0 / FS, "delay {delay}");
     // Peaks in each sensor's unit: the strain step (pre-event mean removed) is 2e-6.
     let crest = (-1.0 / (4.0 * F0 * TAU)).exp();
-    assert!((near.peak - 4.0 * crest).abs() < 0.01 * 4.0, "{}", near.peak);
+    assert!(
+        (near.peak - 4.0 * crest).abs() < 0.01 * 4.0,
+        "{}",
+        near.peak
+    );
     assert!((sg.peak - 2e-6).abs() < 1e-12, "{}", sg.peak);
     assert_eq!(sg.unit, "strain");
     // Dominant frequencies on the dense grid: 3 kHz (the file's mean row rate would put
@@ -236,7 +243,11 @@ fn catalogue_of_multirate_and_fixed_runs_with_sensors_agree() {
         assert_eq!(cat.events.len(), 1);
         assert_eq!(cat.events[0].arrival_order, ["a_slider"]);
         let a = &cat.events[0].sensors[0];
-        assert!((a.peak - 2.0 / 1.005).abs() < 0.03 * 2.0, "peak {} m/s²", a.peak);
+        assert!(
+            (a.peak - 2.0 / 1.005).abs() < 0.03 * 2.0,
+            "peak {} m/s²",
+            a.peak
+        );
         let tc = &cat.events[0].sensors[1];
         assert_eq!(tc.arrival_rank, None);
     }
@@ -250,7 +261,10 @@ fn catalogue_of_multirate_and_fixed_runs_with_sensors_agree() {
         b.dominant_frequencies[0].frequency,
     );
     let bin = a.spectrum_rate_hz.unwrap() / a.samples as f64;
-    assert!((fa - fb).abs() <= 1.5 * bin, "dominant {fa} Hz vs {fb} Hz (bin {bin} Hz)");
+    assert!(
+        (fa - fb).abs() <= 1.5 * bin,
+        "dominant {fa} Hz vs {fb} Hz (bin {bin} Hz)"
+    );
     assert!(
         (a.arrival_time.unwrap() - b.arrival_time.unwrap()).abs() < 1e-4,
         "arrival {:?} vs {:?}",

@@ -23,7 +23,8 @@ fn element() -> Structure {
 fn element_with_urdf_sensor() -> Structure {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(root.join("urdf/creak_element.urdf")).unwrap();
-    let from = "<creak:fitting mass=\"1\" group=\"fitting\"/>\n  </link>\n\n  <link name=\"slider\">";
+    let from =
+        "<creak:fitting mass=\"1\" group=\"fitting\"/>\n  </link>\n\n  <link name=\"slider\">";
     assert!(text.contains(from));
     let text = text.replacen(
         from,
@@ -188,7 +189,12 @@ fn parse_errors_name_line_column_and_key() {
     );
     // A bad name.
     let body = ACCEL.replace("\"a1\"", "\"a 1\"");
-    expect_error(parse(&body).unwrap_err(), &body, "\"a 1\"", "sensors[0].name");
+    expect_error(
+        parse(&body).unwrap_err(),
+        &body,
+        "\"a 1\"",
+        "sensors[0].name",
+    );
     // Twice the same name.
     let body = format!("{ACCEL}{ACCEL}");
     let second = ACCEL.len() + ACCEL.find("\"a1\"").unwrap();

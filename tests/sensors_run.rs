@@ -88,11 +88,7 @@ fn run(load: &Path, integrator: &str, out: &Path) {
         .arg(out)
         .output()
         .unwrap();
-    assert!(
-        o.status.success(),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
 fn json(path: &Path) -> serde_json::Value {
@@ -151,8 +147,7 @@ fn check_run(out: &Path, dt: f64) -> usize {
         );
         assert_eq!(r["nearest_event"]["t"].as_f64().unwrap(), t_break);
         assert_eq!(r["trigger_channel"], "a_slider");
-        let rec = Record::read_csv(&out.join("records").join(r["file"].as_str().unwrap()))
-            .unwrap();
+        let rec = Record::read_csv(&out.join("records").join(r["file"].as_str().unwrap())).unwrap();
         // The pre-trigger fraction: 10 % of 1024 points before the trigger sample.
         let pre = (rec.trigger_time - rec.start_time) * rec.sample_rate;
         assert!((pre - 102.0).abs() < 1e-6, "pre-trigger {pre} samples");
@@ -174,10 +169,13 @@ fn check_run(out: &Path, dt: f64) -> usize {
         assert!(rec.data[0][..k].iter().all(|v| v.abs() <= 0.5));
         // After breakaway the slider feels (Fs - Fk) / m = 2 N / 1.005 kg (the trigger
         // sample itself may be interpolated from the last stuck step).
-        let a = rec.data[0][k..k + 4]
-            .iter()
-            .copied()
-            .fold(0.0f64, |m, v| if v.abs() > m.abs() { v } else { m });
+        let a = rec.data[0][k..k + 4].iter().copied().fold(0.0f64, |m, v| {
+            if v.abs() > m.abs() {
+                v
+            } else {
+                m
+            }
+        });
         assert!(
             (a.abs() - 2.0 / 1.005).abs() < 0.01 * 2.0,
             "slider acceleration {a} m/s²"
@@ -271,8 +269,7 @@ fn multirate_run_records_each_slip_without_stitching_across_gaps() {
         let qs = r["quasi_static_s"].as_array().unwrap();
         assert!(!qs.is_empty(), "{r}");
         assert!((qs[0][0].as_f64().unwrap() - s).abs() < 1e-12);
-        let rec = Record::read_csv(&a.join("records").join(r["file"].as_str().unwrap()))
-            .unwrap();
+        let rec = Record::read_csv(&a.join("records").join(r["file"].as_str().unwrap())).unwrap();
         // Consecutive sample times: no jump inside a record.
         assert!((rec.start_time - s).abs() < 1e-12);
         assert!((e - s - (rec.len() - 1) as f64 / RATE).abs() < 1e-9);

@@ -433,10 +433,7 @@ fn sensors_load_in_file_order_with_their_targets() {
     assert_eq!(a.spec.filter_order, Some(4));
     assert_eq!(a.spec.noise_rms, 0.01);
     assert_eq!(a.direction, Some([1.0, 0.0, 0.0]));
-    assert_eq!(
-        a.target,
-        SensorTarget::Node(s.node_by_name("pin").unwrap())
-    );
+    assert_eq!(a.target, SensorTarget::Node(s.node_by_name("pin").unwrap()));
     assert!(matches!(
         s.sensor_by_name("sg1").unwrap().target,
         SensorTarget::Member(m) if m == s.member_by_name("bar1").unwrap()

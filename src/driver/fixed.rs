@@ -10,8 +10,8 @@ use crate::structure::Structure;
 use super::output::{write_json, EventRecord, HistoryRow, HistoryWriter, RunSummary};
 use super::quasi_static::QuasiStatic;
 use super::sensors::SensorSampler;
-use crate::instruments::Instrumentation;
 use super::DriverError;
+use crate::instruments::Instrumentation;
 
 /// Options of [`run_fixed`] and [`super::run_multirate`].
 #[derive(Clone, Debug, PartialEq)]
@@ -208,7 +208,11 @@ impl<'a> Runner<'a> {
 
     /// One dynamic step to `t`; returns a divergence message instead of failing.
     pub(crate) fn step(&mut self, t: f64, write: bool) -> Result<Option<String>, DriverError> {
-        if self.sensors.as_ref().is_some_and(SensorSampler::needs_start) {
+        if self
+            .sensors
+            .as_ref()
+            .is_some_and(SensorSampler::needs_start)
+        {
             let t0 = t - self.world.model().solver().dt;
             self.temperatures_at(t0);
             if let Some(s) = &mut self.sensors {

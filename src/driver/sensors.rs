@@ -444,17 +444,17 @@ impl SensorSampler {
         let q = |s: f64, out: &mut Vec<f64>| {
             let w = ((s - ta) / (tb - ta)).clamp(0.0, 1.0);
             out.clear();
-            out.extend(
-                raw_a
-                    .iter()
-                    .zip(&raw_b)
-                    .zip(&accel)
-                    .map(|((a, b), acc)| if *acc { 0.0 } else { a + (b - a) * w }),
-            );
+            out.extend(raw_a.iter().zip(&raw_b).zip(&accel).map(|((a, b), acc)| {
+                if *acc {
+                    0.0
+                } else {
+                    a + (b - a) * w
+                }
+            }));
         };
         let cfg = &self.instruments.analyser;
-        let tail = (self.analyser.pre_trigger_points() as f64 + 2.0) / cfg.sample_rate
-            + 2.0 * self.dt;
+        let tail =
+            (self.analyser.pre_trigger_points() as f64 + 2.0) / cfg.sample_rate + 2.0 * self.dt;
         let mut raw = Vec::with_capacity(raw_b.len());
         let mut k: u64 = 1;
         let mut s = ta + self.dt;
@@ -583,13 +583,7 @@ impl SensorSampler {
                 path: dir.join(&file),
                 message: e.to_string(),
             })?;
-            entries.push(RecordEntry::new(
-                file,
-                r,
-                &cfg,
-                events,
-                &self.quasi_static,
-            ));
+            entries.push(RecordEntry::new(file, r, &cfg, events, &self.quasi_static));
         }
         let step_rate = 1.0 / self.dt;
         let index = RecordIndex {
@@ -834,7 +828,11 @@ impl RecordEntry {
         Self {
             file,
             trigger_time_s: r.trigger_time,
-            trigger_channel: r.channels.get(r.trigger_channel).cloned().unwrap_or_default(),
+            trigger_channel: r
+                .channels
+                .get(r.trigger_channel)
+                .cloned()
+                .unwrap_or_default(),
             start_time_s: r.start_time,
             end_time_s: end,
             samples: r.len(),

@@ -476,7 +476,10 @@ mod tests {
         let p = dir.path().join("r.csv");
         recs[0].write_csv(&p).unwrap();
         let text = std::fs::read_to_string(&p).unwrap();
-        assert!(text.lines().nth(1).unwrap() == "t_s,acc_1_m_s2,temp_K", "{text}");
+        assert!(
+            text.lines().nth(1).unwrap() == "t_s,acc_1_m_s2,temp_K",
+            "{text}"
+        );
         let back = Record::read_csv(&p).unwrap();
         assert_eq!(back.channels, ["acc_1", "temp"]);
         assert_eq!(back.units, ["m_s2", "K"]);

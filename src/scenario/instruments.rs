@@ -24,7 +24,7 @@
 //! entries add sensors. Every error names the file, line, column and key.
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use serde::Deserialize;
 use toml::Spanned;
@@ -206,10 +206,7 @@ pub(super) fn parse_sensors(
             noise_rms: r.noise_rms.as_ref().map_or(0.0, |n| *n.get_ref()),
         };
         if let Err(InstrumentError::InvalidSensor { field, message, .. }) = spec.validate() {
-            let p = positions
-                .get(field)
-                .copied()
-                .unwrap_or(positions["name"]);
+            let p = positions.get(field).copied().unwrap_or(positions["name"]);
             return Err(cx.err(p, &key(field), message));
         }
         if let Some(first) = out.iter().find(|e| e.spec.name == spec.name) {
@@ -314,15 +311,15 @@ pub(super) fn parse_analyser(
 }
 
 /// Merge the structure's sensors with the load file's, resolve links and the trigger
-/// source. `path` and `text_positions` place errors.
+/// source; `path` names the load file in errors (placed by the entries' positions).
 pub(super) fn instrumentation(
-    path: &PathBuf,
+    path: &Path,
     structure: &Structure,
     sensors: &[SensorEntry],
     analyser: Option<&AnalyserEntry>,
 ) -> Result<Instrumentation, ScenarioError> {
     let err = |pos: (usize, usize), key: String, message: String| ScenarioError::Parse {
-        path: path.clone(),
+        path: path.to_path_buf(),
         line: pos.0,
         column: pos.1,
         message: format!("`{key}`: {message}"),
@@ -358,23 +355,26 @@ pub(super) fn instrumentation(
     let mut config = analyser.map_or_else(AnalyserConfig::default, |a| a.config.clone());
     if let Some(a) = analyser {
         if let Some(name) = &a.source {
-            let idx = all.iter().position(|s| &s.spec.name == name).ok_or_else(|| {
-                err(
-                    a.positions["source"],
-                    "analyser.source".into(),
-                    format!(
-                        "`{name}` is neither `any` nor a sensor (sensors: {})",
-                        if all.is_empty() {
-                            "none".to_string()
-                        } else {
-                            all.iter()
-                                .map(|s| s.spec.name.as_str())
-                                .collect::<Vec<_>>()
-                                .join(", ")
-                        }
-                    ),
-                )
-            })?;
+            let idx = all
+                .iter()
+                .position(|s| &s.spec.name == name)
+                .ok_or_else(|| {
+                    err(
+                        a.positions["source"],
+                        "analyser.source".into(),
+                        format!(
+                            "`{name}` is neither `any` nor a sensor (sensors: {})",
+                            if all.is_empty() {
+                                "none".to_string()
+                            } else {
+                                all.iter()
+                                    .map(|s| s.spec.name.as_str())
+                                    .collect::<Vec<_>>()
+                                    .join(", ")
+                            }
+                        ),
+                    )
+                })?;
             config.source = TriggerSource::Channel(idx);
         }
     }

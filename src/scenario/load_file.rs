@@ -249,11 +249,6 @@ impl LoadFile {
     /// Errors (a link the structure does not have, a sensor that cannot sit on it, an
     /// unknown trigger source) name this file, the line, column and key.
     pub fn instrumentation(&self, structure: &Structure) -> Result<Instrumentation, ScenarioError> {
-        instrumentation(
-            &self.path,
-            structure,
-            &self.sensors,
-            self.analyser.as_ref(),
-        )
+        instrumentation(&self.path, structure, &self.sensors, self.analyser.as_ref())
     }
 }

@@ -119,7 +119,7 @@ pub enum StructureError {
         link: String,
     },
     /// A sensor on a link of a kind it cannot measure.
-    #[error("sensor `{sensor}`: a {kind} cannot sit on {link_kind} `{link}` (it needs {allowed})")]
+    #[error("sensor `{sensor}`: a {kind} cannot sit on `{link}` (it needs {needs})")]
     SensorPlacement {
         /// The sensor.
         sensor: String,
@@ -127,10 +127,8 @@ pub enum StructureError {
         kind: &'static str,
         /// The link.
         link: String,
-        /// What the link is (`node`, ...).
-        link_kind: &'static str,
-        /// What the sensor needs, in words.
-        allowed: &'static str,
+        /// What the sensor needs, in words (`a member or cable link`).
+        needs: &'static str,
     },
     /// A sensor declaration with a bad field.
     #[error("sensor `{sensor}`: `{field}` {message}")]

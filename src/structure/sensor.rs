@@ -89,14 +89,11 @@ impl Structure {
                 link: link.to_string(),
             });
         }
-        let placement = |allowed: &'static str, link_kind: &'static str| {
-            StructureError::SensorPlacement {
-                sensor: spec.name.clone(),
-                kind: spec.kind.keyword(),
-                link: link.to_string(),
-                link_kind,
-                allowed,
-            }
+        let placement = |needs: &'static str| StructureError::SensorPlacement {
+            sensor: spec.name.clone(),
+            kind: spec.kind.keyword(),
+            link: link.to_string(),
+            needs,
         };
         let ends = || {
             member
@@ -124,20 +121,20 @@ impl Structure {
                         fraction: at.unwrap_or(0.5),
                     },
                     (None, None) => {
-                        return Err(placement("a node, member or cable link", "link"));
+                        return Err(placement("a node, member or cable link"));
                     }
                 }
             }
             SensorKind::StrainGauge { .. } => match (member, cable) {
                 (Some(m), _) => SensorTarget::Member(m),
                 (None, Some(c)) => SensorTarget::Cable(c),
-                (None, None) => return Err(placement("a member or cable link", "node")),
+                (None, None) => return Err(placement("a member or cable link")),
             },
             SensorKind::Thermocouple { .. } => match (node, member, cable) {
                 (Some(n), _, _) => SensorTarget::Node(n),
                 (None, Some(m), _) => SensorTarget::Member(m),
                 (None, None, Some(c)) => SensorTarget::Cable(c),
-                (None, None, None) => return Err(placement("any link", "link")),
+                (None, None, None) => return Err(placement("any link")),
             },
         };
         let direction = spec.kind.direction().map(|d| {

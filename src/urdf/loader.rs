@@ -1311,9 +1311,8 @@ fn sensor(cx: &Ctx<'_, '_>, c: XNode<'_, '_>, l: &LinkInfo<'_, '_>) -> R<SensorS
         filter_order,
         noise_rms: cx.opt_f64(c, "noise_rms")?.unwrap_or(0.0),
     };
-    let structure_err = |field: &str, e: StructureError| {
-        cx.at(cx.attr_pos(c, field), LoadErrorKind::Structure(e))
-    };
+    let structure_err =
+        |field: &str, e: StructureError| cx.at(cx.attr_pos(c, field), LoadErrorKind::Structure(e));
     if let Err(InstrumentError::InvalidSensor {
         sensor,
         field,
@@ -1337,8 +1336,7 @@ fn sensor(cx: &Ctx<'_, '_>, c: XNode<'_, '_>, l: &LinkInfo<'_, '_>) -> R<SensorS
                     sensor: spec.name,
                     kind: "strain_gauge",
                     link: l.name.clone(),
-                    link_kind: "node",
-                    allowed: "a member or cable link",
+                    needs: "a member or cable link",
                 }),
             ))
         }
