@@ -135,6 +135,8 @@ fn declared_sensors_on_a_multirate_history() {
     write_run(dir.path(), &multirate_times());
     let cat = Catalog::build(dir.path(), &structure(), &CatalogOptions::default()).unwrap();
     assert!(cat.declared_sensors);
+    assert!(!cat.uniform_rows);
+    assert!((cat.sample_rate_hz.unwrap() - FS).abs() < 1e-6 * FS);
     assert_eq!(cat.sensors, ["far", "near", "sg_k1", "tc_pin"]);
     assert_eq!(cat.sensor_units, ["m_s2", "m_s2", "strain", "K"]);
     let e = &cat.events[0];

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::signal::{dominant_frequencies, AmplitudeSpectrum, Peak};
 use crate::structure::Structure;
 
-use super::histories::{interpolate, uniform_resample, Histories, SensorColumns};
+use super::histories::{interpolate, median_spacing, uniform_resample, Histories, SensorColumns};
 use super::CatalogError;
 
 /// One slip event as read from `events.json` (the driver's event record).
@@ -207,8 +207,11 @@ pub struct Catalog {
     pub dt: Option<f64>,
     /// Substeps from `summary.json`.
     pub substeps: Option<u64>,
-    /// Sample rate of the histories (Hz).
+    /// Sample rate of the histories (Hz): one over the median row spacing, i.e. the
+    /// dense rate of a multi-rate history (whose mean rate is far lower).
     pub sample_rate_hz: Option<f64>,
+    /// `true` when the history rows are evenly spaced (a fixed-step run).
+    pub uniform_rows: bool,
     /// Temperature groups of the histories, in column order.
     pub groups: Vec<String>,
     /// Sensors of the histories (node or declared sensor names), in column order.
@@ -402,7 +405,8 @@ impl Catalog {
             load: None,
             dt: None,
             substeps: None,
-            sample_rate_hz: histories.sample_rate(),
+            sample_rate_hz: median_spacing(histories.time()).map(|h| 1.0 / h),
+            uniform_rows: histories.is_uniform(),
             groups: groups.into_iter().map(|(g, _)| g).collect(),
             sensor_units: sensors.iter().map(|s| s.unit.clone()).collect(),
             declared_sensors: sensors.iter().any(|s| s.declared),
