@@ -156,6 +156,7 @@ fn declared_sensors_on_a_multirate_history() {
     );
     assert!((sg.peak - 2e-6).abs() < 1e-12, "{}", sg.peak);
     assert_eq!(sg.unit, "strain");
+    assert!(tc.dominant_frequencies.is_empty());
     // Dominant frequencies on the dense grid: 3 kHz (the file's mean row rate would put
     // the peak at a fraction of that).
     for s in [near, far] {

@@ -123,7 +123,7 @@ pub struct SensorResponse {
     /// Arrival rank across the event's acceleration sensors (1 = first; ties share the
     /// rank order of the file).
     pub arrival_rank: Option<usize>,
-    /// Dominant frequencies, largest first.
+    /// Dominant frequencies, largest first (none for thermocouples).
     pub dominant_frequencies: Vec<Peak>,
     /// Sample rate of the uniform grid the spectrum was taken on (Hz).
     pub spectrum_rate_hz: Option<f64>,
@@ -207,8 +207,9 @@ pub struct Catalog {
     pub dt: Option<f64>,
     /// Substeps from `summary.json`.
     pub substeps: Option<u64>,
-    /// Sample rate of the histories (Hz): one over the median row spacing, i.e. the
-    /// dense rate of a multi-rate history (whose mean rate is far lower).
+    /// Sample rate of the histories around the events (Hz): one over the median row
+    /// spacing inside the events' windows (the whole history without events), i.e. the
+    /// dense rate of a multi-rate history, whose mean rate is far lower.
     pub sample_rate_hz: Option<f64>,
     /// `true` when the history rows are evenly spaced (a fixed-step run).
     pub uniform_rows: bool,
@@ -405,7 +406,7 @@ impl Catalog {
             load: None,
             dt: None,
             substeps: None,
-            sample_rate_hz: median_spacing(histories.time()).map(|h| 1.0 / h),
+            sample_rate_hz: event_row_rate(histories, &out),
             uniform_rows: histories.is_uniform(),
             groups: groups.into_iter().map(|(g, _)| g).collect(),
             sensor_units: sensors.iter().map(|s| s.unit.clone()).collect(),
@@ -431,6 +432,23 @@ impl Catalog {
         }
         v
     }
+}
+
+/// One over the median row spacing inside the events' windows (all events pooled; the
+/// whole history without events): the rate of the rows the responses are read from.
+fn event_row_rate(h: &Histories, events: &[CatalogEvent]) -> Option<f64> {
+    let time = h.time();
+    if events.is_empty() {
+        return median_spacing(time).map(|d| 1.0 / d);
+    }
+    let mut pooled = Vec::new();
+    for e in events {
+        let rows = window_rows(time, e.window[0], e.window[1]);
+        pooled.extend_from_slice(&time[rows]);
+        // Keep windows apart: a NaN spacing is dropped by `median_spacing`.
+        pooled.push(f64::NAN);
+    }
+    median_spacing(&pooled).map(|d| 1.0 / d)
 }
 
 /// The plain mean of the temperature-group columns per row (NaN where none is finite).
@@ -478,8 +496,16 @@ pub(crate) fn sensor_window(
             .filter(|(t, v)| **t < t_event && v.is_finite())
             .map(|(_, v)| *v)
             .collect();
+        // Without pre-event rows in the window (a multi-rate window that broke away on
+        // its first steps), the last finite row before the window: zero for the
+        // accelerations of a quasi-static row, the quasi-static value of the others.
         let base = if pre.is_empty() {
-            0.0
+            h.columns[*c][..rows.start]
+                .iter()
+                .rev()
+                .find(|v| v.is_finite())
+                .copied()
+                .unwrap_or(0.0)
         } else {
             pre.iter().sum::<f64>() / pre.len() as f64
         };
@@ -538,7 +564,8 @@ fn sensor_response(
     });
     let mut dominant = Vec::new();
     let mut spectrum_rate = None;
-    if n >= 4 && opts.peaks > 0 {
+    // No spectra of temperatures (a thermocouple's window is a slow drift).
+    if n >= 4 && opts.peaks > 0 && s.unit != "K" {
         // A uniform grid at the window's median row spacing (multi-rate histories are not
         // evenly spaced).
         let grids: Vec<(f64, Vec<f64>)> = comps

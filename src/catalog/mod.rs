@@ -10,8 +10,9 @@
 //! acceleration node (the `acc_<node>_<x|y|z>_m_s2` columns of one node). Per sensor:
 //!
 //! * the peak magnitude `|a - a0|`, where `a0` is the mean of each component over the
-//!   window's pre-trigger part (the quasi-static value; zero if the window starts at the
-//!   event), and the time of that peak;
+//!   window's pre-event rows (the quasi-static value; when the window has none, as when
+//!   a multi-rate window broke away on its first steps, the last row before the window),
+//!   and the time of that peak;
 //! * the arrival time: the first time `|a - a0|` exceeds
 //!   [`CatalogOptions::arrival_fraction`] of that peak (linearly interpolated between
 //!   samples), and the arrival order across the acceleration sensors (rank 1 = first;
@@ -21,7 +22,8 @@
 //!   [`crate::signal::dominant_frequencies`]) of the window resampled onto a uniform grid
 //!   at the median row spacing of the window ([`uniform_resample`]): the multi-rate
 //!   driver's histories are dense inside its dynamic windows and sparse between them, so
-//!   the file's mean row rate is not the sample rate of the rows around an event.
+//!   the file's mean row rate is not the sample rate of the rows around an event (no
+//!   spectra for thermocouples).
 //!
 //! The window runs from [`CatalogOptions::pre`] before to [`CatalogOptions::post`] after
 //! breakaway and is cut at the next event's breakaway (any joint), so that one event's
