@@ -3,6 +3,12 @@
 //!
 //! [`run_fixed`] steps the scene at one `dt` from start to end (brute force: the
 //! reference, and the right choice for short windows).
+//!
+//! With sensors (declared in the structure file or given in
+//! [`FixedRunOptions::instruments`]) a run also writes the triggered analyser's records,
+//! `records/record_NNNN.csv` and `records/index.json`, and one `sensor_<name>_<unit>`
+//! column per sensor in `histories.csv` (see the `sensors` module source for the signal
+//! chain and how the multi-rate driver's gaps between windows are handled).
 
 mod compare;
 mod fixed;
@@ -10,6 +16,7 @@ mod multirate;
 mod output;
 mod quasi_static;
 mod ringing;
+mod sensors;
 
 pub use compare::{
     choose_element, compare, compare_slips, compare_with, rom_for_joint, CompareErrors,
