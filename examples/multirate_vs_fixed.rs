@@ -2,7 +2,9 @@
 //! a load file with the `fixed` and the `multirate` integrators in one process and prints
 //! the events side by side against the acceptance criteria (same count and joints,
 //! breakaway times within 0.1 % of the window, steps within 2 %, per-event peak sensor
-//! accelerations within 5 %) and the wall-time ratio.
+//! accelerations within 5 %: per event and accelerometer, the peak of the triggered
+//! analyser's record, so the load file must declare sensors and an `[analyser]`) and the
+//! wall-time ratio.
 //!
 //! `cargo run --release --example multirate_vs_fixed -- urdf/mode.urdf scenarios/mode_heating_60s.toml [OUT]`
 
@@ -13,31 +15,53 @@ use thermal_creak::driver::{run_fixed, run_multirate, FixedRunOptions, Multirate
 use thermal_creak::scenario::{LoadFile, TemperatureField};
 use thermal_creak::scene::{scene_from_structure_damped, SolverSettings};
 
-/// Per-event peak |acceleration| over the accelerometer columns of `histories.csv`, in
-/// `[t, t + span]` after each breakaway.
-fn event_peaks(dir: &Path, times: &[f64], span: f64) -> Vec<f64> {
-    let mut rdr = csv::Reader::from_path(dir.join("histories.csv")).expect("histories.csv");
-    let cols: Vec<usize> = rdr
-        .headers()
-        .expect("header")
+/// Per-event peak |value| of each accelerometer channel in the triggered analyser's
+/// records over `[t, t + span]` after each breakaway `t` (whichever records cover it), by
+/// channel name; `None` if the run has no records.
+fn record_peaks(dir: &Path, times: &[f64], span: f64) -> Option<Vec<Vec<(String, f64)>>> {
+    let index: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("records/index.json")).ok()?)
+            .ok()?;
+    let accelerometers: Vec<String> = index["channels"]
+        .as_array()?
         .iter()
-        .enumerate()
-        .filter(|(_, h)| h.starts_with("acc_"))
-        .map(|(i, _)| i)
+        .filter(|c| c["kind"] == "accelerometer")
+        .filter_map(|c| c["column"].as_str().map(String::from))
         .collect();
-    let mut peaks = vec![0.0f64; times.len()];
-    for row in rdr.records() {
-        let row = row.expect("row");
-        let t: f64 = row[0].parse().expect("time");
-        for (p, &tb) in peaks.iter_mut().zip(times) {
-            if t >= tb && t <= tb + span {
-                for &c in &cols {
-                    *p = p.max(row[c].parse::<f64>().expect("value").abs());
+    let mut peaks: Vec<Vec<(String, f64)>> = vec![
+        accelerometers
+            .iter()
+            .map(|a| (a.clone(), f64::NAN))
+            .collect();
+        times.len()
+    ];
+    for r in index["records"].as_array()? {
+        let mut rdr = csv::ReaderBuilder::new()
+            .comment(Some(b'#'))
+            .from_path(dir.join("records").join(r["file"].as_str()?))
+            .ok()?;
+        let header = rdr.headers().ok()?.clone();
+        let cols: Vec<(usize, usize)> = header
+            .iter()
+            .enumerate()
+            .filter_map(|(i, h)| accelerometers.iter().position(|a| a == h).map(|k| (i, k)))
+            .collect();
+        for row in rdr.records() {
+            let row = row.ok()?;
+            let t: f64 = row[0].parse().ok()?;
+            for (e, &tb) in times.iter().enumerate() {
+                if t < tb || t > tb + span {
+                    continue;
+                }
+                for &(c, k) in &cols {
+                    let v = row[c].parse::<f64>().ok()?.abs();
+                    let p = &mut peaks[e][k].1;
+                    *p = if p.is_nan() { v } else { p.max(v) };
                 }
             }
         }
     }
-    peaks
+    Some(peaks)
 }
 
 fn events(dir: &Path) -> Vec<serde_json::Value> {
@@ -75,6 +99,10 @@ fn main() {
     let opts = FixedRunOptions {
         t_end,
         load_name: args[1].clone(),
+        instruments: Some(l.instrumentation(&s).unwrap_or_else(|e| {
+            eprintln!("{e}");
+            std::process::exit(2)
+        })),
         ..FixedRunOptions::default()
     };
     let t0 = Instant::now();
@@ -114,8 +142,29 @@ fn main() {
         .iter()
         .map(|e| e["t"].as_f64().unwrap_or(f64::NAN))
         .collect();
-    let pf = event_peaks(&out.join("fixed"), &tf, 0.02);
-    let pm = event_peaks(&out.join("multirate"), &tm, 0.02);
+    let (pf, pm) = (
+        record_peaks(&out.join("fixed"), &tf, 0.02)
+            .expect("fixed records (declare accelerometers and an [analyser] in the load file)"),
+        record_peaks(&out.join("multirate"), &tm, 0.02).expect("multirate records"),
+    );
+    // Per event: the fixed run's largest peak over the accelerometers, and the worst
+    // relative error over the channels.
+    let peak_cmp = |i: usize| -> (f64, f64) {
+        let mut fmax = 0.0f64;
+        let mut worst = 0.0f64;
+        for (name, f) in &pf[i] {
+            fmax = fmax.max(*f);
+            match pm[i].iter().find(|(n, _)| n == name) {
+                Some((_, m)) if f.is_finite() && m.is_finite() => {
+                    if (m - f).abs() > worst.abs() * f.abs() {
+                        worst = (m - f) / f;
+                    }
+                }
+                _ => return (fmax, f64::NAN), // a channel without a record there
+            }
+        }
+        (fmax, worst)
+    };
     println!(
         "{} + {}: {t_end} s; fixed {} events in {wall_f:.1} s ({} steps), multirate {} events in {wall_m:.2} s ({} steps): speed-up {:.0}x",
         args[0],
@@ -126,7 +175,7 @@ fn main() {
         m.steps,
         wall_f / wall_m
     );
-    println!("| # | joint | t fixed (s) | t multirate (s) | dt / window | step fixed (m) | step error | peak acc fixed (m/s^2) | peak error |");
+    println!("| # | joint | t fixed (s) | t multirate (s) | dt / window | step fixed (m) | step error | peak acc fixed (m/s^2) | worst channel peak error |");
     println!("|---|---|---|---|---|---|---|---|---|");
     let (mut worst_t, mut worst_s, mut worst_p, mut same_joints) = (0.0f64, 0.0f64, 0.0f64, true);
     for (i, (x, y)) in ef.iter().zip(&em).enumerate() {
@@ -136,11 +185,15 @@ fn main() {
             y["step"].as_f64().unwrap_or(0.0),
         );
         let se = (sy - sx) / sx;
-        let pe = (pm[i] - pf[i]) / pf[i];
+        let (peak, pe) = peak_cmp(i);
         same_joints &= x["joint"] == y["joint"] && x["direction"] == y["direction"];
         worst_t = worst_t.max(dtw.abs());
         worst_s = worst_s.max(se.abs());
-        worst_p = worst_p.max(pe.abs());
+        worst_p = if pe.is_nan() {
+            f64::NAN
+        } else {
+            worst_p.max(pe.abs())
+        };
         println!(
             "| {} | {} | {:.5} | {:.5} | {:+.4} % | {:.4e} | {:+.3} % | {:.4e} | {:+.2} % |",
             i + 1,
@@ -150,7 +203,7 @@ fn main() {
             100.0 * dtw,
             sx,
             100.0 * se,
-            pf[i],
+            peak,
             100.0 * pe
         );
     }

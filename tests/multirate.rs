@@ -77,7 +77,7 @@ fn stuck_anchors_keep_their_offsets_exactly_across_quasi_static_intervals() {
     assert!(pairs > 100, "only {pairs} consecutive quasi-static rows");
 }
 
-fn run_mode(integrator: &str, out: &Path) -> (Vec<serde_json::Value>, f64) {
+fn run_mode(integrator: &str, extra: &[&str], out: &Path) -> (Vec<serde_json::Value>, f64) {
     let status = Command::new(env!("CARGO_BIN_EXE_creak"))
         .current_dir(root())
         .args([
@@ -91,6 +91,7 @@ fn run_mode(integrator: &str, out: &Path) -> (Vec<serde_json::Value>, f64) {
             "--out",
         ])
         .arg(out)
+        .args(extra)
         .status()
         .unwrap();
     assert!(status.success());
@@ -120,8 +121,26 @@ fn run_mode(integrator: &str, out: &Path) -> (Vec<serde_json::Value>, f64) {
 #[test]
 fn multirate_matches_fixed_on_a_time_compressed_mode_heating() {
     let dir = tempfile::tempdir().unwrap();
-    let (fixed, peak_f) = run_mode("fixed", &dir.path().join("fixed"));
-    let (multi, peak_m) = run_mode("multirate", &dir.path().join("multi"));
+    let (fixed, peak_f) = run_mode("fixed", &[], &dir.path().join("fixed"));
+    let (multi, peak_m) = run_mode("multirate", &[], &dir.path().join("multi"));
+    // A coarse scan (0.5 s, a third of the window) must find the same breakaways: with
+    // ringing carried, a scan interval is searched from its start even when the force at
+    // its end is already beyond Fs.
+    let (coarse, _) = run_mode(
+        "multirate",
+        &["--scan-dt", "0.5"],
+        &dir.path().join("coarse"),
+    );
+    assert_eq!(coarse.len(), multi.len());
+    for (x, y) in multi.iter().zip(&coarse) {
+        let d = (x["t"].as_f64().unwrap() - y["t"].as_f64().unwrap()).abs();
+        assert!(
+            d < 1e-3 * 1.5,
+            "coarse scan: breakaway {} vs {}",
+            x["t"],
+            y["t"]
+        );
+    }
     assert_eq!(fixed.len(), multi.len());
     assert!(fixed.len() >= 4, "{} slips", fixed.len());
     let window = 1.5;

@@ -162,9 +162,11 @@ impl Search {
 /// dropped (a force error `e Fs` moves a breakaway by `e Fs / (dF/dt)`).
 const RING_TOLERANCE: f64 = 1e-5;
 
-/// Samples per period of the shortest carried mode when scanning for a breakaway the
-/// ringing may cause.
-const RING_SAMPLES_PER_PERIOD: f64 = 32.0;
+/// Samples per period of the shortest carried mode where the scan for a breakaway the
+/// ringing may cause is closer to Fs than its safe step resolves: a sampled peak misses
+/// the true one by at most `1 - cos(pi / N)` (7.5e-5) of the ringing amplitude, so a
+/// grazing crossing is not stepped over.
+const RING_SAMPLES_PER_PERIOD: f64 = 256.0;
 
 /// Run `structure`'s scene through `field` with the multi-rate driver; the results are
 /// written as by [`super::run_fixed`] (`summary.json` says `multirate`).
@@ -235,7 +237,10 @@ pub fn run_multirate(
             let u1 = search.utilisation(&mut r, t1, &slips)?;
             scan_count += 1;
             let q1 = search.quasi.clone();
-            let mut bracket = (u1 >= 1.0).then_some((t0, t1));
+            // Without ringing the quasi-static force is taken as monotonic between scan
+            // points; with it the interval is searched from its start (the ringing may
+            // reach Fs before t1 even when the force at t1 is beyond it).
+            let mut bracket = (u1 >= 1.0 && search.ring.is_none()).then_some((t0, t1));
             // The carried ringing may reach Fs inside the interval: where its bound does
             // not rule that out, step by the largest step on which the forces cannot reach
             // Fs (margin over a bound of their rate), but never finer than a fraction of the
@@ -247,11 +252,11 @@ pub fn run_multirate(
                 if !fresh {
                     search.utilisation(&mut r, a, &slips)?;
                 }
-                let floor = search
+                let period = search
                     .ring
                     .as_ref()
-                    .map_or(f64::INFINITY, |g| g.shortest_period())
-                    / RING_SAMPLES_PER_PERIOD;
+                    .map_or(f64::INFINITY, |g| g.shortest_period());
+                let floor = (period / RING_SAMPLES_PER_PERIOD).max(0.25 * dt);
                 let step = search.safe_step(a, &qa, &q1, span).max(floor);
                 let b = (a + step).min(t1);
                 if search.utilisation(&mut r, b, &slips)? >= 1.0 {
