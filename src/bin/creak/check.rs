@@ -45,6 +45,7 @@ pub fn run(args: CheckArgs) -> Result<(), CliError> {
             "boundary": s.boundary().keyword(),
             "t_ref": s.reference_temperature(),
             "total_mass": s.total_mass(),
+            "sensors": s.sensors().iter().map(|x| &x.spec).collect::<Vec<_>>(),
         });
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
@@ -76,6 +77,20 @@ pub fn run(args: CheckArgs) -> Result<(), CliError> {
                 j.axis.z,
                 j.static_force,
                 j.kinetic_force
+            );
+        }
+        for x in s.sensors() {
+            let band = x.spec.band.map_or_else(
+                || "unfiltered".to_string(),
+                |b| format!("{}-{} Hz", b[0], b[1]),
+            );
+            println!(
+                "  sensor `{}`: {} ({band})",
+                x.spec.name,
+                serde_json::to_value(&x.spec.kind)
+                    .ok()
+                    .and_then(|v| v.get("kind").and_then(|k| k.as_str()).map(String::from))
+                    .unwrap_or_default()
             );
         }
     }

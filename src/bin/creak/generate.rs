@@ -13,6 +13,9 @@ use thermal_creak::generate::{
 
 /// Arguments of `creak generate`.
 #[derive(Args, Debug)]
+#[command(
+    after_help = "Examples:\n  creak generate reference mode -o urdf/mode.urdf\n  creak generate box-truss --bays 10 --width 0.3 --bay-length 0.26 ... -o truss.urdf   (see creak generate box-truss --help)"
+)]
 pub struct GenerateArgs {
     /// What to generate.
     #[command(subcommand)]
