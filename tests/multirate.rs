@@ -167,3 +167,89 @@ fn multirate_matches_fixed_on_a_time_compressed_mode_heating() {
         "peak acceleration {peak_f} vs {peak_m}"
     );
 }
+
+/// Two friction joints in a small generated box truss under a fast uniform ramp: a slip
+/// of one triggers the other 0.6 ms later and the second chatters (two slips 0.2 ms apart),
+/// all inside one dynamic window. The multi-rate driver must give brute force's events.
+/// (Beyond ~20 slips this case is chaotic: the fixed integrator at dt / 2 already departs
+/// from itself at the fifth slip, so the comparison stops at 0.17 s, ten slips.)
+#[test]
+fn multirate_matches_fixed_on_cascading_slips_of_two_joints() {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = dir.path().join("two.urdf");
+    let status = Command::new(env!("CARGO_BIN_EXE_creak"))
+        .args([
+            "generate",
+            "box-truss",
+            "--bays",
+            "3",
+            "--width",
+            "0.3",
+            "--bay-length",
+            "0.3",
+            "--longeron",
+            "E=2.34e11,d=0.0116,cte=-4.3e-7,rho=1605",
+            "--batten",
+            "E=2.34e11,d=0.0116,cte=-8.55e-7,rho=1605",
+            "--diagonal",
+            "E=5.62e10,d=3.175e-3,cte=1.53e-5,rho=7900",
+            "--diagonals",
+            "x",
+            "--fitting-mass",
+            "0.05",
+            "--friction-joint",
+            "member=longeron_b0_c0,end=b,fs=50,fk=0.9",
+            "--friction-joint",
+            "member=longeron_b2_c2,end=a,fs=50,fk=0.9",
+            "-o",
+        ])
+        .arg(&urdf)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let load = dir.path().join("two.toml");
+    std::fs::write(
+        &load,
+        "t_end = 0.17\n[temperature]\nuniform = \"ramp:rate=50\"\n[run]\ndt = 1e-5\nsubsteps = 4\ndamping_ratio = 0.015\ndamping_frequency_hz = 1000.0\n",
+    )
+    .unwrap();
+    let run = |integrator: &str| -> (Vec<serde_json::Value>, serde_json::Value) {
+        let out = dir.path().join(integrator);
+        let status = Command::new(env!("CARGO_BIN_EXE_creak"))
+            .arg("run")
+            .arg(&urdf)
+            .arg("--load")
+            .arg(&load)
+            .args(["--quiet", "--integrator", integrator, "--out"])
+            .arg(&out)
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let read = |f: &str| -> serde_json::Value {
+            serde_json::from_str(&std::fs::read_to_string(out.join(f)).unwrap()).unwrap()
+        };
+        (
+            read("events.json").as_array().unwrap().clone(),
+            read("summary.json"),
+        )
+    };
+    let (fixed, fs) = run("fixed");
+    let (multi, ms) = run("multirate");
+    assert_eq!(fixed.len(), multi.len());
+    assert!(fixed.len() >= 8, "{} slips", fixed.len());
+    let joints: std::collections::BTreeSet<&str> =
+        fixed.iter().map(|e| e["joint"].as_str().unwrap()).collect();
+    assert_eq!(joints.len(), 2, "both joints slip");
+    // A slip of one joint followed within 1 ms by a slip of the other: a cascade.
+    assert!(fixed.windows(2).any(|w| w[0]["joint"] != w[1]["joint"]
+        && w[1]["t"].as_f64().unwrap() - w[0]["t"].as_f64().unwrap() < 1e-3));
+    for (x, y) in fixed.iter().zip(&multi) {
+        assert_eq!(x["joint"], y["joint"]);
+        assert_eq!(x["direction"], y["direction"]);
+        let d = (x["t"].as_f64().unwrap() - y["t"].as_f64().unwrap()).abs();
+        assert!(d < 1e-3 * 0.17, "breakaway {} vs {}", x["t"], y["t"]);
+        let (sx, sy) = (x["step"].as_f64().unwrap(), y["step"].as_f64().unwrap());
+        assert!(((sx - sy) / sx).abs() < 0.02, "step {sx} vs {sy}");
+    }
+    assert!(ms["steps"].as_u64().unwrap() < fs["steps"].as_u64().unwrap());
+}
