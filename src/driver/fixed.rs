@@ -3,6 +3,8 @@
 use std::path::Path;
 use std::time::Instant;
 
+use nalgebra::DVector;
+
 use crate::scenario::TemperatureField;
 use crate::scene::{CreakWorld, JointRow, LoweredScene, NodeId};
 use crate::structure::Structure;
@@ -174,6 +176,25 @@ impl<'a> Runner<'a> {
         self.place_with(qs, t, None)
     }
 
+    /// The quasi-static state of `qs` at `t` with the world's slips: displacements and
+    /// velocities per DOF (anchors projected; the velocity is the thermal load's forced
+    /// response over one step) and the joints' holding forces. Leaves the temperatures at
+    /// `t` in `self.channels`.
+    pub(crate) fn quasi_static_state(
+        &mut self,
+        qs: &QuasiStatic,
+        t: f64,
+    ) -> (DVector<f64>, DVector<f64>, Vec<f64>) {
+        let slips = self.slips();
+        let h = self.world.model().solver().dt;
+        self.temperatures_at(t + h);
+        let ahead = qs.placement(&self.channels, &slips);
+        self.temperatures_at(t);
+        let (u, forces) = qs.placement_and_forces(&self.channels, &slips);
+        let v = (ahead - &u) / h;
+        (u, v, forces)
+    }
+
     /// [`Runner::place`] plus the residual vibration `ring` carried from the last window.
     pub(crate) fn place_with(
         &mut self,
@@ -182,12 +203,7 @@ impl<'a> Runner<'a> {
         ring: Option<&Ringing>,
     ) -> Result<(), DriverError> {
         let slips = self.slips();
-        let h = self.world.model().solver().dt;
-        self.temperatures_at(t + h);
-        let ahead = qs.placement(&self.channels, &slips);
-        self.temperatures_at(t);
-        let (mut u, mut forces) = qs.placement_and_forces(&self.channels, &slips);
-        let mut v = (ahead - &u) / h;
+        let (mut u, mut v, mut forces) = self.quasi_static_state(qs, t);
         if let Some(ring) = ring {
             let (ru, rv) = ring.state(t, qs.ndof());
             u += ru;

@@ -116,28 +116,7 @@ impl Search {
             .zip(&self.limits)
             .all(|(((a, b), r), fs)| a.abs().max(b.abs()) + r < *fs)
     }
-}
 
-/// The scene's state minus the quasi-static state at `t` (displacement and velocity per
-/// DOF), with the world's slips.
-fn residual(r: &mut Runner<'_>, qs: &QuasiStatic, t: f64) -> (DVector<f64>, DVector<f64>) {
-    let slips = r.slips();
-    let h = r.world.model().solver().dt;
-    r.temperatures_at(t + h);
-    let ahead = qs.placement(&r.channels, &slips);
-    r.temperatures_at(t);
-    let now = qs.placement(&r.channels, &slips);
-    let n = r.world.model().nodes().len();
-    let (mut u, mut v) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    for i in 0..n {
-        u.push(r.world.node_displacement(NodeId(i)).unwrap_or([0.0; 3]));
-        v.push(r.world.node_velocity(NodeId(i)).unwrap_or([0.0; 3]));
-    }
-    let vq = (ahead - &now) / h;
-    (qs.dof_vector(&u) - now, qs.dof_vector(&v) - vq)
-}
-
-impl Search {
     /// The largest step from `t` over which no joint's force (last evaluated at `t`) can
     /// reach Fs: each joint's margin over a bound of its rate, the quasi-static rate
     /// taken from `qa`, `qb` a span `span` apart plus the ringing's rate bound.
@@ -156,6 +135,19 @@ impl Search {
             })
             .fold(f64::INFINITY, f64::min)
     }
+}
+
+/// The scene's state minus the quasi-static state at `t` (displacement and velocity per
+/// DOF), with the world's slips.
+fn residual(r: &mut Runner<'_>, qs: &QuasiStatic, t: f64) -> (DVector<f64>, DVector<f64>) {
+    let (now, vq, _) = r.quasi_static_state(qs, t);
+    let n = r.world.model().nodes().len();
+    let (mut u, mut v) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    for i in 0..n {
+        u.push(r.world.node_displacement(NodeId(i)).unwrap_or([0.0; 3]));
+        v.push(r.world.node_velocity(NodeId(i)).unwrap_or([0.0; 3]));
+    }
+    (qs.dof_vector(&u) - now, qs.dof_vector(&v) - vq)
 }
 
 /// Holding-force tolerance of the carried ringing, relative to `Fs`: modes below it are

@@ -249,15 +249,24 @@ impl QuasiStatic {
     /// the current taut set, and the lumped mass of each DOF (kg): the linear dynamics of
     /// the stuck structure about its quasi-static state.
     pub(crate) fn dynamics(&self) -> (DMatrix<f64>, DMatrix<f64>, &[f64]) {
-        let mut k = self.k_base.clone();
         let mut c = self.c_base.clone();
         for (i, cr) in self.cables.iter().enumerate() {
             if self.taut[i] {
-                add_axial(&mut k, cr.a, cr.b, cr.axis, cr.k);
                 add_axial(&mut c, cr.a, cr.b, cr.axis, cr.c);
             }
         }
-        (k, c, &self.mass)
+        (self.stiffness(), c, &self.mass)
+    }
+
+    /// Stiffness of the current taut set (N/m, with the penalty anchors).
+    fn stiffness(&self) -> DMatrix<f64> {
+        let mut k = self.k_base.clone();
+        for (i, cr) in self.cables.iter().enumerate() {
+            if self.taut[i] {
+                add_axial(&mut k, cr.a, cr.b, cr.axis, cr.k);
+            }
+        }
+        k
     }
 
     /// Number of DOFs (three per free node).
@@ -288,7 +297,7 @@ impl QuasiStatic {
     /// Invert the stiffness of the current taut set (regularising every DOF if it is
     /// singular as it stands: a mechanism of several DOFs).
     fn refactor(&mut self) -> Result<(), DriverError> {
-        let mut k = self.dynamics().0;
+        let mut k = self.stiffness();
         if self.ndof == 0 {
             self.kinv = DMatrix::zeros(0, 0);
             return Ok(());

@@ -163,26 +163,17 @@ impl Ringing {
         self.modes.retain(|m| m.significance(tau, limits) > tol);
     }
 
-    /// Add the ringing holding forces at `t` (N) to `out`.
+    /// Add the ringing holding forces at `t >= t0` (N) to `out`.
     pub(crate) fn add_forces(&self, t: f64, out: &mut [f64]) {
-        let tau = t - self.t0;
-        for m in &self.modes {
-            let q = m.at(tau).0;
-            for (o, g) in out.iter_mut().zip(&m.gains) {
-                *o += g * q;
-            }
-        }
+        self.add_forces_before(t, f64::INFINITY, out);
     }
 
-    /// Add the ringing holding forces at `t <= t0` (N) to `out`, propagating backward only
-    /// the modes that grow by less than `max_growth` on the way; returns whether every mode
-    /// was included.
-    pub(crate) fn add_forces_before(&self, t: f64, max_growth: f64, out: &mut [f64]) -> bool {
+    /// Add the ringing holding forces at `t` (N) to `out`; before `t0` only the modes that
+    /// grow by less than `max_growth` on the way back are included.
+    pub(crate) fn add_forces_before(&self, t: f64, max_growth: f64, out: &mut [f64]) {
         let tau = t - self.t0;
-        let mut all = true;
         for m in &self.modes {
             if (-m.sigma * tau).exp() > max_growth {
-                all = false;
                 continue;
             }
             let q = m.at(tau).0;
@@ -190,30 +181,26 @@ impl Ringing {
                 *o += g * q;
             }
         }
-        all
     }
 
     /// Upper bound of the ringing holding force of each joint over `[t, inf)` (N).
     pub(crate) fn force_bound(&self, t: f64, out: &mut Vec<f64>) {
-        out.clear();
-        out.resize(self.limits.len(), 0.0);
-        let tau = (t - self.t0).max(0.0);
-        for m in &self.modes {
-            let a = m.envelope(tau);
-            for (o, g) in out.iter_mut().zip(&m.gains) {
-                *o += (g * a).abs();
-            }
-        }
+        self.bound(t, |_| 1.0, out);
     }
 
     /// Upper bound of the rate of the ringing holding force of each joint over
     /// `[t, inf)` (N/s).
     pub(crate) fn rate_bound(&self, t: f64, out: &mut Vec<f64>) {
+        self.bound(t, |m| m.omega + m.sigma, out);
+    }
+
+    /// `sum over modes of |gain| envelope(t) rate(mode)` per joint.
+    fn bound(&self, t: f64, rate: impl Fn(&Mode) -> f64, out: &mut Vec<f64>) {
         out.clear();
         out.resize(self.limits.len(), 0.0);
         let tau = (t - self.t0).max(0.0);
         for m in &self.modes {
-            let a = m.envelope(tau) * (m.omega + m.sigma);
+            let a = m.envelope(tau) * rate(m);
             for (o, g) in out.iter_mut().zip(&m.gains) {
                 *o += (g * a).abs();
             }

@@ -359,8 +359,8 @@ impl SensorSampler {
         self.feed(t);
     }
 
-    /// First sample from the world's state before the first step (time `t`).
-    pub(crate) fn start_from_world(
+    /// Raw values of the world's current state (displacements and velocities) at `t`.
+    fn raw_from_world(
         &mut self,
         t: f64,
         world: &CreakWorld,
@@ -371,6 +371,18 @@ impl SensorSampler {
         let disp = |i: usize| world.node_displacement(SceneNode(i)).unwrap_or([0.0; 3]);
         let vel = |i: usize| world.node_velocity(SceneNode(i)).unwrap_or([0.0; 3]);
         self.raw_values(t, &disp, Some(&vel), tm, tc, field);
+    }
+
+    /// First sample from the world's state before the first step (time `t`).
+    pub(crate) fn start_from_world(
+        &mut self,
+        t: f64,
+        world: &CreakWorld,
+        tm: &[f64],
+        tc: &[f64],
+        field: &TemperatureField,
+    ) {
+        self.raw_from_world(t, world, tm, tc, field);
         // No previous velocity: the state at rest (or as placed) has no acceleration.
         for (r, ch) in self.raw.iter_mut().zip(&self.channels) {
             if matches!(ch.probe, Probe::Accel { .. }) {
@@ -389,9 +401,7 @@ impl SensorSampler {
         tc: &[f64],
         field: &TemperatureField,
     ) {
-        let disp = |i: usize| world.node_displacement(SceneNode(i)).unwrap_or([0.0; 3]);
-        let vel = |i: usize| world.node_velocity(SceneNode(i)).unwrap_or([0.0; 3]);
-        self.raw_values(t, &disp, Some(&vel), tm, tc, field);
+        self.raw_from_world(t, world, tm, tc, field);
         self.feed(t);
     }
 

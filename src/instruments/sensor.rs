@@ -50,6 +50,33 @@ pub enum SensorKind {
 }
 
 impl SensorKind {
+    /// The kind named by `keyword` (see [`SensorKind::keyword`]) on `link`; `point` is the
+    /// fraction along a member or cable and the measuring direction, used by
+    /// accelerometers and displacement gauges only. `None` for an unknown keyword or a
+    /// point sensor without a direction.
+    pub fn from_keyword(
+        keyword: &str,
+        link: String,
+        at: Option<f64>,
+        direction: Option<[f64; 3]>,
+    ) -> Option<Self> {
+        Some(match keyword {
+            "accelerometer" => SensorKind::Accelerometer {
+                link,
+                at,
+                direction: direction?,
+            },
+            "displacement_gauge" => SensorKind::Displacement {
+                link,
+                at,
+                direction: direction?,
+            },
+            "strain_gauge" => SensorKind::StrainGauge { link },
+            "thermocouple" => SensorKind::Thermocouple { link },
+            _ => return None,
+        })
+    }
+
     /// The link the sensor sits on.
     pub fn link(&self) -> &str {
         match self {

@@ -145,7 +145,7 @@ pub(super) fn parse_sensors(
             }
         }
         let link = r.link.get_ref().clone();
-        let kind = if point {
+        let (at, direction) = if point {
             let Some(d) = &r.direction else {
                 return Err(cx.err(
                     cx.pos(&r.kind),
@@ -154,29 +154,21 @@ pub(super) fn parse_sensors(
                 ));
             };
             positions.insert("direction", cx.pos(d));
-            let direction = *d.get_ref();
             let at = r.at.as_ref().map(|a| {
                 positions.insert("at", cx.pos(a));
                 *a.get_ref()
             });
-            if kind_word == "accelerometer" {
-                SensorKind::Accelerometer {
-                    link,
-                    at,
-                    direction,
-                }
-            } else {
-                SensorKind::Displacement {
-                    link,
-                    at,
-                    direction,
-                }
-            }
-        } else if kind_word == "strain_gauge" {
-            SensorKind::StrainGauge { link }
+            (at, Some(*d.get_ref()))
         } else {
-            SensorKind::Thermocouple { link }
+            (None, None)
         };
+        let kind = SensorKind::from_keyword(kind_word, link, at, direction).ok_or_else(|| {
+            cx.err(
+                cx.pos(&r.kind),
+                &key("kind"),
+                format!("unknown sensor kind `{kind_word}`"),
+            )
+        })?;
         let filter_order = match &r.filter_order {
             None => None,
             Some(o) => {

@@ -1240,7 +1240,7 @@ fn sensor(cx: &Ctx<'_, '_>, c: XNode<'_, '_>, l: &LinkInfo<'_, '_>) -> R<SensorS
     )?;
     let name = cx.req_str(c, "name")?.to_string();
     let link = l.name.clone();
-    let kind = if point {
+    let (at, direction) = if point {
         let direction = cx.opt_vec3(c, "direction")?.ok_or_else(|| {
             cx.node_err(
                 c,
@@ -1250,25 +1250,22 @@ fn sensor(cx: &Ctx<'_, '_>, c: XNode<'_, '_>, l: &LinkInfo<'_, '_>) -> R<SensorS
                 },
             )
         })?;
-        let direction = [direction.x, direction.y, direction.z];
-        let at = cx.opt_f64(c, "at")?;
-        if tag == "accelerometer" {
-            SensorKind::Accelerometer {
-                link,
-                at,
-                direction,
-            }
-        } else {
-            SensorKind::Displacement {
-                link,
-                at,
-                direction,
-            }
-        }
-    } else if tag == "strain_gauge" {
-        SensorKind::StrainGauge { link }
+        (
+            cx.opt_f64(c, "at")?,
+            Some([direction.x, direction.y, direction.z]),
+        )
     } else {
-        SensorKind::Thermocouple { link }
+        (None, None)
+    };
+    // `tag` is one of the four sensor elements (the caller dispatches on it).
+    let Some(kind) = SensorKind::from_keyword(tag, link, at, direction) else {
+        return Err(cx.node_err(
+            c,
+            LoadErrorKind::UnexpectedElement {
+                name: tag.to_string(),
+                context: "not a sensor element".into(),
+            },
+        ));
     };
     let band = match c.attribute("band") {
         None => None,

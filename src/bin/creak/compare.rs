@@ -9,9 +9,10 @@ use serde_json::json;
 use thermal_creak::driver::{compare_with, CompareOptions, DriverError, RomChoice};
 use thermal_creak::plot::{Panel, TimeSeriesFigure};
 use thermal_creak::scenario::LoadFile;
-use thermal_creak::scene::{AssemblyMode, SolverSettings};
+use thermal_creak::scene::AssemblyMode;
 
 use crate::progress::Bar;
+use crate::stepping::StepArgs;
 use crate::{usage, CliError};
 
 /// Run a structure's rapier scene and the reduced-order creak model of one of its joints
@@ -29,18 +30,8 @@ pub struct CompareArgs {
     /// The friction joint (default: the structure's first).
     #[arg(long)]
     joint: Option<String>,
-    /// End time (s; default: the load file's `t_end`).
-    #[arg(long, allow_negative_numbers = true)]
-    t_end: Option<f64>,
-    /// Dynamic step of the rapier scene (s; default: the load file's `run.dt`).
-    #[arg(long, allow_negative_numbers = true)]
-    dt: Option<f64>,
-    /// Substeps (default: the load file's `run.substeps`).
-    #[arg(long)]
-    substeps: Option<usize>,
-    /// PGS iterations per substep.
-    #[arg(long, default_value_t = 4)]
-    pgs_iterations: usize,
+    #[command(flatten)]
+    step: StepArgs,
     /// Reduced-order element: static (massless), dynamic (reduced masses), or auto.
     #[arg(long, value_enum, default_value_t = Rom::Auto)]
     rom: Rom,
@@ -112,21 +103,14 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
                 ))
             })?,
     };
-    let t_end = args.t_end.or(load.t_end).ok_or_else(|| {
-        usage(anyhow::anyhow!(
-            "no end time: give --t-end or `t_end` in the load file"
-        ))
-    })?;
-    let solver = SolverSettings {
-        dt: args.dt.unwrap_or(load.run.dt),
-        substeps: args.substeps.unwrap_or(load.run.substeps),
-        pgs_iterations: args.pgs_iterations,
-        assembly: match args.assembly {
+    let t_end = args.step.t_end(&load, &args.load)?;
+    let solver = args.step.solver(
+        &load,
+        match args.assembly {
             Assembly::Multibody => AssemblyMode::MultibodyTree,
             Assembly::Auto | Assembly::Impulse => AssemblyMode::ImpulseOnly,
         },
-        ..SolverSettings::default()
-    };
+    );
     let options = CompareOptions {
         solver,
         rom: match args.rom {

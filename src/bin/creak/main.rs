@@ -15,6 +15,7 @@ mod report;
 mod rom;
 mod run;
 mod statics;
+mod stepping;
 mod thermal;
 
 use clap::{Parser, Subcommand};

@@ -8,9 +8,10 @@ use thermal_creak::driver::{
     run_fixed, run_multirate, DriverError, FixedRunOptions, MultirateOptions,
 };
 use thermal_creak::scenario::{LoadFile, TemperatureField};
-use thermal_creak::scene::{scene_from_structure_damped, AssemblyMode, SolverSettings};
+use thermal_creak::scene::{scene_from_structure_damped, AssemblyMode};
 
 use crate::progress::Bar;
+use crate::stepping::StepArgs;
 use crate::{usage, CliError};
 
 /// Run the rapier stick-slip scene of a structure under a load (or environment) file.
@@ -24,18 +25,8 @@ pub struct RunArgs {
     /// Load file (TOML: prescribed temperatures or an environment), or an environment file.
     #[arg(long)]
     load: PathBuf,
-    /// End time (s; default: the load file's `t_end` or the environment's duration).
-    #[arg(long, allow_negative_numbers = true)]
-    t_end: Option<f64>,
-    /// Dynamic time step (s; default: the load file's `run.dt`).
-    #[arg(long, allow_negative_numbers = true)]
-    dt: Option<f64>,
-    /// Solver substeps per step (default: the load file's `run.substeps`).
-    #[arg(long)]
-    substeps: Option<usize>,
-    /// PGS iterations per substep (at least 4 keeps friction rows holding).
-    #[arg(long, default_value_t = 4)]
-    pgs_iterations: usize,
+    #[command(flatten)]
+    step: StepArgs,
     /// Write a history row every N steps.
     #[arg(long, default_value_t = 10)]
     sample_every: u64,
@@ -81,24 +72,14 @@ enum Integrator {
 pub fn run(args: RunArgs) -> Result<(), CliError> {
     let structure = thermal_creak::urdf::load_file(&args.file).map_err(usage)?;
     let load = LoadFile::from_file(&args.load).map_err(usage)?;
-    let t_end = args.t_end.or(load.t_end).ok_or_else(|| {
-        usage(anyhow::anyhow!(
-            "no end time: give --t-end or `t_end` in {}",
-            args.load.display()
-        ))
-    })?;
-    let dt = args.dt.unwrap_or(load.run.dt);
-    let substeps = args.substeps.unwrap_or(load.run.substeps);
-    let solver = SolverSettings {
-        dt,
-        substeps,
-        pgs_iterations: args.pgs_iterations,
-        assembly: match args.assembly {
+    let t_end = args.step.t_end(&load, &args.load)?;
+    let solver = args.step.solver(
+        &load,
+        match args.assembly {
             Assembly::Impulse => AssemblyMode::ImpulseOnly,
             Assembly::Multibody => AssemblyMode::MultibodyTree,
         },
-        ..SolverSettings::default()
-    };
+    );
     let scene =
         scene_from_structure_damped(&structure, solver, load.run.damping_beta()).map_err(usage)?;
     let field = TemperatureField::new(&structure, &load, Some(t_end)).map_err(usage)?;
