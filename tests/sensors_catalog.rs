@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use thermal_creak::catalog::{plots, uniform_resample, Catalog, CatalogOptions, Histories};
+use thermal_creak::signal::{Butterworth, FilterKind};
 use thermal_creak::structure::Structure;
 
 const FS: f64 = 51_200.0;
@@ -229,27 +230,73 @@ link = "k1_bar"
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let h = Histories::read(&out.join("histories.csv")).unwrap();
     assert_eq!(h.is_uniform(), integrator == "fixed", "{integrator}");
-    Catalog::build(&out, &structure(), &CatalogOptions::default()).unwrap()
+    // Spectral peaks from 50 Hz: below, the window holds only the 5 Hz high-pass's tail
+    // after the pulse and the window's lowest bins, whose peaks rank by chance against the
+    // pulse's own (multirate: 205 Hz at 0.0134 beside 25 Hz at 0.0130).
+    let opts = CatalogOptions {
+        min_frequency: 50.0,
+        ..CatalogOptions::default()
+    };
+    Catalog::build(&out, &structure(), &opts).unwrap()
+}
+
+/// The creak element's slider accelerometer through its first slip, in closed form: the
+/// step-mean acceleration of `-A cos(w t)` over the slip's half period (`A = (Fs - Fk) /
+/// m`, `w = sqrt(k2 / m)`; zero before and after), through the declared 2nd-order
+/// 5-8000 Hz Butterworth at `1 / dt`. Returns the band of history peaks a run can show:
+/// the smallest and the largest peak over the 10 phases of its 10-step history rows.
+fn band_limited_peak(dt: f64) -> (f64, f64) {
+    let (m, k2) = (1.005, 1e6);
+    let (a, w) = (2.0 / m, (k2 / m as f64).sqrt());
+    let t_slip = PI / w;
+    let v = |t: f64| -a / w * (w * t.clamp(0.0, t_slip)).sin();
+    let pre = (0.02 / dt) as usize;
+    let n = pre + (0.01 / dt) as usize;
+    let raw: Vec<f64> = (0..n)
+        .map(|k| {
+            let t = (k as f64 - pre as f64) * dt;
+            (v(t + dt) - v(t)) / dt
+        })
+        .collect();
+    let y = Butterworth::new(2, FilterKind::BandPass(5.0, 8000.0), 1.0 / dt)
+        .unwrap()
+        .filter(&raw);
+    let peaks: Vec<f64> = (0..10)
+        .map(|phase| {
+            y.iter()
+                .skip(phase)
+                .step_by(10)
+                .fold(0.0f64, |p, x| p.max(x.abs()))
+        })
+        .collect();
+    (
+        peaks.iter().copied().fold(f64::INFINITY, f64::min),
+        peaks.iter().copied().fold(0.0, f64::max),
+    )
 }
 
 #[test]
 fn catalogue_of_multirate_and_fixed_runs_with_sensors_agree() {
-    // The creak element's first slip (dT = 2 K at 0.2 s): a half-sine pulse of the
-    // slider's acceleration, 2 N / 1.005 kg, lasting half a period of sqrt(k2 / m2).
+    // The creak element's first slip (dT = 2 K at 0.2 s): the slider accelerates at
+    // (Fs - Fk) / m = 2 N / 1.005 kg, a cosine over half a period of sqrt(k2 / m), as the
+    // declared band-limited accelerometer sees it (its 2nd-order low-pass overshoots the
+    // acceleration step at breakaway by up to 4.3 %).
     // The multi-rate history is dense only in its window; the fixed one is uniform.
     let dir = tempfile::tempdir().unwrap();
     let multi = run_element(dir.path(), "multirate", 1e-5);
     let fixed = run_element(dir.path(), "fixed", 4e-5);
-    for cat in [&multi, &fixed] {
+    for (cat, dt) in [(&multi, 1e-5), (&fixed, 4e-5)] {
         assert_eq!(cat.sensors, ["a_slider", "tc"]);
         assert_eq!(cat.sensor_units, ["m_s2", "K"]);
         assert_eq!(cat.events.len(), 1);
         assert_eq!(cat.events[0].arrival_order, ["a_slider"]);
         let a = &cat.events[0].sensors[0];
+        let (lo, hi) = band_limited_peak(dt);
         assert!(
-            (a.peak - 2.0 / 1.005).abs() < 0.03 * 2.0,
-            "peak {} m/s²",
-            a.peak
+            a.peak > 0.99 * lo && a.peak < 1.01 * hi,
+            "peak {} m/s² at dt {dt}, closed form {lo} to {hi} (raw {})",
+            a.peak,
+            2.0 / 1.005
         );
         let tc = &cat.events[0].sensors[1];
         assert_eq!(tc.arrival_rank, None);

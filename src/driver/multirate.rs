@@ -64,9 +64,9 @@ struct Search {
     quasi: Vec<f64>,
     /// `quasi` plus the carried ringing (N).
     forces: Vec<f64>,
-    /// Per joint: rapier's settled holding force minus the quasi-static one, measured at
-    /// the end of the last window (the two models agree to ~1e-4 of Fs; without this a
-    /// crossing predicted a hair early would open windows in which nothing slips).
+    /// Per joint: rapier's holding force minus the quasi-static one, measured in the last
+    /// window in which nothing slipped (the two models agree to ~1e-6 of Fs; where a
+    /// joint's force approaches Fs tangentially that still decides whether it slips).
     bias: Vec<f64>,
     /// Residual vibration carried from the last window.
     ring: Option<Ringing>,
@@ -151,8 +151,11 @@ fn residual(r: &mut Runner<'_>, qs: &QuasiStatic, t: f64) -> (DVector<f64>, DVec
 }
 
 /// Holding-force tolerance of the carried ringing, relative to `Fs`: modes below it are
-/// dropped (a force error `e Fs` moves a breakaway by `e Fs / (dF/dt)`).
-const RING_TOLERANCE: f64 = 1e-5;
+/// dropped (a force error `e Fs` moves a breakaway by `e Fs / (dF/dt)`, or decides whether
+/// a ringing peak that grazes Fs slips at all: on `mode_heating_fast` the fifth peak stays
+/// 1e-5 Fs below Fs in the fixed run, and with 1e-5 the dropped modes let it slip 3.6 ms
+/// early).
+const RING_TOLERANCE: f64 = 1e-6;
 
 /// Samples per period of the shortest carried mode where the scan for a breakaway the
 /// ringing may cause is closer to Fs than its safe step resolves: a sampled peak misses
@@ -303,8 +306,8 @@ pub fn run_multirate(
         r.place_with(&search.qs, start, search.ring.as_ref())?;
         let events_before = r.world.events().len();
         let mut peak_ke: f64 = 0.0;
-        // Holding forces of the joints over the stuck steps after the window's last slip
-        // (with their times): the calibration below averages them.
+        // Holding forces of the joints (with their times) while nothing has slipped: the
+        // calibration below averages them if the window ends without a slip.
         let mut samples: Vec<(f64, Vec<f64>)> = Vec::new();
         let mut k: u64 = 0;
         loop {
@@ -327,16 +330,12 @@ pub fn run_multirate(
                 .all(|(_, j)| !j.state().is_slipping());
             let slipped = r.world.events().len() > events_before;
             let settled = ke <= mr.settle_fraction * peak_ke || peak_ke == 0.0;
-            // Stuck steps after the window's last slip (every step if nothing slipped:
-            // a window in which nothing slips recalibrates too).
-            if !all_stuck
-                || r.world
-                    .joints()
-                    .iter()
-                    .any(|(_, j)| j.pending_event().is_some())
-            {
-                samples.clear();
-            } else {
+            let pending = r
+                .world
+                .joints()
+                .iter()
+                .any(|(_, j)| j.pending_event().is_some());
+            if !slipped && all_stuck && !pending {
                 samples.push((
                     tk,
                     r.world.joints().iter().map(|(_, j)| j.force()).collect(),
@@ -367,9 +366,16 @@ pub fn run_multirate(
             RING_TOLERANCE,
         );
         search.ring = (!ring.is_empty()).then_some(ring);
-        // Calibrate the quasi-static forces against the scene's mean holding forces, less
-        // the carried ringing.
-        if !samples.is_empty() {
+        // A window in which nothing slipped although the quasi-static model predicted a
+        // breakaway (a joint approaching Fs tangentially, where a mismatch of 1e-6 Fs
+        // decides): calibrate the quasi-static forces against the scene's mean holding
+        // forces less the carried ringing, so that the scan does not reopen a window at
+        // once. The bias is kept for the joint until the next such window. Windows with a
+        // slip do not calibrate: right after a slip the fast modes ring at tens of newtons
+        // and a mean over their partial decay scattered by +-0.15 N between windows,
+        // which on the 60 s MODE heating moved breakaways by 0.1 % of the window.
+        let slipped = r.world.events().len() > events_before;
+        if !slipped && !samples.is_empty() {
             let n = samples.len() as f64;
             let tm = samples.iter().map(|(t, _)| t).sum::<f64>() / n;
             let nj = search.bias.len();

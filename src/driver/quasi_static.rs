@@ -2,7 +2,7 @@
 //! friction joints stuck at given slips, precomputed so that the interface forces are an
 //! affine function of the channel temperatures.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 
 use crate::scene::linear_add_axial as add_axial;
 use crate::scene::{Lateral, MemberKind, SceneModel, Support};
@@ -11,9 +11,11 @@ use super::DriverError;
 
 /// Penalty stiffness of a rigid anchor and of locked lateral directions, relative to the
 /// stiffest member (the rapier anchor is a hard constraint): the interface-force error is
-/// about the structure's stiffness over this, ~1e-4 relative, while the regularisation
-/// below stays far above the penalty's round-off.
-const PENALTY: f64 = 1e4;
+/// about the structure's stiffness over this, ~1e-6 relative, while the regularisation
+/// below stays 50x above the penalty's round-off (eps * PENALTY). Measured on the 60 s MODE
+/// heating against rapier: 1e4 put the quasi-static breakaways 1.2 ms per slip late
+/// (0.03 % of the window after 15 slips), 1e5 0.11 ms early, 1e6 0.02 ms.
+const PENALTY: f64 = 1e6;
 
 /// Grounded stiffness on every DOF, relative to the stiffest member.
 const REGULARISATION: f64 = 1e-8;
@@ -33,8 +35,10 @@ struct JointRow {
 pub struct QuasiStatic {
     dof_of: Vec<Option<usize>>,
     ndof: usize,
-    /// Inverse stiffness for the current set of taut cables.
-    kinv: DMatrix<f64>,
+    /// Stiffness of the current set of taut cables as factored (with the regularisation
+    /// fallback, if it was needed) and its Cholesky factor.
+    k_now: DMatrix<f64>,
+    chol: Option<Cholesky<f64, Dyn>>,
     /// Stiffness without the cables.
     k_base: DMatrix<f64>,
     /// Which cables are taut.
@@ -228,7 +232,8 @@ impl QuasiStatic {
         let mut qs = Self {
             dof_of,
             ndof,
-            kinv: DMatrix::zeros(0, 0),
+            k_now: DMatrix::zeros(0, 0),
+            chol: None,
             k_base: k,
             taut,
             thermal,
@@ -299,20 +304,23 @@ impl QuasiStatic {
     fn refactor(&mut self) -> Result<(), DriverError> {
         let mut k = self.stiffness();
         if self.ndof == 0 {
-            self.kinv = DMatrix::zeros(0, 0);
+            self.k_now = DMatrix::zeros(0, 0);
+            self.chol = None;
             return Ok(());
         }
-        let chol = k.clone().cholesky().or_else(|| {
-            for i in 0..self.ndof {
-                k[(i, i)] += self.regularisation;
+        let chol = match k.clone().cholesky() {
+            Some(c) => Some(c),
+            None => {
+                for i in 0..self.ndof {
+                    k[(i, i)] += self.regularisation;
+                }
+                k.clone().cholesky()
             }
-            k.cholesky()
-        });
-        self.kinv = chol
-            .ok_or_else(|| DriverError::Input {
-                message: "the quasi-static stiffness is singular (a mechanism: a node held by no member, support or suspension in some direction, e.g. after cables went slack); use --integrator fixed".into(),
-            })?
-            .inverse();
+        };
+        self.chol = Some(chol.ok_or_else(|| DriverError::Input {
+            message: "the quasi-static stiffness is singular (a mechanism: a node held by no member, support or suspension in some direction, e.g. after cables went slack); use --integrator fixed".into(),
+        })?);
+        self.k_now = k;
         Ok(())
     }
 
@@ -399,7 +407,17 @@ impl QuasiStatic {
                 }
             }
         }
-        &self.kinv * f
+        let Some(chol) = &self.chol else {
+            return DVector::zeros(self.ndof);
+        };
+        // A Cholesky solve and one step of iterative refinement: the penalty anchors make
+        // the stiffness ill-conditioned (1e11 N/m beside 24 N/m suspensions), and a joint's
+        // holding force is the small difference `k (rel - slip)` of large terms. An explicit
+        // inverse left round-off noise of ~2e-4 Fs in it once a joint had slipped.
+        let mut u = chol.solve(&f);
+        let r = &f - &self.k_now * &u;
+        u += chol.solve(&r);
+        u
     }
 
     /// [`QuasiStatic::solve`] with every rigid joint projected onto its anchor: the
