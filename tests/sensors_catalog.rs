@@ -246,8 +246,8 @@ link = "k1_bar"
 /// 5-8000 Hz Butterworth at `1 / dt`. Returns the band of history peaks a run can show:
 /// the smallest and the largest peak over the 10 phases of its 10-step history rows.
 fn band_limited_peak(dt: f64) -> (f64, f64) {
-    let (m, k2) = (1.005, 1e6);
-    let (a, w) = (2.0 / m, (k2 / m as f64).sqrt());
+    let (m, k2): (f64, f64) = (1.005, 1e6);
+    let (a, w) = (2.0 / m, (k2 / m).sqrt());
     let t_slip = PI / w;
     let v = |t: f64| -a / w * (w * t.clamp(0.0, t_slip)).sin();
     let pre = (0.02 / dt) as usize;
