@@ -26,7 +26,9 @@ fn holding_force_after_a_slip_is_affine_in_the_temperature() {
     for slip in [0.0, -7.4358e-5, -1.1e-3] {
         // 1000 temperatures 1 mK apart around MODE's breakaways (10-60 K): the second
         // difference of an affine function is zero, so what is left is round-off.
-        let f: Vec<f64> = (0..1000).map(|k| force(10.0 + 1e-3 * k as f64, slip)).collect();
+        let f: Vec<f64> = (0..1000)
+            .map(|k| force(10.0 + 1e-3 * k as f64, slip))
+            .collect();
         let noise = f
             .windows(3)
             .map(|w| (w[0] - 2.0 * w[1] + w[2]).abs())

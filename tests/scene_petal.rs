@@ -40,13 +40,19 @@ fn the_scenario_comments_hold() {
     assert!((p.x_star - 0.134).abs() < 1e-3, "x* {}", p.x_star);
     // Through-thickness difference: top longerons +1/2, bottom -1/2 per K of dT_m gives
     // the spec's alpha l^2 / (2 h) at the tip.
-    let q = x1t(&s, |m| {
+    // The faces' groups hold the top (z = 0.1 m) and the bottom (z = 0) longerons.
+    for m in s.members() {
         let (za, zb) = (s.node(m.a).position.z, s.node(m.b).position.z);
         match m.group.as_str() {
-            "longeron" if za > 0.05 && zb > 0.05 => 0.5,
-            "longeron" if za < 0.05 && zb < 0.05 => -0.5,
-            _ => 0.0,
+            "longeron_top" => assert!(za > 0.05 && zb > 0.05, "{}", m.name),
+            "longeron_bottom" => assert!(za < 0.05 && zb < 0.05, "{}", m.name),
+            _ => {}
         }
+    }
+    let q = x1t(&s, |m| match m.group.as_str() {
+        "longeron_top" => 0.5,
+        "longeron_bottom" => -0.5,
+        _ => 0.0,
     });
     let spec = 2e-5 * 8.0f64.powi(2) / (2.0 * 0.1);
     assert!((q.abs() / spec - 1.0).abs() < 1e-3, "q_t {q} vs {spec}");
@@ -55,13 +61,13 @@ fn the_scenario_comments_hold() {
         (dt_first - 21.0).abs() < 0.1,
         "first slip at dT_m = {dt_first}"
     );
-    // Whole groups: tiny tip displacements (the groups do not separate the faces).
+    // Whole member sets: tiny tip displacements (both faces alike).
     for (g, expect) in [
         ("longeron", 4.1e-8),
         ("batten", -1.0e-6),
         ("diagonal", -4.2e-8),
     ] {
-        let x = x1t(&s, |m| if m.group == g { 1.0 } else { 0.0 });
+        let x = x1t(&s, |m| if m.group.starts_with(g) { 1.0 } else { 0.0 });
         assert!((x / expect - 1.0).abs() < 0.05, "{g}: {x:e} m/K");
     }
     // The scenario at t = 600 s: the latch holds ~3900 times below Fs.
@@ -72,7 +78,7 @@ fn the_scenario_comments_hold() {
             .members()
             .iter()
             .map(|m| match m.group.as_str() {
-                "longeron" => dt(120.0),
+                "longeron_top" | "longeron_bottom" => dt(120.0),
                 "batten" => dt(300.0),
                 "diagonal" => dt(60.0),
                 _ => 0.0,
@@ -151,4 +157,72 @@ fn the_petal_scene_runs_the_scenario_and_the_latch_holds() {
         .map(|l| l.split(',').nth(col).unwrap().parse::<f64>().unwrap().abs())
         .fold(0.0, f64::max);
     assert!(fmax < 1e-3 * 0.125, "largest latch force {fmax} N");
+}
+
+/// The spec's load (scenarios/petal_through_thickness.toml: the faces at +-dT_m/2, dT_m
+/// approaching 30 K with a 120 s time constant) with the default multirate integrator: one
+/// slip, where and as large as the reduced creak element of the latch says.
+#[test]
+fn the_through_thickness_difference_slips_the_latch_once() {
+    let s = petal();
+    let j = s.friction_joint_by_name("tip_latch").unwrap();
+    let p = reduce(&s, j, &ReduceOptions::default()).unwrap();
+    // dT_m of the first slip from the element (x1t per K of dT_m from the faces' groups),
+    // and its time under the scenario's dT_m(t) = 30 (1 - exp(-t / 120)).
+    let q = x1t(&s, |m| match m.group.as_str() {
+        "longeron_top" => 0.5,
+        "longeron_bottom" => -0.5,
+        _ => 0.0,
+    });
+    let dt_first = p.x_star * p.xi1t_cr / q.abs();
+    let t_first = -120.0 * (1.0 - dt_first / 30.0).ln();
+    // A kappa >> 1 element slips from Fs to 2 Fk - Fs: a step of 2 (Fs - Fk) / k1 in half a
+    // period of its pin-side mode.
+    let step = 2.0 * (p.fs - p.fk_force) / (p.k1 * p.k2 / (p.k1 + p.k2));
+    let half_period = std::f64::consts::PI / p.omega;
+    let dir = tempfile::tempdir().unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_creak"))
+        .current_dir(root())
+        .args([
+            "run",
+            "urdf/petal.urdf",
+            "--load",
+            "scenarios/petal_through_thickness.toml",
+            "--quiet",
+            "--out",
+        ])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["status"], "completed");
+    let events: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("events.json")).unwrap())
+            .unwrap();
+    let events = events.as_array().unwrap();
+    assert_eq!(events.len(), 1, "{events:?}");
+    let e = &events[0];
+    let (t, d, dur) = (
+        e["t"].as_f64().unwrap(),
+        e["step"].as_f64().unwrap().abs(),
+        e["duration"].as_f64().unwrap(),
+    );
+    eprintln!(
+        "first slip at dT_m = {dt_first:.3} K: t {t:.3} s vs {t_first:.3} s; step {d:.5} m vs {step:.5} m; duration {dur:.3} s vs {half_period:.3} s"
+    );
+    assert!(
+        (t / t_first - 1.0).abs() < 1e-3,
+        "breakaway {t} s vs {t_first} s"
+    );
+    assert!((d / step - 1.0).abs() < 5e-3, "step {d} m vs {step} m");
+    // The element has one pin-side mode; the truss has more (measured: 1.3 % short).
+    assert!(
+        (dur / half_period - 1.0).abs() < 0.03,
+        "slip lasts {dur} s vs {half_period} s"
+    );
+    let rel = summary["energy_residual_relative"].as_f64().unwrap();
+    assert!(rel.abs() < 0.01, "energy residual {rel}");
 }

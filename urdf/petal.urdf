@@ -7,7 +7,9 @@
   from the spec. 8 bays of 1 m, 0.1 m square section, 0.2 kg lumped per node (assumed).
   Member E = 1319169530.7970514 Pa (Kapton-like order) was tuned so the bare cantilever's first mode is 0.1 Hz.
   The tip corner f8_c0 slips along z against a stiff CTE-0 latch strut from a fixed base
-  (kappa -> large, alpha_r = 0); drive it with a through-thickness temperature difference.
+  (kappa -> large, alpha_r = 0); drive it with a through-thickness temperature difference:
+  groups longeron_top (z = 0.1 m) and longeron_bottom (z = 0) at +dT_m/2 and -dT_m/2 move the tip
+  6.4e-3 m per K of dT_m (the spec's alpha l^2 / (2 h)); the latch slips at dT_m = 21 K.
 -->
 <robot name="petal" xmlns:creak="https://thermal-creak.dev/urdf/1">
   <creak:structure t_ref="293.15" boundary="supported"/>
@@ -389,22 +391,22 @@
   <link name="longeron_b0_c0">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b0_c1">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b0_c2">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b0_c3">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="diagonal_b0_s0">
     <visual><origin xyz="0.5 0.05 0" rpy="0 1.5707963267948966 0.09966865249116204"/><geometry><cylinder radius="0.002" length="1.004987562112089"/></geometry></visual>
@@ -429,22 +431,22 @@
   <link name="longeron_b1_c0">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b1_c1">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b1_c2">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b1_c3">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="diagonal_b1_s0">
     <visual><origin xyz="0.5 -0.05 0" rpy="0 1.5707963267948966 -0.09966865249116204"/><geometry><cylinder radius="0.002" length="1.004987562112089"/></geometry></visual>
@@ -469,22 +471,22 @@
   <link name="longeron_b2_c0">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b2_c1">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b2_c2">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b2_c3">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="diagonal_b2_s0">
     <visual><origin xyz="0.5 0.05 0" rpy="0 1.5707963267948966 0.09966865249116204"/><geometry><cylinder radius="0.002" length="1.004987562112089"/></geometry></visual>
@@ -509,22 +511,22 @@
   <link name="longeron_b3_c0">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b3_c1">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b3_c2">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b3_c3">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="diagonal_b3_s0">
     <visual><origin xyz="0.5 -0.05 0" rpy="0 1.5707963267948966 -0.09966865249116204"/><geometry><cylinder radius="0.002" length="1.004987562112089"/></geometry></visual>
@@ -549,22 +551,22 @@
   <link name="longeron_b4_c0">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b4_c1">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b4_c2">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b4_c3">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="diagonal_b4_s0">
     <visual><origin xyz="0.5 0.05 0" rpy="0 1.5707963267948966 0.09966865249116204"/><geometry><cylinder radius="0.002" length="1.004987562112089"/></geometry></visual>
@@ -589,22 +591,22 @@
   <link name="longeron_b5_c0">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b5_c1">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b5_c2">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b5_c3">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="diagonal_b5_s0">
     <visual><origin xyz="0.5 -0.05 0" rpy="0 1.5707963267948966 -0.09966865249116204"/><geometry><cylinder radius="0.002" length="1.004987562112089"/></geometry></visual>
@@ -629,22 +631,22 @@
   <link name="longeron_b6_c0">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b6_c1">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b6_c2">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b6_c3">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="diagonal_b6_s0">
     <visual><origin xyz="0.5 0.05 0" rpy="0 1.5707963267948966 0.09966865249116204"/><geometry><cylinder radius="0.002" length="1.004987562112089"/></geometry></visual>
@@ -669,22 +671,22 @@
   <link name="longeron_b7_c0">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b7_c1">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_bottom" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b7_c2">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="longeron_b7_c3">
     <visual><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></visual>
     <collision><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.002" length="1"/></geometry></collision>
-    <creak:member group="longeron" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
+    <creak:member group="longeron_top" youngs_modulus="1319169530.7970514" diameter="0.004" cte="0.00002" density="1420" length="1"/>
   </link>
   <link name="diagonal_b7_s0">
     <visual><origin xyz="0.5 -0.05 0" rpy="0 1.5707963267948966 -0.09966865249116204"/><geometry><cylinder radius="0.002" length="1.004987562112089"/></geometry></visual>

@@ -269,6 +269,19 @@ fn petal() -> Result<TrussLayout, GenerateError> {
         tangential_stiffness: None,
     });
     let mut l = box_truss(&p)?;
+    // The faces: the spec's creak load is a through-thickness temperature difference, so
+    // the top longerons (corners c2, c3 at z = width) and the bottom ones (c0, c1 at z = 0)
+    // get groups of their own.
+    for el in l.elements.iter_mut().filter(|e| e.group == "longeron") {
+        let top =
+            l.nodes[el.a].position[2] > 0.5 * p.width && l.nodes[el.b].position[2] > 0.5 * p.width;
+        el.group = if top {
+            "longeron_top"
+        } else {
+            "longeron_bottom"
+        }
+        .into();
+    }
     // The tip restraint: a stiff latch strut from a fixed base below the tip corner to the
     // slider node (which box_truss attached to the last longeron: re-attach it to the latch).
     let j = l.joints.len() - 1;
@@ -325,7 +338,9 @@ fn petal() -> Result<TrussLayout, GenerateError> {
                 super::layout::fmt_num(e)
             ),
             "The tip corner f8_c0 slips along z against a stiff CTE-0 latch strut from a fixed base".to_string(),
-            "(kappa -> large, alpha_r = 0); drive it with a through-thickness temperature difference.".to_string(),
+            "(kappa -> large, alpha_r = 0); drive it with a through-thickness temperature difference:".to_string(),
+            "groups longeron_top (z = 0.1 m) and longeron_bottom (z = 0) at +dT_m/2 and -dT_m/2 move the tip".to_string(),
+            "6.4e-3 m per K of dT_m (the spec's alpha l^2 / (2 h)); the latch slips at dT_m = 21 K.".to_string(),
         ],
     );
     note(
