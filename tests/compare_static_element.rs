@@ -138,3 +138,31 @@ fn the_explicit_choice_overrides_the_rule() {
         "static ROM vs dynamic scene: steps differ by {step}"
     );
 }
+
+/// The dynamic element of the static file (both masses ~1e-8 kg, omega ~ 8.7e6 rad/s):
+/// undamped, a slip overshoots to 2 Fk - Fs whatever the masses, so every step is twice
+/// the static one, 2 (Fs - Fk) (1/k1 + 1/k2) = 2 A_c. (Its modal propagator used to fail
+/// with a singular eigenvector matrix; the state matrix is balanced first now.) rapier on
+/// impulse joints does not slip this file at all (omega h = 86), so only the ROM side is
+/// checked.
+#[test]
+fn dynamic_rom_of_the_stiff_light_file_steps_twice_the_static_element() {
+    let v = compare(
+        "urdf/creak_element_static.urdf",
+        "scenarios/creak_element_ramp.toml",
+        &["--rom", "dynamic", "--quiet"],
+    );
+    assert_eq!(v["setup"]["rom_element"], "dynamic");
+    let slips = v["rom"]["slips"].as_array().unwrap();
+    // The ramp to 10 K loads the joint by 5 N/K: the first slip at 2 K (Fs = 10 N), then
+    // one every 0.8 K (each drops the force by 2 (Fs - Fk) = 4 N): 11 by 10 K.
+    assert_eq!(slips.len(), 11, "{slips:?}");
+    for s in slips {
+        let step = s["step"].as_f64().unwrap();
+        assert!(
+            (step / (2.0 * A_C) - 1.0).abs() < 1e-3,
+            "step {step} m vs {} m",
+            2.0 * A_C
+        );
+    }
+}

@@ -97,6 +97,15 @@ impl Modal {
         if a.iter().any(|x| !x.is_finite()) {
             return Err(prop_err(phase, "non-finite state matrix"));
         }
+        // Balance first: A = D A_b D^-1 with D diagonal (powers of two, exact). A stiff,
+        // light path (omega ~ 1e7 rad/s beside 1e3) otherwise makes the displacement and
+        // velocity parts of its eigenvector differ by omega, the eigenvector matrix
+        // singular to working precision, and the slow modes look like zero eigenvalues
+        // against ||A||.
+        let d = balance(a);
+        let b_in = b;
+        let a = &DMatrix::from_fn(n, n, |i, j| a[(i, j)] * d[j] / d[i]);
+        let b = &DMatrix::from_fn(b_in.nrows(), b_in.ncols(), |i, j| b_in[(i, j)] / d[i]);
         let norm = a.norm().max(f64::MIN_POSITIVE);
         let schur = nalgebra::linalg::Schur::try_new(a.clone(), 1e-15 * norm, 100_000)
             .ok_or_else(|| prop_err(phase, "eigenvalue iteration did not converge"))?;
@@ -215,6 +224,10 @@ impl Modal {
         }
         let bc = b.map(|x| C64::new(x, 0.0));
         let g = &vinv * bc;
+        // Back from the balanced coordinates: V = D V_b, V^-1 = V_b^-1 D^-1 (G = V_b^-1 B_b
+        // is the same either way).
+        let v = DMatrix::from_fn(n, m, |i, j| v[(i, j)] * d[i]);
+        let vinv = DMatrix::from_fn(m, n, |i, j| vinv[(i, j)] / d[j]);
         let omega_max = lambda.iter().map(|l| l.norm()).fold(0.0, f64::max);
         Ok(Self {
             n,
@@ -398,6 +411,49 @@ impl ModalPiece {
     }
 }
 
+/// Diagonal scaling `d` (powers of two) that balances the row and column norms of `a`
+/// (Parlett and Reinsch, as LAPACK's `gebal` without permutations): `D^-1 A D` has
+/// `a_ij d_j / d_i`.
+fn balance(a: &DMatrix<f64>) -> Vec<f64> {
+    let n = a.nrows();
+    let mut d = vec![1.0f64; n];
+    for _ in 0..100 {
+        let mut converged = true;
+        for i in 0..n {
+            let (mut c, mut r) = (0.0, 0.0);
+            for j in 0..n {
+                if j != i {
+                    c += (a[(j, i)] * d[i] / d[j]).abs();
+                    r += (a[(i, j)] * d[j] / d[i]).abs();
+                }
+            }
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let (mut f, s) = (1.0, c + r);
+            let (mut c2, mut r2) = (c, r);
+            while c2 < r2 / 2.0 {
+                c2 *= 2.0;
+                r2 /= 2.0;
+                f *= 2.0;
+            }
+            while c2 >= r2 * 2.0 {
+                c2 /= 2.0;
+                r2 *= 2.0;
+                f /= 2.0;
+            }
+            if c2 + r2 < 0.95 * s {
+                d[i] *= f;
+                converged = false;
+            }
+        }
+        if converged {
+            break;
+        }
+    }
+    d
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -446,6 +502,51 @@ mod tests {
         let z = piece.state(&modal, t);
         assert!((z[0] - (t.cos() + 0.5 * t.sin())).abs() < 1e-12);
         assert!((z[1] + 2.0 * t.cos()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_stiff_light_path_beside_a_soft_one_is_exact() {
+        // Two undamped oscillators 1e3 and 1e7 rad/s (a 1e-8 kg slider on 1e6 N/m beside
+        // a 1 kg pin): unbalanced, the fast mode's eigenvector is (1e-7, i), the
+        // eigenvector matrix has a condition of ~1e7, and the slow eigenvalue is 1e-11 of
+        // ||A||. Both used to be refused.
+        let (w1, w2) = (1e3f64, 1e7f64);
+        let mut a = DMatrix::zeros(4, 4);
+        a[(0, 2)] = 1.0;
+        a[(1, 3)] = 1.0;
+        a[(2, 0)] = -w1 * w1;
+        a[(3, 1)] = -w2 * w2;
+        a[(2, 1)] = 1e-3 * w1 * w1; // a weak coupling, so the balance is not trivial
+        a[(3, 0)] = 1e-3 * w2 * w2;
+        let mut b = DMatrix::zeros(4, NI);
+        b[(2, 0)] = w1 * w1;
+        b[(3, 0)] = w2 * w2;
+        let modal = Modal::new(&a, &b, "test").unwrap();
+        // The propagated state starts at z0 and satisfies z' = A z + B w (central
+        // differences 1e-10 s apart: 1e-3 rad of the fast mode): with the initial value
+        // that is the exact solution.
+        let z0 = DVector::from_vec(vec![1e-6, -2e-6, 3e-3, 0.5]);
+        let mut w = [InputSeg::default(); NI];
+        w[0] = InputSeg::constant(1.0);
+        let piece = modal.piece(&z0, &w).unwrap();
+        assert!((piece.state(&modal, 0.0) - &z0).norm() < 1e-12 * z0.norm());
+        let u = DVector::from_fn(NI, |i, _| if i == 0 { 1.0 } else { 0.0 });
+        let d = 1e-10;
+        for t in [1e-4, 7.3e-4, 2e-3] {
+            let z = piece.state(&modal, t);
+            let rate = (piece.state(&modal, t + d) - piece.state(&modal, t - d)) / (2.0 * d);
+            let rhs = &a * &z + &b * &u;
+            let scale = a.abs() * z.abs() + b.abs() * &u;
+            for i in 0..4 {
+                assert!(
+                    (rate[i] - rhs[i]).abs() < 1e-5 * scale[i],
+                    "t {t}, component {i}: rate {} vs A z + B w {} (scale {})",
+                    rate[i],
+                    rhs[i],
+                    scale[i]
+                );
+            }
+        }
     }
 
     #[test]
