@@ -253,3 +253,50 @@ fn multirate_matches_fixed_on_cascading_slips_of_two_joints() {
     }
     assert!(ms["steps"].as_u64().unwrap() < fs["steps"].as_u64().unwrap());
 }
+
+/// The bolted slip joint (spec B) through the start of its heater cycle: the thermal
+/// environment solved by the thermal network, nine slips of the right bolt in its first
+/// 14 s (the whole 1800 s cycle has 5302). Multi-rate against brute force on a second
+/// structure and a load the MODE cases do not have (an environment file).
+#[test]
+fn multirate_matches_fixed_on_the_slip_joint_heater_start() {
+    let dir = tempfile::tempdir().unwrap();
+    let window = 14.0;
+    let events = |integrator: &str| {
+        let out = dir.path().join(integrator);
+        let status = Command::new(env!("CARGO_BIN_EXE_creak"))
+            .current_dir(root())
+            .args([
+                "run",
+                "urdf/slip_joint.urdf",
+                "--load",
+                "scenarios/slip_joint_heater.toml",
+                "--t-end",
+                "14",
+                "--dt",
+                "1e-5",
+                "--quiet",
+                "--integrator",
+                integrator,
+                "--out",
+            ])
+            .arg(&out)
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let text = std::fs::read_to_string(out.join("events.json")).unwrap();
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        v.as_array().unwrap().clone()
+    };
+    let (fixed, multi) = (events("fixed"), events("multirate"));
+    assert!(fixed.len() >= 5, "{} slips", fixed.len());
+    assert_eq!(fixed.len(), multi.len());
+    for (x, y) in fixed.iter().zip(&multi) {
+        assert_eq!(x["joint"], y["joint"]);
+        assert_eq!(x["direction"], y["direction"]);
+        let d = (x["t"].as_f64().unwrap() - y["t"].as_f64().unwrap()).abs();
+        assert!(d < 1e-3 * window, "breakaway {} vs {}", x["t"], y["t"]);
+        let (sx, sy) = (x["step"].as_f64().unwrap(), y["step"].as_f64().unwrap());
+        assert!(((sx - sy) / sx).abs() < 0.02, "step {sx} vs {sy}");
+    }
+}
