@@ -461,7 +461,7 @@ pub fn run_fixed(
             break;
         }
         if k % report_every == 0 {
-            progress(t, opts.t_end, r.world.events().len());
+            progress(t, opts.t_end, r.world.event_count());
         }
     }
     let summary = r.finish(out, "fixed", divergence);

@@ -289,7 +289,7 @@ pub fn run_multirate(
                         search.ring = None;
                     }
                 }
-                progress(t1, t_end, r.world.events().len());
+                progress(t1, t_end, r.world.event_count());
                 t0 = t1;
                 q0 = q1;
             }
@@ -304,7 +304,7 @@ pub fn run_multirate(
         let start = (tb - mr.lead_steps as f64 * dt).max(t);
         search.utilisation(&mut r, start, &slips)?;
         r.place_with(&search.qs, start, search.ring.as_ref())?;
-        let events_before = r.world.events().len();
+        let events_before = r.world.event_count();
         let mut peak_ke: f64 = 0.0;
         // Holding forces of the joints (with their times) while nothing has slipped: the
         // calibration below averages them if the window ends without a slip.
@@ -328,7 +328,7 @@ pub fn run_multirate(
                 .joints()
                 .iter()
                 .all(|(_, j)| !j.state().is_slipping());
-            let slipped = r.world.events().len() > events_before;
+            let slipped = r.world.event_count() > events_before;
             let settled = ke <= mr.settle_fraction * peak_ke || peak_ke == 0.0;
             let pending = r
                 .world
@@ -374,7 +374,7 @@ pub fn run_multirate(
         // slip do not calibrate: right after a slip the fast modes ring at tens of newtons
         // and a mean over their partial decay scattered by +-0.15 N between windows,
         // which on the 60 s MODE heating moved breakaways by 0.1 % of the window.
-        let slipped = r.world.events().len() > events_before;
+        let slipped = r.world.event_count() > events_before;
         if !slipped && !samples.is_empty() {
             let n = samples.len() as f64;
             let tm = samples.iter().map(|(t, _)| t).sum::<f64>() / n;
@@ -398,7 +398,7 @@ pub fn run_multirate(
                 *b = m - f;
             }
         }
-        progress(t, t_end, r.world.events().len());
+        progress(t, t_end, r.world.event_count());
         // A window that ended without the predicted slip (the scene holds where the
         // quasi-static model says |F| >= Fs) simply starts the next window at `t`.
     }

@@ -535,6 +535,11 @@ impl CreakJointSet {
             .map(|(i, j)| (CreakJointHandle(i), j))
     }
 
+    /// Number of completed slip events of all joints (without collecting them).
+    pub fn event_count(&self) -> usize {
+        self.joints.iter().map(|j| j.events.len()).sum()
+    }
+
     /// All completed slip events of all joints, ordered by breakaway step then joint.
     pub fn events(&self) -> Vec<SlipEvent> {
         let mut all: Vec<SlipEvent> = self

@@ -275,6 +275,11 @@ impl CreakWorld {
         self.creak.joints()
     }
 
+    /// Number of completed slip events (cheap: [`CreakWorld::events`] collects and sorts).
+    pub fn event_count(&self) -> usize {
+        self.creak.joints().event_count()
+    }
+
     /// All completed slip events, by breakaway step.
     pub fn events(&self) -> Vec<SlipEvent> {
         self.creak.joints().events()
