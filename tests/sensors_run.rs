@@ -80,12 +80,17 @@ source = "any"
 }
 
 fn run(load: &Path, integrator: &str, out: &Path) {
+    run_with(load, integrator, out, &[]);
+}
+
+fn run_with(load: &Path, integrator: &str, out: &Path, extra: &[&str]) {
     let o = Command::new(env!("CARGO_BIN_EXE_creak"))
         .current_dir(root())
         .args(["run", "urdf/creak_element.urdf", "--load"])
         .arg(load)
         .args(["--quiet", "--integrator", integrator, "--out"])
         .arg(out)
+        .args(extra)
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -269,9 +274,46 @@ fn multirate_run_records_each_slip_without_stitching_across_gaps() {
         let qs = r["quasi_static_s"].as_array().unwrap();
         assert!(!qs.is_empty(), "{r}");
         assert!((qs[0][0].as_f64().unwrap() - s).abs() < 1e-12);
+        // After the trigger every sample is rapier's: the window lasts until the record is
+        // complete, so its ring-down is measured rather than padded.
+        let trigger = r["trigger_time_s"].as_f64().unwrap();
+        for q in qs {
+            assert!(
+                q[1].as_f64().unwrap() <= trigger,
+                "padded after the trigger: {r}"
+            );
+        }
         let rec = Record::read_csv(&a.join("records").join(r["file"].as_str().unwrap())).unwrap();
         // Consecutive sample times: no jump inside a record.
         assert!((rec.start_time - s).abs() < 1e-12);
         assert!((e - s - (rec.len() - 1) as f64 / RATE).abs() < 1e-9);
+    }
+}
+
+/// A dynamic window shorter than a record (`--max-window 2 ms` against 1024 points at
+/// 51.2 kHz, 18 ms after the trigger) lasts until the record is complete: after the
+/// trigger every sample is rapier's, so the record holds the ring-down, not the
+/// quasi-static continuation.
+#[test]
+fn multirate_windows_outlast_the_records_they_trigger() {
+    let dir = tempfile::tempdir().unwrap();
+    let load = load_file(dir.path(), 1e-5);
+    let out = dir.path().join("short");
+    run_with(&load, "multirate", &out, &["--max-window", "0.002"]);
+    let index = json(&out.join("records/index.json"));
+    let records = index["records"].as_array().unwrap();
+    assert!(!records.is_empty());
+    for r in records {
+        let trigger = r["trigger_time_s"].as_f64().unwrap();
+        let end = r["end_time_s"].as_f64().unwrap();
+        // Complete, or cut by the run's end (t_end = 0.3 s).
+        assert!(r["complete"] == true || end > 0.3 - 2.0 / RATE, "{r}");
+        assert!(end - trigger > 0.01, "{r}");
+        for q in r["quasi_static_s"].as_array().unwrap() {
+            assert!(
+                q[1].as_f64().unwrap() <= trigger,
+                "padded after the trigger: {r}"
+            );
+        }
     }
 }

@@ -224,6 +224,15 @@ impl<'a> Runner<'a> {
         Ok(())
     }
 
+    /// Whether the analyser is filling a record (a dynamic window should not end then:
+    /// the rest of the record would be the quasi-static continuation, without the
+    /// ring-down), and the longest such extension (s; zero without sensors).
+    pub(crate) fn capturing(&self) -> (bool, f64) {
+        self.sensors.as_ref().map_or((false, 0.0), |s| {
+            (s.is_capturing(), s.post_trigger_seconds())
+        })
+    }
+
     /// The joints' current slips: the anchor a stuck joint holds (what the quasi-static
     /// model must reproduce exactly), the measured slip otherwise.
     pub(crate) fn slips(&self) -> Vec<f64> {

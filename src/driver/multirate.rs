@@ -35,7 +35,8 @@ pub struct MultirateOptions {
     /// A window ends when, after its last slip, the kinetic energy is below this fraction
     /// of the window's peak kinetic energy.
     pub settle_fraction: f64,
-    /// Longest window (s).
+    /// Longest window (s), unless the analyser is filling a record then: the window lasts
+    /// until the record is complete (at most one record longer).
     pub max_window: f64,
     /// A window in which nothing has slipped this many dynamic steps after the predicted
     /// breakaway ends there.
@@ -346,7 +347,13 @@ pub fn run_multirate(
             // the predicted breakaway ends there (the prediction was a hair early; the
             // calibration below corrects it and the scan resumes).
             let missed = !slipped && tk >= tb + mr.miss_steps as f64 * dt;
-            if all_stuck && ((slipped && settled) || missed || tk - start >= mr.max_window) {
+            // A record in progress is finished in rapier (its ring-down is measured, not
+            // padded with the quasi-static continuation), up to one record past
+            // `max_window`.
+            let (capturing, record) = r.capturing();
+            let long =
+                tk - start >= mr.max_window && !(capturing && tk - start < mr.max_window + record);
+            if all_stuck && ((slipped && settled && !capturing) || missed || long) {
                 t = tk;
                 break;
             }

@@ -393,6 +393,17 @@ impl SensorSampler {
     }
 
     /// After a dynamic step to `t`.
+    /// Whether the triggered analyser is filling a record.
+    pub(crate) fn is_capturing(&self) -> bool {
+        self.analyser.is_capturing()
+    }
+
+    /// Length of a record after its trigger point (s).
+    pub(crate) fn post_trigger_seconds(&self) -> f64 {
+        let cfg = &self.instruments.analyser;
+        (cfg.record_points - self.analyser.pre_trigger_points()) as f64 / cfg.sample_rate
+    }
+
     pub(crate) fn on_step(
         &mut self,
         t: f64,

@@ -48,7 +48,8 @@ pub struct RunArgs {
     /// Multirate: quasi-static scan step (s; default: 1/2000 of the run, at most 0.5 s).
     #[arg(long)]
     scan_dt: Option<f64>,
-    /// Multirate: longest dynamic window (s).
+    /// Multirate: longest dynamic window (s); a window lasts until a record the analyser is
+    /// filling is complete.
     #[arg(long, default_value_t = 0.05)]
     max_window: f64,
     /// No progress bar.
