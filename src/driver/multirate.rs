@@ -379,9 +379,9 @@ pub fn run_multirate(
         // forces less the carried ringing, so that the scan does not reopen a window at
         // once. The bias is kept for the joint until the next such window. Windows with a
         // slip do not calibrate: right after a slip the fast modes ring at tens of newtons
-        // and the mean over their partial decay is biased (-0.014 N on MODE, against
-        // -0.0004 N over whole stuck intervals), which put every breakaway of the 60 s
-        // MODE heating 3.5 ms early.
+        // and the mean over their partial decay is biased (-0.014 N on MODE, where the
+        // breakaways showed a mismatch of about -0.005 N), which put every breakaway of
+        // the 60 s MODE heating 3.5 ms early.
         let slipped = r.world.event_count() > events_before;
         if !slipped && !samples.is_empty() {
             let n = samples.len() as f64;
