@@ -17,6 +17,13 @@ use super::DriverError;
 /// (0.03 % of the window after 15 slips), 1e5 0.11 ms early, 1e6 0.02 ms.
 const PENALTY: f64 = 1e6;
 
+/// Penalty of the same springs in the linear dynamics of the stuck structure (the carried
+/// ringing's modes), relative to the stiffest member. A symmetric eigen-decomposition has
+/// absolute eigenvalue errors of `eps ||K||`: with the statics' 1e6 the petal's 0.1 Hz
+/// mode came out 0.54 % low (1e4: 6e-5 against `fe::modes`), while the stiff modes the
+/// penalty creates are dropped anyway (the substep kills them).
+const PENALTY_DYNAMICS: f64 = 1e4;
+
 /// Grounded stiffness on every DOF, relative to the stiffest member.
 const REGULARISATION: f64 = 1e-8;
 
@@ -26,6 +33,8 @@ struct JointRow {
     slider: Option<usize>,
     axis: [f64; 3],
     stiffness: f64,
+    /// `stiffness` in the linear dynamics (a rigid anchor's penalty is `PENALTY_DYNAMICS`).
+    stiffness_dynamics: f64,
     initial_slip: f64,
     lateral: bool,
 }
@@ -39,8 +48,11 @@ pub struct QuasiStatic {
     /// fallback, if it was needed) and its Cholesky factor.
     k_now: DMatrix<f64>,
     chol: Option<Cholesky<f64, Dyn>>,
-    /// Stiffness without the cables.
+    /// Stiffness without the cables and without the penalty springs.
     k_base: DMatrix<f64>,
+    /// The penalty springs (anchors, locked lateral directions, restraints) per unit of
+    /// penalty (stiffness `k_max` each).
+    k_penalty: DMatrix<f64>,
     /// Which cables are taut.
     taut: Vec<bool>,
     /// Load per unit temperature change of each channel (ndof x channels).
@@ -129,6 +141,7 @@ impl QuasiStatic {
         }
         let mut c_base = DMatrix::zeros(ndof, ndof);
         let mut k = DMatrix::zeros(ndof, ndof);
+        let mut kp = DMatrix::zeros(ndof, ndof);
         let mut add = |a: Option<usize>, b: Option<usize>, u: [f64; 3], kk: f64| {
             add_axial(&mut k, a, b, u, kk)
         };
@@ -192,7 +205,7 @@ impl QuasiStatic {
                 if fixed {
                     let mut u = [0.0; 3];
                     u[d] = 1.0;
-                    add(Some(d0), None, u, PENALTY * kmax);
+                    add_axial(&mut kp, Some(d0), None, u, kmax);
                     restrained.push(d0 + d);
                 }
             }
@@ -202,17 +215,21 @@ impl QuasiStatic {
             let s = j.axis;
             let kj = j.tangential_stiffness.unwrap_or(PENALTY * kmax);
             // Spring from slider (a) to pin (b) along s: energy k/2 ((u_p - u_s).s - d)^2.
-            add(dof_of[j.slider.0], dof_of[j.pin.0], s, kj);
+            match j.tangential_stiffness {
+                Some(kt) => add(dof_of[j.slider.0], dof_of[j.pin.0], s, kt),
+                None => add_axial(&mut kp, dof_of[j.slider.0], dof_of[j.pin.0], s, kmax),
+            }
             if j.lateral == Lateral::Locked {
                 let (t1, t2) = perpendiculars(s);
-                add(dof_of[j.slider.0], dof_of[j.pin.0], t1, PENALTY * kmax);
-                add(dof_of[j.slider.0], dof_of[j.pin.0], t2, PENALTY * kmax);
+                add_axial(&mut kp, dof_of[j.slider.0], dof_of[j.pin.0], t1, kmax);
+                add_axial(&mut kp, dof_of[j.slider.0], dof_of[j.pin.0], t2, kmax);
             }
             joints.push(JointRow {
                 pin: dof_of[j.pin.0],
                 slider: dof_of[j.slider.0],
                 axis: s,
                 stiffness: kj,
+                stiffness_dynamics: j.tangential_stiffness.unwrap_or(PENALTY_DYNAMICS * kmax),
                 initial_slip: j.initial_slip,
                 lateral: j.lateral == Lateral::Locked,
             });
@@ -224,7 +241,7 @@ impl QuasiStatic {
         // [`QuasiStatic::refactor`] regularises every DOF if that is not enough.
         let regularisation = REGULARISATION * kmax;
         for i in 0..ndof {
-            if k[(i, i)] < 1e-3 * kmax * REGULARISATION.sqrt() {
+            if k[(i, i)] + PENALTY * kp[(i, i)] < 1e-3 * kmax * REGULARISATION.sqrt() {
                 k[(i, i)] += regularisation;
             }
         }
@@ -235,6 +252,7 @@ impl QuasiStatic {
             k_now: DMatrix::zeros(0, 0),
             chol: None,
             k_base: k,
+            k_penalty: kp,
             taut,
             thermal,
             pretension,
@@ -260,12 +278,18 @@ impl QuasiStatic {
                 add_axial(&mut c, cr.a, cr.b, cr.axis, cr.c);
             }
         }
-        (self.stiffness(), c, &self.mass)
+        (self.stiffness_with(PENALTY_DYNAMICS), c, &self.mass)
     }
 
     /// Stiffness of the current taut set (N/m, with the penalty anchors).
     fn stiffness(&self) -> DMatrix<f64> {
-        let mut k = self.k_base.clone();
+        self.stiffness_with(PENALTY)
+    }
+
+    /// Stiffness of the current taut set with the penalty springs at `penalty` (relative
+    /// to the stiffest member).
+    fn stiffness_with(&self, penalty: f64) -> DMatrix<f64> {
+        let mut k = &self.k_base + &self.k_penalty * penalty;
         for (i, cr) in self.cables.iter().enumerate() {
             if self.taut[i] {
                 add_axial(&mut k, cr.a, cr.b, cr.axis, cr.k);
@@ -296,7 +320,11 @@ impl QuasiStatic {
     /// shape: the joints' anchors do not move).
     pub(crate) fn shape_forces(&self, phi: &DVector<f64>, out: &mut Vec<f64>) {
         out.clear();
-        out.extend(self.joints.iter().map(|j| j.stiffness * self.rel(j, phi)));
+        out.extend(
+            self.joints
+                .iter()
+                .map(|j| j.stiffness_dynamics * self.rel(j, phi)),
+        );
     }
 
     /// Invert the stiffness of the current taut set (regularising every DOF if it is

@@ -324,4 +324,52 @@ mod tests {
             assert!(q.abs() <= m.envelope(tau) * (1.0 + 1e-12));
         }
     }
+
+    /// The carried modes' frequencies against `fe::modes` (lumped masses, joints stuck and
+    /// merged: an independent assembly) on the soft petal (0.1 Hz beside a 1.4e7 N/m latch)
+    /// and on MODE. The penalty anchors of the statics (1e6 of the stiffest member) put the
+    /// petal's first mode 0.54 % low through the eigen-decomposition's `eps ||K||`
+    /// round-off; the dynamics use 1e4.
+    #[test]
+    fn carried_mode_frequencies_match_fe_modes() {
+        let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+        for file in ["urdf/petal.urdf", "urdf/mode.urdf"] {
+            let s = crate::urdf::load_file(root.join(file)).unwrap();
+            let scene = scene_from_structure_damped(&s, SolverSettings::default(), 0.0).unwrap();
+            let qs = QuasiStatic::new(&scene.model).unwrap();
+            let n = qs.ndof();
+            let kick = DVector::from_fn(n, |i, _| 1e-2 * ((i as f64) * 0.7).sin());
+            let limits: Vec<f64> = scene
+                .model
+                .joints()
+                .iter()
+                .map(|j| j.law.static_limit())
+                .collect();
+            // A tiny substep: the backward-Euler mapping leaves the frequencies as they are.
+            let ring = Ringing::new(&qs, &DVector::zeros(n), &kick, 0.0, 1e-9, &limits, 0.0);
+            let mut f: Vec<f64> = ring
+                .modes
+                .iter()
+                .map(|m| m.omega / (2.0 * std::f64::consts::PI))
+                .collect();
+            f.sort_by(f64::total_cmp);
+            let fe = crate::fe::modes(
+                &s,
+                &crate::fe::ModeOptions {
+                    count: 6,
+                    mass_model: crate::fe::MassModel::Lumped,
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+            for (a, m) in f.iter().zip(&fe.modes) {
+                let rel = a / m.frequency_hz - 1.0;
+                assert!(
+                    rel.abs() < 2e-4,
+                    "{file}: carried {a} Hz vs fe {} Hz",
+                    m.frequency_hz
+                );
+            }
+        }
+    }
 }
