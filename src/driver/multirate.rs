@@ -195,12 +195,7 @@ pub fn run_multirate(
     let t_end = opts.t_end;
     let mut search = Search {
         qs,
-        limits: scene
-            .model
-            .joints()
-            .iter()
-            .map(|j| j.law.static_limit())
-            .collect(),
+        limits: scene.model.static_limits(),
         quasi: Vec::new(),
         forces: Vec::new(),
         bias: vec![0.0; scene.model.joints().len()],

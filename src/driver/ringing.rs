@@ -258,12 +258,7 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let mut r = Runner::new(&s, &scene, &field, &opts, dir.path()).unwrap();
         let qs = QuasiStatic::new(&scene.model).unwrap();
-        let limits: Vec<f64> = scene
-            .model
-            .joints()
-            .iter()
-            .map(|j| j.law.static_limit())
-            .collect();
+        let limits = scene.model.static_limits();
         let n = qs.ndof();
         let kick = DVector::from_fn(n, |i, _| 1e-2 * ((i as f64) * 0.7).sin());
         let h = solver.dt / solver.substeps as f64;
@@ -339,12 +334,7 @@ mod tests {
             let qs = QuasiStatic::new(&scene.model).unwrap();
             let n = qs.ndof();
             let kick = DVector::from_fn(n, |i, _| 1e-2 * ((i as f64) * 0.7).sin());
-            let limits: Vec<f64> = scene
-                .model
-                .joints()
-                .iter()
-                .map(|j| j.law.static_limit())
-                .collect();
+            let limits = scene.model.static_limits();
             // A tiny substep: the backward-Euler mapping leaves the frequencies as they are.
             let ring = Ringing::new(&qs, &DVector::zeros(n), &kick, 0.0, 1e-9, &limits, 0.0);
             let mut f: Vec<f64> = ring

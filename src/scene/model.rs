@@ -222,6 +222,11 @@ impl SceneModel {
         &self.joints
     }
 
+    /// Static friction limit `Fs` of each friction joint (N, model order).
+    pub fn static_limits(&self) -> Vec<f64> {
+        self.joints.iter().map(|j| j.law.static_limit()).collect()
+    }
+
     /// Number of temperature channels the model reads (one past the highest channel used;
     /// at least one).
     pub fn channels(&self) -> usize {
