@@ -7,9 +7,10 @@
 use std::path::Path;
 use std::time::Instant;
 
-use thermal_creak::driver::{run_fixed, run_multirate, FixedRunOptions, MultirateOptions};
+use thermal_creak::driver::{
+    run_fixed, run_multirate, scene_for_load, FixedRunOptions, MultirateOptions,
+};
 use thermal_creak::scenario::{LoadFile, TemperatureField};
-use thermal_creak::scene::{scene_from_structure_damped, SolverSettings};
 
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -25,12 +26,7 @@ fn main() {
         let s = thermal_creak::urdf::load_file(root.join(urdf)).expect("structure");
         let l = LoadFile::from_file(&root.join(load)).expect("load file");
         let t_end = l.t_end.expect("t_end");
-        let solver = SolverSettings {
-            dt: l.run.dt,
-            substeps: l.run.substeps,
-            ..SolverSettings::default()
-        };
-        let scene = scene_from_structure_damped(&s, solver, l.run.damping_beta()).expect("scene");
+        let scene = scene_for_load(&s, &l).expect("scene");
         let field = TemperatureField::new(&s, &l, Some(t_end)).expect("field");
         let opts = FixedRunOptions {
             t_end,

@@ -11,9 +11,10 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use thermal_creak::driver::{run_fixed, run_multirate, FixedRunOptions, MultirateOptions};
+use thermal_creak::driver::{
+    run_fixed, run_multirate, scene_for_load, FixedRunOptions, MultirateOptions,
+};
 use thermal_creak::scenario::{LoadFile, TemperatureField};
-use thermal_creak::scene::{scene_from_structure_damped, SolverSettings};
 
 /// Per-event peak |value| of each accelerometer channel in the triggered analyser's
 /// records over `[t, t + span]` after each breakaway `t` (whichever records cover it), by
@@ -89,12 +90,7 @@ fn main() {
         std::process::exit(2)
     });
     let t_end = l.t_end.expect("the load file must give t_end");
-    let solver = SolverSettings {
-        dt: l.run.dt,
-        substeps: l.run.substeps,
-        ..SolverSettings::default()
-    };
-    let scene = scene_from_structure_damped(&s, solver, l.run.damping_beta()).expect("scene");
+    let scene = scene_for_load(&s, &l).expect("scene");
     let field = TemperatureField::new(&s, &l, Some(t_end)).expect("field");
     let opts = FixedRunOptions {
         t_end,

@@ -93,23 +93,21 @@ fn the_scenario_comments_hold() {
     assert!(r.joints[0].static_limit / f.abs() > 3800.0);
 }
 
-fn run(extra: &[&str], out: &Path) -> serde_json::Value {
+/// `creak run urdf/petal.urdf --load LOAD`; returns summary.json.
+fn run_load(load: &str, extra: &[&str], out: &Path) -> serde_json::Value {
     let o = Command::new(env!("CARGO_BIN_EXE_creak"))
         .current_dir(root())
-        .args([
-            "run",
-            "urdf/petal.urdf",
-            "--load",
-            "scenarios/petal_groups.toml",
-            "--quiet",
-            "--out",
-        ])
+        .args(["run", "urdf/petal.urdf", "--load", load, "--quiet", "--out"])
         .arg(out)
         .args(extra)
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+}
+
+fn run(extra: &[&str], out: &Path) -> serde_json::Value {
+    run_load("scenarios/petal_groups.toml", extra, out)
 }
 
 #[test]
@@ -181,23 +179,7 @@ fn the_through_thickness_difference_slips_the_latch_once() {
     let step = 2.0 * (p.fs - p.fk_force) / (p.k1 * p.k2 / (p.k1 + p.k2));
     let half_period = std::f64::consts::PI / p.omega;
     let dir = tempfile::tempdir().unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_creak"))
-        .current_dir(root())
-        .args([
-            "run",
-            "urdf/petal.urdf",
-            "--load",
-            "scenarios/petal_through_thickness.toml",
-            "--quiet",
-            "--out",
-        ])
-        .arg(dir.path())
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
-            .unwrap();
+    let summary = run_load("scenarios/petal_through_thickness.toml", &[], dir.path());
     assert_eq!(summary["status"], "completed");
     let events: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("events.json")).unwrap())

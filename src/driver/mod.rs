@@ -30,6 +30,21 @@ pub use quasi_static::QuasiStatic;
 
 use std::path::PathBuf;
 
+use crate::scenario::LoadFile;
+use crate::scene::{scene_from_structure_damped, LoweredScene, SceneError, SolverSettings};
+use crate::structure::Structure;
+
+/// The rapier scene of `structure` as a load file's `[run]` asks for it (its `dt`,
+/// `substeps` and damping; the other solver settings at their defaults).
+pub fn scene_for_load(structure: &Structure, load: &LoadFile) -> Result<LoweredScene, SceneError> {
+    let solver = SolverSettings {
+        dt: load.run.dt,
+        substeps: load.run.substeps,
+        ..SolverSettings::default()
+    };
+    scene_from_structure_damped(structure, solver, load.run.damping_beta())
+}
+
 /// Errors of a run.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]

@@ -244,12 +244,8 @@ mod tests {
         let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
         let s = crate::urdf::load_file(root.join("urdf/mode.urdf")).unwrap();
         let l = LoadFile::from_file(&root.join("scenarios/mode_heating_fast.toml")).unwrap();
-        let solver = SolverSettings {
-            dt: l.run.dt,
-            substeps: l.run.substeps,
-            ..SolverSettings::default()
-        };
-        let scene = scene_from_structure_damped(&s, solver, l.run.damping_beta()).unwrap();
+        let scene = crate::driver::scene_for_load(&s, &l).unwrap();
+        let solver = *scene.model.solver();
         let field = TemperatureField::new(&s, &l, Some(1.5)).unwrap();
         let opts = FixedRunOptions {
             t_end: 1.5,

@@ -392,7 +392,6 @@ impl SensorSampler {
         self.start(t);
     }
 
-    /// After a dynamic step to `t`.
     /// Whether the triggered analyser is filling a record.
     pub(crate) fn is_capturing(&self) -> bool {
         self.analyser.is_capturing()
@@ -404,6 +403,7 @@ impl SensorSampler {
         (cfg.record_points - self.analyser.pre_trigger_points()) as f64 / cfg.sample_rate
     }
 
+    /// After a dynamic step to `t`.
     pub(crate) fn on_step(
         &mut self,
         t: f64,
