@@ -7,15 +7,37 @@
 //! the pin, plus its slip offset along the axis); supports fix DOFs or add grounded
 //! springs. Linear small-displacement theory; pretension adds no geometric stiffness.
 //!
+//! Frame members (3D Euler-Bernoulli beams with six DOFs per node, [`FrameElement`],
+//! [`FrameModel`], [`frame_statics`], [`frame_modes`]) are a separate model for now; see
+//! `docs/frames.md` for how they join the truss [`Model`].
+//!
 //! Solvers: envelope (skyline) Cholesky in reverse Cuthill-McKee node order for statics;
 //! modes by dense symmetric eigen (small models) or shift-invert Lanczos on the skyline
 //! factor (large models).
 
+mod dense_eigen;
+mod frame;
+mod frame_analysis;
+mod frame_error;
+mod frame_model;
+mod frame_section;
 mod model;
 pub(crate) mod modes;
 mod skyline;
 mod statics;
 
+pub use frame::{default_reference, EndReleases, FrameElement, Matrix12, Vector12};
+pub use frame_analysis::{
+    frame_modes, frame_statics, FrameLoad, FrameMode, FrameModeOptions, FrameModes, FrameStatics,
+};
+pub use frame_error::{FrameError, DOF_NAMES};
+pub use frame_model::{
+    DofMask, FrameMember, FrameMemberDesc, FrameMemberId, FrameModel, FrameModelBuilder,
+    FrameNodeId, CLAMPED, MAX_SEGMENTS, TRANSLATIONS,
+};
+pub use frame_section::{
+    FrameSection, FrameSectionBuilder, FrameThermal, SectionShape, DEFAULT_POISSON_RATIO,
+};
 pub use model::{ElementMask, MassModel, Model, SINGULAR_PIVOT};
 pub use modes::{modes, Mode, ModeOptions, Modes};
 pub use skyline::{NotPositiveDefinite, SkylineCholesky, SkylineMatrix};
