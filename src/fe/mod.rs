@@ -15,7 +15,7 @@
 //! modes by dense symmetric eigen (small models) or shift-invert Lanczos on the skyline
 //! factor (large models).
 
-mod dense_eigen;
+pub(crate) mod dense_eigen;
 mod frame;
 mod frame_analysis;
 mod frame_error;

@@ -49,6 +49,7 @@
 //! scenes). See `docs/rapier-scene.md` for measurements of both.
 
 mod assembly;
+pub mod beam_chain;
 mod builder;
 mod energy;
 mod error;
