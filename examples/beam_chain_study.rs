@@ -111,7 +111,9 @@ fn cpu_seconds() -> Option<f64> {
 fn linear_table() -> Res<()> {
     let s = aluminium()?;
     println!("### Discretisation (linear chain, no rotary inertia): error vs closed form, %\n");
-    println!("| case | layout | segments | bending 1 | bending 2 | bending 3 | axial 1 | torsion 1 |");
+    println!(
+        "| case | layout | segments | bending 1 | bending 2 | bending 3 | axial 1 | torsion 1 |"
+    );
     println!("|---|---|---|---|---|---|---|---|");
     for case in &CASES {
         let exact = closed_forms(&s, case, 1.0);
@@ -170,7 +172,13 @@ fn ringdown_row(case: &Case, n: usize, dt: f64, assembly: AssemblyMode, periods:
     let cells: Vec<String> = r
         .iter()
         .zip(&exact)
-        .map(|(m, &e)| format!("{} ({})", pct(m.measured_hz, e), pct(m.measured_hz, m.linear_hz)))
+        .map(|(m, &e)| {
+            format!(
+                "{} ({})",
+                pct(m.measured_hz, e),
+                pct(m.measured_hz, m.linear_hz)
+            )
+        })
         .collect();
     let (bodies, ij, links) = w.counts();
     println!(
@@ -232,15 +240,21 @@ fn gradient_table() -> Res<()> {
     let alpha = 2.0 * omega1;
     println!("### Cantilever under a through-section gradient (10 K across y, 16 segments)\n");
     println!("Settled with critical damping of the first mode: impulse form body damping alpha = {alpha:.0} /s, multibody form joint damping beta = {beta:.4} s (rapier applies no body damping to multibody links).\n");
-    println!("Closed form: tip rotation kappa L = {:.6e} rad, tip deflection kappa L^2 / 2.\n", kz);
-    println!("| form | dt (s) | time (s) | tip rotation error | tip deflection error | CPU us/step |");
+    println!(
+        "Closed form: tip rotation kappa L = {:.6e} rad, tip deflection kappa L^2 / 2.\n",
+        kz
+    );
+    println!(
+        "| form | dt (s) | time (s) | tip rotation error | tip deflection error | CPU us/step |"
+    );
     println!("|---|---|---|---|---|---|");
     for (assembly, dt) in [
         (AssemblyMode::ImpulseOnly, 1e-5),
         (AssemblyMode::MultibodyTree, 1e-4),
         (AssemblyMode::MultibodyTree, 1e-3),
     ] {
-        let spec = BeamChainSpec::new([0.0; 3], [1.0, 0.0, 0.0], s).ends(ChainEnd::Clamped, ChainEnd::Free);
+        let spec = BeamChainSpec::new([0.0; 3], [1.0, 0.0, 0.0], s)
+            .ends(ChainEnd::Clamped, ChainEnd::Free);
         let c = match assembly {
             AssemblyMode::ImpulseOnly => spec.mass_damping(alpha),
             AssemblyMode::MultibodyTree => spec.stiffness_damping(beta),
@@ -305,12 +319,28 @@ fn mode_table() -> Res<()> {
         let (br, _) = row(true)?;
         let cell = |k: usize| -> String {
             match (b.get(k), br.get(k)) {
-                (Some(&x), Some(&y)) => format!("{} ({})", pct(x, eb(k as f64 + 1.0)), pct(y, eb(k as f64 + 1.0))),
+                (Some(&x), Some(&y)) => format!(
+                    "{} ({})",
+                    pct(x, eb(k as f64 + 1.0)),
+                    pct(y, eb(k as f64 + 1.0))
+                ),
                 _ => "-".into(),
             }
         };
-        let ax = |k: usize| a.get(k).map(|&x| pct(x, axial(k as f64 + 1.0))).unwrap_or("-".into());
-        println!("| {n} | {} | {} | {} | {} | {} | {} |", cell(4), cell(5), cell(6), cell(7), ax(0), ax(1));
+        let ax = |k: usize| {
+            a.get(k)
+                .map(|&x| pct(x, axial(k as f64 + 1.0)))
+                .unwrap_or("-".into())
+        };
+        println!(
+            "| {n} | {} | {} | {} | {} | {} | {} |",
+            cell(4),
+            cell(5),
+            cell(6),
+            cell(7),
+            ax(0),
+            ax(1)
+        );
     }
     println!();
     Ok(())
@@ -341,10 +371,23 @@ fn mode_cost() -> Res<()> {
         _ => f64::NAN,
     };
     for (k, m) in r.iter().enumerate() {
-        let name = if k < 4 { format!("bending {}", k + 5) } else { format!("axial {}", k - 3) };
-        println!("| {name} | {:.1} | {:.1} | {} % |", m.linear_hz, m.measured_hz, pct(m.measured_hz, m.linear_hz));
+        let name = if k < 4 {
+            format!("bending {}", k + 5)
+        } else {
+            format!("axial {}", k - 3)
+        };
+        println!(
+            "| {name} | {:.1} | {:.1} | {} % |",
+            m.linear_hz,
+            m.measured_hz,
+            pct(m.measured_hz, m.linear_hz)
+        );
     }
-    println!("\nCost: {:.0} us CPU per step for one 16-segment longeron ({} steps).\n", cpu * 1e6, w.steps());
+    println!(
+        "\nCost: {:.0} us CPU per step for one 16-segment longeron ({} steps).\n",
+        cpu * 1e6,
+        w.steps()
+    );
     Ok(())
 }
 

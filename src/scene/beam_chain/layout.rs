@@ -199,11 +199,17 @@ impl BeamChainSpec {
                 });
             }
         }
-        let axis = FrameElement::new("beam_chain", self.start, self.end, self.section, self.reference)
-            .map_err(|e| SceneError::BadTopology {
-                element: "beam_chain".into(),
-                message: e.to_string(),
-            })?;
+        let axis = FrameElement::new(
+            "beam_chain",
+            self.start,
+            self.end,
+            self.section,
+            self.reference,
+        )
+        .map_err(|e| SceneError::BadTopology {
+            element: "beam_chain".into(),
+            message: e.to_string(),
+        })?;
         let length = axis.length();
         let (bodies, joints) = match self.layout {
             ChainLayout::HalfEnds => self.half_ends(length),
@@ -222,7 +228,11 @@ impl BeamChainSpec {
     fn body(&self, center: f64, length: f64) -> ChainBody {
         let s = &self.section;
         let m = s.mass_per_length() * length;
-        let ri = if self.rotary_inertia { s.density * length } else { 0.0 };
+        let ri = if self.rotary_inertia {
+            s.density * length
+        } else {
+            0.0
+        };
         let bend = m * length * length / 12.0;
         ChainBody {
             center,
@@ -344,9 +354,7 @@ impl BeamChainSpec {
     fn equal_segments(&self, length: f64) -> (Vec<ChainBody>, Vec<ChainJoint>) {
         let n = self.segments;
         let l = length / n as f64;
-        let bodies = (0..n)
-            .map(|i| self.body((i as f64 + 0.5) * l, l))
-            .collect();
+        let bodies = (0..n).map(|i| self.body((i as f64 + 0.5) * l, l)).collect();
         let end_joint = |end: ChainEnd| -> Option<[AxisSpring; 6]> {
             let mut axes = self.springs(l, 2.0, 0.5 * l);
             match end {

@@ -83,7 +83,8 @@ impl BeamChain {
             for a in 0..3 {
                 m[(6 * i + a, 6 * i + a)] = b.mass;
             }
-            m.view_mut((6 * i + 3, 6 * i + 3), (3, 3)).copy_from(&inertia);
+            m.view_mut((6 * i + 3, 6 * i + 3), (3, 3))
+                .copy_from(&inertia);
         }
         for j in self.joints() {
             let ks = self.axis_stiffness(&j.axes);

@@ -16,9 +16,9 @@ pub fn select_modes(modes: &[ChainMode], kind: ChainModeKind, count: usize) -> V
         if out.len() == count {
             break;
         }
-        let distinct = out
-            .last()
-            .is_none_or(|&p| (m.frequency_hz - modes[p].frequency_hz).abs() > 1e-4 * m.frequency_hz);
+        let distinct = out.last().is_none_or(|&p| {
+            (m.frequency_hz - modes[p].frequency_hz).abs() > 1e-4 * m.frequency_hz
+        });
         if m.kind == kind && distinct {
             out.push(i);
         }

@@ -208,9 +208,15 @@ impl BeamChainWorld {
                 match body {
                     Some(i) => {
                         let dx = j.position - self.chain.bodies()[i].center;
-                        (self.handles[i], Pose::from_translation(Vector::new(dx, 0.0, 0.0)))
+                        (
+                            self.handles[i],
+                            Pose::from_translation(Vector::new(dx, 0.0, 0.0)),
+                        )
                     }
-                    None => (ground, Pose::from_parts(v3(self.chain.point(j.position)), rot)),
+                    None => (
+                        ground,
+                        Pose::from_parts(v3(self.chain.point(j.position)), rot),
+                    ),
                 }
             };
             let (ba, fa) = frame(j.a);
