@@ -14,8 +14,8 @@ use std::time::Instant;
 
 use thermal_creak::fe::{FrameSection, FrameThermal, SectionShape};
 use thermal_creak::scene::beam_chain::{
-    ringdown, select_modes, BeamChain, BeamChainSpec, BeamChainWorld, ChainEnd, ChainLayout,
-    ChainMode, ChainModeKind,
+    pick_modes, ringdown, select_modes, BeamChain, BeamChainSpec, BeamChainWorld, ChainEnd,
+    ChainLayout, ChainMode, ChainModeKind,
 };
 use thermal_creak::scene::{AssemblyMode, SolverSettings};
 
@@ -82,10 +82,14 @@ fn closed_forms(s: &FrameSection, case: &Case, l: f64) -> [f64; 5] {
 /// The chain's first three bending, first axial and first torsion linear modes.
 fn five_modes(chain: &BeamChain) -> Res<Vec<ChainMode>> {
     let modes = chain.linear_modes(6 * chain.bodies().len())?;
-    let mut pick = select_modes(&modes, ChainModeKind::Bending, 3);
-    pick.extend(select_modes(&modes, ChainModeKind::Axial, 1));
-    pick.extend(select_modes(&modes, ChainModeKind::Torsion, 1));
-    Ok(pick.into_iter().map(|i| modes[i].clone()).collect())
+    Ok(pick_modes(
+        &modes,
+        &[
+            (ChainModeKind::Bending, 3),
+            (ChainModeKind::Axial, 1),
+            (ChainModeKind::Torsion, 1),
+        ],
+    ))
 }
 
 fn chain(s: FrameSection, case: &Case, n: usize, layout: ChainLayout, l: f64) -> Res<BeamChain> {
@@ -138,12 +142,11 @@ fn linear_table() -> Res<()> {
 }
 
 fn solver(dt: f64, assembly: AssemblyMode) -> SolverSettings {
+    // The scene's 4 substeps x 4 PGS iterations, 1 stabilisation iteration.
     SolverSettings {
         dt,
-        substeps: 4,
-        pgs_iterations: 4,
-        stabilization_iterations: 1,
         assembly,
+        ..SolverSettings::default()
     }
 }
 

@@ -310,8 +310,19 @@ fn rotary_inertia_gives_the_rayleigh_beam() {
     }
 }
 
-fn gradient_load(model: &FrameModel, t: FrameThermal) -> FrameLoad {
-    FrameLoad::thermal(model, t)
+/// The test's thermal state: 12 K mean, 7.5 K across y, -4 K across z.
+const GY: f64 = 7.5;
+const GZ: f64 = -4.0;
+const MEAN: f64 = 12.0;
+
+/// Statics of `model` under the test's thermal state on every member.
+fn thermal_statics(model: &FrameModel) -> thermal_creak::fe::FrameStatics {
+    let t = FrameThermal {
+        mean: MEAN,
+        gradient_y: GY,
+        gradient_z: GZ,
+    };
+    frame_statics(model, &FrameLoad::thermal(model, t)).unwrap()
 }
 
 #[test]
@@ -319,30 +330,18 @@ fn free_cantilever_under_a_gradient_bends_without_stress() {
     let s = section();
     let model = rod(s, [CLAMPED, FREE], EndReleases::NONE);
     let tip = 1; // node b
-    let (gy, gz, mean) = (7.5, -4.0, 12.0);
-    let r = frame_statics(
-        &model,
-        &gradient_load(
-            &model,
-            FrameThermal {
-                mean,
-                gradient_y: gy,
-                gradient_z: gz,
-            },
-        ),
-    )
-    .unwrap();
+    let r = thermal_statics(&model);
     let u = r.displacements[tip];
-    let kz = -ALPHA * gy / D; // d rz / dx
-    let ky = ALPHA * gz / D; // d ry / dx
+    let kz = -ALPHA * GY / D; // d rz / dx
+    let ky = ALPHA * GZ / D; // d ry / dx
     assert!(rel(u[5], kz * L) < 1e-6, "rz {} vs {}", u[5], kz * L);
     assert!(rel(u[4], ky * L) < 1e-6, "ry {} vs {}", u[4], ky * L);
     assert!(rel(u[1], kz * L * L / 2.0) < 1e-6, "uy {}", u[1]);
     assert!(rel(u[2], -ky * L * L / 2.0) < 1e-6, "uz {}", u[2]);
-    assert!(rel(u[0], ALPHA * mean * L) < 1e-9);
+    assert!(rel(u[0], ALPHA * MEAN * L) < 1e-9);
     // No stress: every end force is round-off next to E I kappa and E A alpha dT.
     let m_scale = s.youngs_modulus * s.iz * kz.abs();
-    let n_scale = s.axial_rigidity() * ALPHA * mean;
+    let n_scale = s.axial_rigidity() * ALPHA * MEAN;
     for f in &r.end_forces {
         for i in [3, 4, 5, 9, 10, 11] {
             assert!(f[i].abs() < 1e-9 * m_scale, "moment {}", f[i]);
@@ -357,21 +356,9 @@ fn free_cantilever_under_a_gradient_bends_without_stress() {
 fn clamped_clamped_under_a_gradient_carries_e_i_kappa_without_deflection() {
     let s = section();
     let model = rod(s, [CLAMPED, CLAMPED], EndReleases::NONE);
-    let (gy, gz, mean) = (7.5, -4.0, 12.0);
-    let r = frame_statics(
-        &model,
-        &gradient_load(
-            &model,
-            FrameThermal {
-                mean,
-                gradient_y: gy,
-                gradient_z: gz,
-            },
-        ),
-    )
-    .unwrap();
-    let kz = -ALPHA * gy / D;
-    let ky = ALPHA * gz / D;
+    let r = thermal_statics(&model);
+    let kz = -ALPHA * GY / D;
+    let ky = ALPHA * GZ / D;
     let ei = s.youngs_modulus * s.iz;
     for u in &r.displacements {
         for (i, v) in u.iter().enumerate() {
@@ -393,7 +380,7 @@ fn clamped_clamped_under_a_gradient_carries_e_i_kappa_without_deflection() {
             rel(f[10], -ei * ky) < 1e-9 && rel(-f[4], -ei * ky) < 1e-9,
             "{f}"
         );
-        assert!(rel(f[6], -s.axial_rigidity() * ALPHA * mean) < 1e-9);
+        assert!(rel(f[6], -s.axial_rigidity() * ALPHA * MEAN) < 1e-9);
         assert!(f[1].abs() < 1e-6 && f[2].abs() < 1e-6, "no shear: {f}");
     }
 }

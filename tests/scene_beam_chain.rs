@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 
 use thermal_creak::fe::{FrameSection, FrameThermal, SectionShape};
 use thermal_creak::scene::beam_chain::{
-    ringdown, select_modes, AxisSpring, BeamChain, BeamChainSpec, BeamChainWorld, ChainEnd,
+    pick_modes, ringdown, AxisSpring, BeamChain, BeamChainSpec, BeamChainWorld, ChainEnd,
     ChainLayout, ChainMode, ChainModeKind, CLAMP_TRIBUTARY,
 };
 use thermal_creak::scene::{AssemblyMode, SceneError, SolverSettings};
@@ -58,20 +58,24 @@ fn chain(ends: [ChainEnd; 2], layout: ChainLayout, rotary: bool) -> BeamChain {
 /// The first three bending, first axial and first torsion linear modes.
 fn five_modes(c: &BeamChain) -> Vec<ChainMode> {
     let modes = c.linear_modes(6 * c.bodies().len()).unwrap();
-    let mut pick = select_modes(&modes, ChainModeKind::Bending, 3);
-    pick.extend(select_modes(&modes, ChainModeKind::Axial, 1));
-    pick.extend(select_modes(&modes, ChainModeKind::Torsion, 1));
-    assert_eq!(pick.len(), 5);
-    pick.into_iter().map(|i| modes[i].clone()).collect()
+    let picked = pick_modes(
+        &modes,
+        &[
+            (ChainModeKind::Bending, 3),
+            (ChainModeKind::Axial, 1),
+            (ChainModeKind::Torsion, 1),
+        ],
+    );
+    assert_eq!(picked.len(), 5);
+    picked
 }
 
 fn solver(dt: f64, assembly: AssemblyMode) -> SolverSettings {
+    // The scene's 4 substeps x 4 PGS iterations, 1 stabilisation iteration.
     SolverSettings {
         dt,
-        substeps: 4,
-        pgs_iterations: 4,
-        stabilization_iterations: 1,
         assembly,
+        ..SolverSettings::default()
     }
 }
 

@@ -59,6 +59,7 @@ mod linear;
 mod lowering;
 mod model;
 mod pipeline;
+mod rapier_sets;
 pub mod reference;
 mod thermal;
 mod world;

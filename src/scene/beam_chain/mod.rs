@@ -21,5 +21,5 @@ pub use layout::{
     CLAMP_TRIBUTARY,
 };
 pub use linear::{ChainLinear, ChainMode, ChainModeKind, LOCK_FACTOR};
-pub use ringdown::{ringdown, select_modes, RingdownMode};
+pub use ringdown::{pick_modes, ringdown, select_modes, RingdownMode};
 pub use world::BeamChainWorld;

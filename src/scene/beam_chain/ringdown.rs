@@ -26,6 +26,16 @@ pub fn select_modes(modes: &[ChainMode], kind: ChainModeKind, count: usize) -> V
     out
 }
 
+/// The first `count` distinct modes of each `(kind, count)`, in that order (e.g. three
+/// bending, one axial, one torsion).
+pub fn pick_modes(modes: &[ChainMode], wanted: &[(ChainModeKind, usize)]) -> Vec<ChainMode> {
+    wanted
+        .iter()
+        .flat_map(|&(kind, count)| select_modes(modes, kind, count))
+        .map(|i| modes[i].clone())
+        .collect()
+}
+
 /// The measured frequency of one mode.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RingdownMode {

@@ -2,16 +2,15 @@
 //! (reduced coordinates) with implicit per-DOF joint springs.
 
 use rapier3d_f64::prelude::{
-    BroadPhaseBvh, CCDSolver, ColliderSet, GenericJoint, GenericJointBuilder, ImpulseJointHandle,
-    ImpulseJointSet, IntegrationParameters, IslandManager, JointAxesMask, JointAxis,
-    MassProperties, Matrix, MotorModel, MultibodyJointHandle, MultibodyJointSet, NarrowPhase,
-    PhysicsPipeline, Pose, RigidBodyBuilder, RigidBodyHandle, RigidBodySet, Rotation, SoftBodySet,
-    Vector,
+    GenericJoint, GenericJointBuilder, ImpulseJointHandle, IntegrationParameters, JointAxesMask,
+    JointAxis, MassProperties, Matrix, MotorModel, MultibodyJointHandle, Pose, RigidBodyBuilder,
+    RigidBodyHandle, Rotation, Vector,
 };
 
 use super::layout::{AxisSpring, BeamChain, ChainJoint};
 use super::linear::LOCK_FACTOR;
 use crate::fe::FrameThermal;
+use crate::scene::rapier_sets::RapierSets;
 use crate::scene::{AssemblyMode, SceneError, SolverSettings};
 
 const AXES: [JointAxis; 6] = [
@@ -38,20 +37,6 @@ enum Handle {
     Multibody(MultibodyJointHandle),
 }
 
-/// The rapier sets and pipeline of a chain.
-struct Sets {
-    bodies: RigidBodySet,
-    colliders: ColliderSet,
-    impulse_joints: ImpulseJointSet,
-    multibody_joints: MultibodyJointSet,
-    soft_bodies: SoftBodySet,
-    islands: IslandManager,
-    broad_phase: BroadPhaseBvh,
-    narrow_phase: NarrowPhase,
-    ccd: CCDSolver,
-    physics: PhysicsPipeline,
-}
-
 /// A segmented frame member simulated in rapier: rigid segments joined by joints whose
 /// linear X axis is the axial spring, whose lateral translations are locked (no shear
 /// flexibility: Euler-Bernoulli) and whose angular axes are the torsion and bending springs.
@@ -67,7 +52,7 @@ pub struct BeamChainWorld {
     chain: BeamChain,
     solver: SolverSettings,
     params: IntegrationParameters,
-    sets: Sets,
+    sets: RapierSets,
     handles: Vec<RigidBodyHandle>,
     reference: Vec<(Vector, Rotation)>,
     joints: Vec<Handle>,
@@ -124,18 +109,7 @@ impl BeamChainWorld {
             max_ccd_substeps: 0,
             ..IntegrationParameters::default()
         };
-        let mut sets = Sets {
-            bodies: RigidBodySet::new(),
-            colliders: ColliderSet::new(),
-            impulse_joints: ImpulseJointSet::new(),
-            multibody_joints: MultibodyJointSet::new(),
-            soft_bodies: SoftBodySet::new(),
-            islands: IslandManager::new(),
-            broad_phase: BroadPhaseBvh::new(),
-            narrow_phase: NarrowPhase::new(),
-            ccd: CCDSolver::new(),
-            physics: PhysicsPipeline::new(),
-        };
+        let mut sets = RapierSets::new();
         let r = chain.rotation();
         let axes = Matrix::from_cols(
             v3(r.row(0).transpose()),
@@ -286,8 +260,8 @@ impl BeamChainWorld {
             let locked = link.joint.data.locked_axes;
             let mut dof = link.assembly_id();
             let mut dampers = Vec::new();
-            for i in 0..6 {
-                if locked.contains(BITS[i]) {
+            for (i, bit) in BITS.iter().enumerate() {
+                if locked.contains(*bit) {
                     continue;
                 }
                 let k = self.stiffness[ji][i];
@@ -338,22 +312,8 @@ impl BeamChainWorld {
 
     /// Advance one step.
     pub fn step(&mut self) -> Result<(), SceneError> {
-        let s = &mut self.sets;
-        s.physics.step(
-            Vector::ZERO,
-            &self.params,
-            &mut s.islands,
-            &mut s.broad_phase,
-            &mut s.narrow_phase,
-            &mut s.bodies,
-            &mut s.colliders,
-            &mut s.impulse_joints,
-            &mut s.multibody_joints,
-            &mut s.soft_bodies,
-            &mut s.ccd,
-            &(),
-            &(),
-        );
+        self.sets.step(&self.params);
+        let s = &self.sets;
         self.steps += 1;
         let finite = self.handles.iter().all(|&h| {
             s.bodies
