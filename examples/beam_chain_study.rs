@@ -3,7 +3,7 @@
 //! (impulse joints with `ForceBased` motors; a multibody with implicit joint springs),
 //! against Euler-Bernoulli, plus the MODE longeron's local modes.
 //!
-//! `cargo run --release --example beam_chain_study [linear|ringdown|dt|gradient|mode|all]`
+//! `cargo run --release --example beam_chain_study [fe|linear|ringdown|dt|cost|gradient|mode|all]`
 //! prints the Markdown tables of `docs/frames.md` (all: about 5 min of CPU; the multibody
 //! rows dominate). Cost columns are CPU time of this thread per step (from
 //! `/proc/thread-self/schedstat`, robust to other load on the machine), wall time in
@@ -394,9 +394,120 @@ fn mode_cost() -> Res<()> {
     Ok(())
 }
 
+/// CPU time per step of both forms against the segment count (cantilever, a gradient
+/// applied at the start, dt = 1e-5 s).
+fn cost_table() -> Res<()> {
+    println!("### Cost per step (cantilever, dt = 1e-5 s, 4 substeps x 4 PGS iterations)\n");
+    println!("| segments | impulse: CPU us/step | multibody: CPU us/step | ratio |");
+    println!("|---|---|---|---|");
+    let t = FrameThermal {
+        gradient_y: 10.0,
+        ..FrameThermal::default()
+    };
+    for n in [8, 16, 32, 64] {
+        let mut row = Vec::new();
+        for (assembly, steps) in [
+            (AssemblyMode::ImpulseOnly, 4000u64),
+            (AssemblyMode::MultibodyTree, 4000 / n as u64),
+        ] {
+            let c = chain(aluminium()?, &CASES[1], n, ChainLayout::HalfEnds, 1.0)?;
+            let mut w = BeamChainWorld::new(&c, solver(1e-5, assembly))?;
+            w.set_thermal(&t)?;
+            let cpu0 = cpu_seconds();
+            for _ in 0..steps {
+                w.step()?;
+            }
+            row.push(match (cpu0, cpu_seconds()) {
+                (Some(a), Some(b)) => (b - a) / steps as f64 * 1e6,
+                _ => f64::NAN,
+            });
+        }
+        println!(
+            "| {n} | {:.0} | {:.0} | {:.0} |",
+            row[0],
+            row[1],
+            row[1] / row[0]
+        );
+    }
+    println!();
+    Ok(())
+}
+
+/// The fe frame element on the same rod (16 segments): first three distinct bending, first
+/// axial and first torsion frequencies against the closed forms.
+fn fe_table() -> Res<()> {
+    use thermal_creak::fe::{
+        frame_modes, FrameMemberDesc, FrameModeOptions, FrameModel, MassModel, CLAMPED,
+    };
+    let s = aluminium()?;
+    println!("### fe::FrameElement, 16 segments: error vs closed form, %\n");
+    println!("| case | mass | bending 1 | bending 2 | bending 3 | axial 1 | torsion 1 |");
+    println!("|---|---|---|---|---|---|---|");
+    let pinned = [true, true, true, true, false, false];
+    let ends: [[[bool; 6]; 2]; 2] = [
+        [pinned, [true, true, true, false, false, false]],
+        [CLAMPED, [false; 6]],
+    ];
+    for (case, ends) in CASES.iter().zip(ends) {
+        let mut b = FrameModel::builder();
+        let a = b.add_node([0.0; 3]);
+        let c = b.add_node([1.0, 0.0, 0.0]);
+        b.fix(a, ends[0]).fix(c, ends[1]);
+        b.add_member(
+            FrameMemberDesc::new(a, c, s)
+                .segments(16)
+                .reference([0.0, 1.0, 0.0]),
+        );
+        let model = b.build()?;
+        let mut exact = closed_forms(&s, case, 1.0);
+        if case.axial_quarter == 2.0 {
+            // The fe pinned-pinned rod holds torsion at one end only (fixed-free).
+            exact[4] *= 0.5;
+        }
+        for (name, mass_model, rotary_inertia) in [
+            ("consistent", MassModel::Consistent, false),
+            ("consistent + rotary", MassModel::Consistent, true),
+            ("lumped (HRZ)", MassModel::Lumped, false),
+        ] {
+            let m = frame_modes(
+                &model,
+                &FrameModeOptions {
+                    count: 60,
+                    mass_model,
+                    rotary_inertia,
+                },
+            )?;
+            // Classify by the shape: lateral (bending), ux (axial) or rx (torsion).
+            let mut got: [Vec<f64>; 3] = Default::default();
+            for mode in &m.modes {
+                let e = |i: usize| mode.shape.iter().map(|u| u[i] * u[i]).sum::<f64>();
+                let k = if e(1) + e(2) > e(0).max(e(3)) {
+                    0
+                } else if e(0) > e(3) {
+                    1
+                } else {
+                    2
+                };
+                let f = mode.frequency_hz;
+                if got[k].last().is_none_or(|&p| (f - p).abs() > 1e-4 * f) {
+                    got[k].push(f);
+                }
+            }
+            let f = [got[0][0], got[0][1], got[0][2], got[1][0], got[2][0]];
+            let cells: Vec<String> = f.iter().zip(&exact).map(|(&x, &e)| pct(x, e)).collect();
+            println!("| {} | {name} | {} |", case.name, cells.join(" | "));
+        }
+    }
+    println!();
+    Ok(())
+}
+
 fn main() -> Res<()> {
     let what = std::env::args().nth(1).unwrap_or_else(|| "all".into());
     let all = what == "all";
+    if all || what == "fe" {
+        fe_table()?;
+    }
     if all || what == "linear" {
         linear_table()?;
     }
@@ -405,6 +516,9 @@ fn main() -> Res<()> {
     }
     if all || what == "dt" {
         dt_table()?;
+    }
+    if all || what == "cost" {
+        cost_table()?;
     }
     if all || what == "gradient" {
         gradient_table()?;
