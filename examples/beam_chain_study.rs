@@ -33,7 +33,8 @@ fn aluminium() -> Res<FrameSection> {
 }
 
 /// The MODE longeron as `urdf/mode.urdf` assumes it: Lexan E 2.4 GPa, rho 1200, d 9.7 mm
-/// (Euler load about 250 N at 0.2025 m), the spec's effective CTE 42e-6 /K, nu 0.37.
+/// (Euler load about 250 N at 0.2025 m), the longerons' effective CTE 42e-6 /K, nu 0.37
+/// (assumed).
 fn lexan() -> Res<FrameSection> {
     Ok(FrameSection::builder(
         2.4e9,
