@@ -223,6 +223,20 @@ fn bad_sections_and_members_are_named_errors() {
         matches!(e, FrameError::ReleasedMechanism { axis: "x", .. }),
         "{e}"
     );
+    // References to nodes that do not exist, a negative point mass.
+    let mut b = FrameModel::builder();
+    b.add_node([0.0; 3]);
+    b.fix(thermal_creak::fe::FrameNodeId(3), CLAMPED);
+    let e = b.clone().build().unwrap_err();
+    assert!(
+        matches!(&e, FrameError::UnknownIndex { element, index: 3, count: 1, .. } if element == "fix"),
+        "{e}"
+    );
+    let mut b = FrameModel::builder();
+    let a2 = b.add_node([0.0; 3]);
+    b.node_mass(a2, -1.0);
+    let e = b.build().unwrap_err();
+    assert!(e.to_string().contains("node[0].mass"), "{e}");
     // A free rod is a mechanism in statics.
     let free = rod(section(), [FREE, FREE], EndReleases::NONE);
     let e = frame_statics(&free, &FrameLoad::none(&free)).unwrap_err();

@@ -97,6 +97,8 @@ pub struct FrameModelBuilder {
     masses: Vec<f64>,
     fixed: Vec<DofMask>,
     members: Vec<FrameMemberDesc>,
+    /// The first reference to a node that does not exist (reported by `build`).
+    unknown: Option<FrameError>,
 }
 
 impl FrameModelBuilder {
@@ -113,22 +115,35 @@ impl FrameModelBuilder {
         FrameNodeId(self.positions.len() - 1)
     }
 
+    fn note_unknown(&mut self, element: &str, node: FrameNodeId) {
+        if self.unknown.is_none() {
+            self.unknown = Some(FrameError::UnknownIndex {
+                element: element.into(),
+                what: "node",
+                index: node.0,
+                count: self.positions.len(),
+            });
+        }
+    }
+
     /// A point mass (kg) at a node, on its translations.
     pub fn node_mass(&mut self, node: FrameNodeId, mass: f64) -> &mut Self {
-        if let Some(m) = self.masses.get_mut(node.0) {
-            *m = mass;
-        } else {
-            self.masses.push(f64::NAN); // reported by build as an unknown node
+        match self.masses.get_mut(node.0) {
+            Some(m) => *m = mass,
+            None => self.note_unknown("node_mass", node),
         }
         self
     }
 
     /// Fix the DOFs `dofs` of `node` (global axes).
     pub fn fix(&mut self, node: FrameNodeId, dofs: DofMask) -> &mut Self {
-        if let Some(f) = self.fixed.get_mut(node.0) {
-            for (fi, d) in f.iter_mut().zip(dofs) {
-                *fi |= d;
+        match self.fixed.get_mut(node.0) {
+            Some(f) => {
+                for (fi, d) in f.iter_mut().zip(dofs) {
+                    *fi |= d;
+                }
             }
+            None => self.note_unknown("fix", node),
         }
         self
     }
@@ -142,13 +157,8 @@ impl FrameModelBuilder {
     /// Validate, segment the members and number the DOFs.
     pub fn build(self) -> Result<FrameModel, FrameError> {
         let n_user = self.positions.len();
-        if self.masses.len() != n_user {
-            return Err(FrameError::UnknownIndex {
-                element: "node_mass".into(),
-                what: "node",
-                index: self.masses.len() - 1,
-                count: n_user,
-            });
+        if let Some(e) = self.unknown {
+            return Err(e);
         }
         for (i, p) in self.positions.iter().enumerate() {
             if !p.iter().all(|x| x.is_finite()) {
