@@ -7,7 +7,7 @@
 //! `docs/dt-study.md`.
 
 use std::f64::consts::PI;
-use thermal_creak::scene::{AssemblyMode, CreakWorld, Member, SceneModel, SolverSettings};
+use thermal_creak::scene::{AssemblyMode, CreakWorld, SceneMember, SceneModel, SolverSettings};
 
 struct Row {
     freq_ratio: f64,
@@ -18,7 +18,7 @@ fn measure(assembly: AssemblyMode, omega: f64, dt: f64) -> Result<Row, Box<dyn s
     let mut b = SceneModel::builder();
     let g = b.add_fixed_node([0.0, 0.0, 0.0]);
     let n = b.add_node([1.0, 0.0, 0.0], 1.0);
-    b.add_member(Member::strut(g, n, omega * omega).thermal(1e-3, 0));
+    b.add_member(SceneMember::strut(g, n, omega * omega).thermal(1e-3, 0));
     let model = b
         .solver(SolverSettings {
             dt,

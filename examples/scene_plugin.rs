@@ -12,8 +12,8 @@
 use rapier3d_f64::prelude::*;
 use thermal_creak::friction::Coulomb;
 use thermal_creak::scene::{
-    CreakJointBuilder, CreakPipeline, CreakWorld, FrictionJointModel, Lateral, Member, SceneModel,
-    SolverSettings,
+    CreakJointBuilder, CreakPipeline, CreakWorld, FrictionJointModel, Lateral, SceneMember,
+    SceneModel, SolverSettings, ThermalMemberBuilder,
 };
 
 const DT: f64 = 1e-5;
@@ -58,11 +58,12 @@ fn own_loop() -> Result<(), Box<dyn std::error::Error>> {
     // The creak plugin: two thermal struts (channel 0 drives the pin's, channel 1 the
     // slider's) and the friction joint.
     let mut creak = CreakPipeline::new();
-    creak.insert_strut(&bodies, &mut impulse_joints, g1, pin, 1e6, 1.0, 0)?;
-    creak.insert_strut(&bodies, &mut impulse_joints, g2, slider, 1e6, 1.0, 1)?;
+    let strut = |a, b, channel| ThermalMemberBuilder::new(a, b, 1e6).thermal(1.0, channel);
+    creak.insert_member(strut(g1, pin, 0), &bodies, &mut impulse_joints)?;
+    creak.insert_member(strut(g2, slider, 1), &bodies, &mut impulse_joints)?;
     let law = Coulomb::new(100.0, 80.0)?;
     let joint =
-        CreakJointBuilder::new(slider, pin, [1.0, 0.0, 0.0], Box::new(law)).lateral(Lateral::Free);
+        CreakJointBuilder::new(pin, slider, [1.0, 0.0, 0.0], Box::new(law)).lateral(Lateral::Free);
     creak.insert_joint(joint, &bodies, &mut impulse_joints)?;
 
     for k in 1..=STEPS {
@@ -107,8 +108,8 @@ fn with_world() -> Result<(), Box<dyn std::error::Error>> {
     let g2 = b.add_fixed_node([-1.0, 0.0, 0.01]);
     let pin = b.add_node([0.0, 0.0, 0.0], 1.0);
     let slider = b.add_node([0.0, 0.0, 0.01], 1.0);
-    b.add_member(Member::strut(g1, pin, 1e6).thermal(1.0, 0));
-    b.add_member(Member::strut(g2, slider, 1e6).thermal(1.0, 1));
+    b.add_member(SceneMember::strut(g1, pin, 1e6).thermal(1.0, 0));
+    b.add_member(SceneMember::strut(g2, slider, 1e6).thermal(1.0, 1));
     let law = Coulomb::new(100.0, 80.0)?;
     b.add_friction_joint(
         FrictionJointModel::new(pin, slider, [1.0, 0.0, 0.0], Box::new(law)).lateral(Lateral::Free),

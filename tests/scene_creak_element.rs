@@ -5,7 +5,7 @@
 
 use thermal_creak::friction::Coulomb;
 use thermal_creak::scene::{
-    AssemblyMode, CreakWorld, FrictionJointModel, Lateral, Member, SceneModel, SolverSettings,
+    AssemblyMode, CreakWorld, FrictionJointModel, Lateral, SceneMember, SceneModel, SolverSettings,
 };
 
 /// Characteristic scales: k1 = 1e6 N/m, Fs = 100 N, so x* = Fs / k1 = 1e-4 m.
@@ -23,8 +23,8 @@ fn element(kappa: f64, m1: f64, m2: f64, alpha_r: f64, solver: SolverSettings) -
     let g2 = b.add_fixed_node([-1.0, 0.0, 1e-2]);
     let slider = b.add_node([0.0, 0.0, 1e-2], m2);
     // Channel 0 carries x1t directly (1 m per unit "temperature").
-    b.add_member(Member::strut(g1, pin, K1).thermal(1.0, 0));
-    b.add_member(Member::strut(g2, slider, kappa * K1).thermal(alpha_r, 0));
+    b.add_member(SceneMember::strut(g1, pin, K1).thermal(1.0, 0));
+    b.add_member(SceneMember::strut(g2, slider, kappa * K1).thermal(alpha_r, 0));
     let law = Coulomb::from_ratio(FS, FK).unwrap();
     b.add_friction_joint(
         FrictionJointModel::new(pin, slider, [1.0, 0.0, 0.0], Box::new(law)).lateral(Lateral::Free),

@@ -3,7 +3,7 @@
 
 use thermal_creak::friction::{Coulomb, StickSlip};
 use thermal_creak::scene::{
-    AssemblyMode, CreakWorld, FrictionJointModel, Lateral, Member, SceneModel, SolverSettings,
+    AssemblyMode, CreakWorld, FrictionJointModel, Lateral, SceneMember, SceneModel, SolverSettings,
 };
 
 const K1: f64 = 1e6;
@@ -16,8 +16,12 @@ fn element(m: f64, solver: SolverSettings, damping: f64) -> SceneModel {
     let pin = b.add_node([0.0, 0.0, 0.0], m);
     let g2 = b.add_fixed_node([-1.0, 0.0, 1e-2]);
     let slider = b.add_node([0.0, 0.0, 1e-2], m);
-    b.add_member(Member::strut(g1, pin, K1).thermal(1.0, 0).damping(damping));
-    b.add_member(Member::strut(g2, slider, K1).damping(damping));
+    b.add_member(
+        SceneMember::strut(g1, pin, K1)
+            .thermal(1.0, 0)
+            .damping(damping),
+    );
+    b.add_member(SceneMember::strut(g2, slider, K1).damping(damping));
     let law = Coulomb::from_ratio(FS, 0.8).unwrap();
     b.add_friction_joint(
         FrictionJointModel::new(pin, slider, [1.0, 0.0, 0.0], Box::new(law)).lateral(Lateral::Free),
@@ -181,8 +185,8 @@ fn tangential_stiffness_presliding_and_breakaway() {
     let pin = b.add_node([0.0, 0.0, 0.0], 1e-10);
     let g2 = b.add_fixed_node([-1.0, 0.0, 1e-2]);
     let slider = b.add_node([0.0, 0.0, 1e-2], 1e-10);
-    b.add_member(Member::strut(g1, pin, K1).thermal(1.0, 0));
-    b.add_member(Member::strut(g2, slider, K1));
+    b.add_member(SceneMember::strut(g1, pin, K1).thermal(1.0, 0));
+    b.add_member(SceneMember::strut(g2, slider, K1));
     let law = Coulomb::from_ratio(FS, 0.8).unwrap();
     b.add_friction_joint(
         FrictionJointModel::new(pin, slider, [1.0, 0.0, 0.0], Box::new(law))

@@ -4,7 +4,7 @@
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use thermal_creak::scene::{
-    AssemblyMode, CreakWorld, LinearTruss, Member, NodeId, SceneModel, SolverSettings,
+    AssemblyMode, CreakWorld, LinearTruss, NodeId, SceneMember, SceneModel, SolverSettings,
 };
 
 const NODE_MASS: f64 = 1.0;
@@ -37,7 +37,7 @@ fn truss(assembly: AssemblyMode, dt: f64, damping_ratio: f64) -> SceneModel {
                 .sqrt();
             let k = 2e11 * 1e-4 / l; // E A / L
             let c = 2.0 * damping_ratio * (k * NODE_MASS).sqrt();
-            b.add_member(Member::strut(a, z, k).thermal(alpha * l, 0).damping(c));
+            b.add_member(SceneMember::strut(a, z, k).thermal(alpha * l, 0).damping(c));
         };
     for &ci in &c {
         add(&mut b, ci, e, 1.2e-5);
@@ -184,11 +184,11 @@ fn cable_goes_slack_when_heated() {
     b.add_suspension(n, 1e3, 50.0);
     let k = 1e6;
     b.add_member(
-        Member::cable(g1, n, k, 100.0)
+        SceneMember::cable(g1, n, k, 100.0)
             .thermal(1e-5, 0)
             .damping(500.0),
     );
-    b.add_member(Member::cable(n, g2, k, 100.0).damping(500.0));
+    b.add_member(SceneMember::cable(n, g2, k, 100.0).damping(500.0));
     let model = b
         .solver(SolverSettings {
             dt: 1e-4,
@@ -250,7 +250,11 @@ fn friction_joint_in_a_truss_slips_at_the_predicted_temperature() {
         let l = len(pa, pz);
         let k = 2e11 * 1e-4 / l;
         let cd = 2.0 * zeta * (k * NODE_MASS).sqrt();
-        b.add_member(Member::strut(a, z, k).thermal(alpha * l, 0).damping(cd));
+        b.add_member(
+            SceneMember::strut(a, z, k)
+                .thermal(alpha * l, 0)
+                .damping(cd),
+        );
     };
     for (i, &ci) in c.iter().enumerate() {
         add(ci, corners[i], e, pe, 1.2e-5);

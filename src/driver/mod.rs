@@ -27,6 +27,7 @@ pub use fixed::{run_fixed, FixedRunOptions, Progress};
 pub use multirate::{run_multirate, MultirateOptions};
 pub use output::{EventRecord, RunSummary};
 pub use quasi_static::QuasiStatic;
+pub use ringing::Ringing;
 
 use std::path::PathBuf;
 

@@ -1,11 +1,18 @@
 //! The quasi-static model of a scene: linear statics of the scene's own springs with the
 //! friction joints stuck at given slips, precomputed so that the interface forces are an
 //! affine function of the channel temperatures.
+//!
+//! Its matrices come from the scene's [`LinearAssembly`] (the rows `scene::LinearTruss`
+//! assembles as well) with this model's policy: rigid anchors, locked lateral directions
+//! and restraints as penalty springs, cables per taut set, a grounded regularisation of
+//! the DOFs nothing holds.
 
 use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 
-use crate::scene::linear_add_axial as add_axial;
-use crate::scene::{Lateral, MemberKind, SceneModel, Support};
+use crate::scene::linear::{
+    add_axial, add_axial_load, block, dot, JointDofs, LinearAssembly, MemberRow, SpringKind,
+};
+use crate::scene::SceneModel;
 
 use super::DriverError;
 
@@ -27,23 +34,22 @@ const PENALTY_DYNAMICS: f64 = 1e4;
 /// Grounded stiffness on every DOF, relative to the stiffest member.
 const REGULARISATION: f64 = 1e-8;
 
+/// A friction joint as the quasi-static model holds it.
 #[derive(Clone, Debug)]
-struct JointRow {
-    pin: Option<usize>,
-    slider: Option<usize>,
-    axis: [f64; 3],
+struct HeldJoint {
+    dofs: JointDofs,
+    /// Stiffness of the stuck interface in the statics: the tangential stiffness, or the
+    /// penalty of a rigid anchor (N/m).
     stiffness: f64,
     /// `stiffness` in the linear dynamics (a rigid anchor's penalty is `PENALTY_DYNAMICS`).
     stiffness_dynamics: f64,
-    initial_slip: f64,
-    lateral: bool,
 }
 
 /// The quasi-static model (see the module documentation).
 #[derive(Clone, Debug)]
 pub struct QuasiStatic {
-    dof_of: Vec<Option<usize>>,
-    ndof: usize,
+    /// The scene's linear assembly: DOFs, masses, springs.
+    assembly: LinearAssembly,
     /// Stiffness of the current set of taut cables as factored (with the regularisation
     /// fallback, if it was needed) and its Cholesky factor.
     k_now: DMatrix<f64>,
@@ -53,187 +59,55 @@ pub struct QuasiStatic {
     /// The penalty springs (anchors, locked lateral directions, restraints) per unit of
     /// penalty (stiffness `k_max` each).
     k_penalty: DMatrix<f64>,
-    /// Which cables are taut.
+    /// The cables (indices into the assembly's members) and which are taut.
+    cables: Vec<usize>,
     taut: Vec<bool>,
     /// Load per unit temperature change of each channel (ndof x channels).
     thermal: DMatrix<f64>,
     /// Load of the cable pretensions.
     pretension: DVector<f64>,
-    joints: Vec<JointRow>,
+    joints: Vec<HeldJoint>,
     /// Penalty stiffness of rigid anchors (N/m).
     penalty: f64,
-    /// The cable members.
-    cables: Vec<CableRow>,
-    /// Lumped mass of each DOF (kg).
-    mass: Vec<f64>,
     /// Viscous damping matrix without the cables (N s/m).
     c_base: DMatrix<f64>,
-    /// DOFs locked by restraints (rollers).
-    restrained: Vec<usize>,
     /// Grounded stiffness added to every DOF when the stiffness is otherwise singular.
     regularisation: f64,
-}
-
-/// A cable of the scene as the quasi-static model sees it.
-#[derive(Clone, Copy, Debug)]
-struct CableRow {
-    a: Option<usize>,
-    b: Option<usize>,
-    axis: [f64; 3],
-    k: f64,
-    /// Free thermal elongation per kelvin (m/K).
-    al: f64,
-    channel: usize,
-    /// Pretension (N).
-    p0: f64,
-    /// Axial damping (N s/m).
-    c: f64,
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn perpendiculars(s: [f64; 3]) -> ([f64; 3], [f64; 3]) {
-    let t = if s[0].abs() < 0.9 {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    let c = |a: [f64; 3], b: [f64; 3]| {
-        [
-            a[1] * b[2] - a[2] * b[1],
-            a[2] * b[0] - a[0] * b[2],
-            a[0] * b[1] - a[1] * b[0],
-        ]
-    };
-    let n = |v: [f64; 3]| {
-        let l = dot(v, v).sqrt();
-        [v[0] / l, v[1] / l, v[2] / l]
-    };
-    let t1 = n(c(s, t));
-    let t2 = n(c(s, t1));
-    (t1, t2)
 }
 
 impl QuasiStatic {
     /// Assemble and factor the quasi-static model of `model`.
     pub fn new(model: &SceneModel) -> Result<Self, DriverError> {
-        let mut dof_of = vec![None; model.nodes().len()];
-        let mut ndof = 0;
-        for (i, n) in model.nodes().iter().enumerate() {
-            if n.support == Support::Free {
-                dof_of[i] = Some(ndof);
-                ndof += 3;
-            }
-        }
-        let kmax = model
-            .members()
+        let assembly = LinearAssembly::new(model);
+        let ndof = assembly.ndof();
+        let kmax = assembly.stiffest_member();
+        let zeros = || DMatrix::<f64>::zeros(ndof, ndof);
+        // The structure's own springs; the penalty springs per unit of penalty; the
+        // dampers. Cables are added per taut set.
+        let (mut k, mut kp, mut c_base) = (zeros(), zeros(), zeros());
+        assembly.add_springs(&mut k, |s| match s.kind {
+            SpringKind::Strut { .. } | SpringKind::Suspension => s.stiffness,
+            SpringKind::SlipAxis { .. } => s.stiffness,
+            _ => None,
+        });
+        assembly.add_springs(&mut kp, |s| s.is_constraint().then_some(kmax));
+        assembly.add_springs(&mut c_base, |s| match s.kind {
+            SpringKind::Strut { .. } | SpringKind::Suspension => Some(s.damping),
+            _ => None,
+        });
+        let (thermal, pretension) = assembly.thermal_loads();
+        let cables: Vec<usize> = (0..assembly.members().len())
+            .filter(|&i| assembly.members()[i].cable)
+            .collect();
+        let joints = assembly
+            .joints()
             .iter()
-            .map(|m| m.stiffness)
-            .fold(0.0, f64::max)
-            .max(1e-300);
-        let mut mass = vec![0.0; ndof];
-        for (i, n) in model.nodes().iter().enumerate() {
-            if let Some(d) = dof_of[i] {
-                mass[d..d + 3].iter_mut().for_each(|m| *m = n.mass);
-            }
-        }
-        let mut c_base = DMatrix::zeros(ndof, ndof);
-        let mut k = DMatrix::zeros(ndof, ndof);
-        let mut kp = DMatrix::zeros(ndof, ndof);
-        let mut add = |a: Option<usize>, b: Option<usize>, u: [f64; 3], kk: f64| {
-            add_axial(&mut k, a, b, u, kk)
-        };
-        let channels = model.channels();
-        let mut thermal = DMatrix::zeros(ndof, channels);
-        let mut pretension = DVector::zeros(ndof);
-        let mut cables = Vec::new();
-        for (i, m) in model.members().iter().enumerate() {
-            let Some((_, u)) = model.member_geometry(i) else {
-                continue;
-            };
-            let (a, b) = (dof_of[m.a.0], dof_of[m.b.0]);
-            if m.kind == MemberKind::Strut {
-                add(a, b, u, m.stiffness);
-                add_axial(&mut c_base, a, b, u, m.damping);
-            }
-            let n_per_k = m.stiffness * m.thermal_elongation;
-            let p0 = match m.kind {
-                MemberKind::Strut => 0.0,
-                MemberKind::Cable { pretension } => pretension,
-            };
-            for p in 0..3 {
-                if let Some(a) = a {
-                    thermal[(a + p, m.channel)] -= n_per_k * u[p];
-                    pretension[a + p] += p0 * u[p];
-                }
-                if let Some(b) = b {
-                    thermal[(b + p, m.channel)] += n_per_k * u[p];
-                    pretension[b + p] -= p0 * u[p];
-                }
-            }
-            if let MemberKind::Cable { pretension } = m.kind {
-                cables.push(CableRow {
-                    a,
-                    b,
-                    axis: u,
-                    k: m.stiffness,
-                    al: m.thermal_elongation,
-                    channel: m.channel,
-                    p0: pretension,
-                    c: m.damping,
-                });
-            }
-        }
-        for s in model.suspensions() {
-            for d in 0..3 {
-                let mut u = [0.0; 3];
-                u[d] = 1.0;
-                add(dof_of[s.node.0], None, u, s.stiffness);
-                add_axial(&mut c_base, dof_of[s.node.0], None, u, s.damping);
-            }
-        }
-        // Roller-type restraints: the locked world axes of partially fixed nodes, held like
-        // the rigid anchors (and projected exactly on placement).
-        let mut restrained = Vec::new();
-        for rs in model.restraints() {
-            let Some(d0) = dof_of[rs.node.0] else {
-                continue;
-            };
-            for (d, &fixed) in rs.fixed.iter().enumerate() {
-                if fixed {
-                    let mut u = [0.0; 3];
-                    u[d] = 1.0;
-                    add_axial(&mut kp, Some(d0), None, u, kmax);
-                    restrained.push(d0 + d);
-                }
-            }
-        }
-        let mut joints = Vec::new();
-        for j in model.joints() {
-            let s = j.axis;
-            let kj = j.tangential_stiffness.unwrap_or(PENALTY * kmax);
-            // Spring from slider (a) to pin (b) along s: energy k/2 ((u_p - u_s).s - d)^2.
-            match j.tangential_stiffness {
-                Some(kt) => add(dof_of[j.slider.0], dof_of[j.pin.0], s, kt),
-                None => add_axial(&mut kp, dof_of[j.slider.0], dof_of[j.pin.0], s, kmax),
-            }
-            if j.lateral == Lateral::Locked {
-                let (t1, t2) = perpendiculars(s);
-                add_axial(&mut kp, dof_of[j.slider.0], dof_of[j.pin.0], t1, kmax);
-                add_axial(&mut kp, dof_of[j.slider.0], dof_of[j.pin.0], t2, kmax);
-            }
-            joints.push(JointRow {
-                pin: dof_of[j.pin.0],
-                slider: dof_of[j.slider.0],
-                axis: s,
-                stiffness: kj,
+            .map(|j| HeldJoint {
+                dofs: *j,
+                stiffness: j.tangential_stiffness.unwrap_or(PENALTY * kmax),
                 stiffness_dynamics: j.tangential_stiffness.unwrap_or(PENALTY_DYNAMICS * kmax),
-                initial_slip: j.initial_slip,
-                lateral: j.lateral == Lateral::Locked,
-            });
-        }
+            })
+            .collect();
         // Regularise directions that nothing holds (e.g. the lateral DOFs of a
         // one-dimensional element): they carry no load, so a tiny grounded stiffness leaves
         // them at zero. Only DOFs whose own stiffness is negligible get it, so that a soft
@@ -245,27 +119,28 @@ impl QuasiStatic {
                 k[(i, i)] += regularisation;
             }
         }
-        let taut = vec![true; cables.len()];
         let mut qs = Self {
-            dof_of,
-            ndof,
+            taut: vec![true; cables.len()],
+            cables,
+            assembly,
             k_now: DMatrix::zeros(0, 0),
             chol: None,
             k_base: k,
             k_penalty: kp,
-            taut,
             thermal,
             pretension,
             joints,
             penalty: PENALTY * kmax,
-            cables,
-            mass,
             c_base,
-            restrained,
             regularisation,
         };
         qs.refactor()?;
         Ok(qs)
+    }
+
+    /// The cable of taut-set entry `c`.
+    fn cable(&self, c: usize) -> &MemberRow {
+        &self.assembly.members()[self.cables[c]]
     }
 
     /// Stiffness (N/m, with the penalty anchors) and viscous damping (N s/m) matrices of
@@ -273,12 +148,17 @@ impl QuasiStatic {
     /// the stuck structure about its quasi-static state.
     pub(crate) fn dynamics(&self) -> (DMatrix<f64>, DMatrix<f64>, &[f64]) {
         let mut c = self.c_base.clone();
-        for (i, cr) in self.cables.iter().enumerate() {
-            if self.taut[i] {
-                add_axial(&mut c, cr.a, cr.b, cr.axis, cr.c);
+        for (i, &t) in self.taut.iter().enumerate() {
+            if t {
+                let cr = self.cable(i);
+                add_axial(&mut c, cr.a, cr.b, cr.axis, cr.damping);
             }
         }
-        (self.stiffness_with(PENALTY_DYNAMICS), c, &self.mass)
+        (
+            self.stiffness_with(PENALTY_DYNAMICS),
+            c,
+            self.assembly.mass(),
+        )
     }
 
     /// Stiffness of the current taut set (N/m, with the penalty anchors).
@@ -290,30 +170,23 @@ impl QuasiStatic {
     /// to the stiffest member).
     fn stiffness_with(&self, penalty: f64) -> DMatrix<f64> {
         let mut k = &self.k_base + &self.k_penalty * penalty;
-        for (i, cr) in self.cables.iter().enumerate() {
-            if self.taut[i] {
-                add_axial(&mut k, cr.a, cr.b, cr.axis, cr.k);
+        for (i, &t) in self.taut.iter().enumerate() {
+            if t {
+                let cr = self.cable(i);
+                add_axial(&mut k, cr.a, cr.b, cr.axis, cr.stiffness);
             }
         }
         k
     }
 
     /// Number of DOFs (three per free node).
-    pub(crate) fn ndof(&self) -> usize {
-        self.ndof
+    pub fn ndof(&self) -> usize {
+        self.assembly.ndof()
     }
 
     /// The DOF vector of per-node vectors (fixed nodes dropped).
     pub(crate) fn dof_vector(&self, nodes: &[[f64; 3]]) -> DVector<f64> {
-        let mut u = DVector::zeros(self.ndof);
-        for (d, v) in self.dof_of.iter().zip(nodes) {
-            if let Some(d) = *d {
-                u[d] = v[0];
-                u[d + 1] = v[1];
-                u[d + 2] = v[2];
-            }
-        }
-        u
+        self.assembly.dof_vector(nodes)
     }
 
     /// Holding force of each joint (N) per unit of the displacement shape `phi` (a mode
@@ -323,7 +196,7 @@ impl QuasiStatic {
         out.extend(
             self.joints
                 .iter()
-                .map(|j| j.stiffness_dynamics * self.rel(j, phi)),
+                .map(|j| j.stiffness_dynamics * j.dofs.relative(phi)),
         );
     }
 
@@ -331,7 +204,8 @@ impl QuasiStatic {
     /// singular as it stands: a mechanism of several DOFs).
     fn refactor(&mut self) -> Result<(), DriverError> {
         let mut k = self.stiffness();
-        if self.ndof == 0 {
+        let ndof = self.ndof();
+        if ndof == 0 {
             self.k_now = DMatrix::zeros(0, 0);
             self.chol = None;
             return Ok(());
@@ -339,7 +213,7 @@ impl QuasiStatic {
         let chol = match k.clone().cholesky() {
             Some(c) => Some(c),
             None => {
-                for i in 0..self.ndof {
+                for i in 0..ndof {
                     k[(i, i)] += self.regularisation;
                 }
                 k.clone().cholesky()
@@ -350,24 +224,6 @@ impl QuasiStatic {
         })?);
         self.k_now = k;
         Ok(())
-    }
-
-    /// Tension of cable `c` in state `u` if it were taut (N).
-    fn cable_tension(&self, c: usize, u: &DVector<f64>, delta_t: &[f64]) -> f64 {
-        let CableRow {
-            a,
-            b,
-            axis,
-            k,
-            al,
-            channel: ch,
-            p0,
-            ..
-        } = self.cables[c];
-        let get = |d: Option<usize>| d.map_or([0.0; 3], |d| [u[d], u[d + 1], u[d + 2]]);
-        let (ua, ub) = (get(a), get(b));
-        let e = dot([ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]], axis);
-        k * (e - al * delta_t[ch]) + p0
     }
 
     /// Find the set of taut cables consistent with `delta_t` and `slips` (active-set
@@ -381,9 +237,11 @@ impl QuasiStatic {
             // tension from chattering between the two sets.
             let mut flip: Option<(usize, f64)> = None;
             for c in 0..self.cables.len() {
-                let n = self.cable_tension(c, &u, delta_t);
+                let cable = self.cable(c);
+                // Tension of the cable in state `u` if it were taut (N).
+                let n = cable.force(&u, delta_t[cable.channel]);
                 let violation = if self.taut[c] { -n } else { n };
-                let tol = 1e-3 * self.cables[c].p0.abs() + 1e-9;
+                let tol = 1e-3 * cable.pretension.abs() + 1e-9;
                 if violation > tol && flip.is_none_or(|(_, v)| violation > v) {
                     flip = Some((c, violation));
                 }
@@ -408,35 +266,24 @@ impl QuasiStatic {
     /// joint slips `slips` (the stuck anchors' `dx`).
     pub fn solve(&self, delta_t: &[f64], slips: &[f64]) -> DVector<f64> {
         let mut f = &self.thermal * DVector::from_column_slice(delta_t) + &self.pretension;
-        // Slack cables carry nothing: remove their thermal and pretension loads.
-        for (c, cr) in self.cables.iter().enumerate() {
-            let (a, b, axis, k, al, ch, p0) = (cr.a, cr.b, cr.axis, cr.k, cr.al, cr.channel, cr.p0);
-            if self.taut[c] {
+        // Slack cables carry nothing: remove their thermal and pretension loads (the pull
+        // of `k alpha_l dT - P0`).
+        for (c, &taut) in self.taut.iter().enumerate() {
+            if taut {
                 continue;
             }
-            let n0 = k * al * delta_t[ch] - p0;
-            for p in 0..3 {
-                if let Some(a) = a {
-                    f[a + p] += n0 * axis[p];
-                }
-                if let Some(b) = b {
-                    f[b + p] -= n0 * axis[p];
-                }
-            }
+            let cr = self.cable(c);
+            let n0 = cr.stiffness * cr.thermal_elongation * delta_t[cr.channel] - cr.pretension;
+            add_axial_load(f.as_mut_slice(), cr.b, cr.a, cr.axis, n0);
         }
+        // A stuck anchor at slip `d` pulls pin and slider apart along the slip axis.
         for (j, &slip) in self.joints.iter().zip(slips) {
-            let d = slip - j.initial_slip;
-            for p in 0..3 {
-                if let Some(b) = j.pin {
-                    f[b + p] += j.stiffness * d * j.axis[p];
-                }
-                if let Some(a) = j.slider {
-                    f[a + p] -= j.stiffness * d * j.axis[p];
-                }
-            }
+            let d = slip - j.dofs.initial_slip;
+            let (pin, slider) = (j.dofs.pin, j.dofs.slider);
+            add_axial_load(f.as_mut_slice(), slider, pin, j.dofs.axis, j.stiffness * d);
         }
         let Some(chol) = &self.chol else {
-            return DVector::zeros(self.ndof);
+            return DVector::zeros(self.ndof());
         };
         // A Cholesky solve and one step of iterative refinement: the penalty anchors make
         // the stiffness ill-conditioned (1e11 N/m beside 24 N/m suspensions), and a joint's
@@ -465,37 +312,33 @@ impl QuasiStatic {
     }
 
     /// Move each joint's slider so that the joint's relative displacement is exactly its
-    /// anchor (slip axis) and zero across it (locked lateral directions): the penalty
-    /// springs leave residuals of `F / k_penalty` that a rigid rapier anchor would correct
-    /// in one substep with a large impulse.
-    pub(crate) fn project(&self, u: &mut DVector<f64>, slips: &[f64]) {
-        for &d in &self.restrained {
+    /// anchor (slip axis) and zero across it (locked lateral directions), and zero the
+    /// restrained DOFs: the penalty springs leave residuals of `F / k_penalty` that a rigid
+    /// rapier anchor would correct in one substep with a large impulse.
+    pub fn project(&self, u: &mut DVector<f64>, slips: &[f64]) {
+        for &d in self.assembly.restrained() {
             u[d] = 0.0;
         }
         for (j, &slip) in self.joints.iter().zip(slips) {
             if j.stiffness < self.penalty {
                 continue; // a physical tangential spring: its deflection is real
             }
-            let Some(sd) = j.slider else { continue };
-            let p = j.pin.map_or([0.0; 3], |d| [u[d], u[d + 1], u[d + 2]]);
+            let Some(sd) = j.dofs.slider else { continue };
+            let axis = j.dofs.axis;
+            let p = block(u, j.dofs.pin);
             // Slider displacement that makes (u_p - u_s) = d s exactly.
-            let d = slip - j.initial_slip;
-            let lateral_locked = j.lateral;
+            let d = slip - j.dofs.initial_slip;
             let s_now = [u[sd], u[sd + 1], u[sd + 2]];
             let rel = [p[0] - s_now[0], p[1] - s_now[1], p[2] - s_now[2]];
-            let along = dot(rel, j.axis);
-            let target = if lateral_locked {
-                [
-                    p[0] - d * j.axis[0],
-                    p[1] - d * j.axis[1],
-                    p[2] - d * j.axis[2],
-                ]
+            let along = dot(rel, axis);
+            let target = if j.dofs.lateral.is_some() {
+                [p[0] - d * axis[0], p[1] - d * axis[1], p[2] - d * axis[2]]
             } else {
                 let c = along - d;
                 [
-                    s_now[0] + c * j.axis[0],
-                    s_now[1] + c * j.axis[1],
-                    s_now[2] + c * j.axis[2],
+                    s_now[0] + c * axis[0],
+                    s_now[1] + c * axis[1],
+                    s_now[2] + c * axis[2],
                 ]
             };
             for q in 0..3 {
@@ -504,26 +347,17 @@ impl QuasiStatic {
         }
     }
 
-    fn rel(&self, j: &JointRow, u: &DVector<f64>) -> f64 {
-        let get = |d: Option<usize>| d.map_or([0.0; 3], |d| [u[d], u[d + 1], u[d + 2]]);
-        let (p, s) = (get(j.pin), get(j.slider));
-        dot([p[0] - s[0], p[1] - s[1], p[2] - s[2]], j.axis)
-    }
-
     /// Interface (holding) forces of the joints (N, the friction sign convention) in the
     /// state `u` with slips `slips`.
     pub fn joint_forces(&self, u: &DVector<f64>, slips: &[f64], out: &mut Vec<f64>) {
         out.clear();
         for (j, &slip) in self.joints.iter().zip(slips) {
-            out.push(j.stiffness * (self.rel(j, u) - (slip - j.initial_slip)));
+            out.push(j.stiffness * (j.dofs.relative(u) - (slip - j.dofs.initial_slip)));
         }
     }
 
     /// Per-node displacement vectors (fixed nodes zero).
     pub fn node_displacements(&self, u: &DVector<f64>) -> Vec<[f64; 3]> {
-        self.dof_of
-            .iter()
-            .map(|d| d.map_or([0.0; 3], |d| [u[d], u[d + 1], u[d + 2]]))
-            .collect()
+        self.assembly.node_vectors(u)
     }
 }

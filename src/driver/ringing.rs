@@ -18,7 +18,9 @@
 //! lateral-lock modes: constraints, not vibration) and modes whose holding-force
 //! amplitude falls below `tolerance * Fs` at every joint are dropped.
 
-use nalgebra::{Complex, DMatrix, DVector, SymmetricEigen};
+use nalgebra::{Complex, DVector};
+
+use crate::scene::linear::mass_scaled_eigen;
 
 use super::quasi_static::QuasiStatic;
 
@@ -67,9 +69,11 @@ impl Mode {
     }
 }
 
-/// The residual vibration of a stuck structure (see the module documentation).
+/// The residual vibration of a stuck structure (see the module documentation): what the
+/// multi-rate driver carries across a quasi-static phase. Public so that it can be checked
+/// against the rapier scene (`tests/ringing.rs`).
 #[derive(Clone, Debug)]
-pub(crate) struct Ringing {
+pub struct Ringing {
     t0: f64,
     modes: Vec<Mode>,
     limits: Vec<f64>,
@@ -80,7 +84,7 @@ impl Ringing {
     /// The ringing of the residual displacement `r` and velocity `rv` (per DOF, the scene's
     /// state minus the quasi-static one) at `t0`, for a scene integrated with substep `h`.
     /// `limits` are the joints' static limits (N).
-    pub(crate) fn new(
+    pub fn new(
         qs: &QuasiStatic,
         r: &DVector<f64>,
         rv: &DVector<f64>,
@@ -103,9 +107,7 @@ impl Ringing {
         if mass.iter().any(|m| !(*m > 0.0)) {
             return ringing; // massless DOFs: no vibration to carry
         }
-        let sq: Vec<f64> = mass.iter().map(|m| m.sqrt()).collect();
-        let a = DMatrix::from_fn(n, n, |i, j| k[(i, j)] / (sq[i] * sq[j]));
-        let eig = SymmetricEigen::new(a);
+        let (eig, sq) = mass_scaled_eigen(&k, mass);
         let mut gains = Vec::new();
         for (m, &lambda) in eig.eigenvalues.iter().enumerate() {
             let y = eig.eigenvectors.column(m);
@@ -146,14 +148,21 @@ impl Ringing {
     }
 
     /// Whether nothing is carried.
-    pub(crate) fn is_empty(&self) -> bool {
+    pub fn is_empty(&self) -> bool {
         self.modes.is_empty()
     }
 
     /// Number of carried modes.
-    #[cfg(test)]
-    pub(crate) fn len(&self) -> usize {
+    pub fn len(&self) -> usize {
         self.modes.len()
+    }
+
+    /// Damped frequencies of the carried modes (Hz), in decomposition order.
+    pub fn frequencies_hz(&self) -> Vec<f64> {
+        self.modes
+            .iter()
+            .map(|m| m.omega / (2.0 * std::f64::consts::PI))
+            .collect()
     }
 
     /// Drop the modes that have become insignificant by `t`.
@@ -164,7 +173,7 @@ impl Ringing {
     }
 
     /// Add the ringing holding forces at `t >= t0` (N) to `out`.
-    pub(crate) fn add_forces(&self, t: f64, out: &mut [f64]) {
+    pub fn add_forces(&self, t: f64, out: &mut [f64]) {
         self.add_forces_before(t, f64::INFINITY, out);
     }
 
@@ -215,8 +224,8 @@ impl Ringing {
             .fold(f64::INFINITY, f64::min)
     }
 
-    /// Residual displacement and velocity (per DOF) at `t`.
-    pub(crate) fn state(&self, t: f64, n: usize) -> (DVector<f64>, DVector<f64>) {
+    /// Residual displacement and velocity (`n` DOFs, the quasi-static model's) at `t`.
+    pub fn state(&self, t: f64, n: usize) -> (DVector<f64>, DVector<f64>) {
         let tau = t - self.t0;
         let (mut u, mut v) = (DVector::zeros(n), DVector::zeros(n));
         for m in &self.modes {
@@ -231,63 +240,6 @@ impl Ringing {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::driver::fixed::{FixedRunOptions, Runner};
-    use crate::scenario::{LoadFile, TemperatureField};
-    use crate::scene::{scene_from_structure_damped, SolverSettings};
-
-    /// The carried ringing against the rapier scene itself: MODE placed stuck in its
-    /// quasi-static state plus a velocity kick that rings every mode, then stepped; the
-    /// quasi-static force plus the modal prediction must follow rapier's holding force far
-    /// better than the quasi-static force alone.
-    #[test]
-    fn carried_ringing_follows_the_stuck_rapier_scene() {
-        let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-        let s = crate::urdf::load_file(root.join("urdf/mode.urdf")).unwrap();
-        let l = LoadFile::from_file(&root.join("scenarios/mode_heating_fast.toml")).unwrap();
-        let scene = crate::driver::scene_for_load(&s, &l).unwrap();
-        let solver = *scene.model.solver();
-        let field = TemperatureField::new(&s, &l, Some(1.5)).unwrap();
-        let opts = FixedRunOptions {
-            t_end: 1.5,
-            ..FixedRunOptions::default()
-        };
-        let dir = tempfile::tempdir().unwrap();
-        let mut r = Runner::new(&s, &scene, &field, &opts, dir.path()).unwrap();
-        let qs = QuasiStatic::new(&scene.model).unwrap();
-        let limits = scene.model.static_limits();
-        let n = qs.ndof();
-        let kick = DVector::from_fn(n, |i, _| 1e-2 * ((i as f64) * 0.7).sin());
-        let h = solver.dt / solver.substeps as f64;
-        let t0 = 0.2; // the first slip is at 0.52 s
-        let ring = Ringing::new(&qs, &DVector::zeros(n), &kick, t0, h, &limits, 1e-9);
-        assert!(ring.len() > 10, "{} modes", ring.len());
-        r.place_with(&qs, t0, Some(&ring)).unwrap();
-        let slips = r.slips();
-        let (mut err_ring, mut err_qs, mut amplitude) = (0.0f64, 0.0f64, 0.0f64);
-        let mut f = Vec::new();
-        for k in 1..=3000 {
-            let t = t0 + k as f64 * solver.dt;
-            assert!(r.step(t, false).unwrap().is_none());
-            let rapier = r.world.joints().iter().next().unwrap().1.force();
-            let u = qs.solve(&r.channels, &slips);
-            qs.joint_forces(&u, &slips, &mut f);
-            let quasi = f[0];
-            ring.add_forces(t, &mut f);
-            if k > 20 {
-                err_ring = err_ring.max((f[0] - rapier).abs());
-                err_qs = err_qs.max((quasi - rapier).abs());
-                amplitude = amplitude.max((f[0] - quasi).abs());
-            }
-        }
-        eprintln!(
-            "ringing amplitude {amplitude:.3} N; max error: with the modes {err_ring:.2e} N, quasi-static alone {err_qs:.3} N"
-        );
-        assert!(amplitude > 0.5, "ringing amplitude {amplitude} N");
-        assert!(
-            err_ring < 0.05 * err_qs,
-            "ringing model error {err_ring} N, quasi-static alone {err_qs} N"
-        );
-    }
 
     #[test]
     fn a_mode_follows_its_damped_free_vibration() {
@@ -313,49 +265,6 @@ mod tests {
             let res = acc + 2.0 * 0.3 * v + (0.09 + 49.0) * q;
             assert!(res.abs() < 1e-5, "residual {res}");
             assert!(q.abs() <= m.envelope(tau) * (1.0 + 1e-12));
-        }
-    }
-
-    /// The carried modes' frequencies against `fe::modes` (lumped masses, joints stuck and
-    /// merged: an independent assembly) on the soft petal (0.1 Hz beside a 1.4e7 N/m latch)
-    /// and on MODE. The penalty anchors of the statics (1e6 of the stiffest member) put the
-    /// petal's first mode 0.54 % low through the eigen-decomposition's `eps ||K||`
-    /// round-off; the dynamics use 1e4.
-    #[test]
-    fn carried_mode_frequencies_match_fe_modes() {
-        let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-        for file in ["urdf/petal.urdf", "urdf/mode.urdf"] {
-            let s = crate::urdf::load_file(root.join(file)).unwrap();
-            let scene = scene_from_structure_damped(&s, SolverSettings::default(), 0.0).unwrap();
-            let qs = QuasiStatic::new(&scene.model).unwrap();
-            let n = qs.ndof();
-            let kick = DVector::from_fn(n, |i, _| 1e-2 * ((i as f64) * 0.7).sin());
-            let limits = scene.model.static_limits();
-            // A tiny substep: the backward-Euler mapping leaves the frequencies as they are.
-            let ring = Ringing::new(&qs, &DVector::zeros(n), &kick, 0.0, 1e-9, &limits, 0.0);
-            let mut f: Vec<f64> = ring
-                .modes
-                .iter()
-                .map(|m| m.omega / (2.0 * std::f64::consts::PI))
-                .collect();
-            f.sort_by(f64::total_cmp);
-            let fe = crate::fe::modes(
-                &s,
-                &crate::fe::ModeOptions {
-                    count: 6,
-                    mass_model: crate::fe::MassModel::Lumped,
-                    ..Default::default()
-                },
-            )
-            .unwrap();
-            for (a, m) in f.iter().zip(&fe.modes) {
-                let rel = a / m.frequency_hz - 1.0;
-                assert!(
-                    rel.abs() < 2e-4,
-                    "{file}: carried {a} Hz vs fe {} Hz",
-                    m.frequency_hz
-                );
-            }
         }
     }
 }

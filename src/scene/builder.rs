@@ -1,29 +1,32 @@
 //! Building a [`SceneModel`] node by node and element by element.
 
-use super::model::{
-    FrictionJointModel, Lateral, Member, MemberKind, Node, NodeId, Restraint, SceneModel,
-    SolverSettings, Support, Suspension,
-};
+use super::error::{finite, non_negative, positive, range};
+use super::friction_joint::FrictionJointModel;
+use super::member::{MemberKind, SceneMember};
+use super::model::SceneModel;
+use super::node::{NodeSupport, SceneNode};
+use super::solver::SolverSettings;
+use super::supports::{Restraint, Suspension};
+use super::SceneError;
+use crate::structure::NodeId;
 
 /// Reference length of the strut that realises a one-directional ground spring (m): its
 /// anchor sits this far from the node, against the spring's direction.
 pub const GROUND_SPRING_LENGTH: f64 = 1.0;
-use super::SceneError;
-use crate::friction::FrictionLaw;
 
 /// Builds a [`SceneModel`]. Nodes get consecutive ids (`NodeId(0)`, `NodeId(1)`, ...);
 /// everything is validated by [`SceneModelBuilder::build`].
 ///
 /// ```
 /// use thermal_creak::friction::Coulomb;
-/// use thermal_creak::scene::{FrictionJointModel, Member, SceneModel};
+/// use thermal_creak::scene::{FrictionJointModel, SceneMember, SceneModel};
 /// let mut b = SceneModel::builder();
 /// let g1 = b.add_fixed_node([-1.0, 0.0, 0.0]);
 /// let pin = b.add_node([0.0, 0.0, 0.0], 1.0);
 /// let g2 = b.add_fixed_node([-1.0, 0.1, 0.0]);
 /// let slider = b.add_node([0.0, 0.1, 0.0], 1.0);
-/// b.add_member(Member::strut(g1, pin, 1e6).thermal(1.0, 0));
-/// b.add_member(Member::strut(g2, slider, 1e6).thermal(1.0, 1));
+/// b.add_member(SceneMember::strut(g1, pin, 1e6).thermal(1.0, 0));
+/// b.add_member(SceneMember::strut(g2, slider, 1e6).thermal(1.0, 1));
 /// let law = Coulomb::new(100.0, 80.0).unwrap();
 /// b.add_friction_joint(FrictionJointModel::new(pin, slider, [1.0, 0.0, 0.0], Box::new(law)));
 /// let model = b.build().unwrap();
@@ -31,8 +34,8 @@ use crate::friction::FrictionLaw;
 /// ```
 #[derive(Clone, Debug, Default)]
 pub struct SceneModelBuilder {
-    nodes: Vec<Node>,
-    members: Vec<Member>,
+    nodes: Vec<SceneNode>,
+    members: Vec<SceneMember>,
     suspensions: Vec<Suspension>,
     restraints: Vec<Restraint>,
     joints: Vec<FrictionJointModel>,
@@ -40,79 +43,10 @@ pub struct SceneModelBuilder {
     solver: SolverSettings,
 }
 
-impl Member {
-    /// A strut of axial stiffness `k` (N/m) between `a` and `b`, thermally inert and undamped
-    /// until [`Member::thermal`] / [`Member::damping`] say otherwise.
-    pub fn strut(a: NodeId, b: NodeId, stiffness: f64) -> Self {
-        Self {
-            a,
-            b,
-            stiffness,
-            thermal_elongation: 0.0,
-            channel: 0,
-            damping: 0.0,
-            kind: MemberKind::Strut,
-        }
-    }
-
-    /// A tension-only cable of stiffness `k` with pretension `p0` (N) at the reference state.
-    pub fn cable(a: NodeId, b: NodeId, stiffness: f64, pretension: f64) -> Self {
-        Self {
-            kind: MemberKind::Cable { pretension },
-            ..Self::strut(a, b, stiffness)
-        }
-    }
-
-    /// Free thermal elongation `alpha L` per kelvin (m/K) driven by temperature `channel`.
-    #[must_use]
-    pub fn thermal(mut self, elongation_per_kelvin: f64, channel: usize) -> Self {
-        self.thermal_elongation = elongation_per_kelvin;
-        self.channel = channel;
-        self
-    }
-
-    /// Axial viscous damping (N s/m).
-    #[must_use]
-    pub fn damping(mut self, damping: f64) -> Self {
-        self.damping = damping;
-        self
-    }
-}
-
-impl FrictionJointModel {
-    /// A friction joint between `pin` and `slider` slipping along `axis` (normalised by the
-    /// builder), rigidly anchored while stuck, laterally locked, no residual slip.
-    pub fn new(pin: NodeId, slider: NodeId, axis: [f64; 3], law: Box<dyn FrictionLaw>) -> Self {
-        Self {
-            pin,
-            slider,
-            axis,
-            law,
-            tangential_stiffness: None,
-            initial_slip: 0.0,
-            lateral: Lateral::Locked,
-        }
-    }
-
-    /// Physical tangential stiffness of the stuck interface (N/m).
-    #[must_use]
-    pub fn tangential_stiffness(mut self, stiffness: f64) -> Self {
-        self.tangential_stiffness = Some(stiffness);
-        self
-    }
-
-    /// Residual slip at the start (m).
-    #[must_use]
-    pub fn initial_slip(mut self, slip: f64) -> Self {
-        self.initial_slip = slip;
-        self
-    }
-
-    /// Lateral coupling across the slip axis.
-    #[must_use]
-    pub fn lateral(mut self, lateral: Lateral) -> Self {
-        self.lateral = lateral;
-        self
+impl SceneModel {
+    /// Start building a model.
+    pub fn builder() -> SceneModelBuilder {
+        SceneModelBuilder::new()
     }
 }
 
@@ -124,30 +58,29 @@ impl SceneModelBuilder {
 
     /// Add a free node of mass `mass` (kg) at `position` (m).
     pub fn add_node(&mut self, position: [f64; 3], mass: f64) -> NodeId {
-        self.nodes.push(Node {
+        self.nodes.push(SceneNode {
             position,
             mass,
-            support: Support::Free,
+            support: NodeSupport::Free,
         });
         NodeId(self.nodes.len() - 1)
     }
 
     /// Add a node fixed to the ground at `position` (m).
     pub fn add_fixed_node(&mut self, position: [f64; 3]) -> NodeId {
-        self.nodes.push(Node {
+        self.nodes.push(SceneNode {
             position,
             mass: 0.0,
-            support: Support::Fixed,
+            support: NodeSupport::Fixed,
         });
         NodeId(self.nodes.len() - 1)
     }
 
     /// Add a member; returns its index.
-    pub fn add_member(&mut self, member: Member) -> usize {
+    pub fn add_member(&mut self, member: SceneMember) -> usize {
         self.members.push(member);
         self.members.len() - 1
     }
-
     /// Add an isotropic suspension spring from `node` to the ground; returns its index.
     pub fn add_suspension(&mut self, node: NodeId, stiffness: f64, damping: f64) -> usize {
         self.suspensions.push(Suspension {
@@ -182,7 +115,7 @@ impl SceneModelBuilder {
         };
         let g = GROUND_SPRING_LENGTH;
         let anchor = self.add_fixed_node([p[0] - g * d[0], p[1] - g * d[1], p[2] - g * d[2]]);
-        self.add_member(Member::strut(anchor, node, stiffness).damping(damping))
+        self.add_member(SceneMember::strut(anchor, node, stiffness).damping(damping))
     }
 
     /// Lock the world translations of `node` marked in `fixed` (x, y, z) to the ground
@@ -225,99 +158,11 @@ impl SceneModelBuilder {
 
     /// Validate and build the model.
     pub fn build(&self) -> Result<SceneModel, SceneError> {
-        validate_solver(&self.solver)?;
-        let n = self.nodes.len();
-        for (i, node) in self.nodes.iter().enumerate() {
-            for (c, &x) in node.position.iter().enumerate() {
-                finite(&format!("node[{i}].position[{c}]"), x)?;
-            }
-            if node.support == Support::Free && !(node.mass.is_finite() && node.mass > 0.0) {
-                return Err(range(&format!("node[{i}].mass"), node.mass, "(0, inf) kg"));
-            }
-        }
-        let check_node = |element: &str, id: NodeId| -> Result<(), SceneError> {
-            if id.0 >= n {
-                Err(SceneError::UnknownNode {
-                    element: element.to_string(),
-                    node: id.0,
-                    count: n,
-                })
-            } else {
-                Ok(())
-            }
-        };
-        let mut max_channel = 0usize;
-        for (i, m) in self.members.iter().enumerate() {
-            let el = format!("member[{i}]");
-            check_node(&el, m.a)?;
-            check_node(&el, m.b)?;
-            pair(&el, &self.nodes, m.a, m.b)?;
-            positive(&format!("{el}.stiffness"), m.stiffness)?;
-            finite(&format!("{el}.thermal_elongation"), m.thermal_elongation)?;
-            non_negative(&format!("{el}.damping"), m.damping)?;
-            if let MemberKind::Cable { pretension } = m.kind {
-                non_negative(&format!("{el}.pretension"), pretension)?;
-            }
-            let pa = self.nodes[m.a.0].position;
-            let pb = self.nodes[m.b.0].position;
-            if dist(pa, pb) <= 0.0 {
-                return Err(SceneError::BadTopology {
-                    element: el,
-                    message: "its two nodes coincide (zero length)".into(),
-                });
-            }
-            max_channel = max_channel.max(m.channel + 1);
-        }
-        for (i, s) in self.suspensions.iter().enumerate() {
-            let el = format!("suspension[{i}]");
-            check_node(&el, s.node)?;
-            if self.nodes[s.node.0].support != Support::Free {
-                return Err(SceneError::BadTopology {
-                    element: el,
-                    message: format!(
-                        "node {} is fixed; only free nodes can be suspended",
-                        s.node.0
-                    ),
-                });
-            }
-            positive(&format!("{el}.stiffness"), s.stiffness)?;
-            non_negative(&format!("{el}.damping"), s.damping)?;
-        }
-        for (i, r) in self.restraints.iter().enumerate() {
-            let el = format!("restraint[{i}]");
-            check_node(&el, r.node)?;
-            if self.nodes[r.node.0].support != Support::Free {
-                return Err(SceneError::BadTopology {
-                    element: el,
-                    message: format!("node {} is already fixed", r.node.0),
-                });
-            }
-            if !r.fixed.iter().any(|f| *f) {
-                return Err(SceneError::BadTopology {
-                    element: el,
-                    message: "locks no axis (at least one of x, y, z must be fixed)".into(),
-                });
-            }
-        }
-        let mut joints = self.joints.clone();
-        for (i, j) in joints.iter_mut().enumerate() {
-            let el = format!("friction_joint[{i}]");
-            check_node(&el, j.pin)?;
-            check_node(&el, j.slider)?;
-            pair(&el, &self.nodes, j.pin, j.slider)?;
-            for (c, &x) in j.axis.iter().enumerate() {
-                finite(&format!("{el}.axis[{c}]"), x)?;
-            }
-            let l = dist(j.axis, [0.0; 3]);
-            if l <= 1e-300 {
-                return Err(range(&format!("{el}.axis"), l, "non-zero length"));
-            }
-            j.axis = [j.axis[0] / l, j.axis[1] / l, j.axis[2] / l];
-            if let Some(kt) = j.tangential_stiffness {
-                positive(&format!("{el}.tangential_stiffness"), kt)?;
-            }
-            finite(&format!("{el}.initial_slip"), j.initial_slip)?;
-        }
+        self.solver.validate()?;
+        self.check_nodes()?;
+        let max_channel = self.check_members()?;
+        self.check_supports()?;
+        let joints = self.checked_joints()?;
         let channels = match self.channels {
             Some(c) if c < max_channel => {
                 return Err(range(
@@ -339,65 +184,135 @@ impl SceneModelBuilder {
             solver: self.solver,
         })
     }
-}
 
-pub(crate) fn validate_solver(s: &SolverSettings) -> Result<(), SceneError> {
-    positive("solver.dt", s.dt)?;
-    if s.substeps == 0 {
-        return Err(range("solver.substeps", 0.0, "[1, inf)"));
-    }
-    if s.pgs_iterations == 0 {
-        return Err(range("solver.pgs_iterations", 0.0, "[1, inf)"));
-    }
-    Ok(())
-}
-
-fn range(parameter: &str, value: f64, range: &'static str) -> SceneError {
-    SceneError::OutOfRange {
-        parameter: parameter.to_string(),
-        value,
-        range,
-    }
-}
-
-fn finite(parameter: &str, x: f64) -> Result<(), SceneError> {
-    if x.is_finite() {
+    fn check_nodes(&self) -> Result<(), SceneError> {
+        for (i, node) in self.nodes.iter().enumerate() {
+            for (c, &x) in node.position.iter().enumerate() {
+                finite(&format!("node[{i}].position[{c}]"), x)?;
+            }
+            if node.support == NodeSupport::Free && !(node.mass.is_finite() && node.mass > 0.0) {
+                return Err(range(&format!("node[{i}].mass"), node.mass, "(0, inf) kg"));
+            }
+        }
         Ok(())
-    } else {
-        Err(range(parameter, x, "finite"))
     }
-}
 
-fn positive(parameter: &str, x: f64) -> Result<(), SceneError> {
-    if x.is_finite() && x > 0.0 {
+    /// `id` must name a node.
+    fn check_node(&self, element: &str, id: NodeId) -> Result<(), SceneError> {
+        let count = self.nodes.len();
+        if id.0 >= count {
+            Err(SceneError::UnknownNode {
+                element: element.to_string(),
+                node: id.0,
+                count,
+            })
+        } else {
+            Ok(())
+        }
+    }
+
+    /// `id` must name a free node.
+    fn check_free(&self, element: String, id: NodeId, what: &str) -> Result<(), SceneError> {
+        self.check_node(&element, id)?;
+        if self.nodes[id.0].support == NodeSupport::Free {
+            return Ok(());
+        }
+        Err(SceneError::BadTopology {
+            element,
+            message: format!("node {} is {what}", id.0),
+        })
+    }
+
+    /// Checks the members; returns one past the highest channel they read.
+    fn check_members(&self) -> Result<usize, SceneError> {
+        let mut max_channel = 0usize;
+        for (i, m) in self.members.iter().enumerate() {
+            let el = format!("member[{i}]");
+            self.check_pair(&el, m.a, m.b)?;
+            positive(&format!("{el}.stiffness"), m.stiffness)?;
+            finite(&format!("{el}.thermal_elongation"), m.thermal_elongation)?;
+            non_negative(&format!("{el}.damping"), m.damping)?;
+            if let MemberKind::Cable { pretension } = m.kind {
+                non_negative(&format!("{el}.pretension"), pretension)?;
+            }
+            let pa = self.nodes[m.a.0].position;
+            let pb = self.nodes[m.b.0].position;
+            if dist(pa, pb) <= 0.0 {
+                return Err(SceneError::BadTopology {
+                    element: el,
+                    message: "its two nodes coincide (zero length)".into(),
+                });
+            }
+            max_channel = max_channel.max(m.channel + 1);
+        }
+        Ok(max_channel)
+    }
+
+    fn check_supports(&self) -> Result<(), SceneError> {
+        for (i, s) in self.suspensions.iter().enumerate() {
+            let el = format!("suspension[{i}]");
+            self.check_free(
+                el.clone(),
+                s.node,
+                "fixed; only free nodes can be suspended",
+            )?;
+            positive(&format!("{el}.stiffness"), s.stiffness)?;
+            non_negative(&format!("{el}.damping"), s.damping)?;
+        }
+        for (i, r) in self.restraints.iter().enumerate() {
+            let el = format!("restraint[{i}]");
+            self.check_free(el.clone(), r.node, "already fixed")?;
+            if !r.fixed.iter().any(|f| *f) {
+                return Err(SceneError::BadTopology {
+                    element: el,
+                    message: "locks no axis (at least one of x, y, z must be fixed)".into(),
+                });
+            }
+        }
         Ok(())
-    } else {
-        Err(range(parameter, x, "(0, inf)"))
     }
-}
 
-fn non_negative(parameter: &str, x: f64) -> Result<(), SceneError> {
-    if x.is_finite() && x >= 0.0 {
+    /// The friction joints, checked, with their slip axes normalised.
+    fn checked_joints(&self) -> Result<Vec<FrictionJointModel>, SceneError> {
+        let mut joints = self.joints.clone();
+        for (i, j) in joints.iter_mut().enumerate() {
+            let el = format!("friction_joint[{i}]");
+            self.check_pair(&el, j.pin, j.slider)?;
+            for (c, &x) in j.axis.iter().enumerate() {
+                finite(&format!("{el}.axis[{c}]"), x)?;
+            }
+            let l = dist(j.axis, [0.0; 3]);
+            if l <= 1e-300 {
+                return Err(range(&format!("{el}.axis"), l, "non-zero length"));
+            }
+            j.axis = [j.axis[0] / l, j.axis[1] / l, j.axis[2] / l];
+            if let Some(kt) = j.tangential_stiffness {
+                positive(&format!("{el}.tangential_stiffness"), kt)?;
+            }
+            finite(&format!("{el}.initial_slip"), j.initial_slip)?;
+        }
+        Ok(joints)
+    }
+
+    /// Both ends must be nodes, distinct and not both fixed.
+    fn check_pair(&self, element: &str, a: NodeId, b: NodeId) -> Result<(), SceneError> {
+        self.check_node(element, a)?;
+        self.check_node(element, b)?;
+        if a == b {
+            return Err(SceneError::BadTopology {
+                element: element.to_string(),
+                message: format!("connects node {} to itself", a.0),
+            });
+        }
+        let fixed = |n: NodeId| self.nodes[n.0].support == NodeSupport::Fixed;
+        if fixed(a) && fixed(b) {
+            return Err(SceneError::BadTopology {
+                element: element.to_string(),
+                message: format!("connects two fixed nodes ({} and {})", a.0, b.0),
+            });
+        }
         Ok(())
-    } else {
-        Err(range(parameter, x, "[0, inf)"))
     }
-}
-
-fn pair(element: &str, nodes: &[Node], a: NodeId, b: NodeId) -> Result<(), SceneError> {
-    if a == b {
-        return Err(SceneError::BadTopology {
-            element: element.to_string(),
-            message: format!("connects node {} to itself", a.0),
-        });
-    }
-    if nodes[a.0].support == Support::Fixed && nodes[b.0].support == Support::Fixed {
-        return Err(SceneError::BadTopology {
-            element: element.to_string(),
-            message: format!("connects two fixed nodes ({} and {})", a.0, b.0),
-        });
-    }
-    Ok(())
 }
 
 fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
@@ -408,6 +323,7 @@ fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
 mod tests {
     use super::*;
     use crate::friction::Coulomb;
+    use crate::friction::FrictionLaw;
     use crate::scene::CreakWorld;
 
     fn law() -> Box<dyn FrictionLaw> {
@@ -426,14 +342,14 @@ mod tests {
         let mut b = SceneModelBuilder::new();
         let g = b.add_fixed_node([0.0; 3]);
         let n = b.add_node([1.0, 0.0, 0.0], 1.0);
-        b.add_member(Member::strut(g, n, -1.0));
+        b.add_member(SceneMember::strut(g, n, -1.0));
         assert!(
             matches!(b.build(), Err(SceneError::OutOfRange { parameter, .. }) if parameter == "member[0].stiffness")
         );
         let mut b = SceneModelBuilder::new();
         b.add_fixed_node([0.0; 3]);
         b.add_node([1.0, 0.0, 0.0], 1.0);
-        b.add_member(Member::strut(g, NodeId(7), 1.0));
+        b.add_member(SceneMember::strut(g, NodeId(7), 1.0));
         assert!(matches!(
             b.build(),
             Err(SceneError::UnknownNode {
@@ -445,7 +361,7 @@ mod tests {
         let mut b = SceneModelBuilder::new();
         let g2 = b.add_fixed_node([0.0; 3]);
         let g3 = b.add_fixed_node([1.0, 0.0, 0.0]);
-        b.add_member(Member::strut(g2, g3, 1.0));
+        b.add_member(SceneMember::strut(g2, g3, 1.0));
         assert!(matches!(b.build(), Err(SceneError::BadTopology { .. })));
         let mut b = SceneModelBuilder::new();
         b.add_fixed_node([0.0; 3]);
@@ -464,7 +380,7 @@ mod tests {
         let mut b = SceneModelBuilder::new();
         let g = b.add_fixed_node([0.0; 3]);
         let n = b.add_node([1.0, 0.0, 0.0], 1.0);
-        b.add_member(Member::cable(g, n, 1.0, -5.0));
+        b.add_member(SceneMember::cable(g, n, 1.0, -5.0));
         assert!(
             matches!(b.build(), Err(SceneError::OutOfRange { parameter, .. }) if parameter == "member[0].pretension")
         );
@@ -475,7 +391,7 @@ mod tests {
         let mut b = SceneModelBuilder::new();
         let g = b.add_fixed_node([0.0; 3]);
         let n = b.add_node([1.0, 0.0, 0.0], 1.0);
-        b.add_member(Member::strut(g, n, 1e3).thermal(1e-5, 1));
+        b.add_member(SceneMember::strut(g, n, 1e3).thermal(1e-5, 1));
         let model = b.build().unwrap();
         assert_eq!(model.channels(), 2);
         let mut w = CreakWorld::new(&model).unwrap();
@@ -500,7 +416,7 @@ mod tests {
         let mut b = SceneModelBuilder::new();
         let g = b.add_fixed_node([0.0; 3]);
         let n = b.add_node([1.0, 0.0, 0.0], 1.0);
-        b.add_member(Member::strut(g, n, 1e3));
+        b.add_member(SceneMember::strut(g, n, 1e3));
         b.add_restraint(g, [true, false, false]);
         assert!(
             matches!(b.build(), Err(SceneError::BadTopology { element, .. }) if element == "restraint[0]")
@@ -521,7 +437,7 @@ mod tests {
         let model = b.build().unwrap();
         assert_eq!(m, 0);
         assert_eq!(model.nodes()[1].position, [1.0, 2.0, 2.0]);
-        assert_eq!(model.nodes()[1].support, Support::Fixed);
+        assert_eq!(model.nodes()[1].support, NodeSupport::Fixed);
         assert_eq!(model.member_geometry(0).unwrap().1, [0.0, 0.0, 1.0]);
         assert_eq!(model.restraints().len(), 1);
     }

@@ -69,3 +69,39 @@ pub enum SceneError {
         step: u64,
     },
 }
+
+/// An [`SceneError::OutOfRange`] for `parameter`.
+pub(crate) fn range(parameter: &str, value: f64, range: &'static str) -> SceneError {
+    SceneError::OutOfRange {
+        parameter: parameter.to_string(),
+        value,
+        range,
+    }
+}
+
+/// `x` must be finite.
+pub(crate) fn finite(parameter: &str, x: f64) -> Result<(), SceneError> {
+    if x.is_finite() {
+        Ok(())
+    } else {
+        Err(range(parameter, x, "finite"))
+    }
+}
+
+/// `x` must be finite and positive.
+pub(crate) fn positive(parameter: &str, x: f64) -> Result<(), SceneError> {
+    if x.is_finite() && x > 0.0 {
+        Ok(())
+    } else {
+        Err(range(parameter, x, "(0, inf)"))
+    }
+}
+
+/// `x` must be finite and non-negative.
+pub(crate) fn non_negative(parameter: &str, x: f64) -> Result<(), SceneError> {
+    if x.is_finite() && x >= 0.0 {
+        Ok(())
+    } else {
+        Err(range(parameter, x, "[0, inf)"))
+    }
+}

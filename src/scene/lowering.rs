@@ -22,8 +22,10 @@
 use crate::friction::Coulomb;
 use crate::structure::{Pretension, Structure};
 
-use super::model::{FrictionJointModel, Member, NodeId, SceneModel, SolverSettings};
-use super::SceneError;
+use super::{
+    FrictionJointModel, SceneError, SceneMember, SceneModel, SceneModelBuilder, SolverSettings,
+};
+use crate::structure::NodeId;
 
 /// The scene of a structure and how its items map onto the scene.
 #[derive(Clone, Debug)]
@@ -88,35 +90,96 @@ pub fn scene_from_structure_damped(
             range: "[0, inf) s",
         });
     }
-    let n = structure.nodes().len();
-    let mut mass: Vec<f64> = structure.nodes().iter().map(|x| x.mass).collect();
-    for m in structure.members() {
-        mass[m.a.index()] += 0.5 * m.mass();
-        mass[m.b.index()] += 0.5 * m.mass();
-    }
-    for c in structure.cables() {
-        mass[c.a.index()] += 0.5 * c.mass();
-        mass[c.b.index()] += 0.5 * c.mass();
-    }
-    // Fixed DOFs per node (a node may appear in more than one support).
-    let mut dofs = vec![[false; 3]; n];
-    for s in structure.supports() {
-        let f = s.fixed.as_array();
-        for (d, x) in dofs[s.node.index()].iter_mut().zip(f) {
-            *d |= x;
+    let mut l = Lowering::new(structure, beta);
+    l.nodes()?;
+    let per_axis = l.supports();
+    l.members();
+    l.cables();
+    // Per-axis ground springs after the members and cables (their anchors after the
+    // structure's nodes), so structure indices stay scene indices.
+    l.ground_springs(per_axis);
+    l.friction_joints()?;
+    let model =
+        l.b.channels((structure.members().len() + structure.cables().len()).max(1))
+            .solver(solver)
+            .build()?;
+    let m = l.maps;
+    Ok(LoweredScene {
+        model,
+        member_channels: m.member_channels,
+        member_scene_index: m.member_scene_index,
+        cable_channels: m.cable_channels,
+        cable_members: m.cable_members,
+        partial_supports: m.partial_supports,
+        anisotropic_springs: m.anisotropic_springs,
+        ground_springs: m.ground_springs,
+    })
+}
+
+/// The state of a lowering: the builder and the maps collected so far.
+struct Lowering<'a> {
+    structure: &'a Structure,
+    beta: f64,
+    /// Fixed DOFs per node (a node may appear in more than one support).
+    dofs: Vec<[bool; 3]>,
+    /// Whether all three DOFs of a node are fixed (a ground node).
+    fixed: Vec<bool>,
+    b: SceneModelBuilder,
+    maps: Maps,
+}
+
+/// The maps of a [`LoweredScene`] (see its fields).
+#[derive(Default)]
+struct Maps {
+    member_channels: Vec<usize>,
+    member_scene_index: Vec<Option<usize>>,
+    cable_channels: Vec<usize>,
+    cable_members: Vec<usize>,
+    partial_supports: Vec<String>,
+    anisotropic_springs: Vec<String>,
+    ground_springs: Vec<(usize, usize, usize)>,
+}
+
+impl<'a> Lowering<'a> {
+    fn new(structure: &'a Structure, beta: f64) -> Self {
+        let mut dofs = vec![[false; 3]; structure.nodes().len()];
+        for s in structure.supports() {
+            let f = s.fixed.as_array();
+            for (d, x) in dofs[s.node.index()].iter_mut().zip(f) {
+                *d |= x;
+            }
+        }
+        let fixed = dofs.iter().map(|f| f.iter().all(|x| *x)).collect();
+        Self {
+            structure,
+            beta,
+            dofs,
+            fixed,
+            b: SceneModel::builder(),
+            maps: Maps::default(),
         }
     }
-    let fixed: Vec<bool> = dofs.iter().map(|f| f.iter().all(|x| *x)).collect();
-    let mut partial_supports = Vec::new();
-    let mut anisotropic_springs = Vec::new();
-    let mut ground_springs = Vec::new();
-    let mut b = SceneModel::builder();
-    let mut ids = Vec::with_capacity(n);
-    for (i, node) in structure.nodes().iter().enumerate() {
-        let p = [node.position.x, node.position.y, node.position.z];
-        ids.push(if fixed[i] {
-            b.add_fixed_node(p)
-        } else {
+
+    /// The structure's nodes in order (scene node `i` is structure node `i`), with the
+    /// fitting mass plus half of every attached member and cable; restraints of the
+    /// partially fixed ones.
+    fn nodes(&mut self) -> Result<(), SceneError> {
+        let s = self.structure;
+        let mut mass: Vec<f64> = s.nodes().iter().map(|x| x.mass).collect();
+        for m in s.members() {
+            mass[m.a.index()] += 0.5 * m.mass();
+            mass[m.b.index()] += 0.5 * m.mass();
+        }
+        for c in s.cables() {
+            mass[c.a.index()] += 0.5 * c.mass();
+            mass[c.b.index()] += 0.5 * c.mass();
+        }
+        for (i, node) in s.nodes().iter().enumerate() {
+            let p = [node.position.x, node.position.y, node.position.z];
+            if self.fixed[i] {
+                self.b.add_fixed_node(p);
+                continue;
+            }
             if mass[i] <= 0.0 {
                 return Err(SceneError::OutOfRange {
                     parameter: format!(
@@ -127,124 +190,128 @@ pub fn scene_from_structure_damped(
                     range: "(0, inf) kg for a free node",
                 });
             }
-            b.add_node(p, mass[i])
-        });
-    }
-    let id = |n: crate::structure::NodeId| -> NodeId { ids[n.index()] };
-    for (i, f) in dofs.iter().enumerate() {
-        if f.iter().any(|x| *x) && !fixed[i] {
-            partial_supports.push(structure.nodes()[i].name.clone());
-            b.add_restraint(ids[i], *f);
+            self.b.add_node(p, mass[i]);
         }
-    }
-    // Spring rates per node and axis (summed over supports), on the DOFs left free.
-    let mut springs = vec![[0.0f64; 3]; n];
-    for s in structure.supports() {
-        let i = s.node.index();
-        for d in 0..3 {
-            if !dofs[i][d] && s.springs[d] > 0.0 {
-                springs[i][d] += s.springs[d];
+        for (i, f) in self.dofs.iter().enumerate() {
+            if f.iter().any(|x| *x) && !self.fixed[i] {
+                self.maps.partial_supports.push(s.nodes()[i].name.clone());
+                self.b.add_restraint(NodeId(i), *f);
             }
         }
+        Ok(())
     }
-    let mut per_axis = Vec::new();
-    for (i, k) in springs.iter().enumerate() {
-        if fixed[i] || k.iter().all(|x| *x <= 0.0) {
-            continue;
+
+    /// Support springs on the DOFs left free: one isotropic suspension per node with equal
+    /// rates on all three axes; returns the other nodes' rates (per-axis ground springs).
+    fn supports(&mut self) -> Vec<(usize, [f64; 3])> {
+        let s = self.structure;
+        let mut springs = vec![[0.0f64; 3]; s.nodes().len()];
+        for sp in s.supports() {
+            let i = sp.node.index();
+            for d in 0..3 {
+                if !self.dofs[i][d] && sp.springs[d] > 0.0 {
+                    springs[i][d] += sp.springs[d];
+                }
+            }
         }
-        let isotropic = k.iter().all(|x| (x - k[0]).abs() <= 1e-12 * k[0]);
-        if isotropic {
-            b.add_suspension(ids[i], k[0], beta * k[0]);
-        } else {
-            anisotropic_springs.push(structure.nodes()[i].name.clone());
-            per_axis.push((i, *k));
+        let mut per_axis = Vec::new();
+        for (i, k) in springs.iter().enumerate() {
+            if self.fixed[i] || k.iter().all(|x| *x <= 0.0) {
+                continue;
+            }
+            let isotropic = k.iter().all(|x| (x - k[0]).abs() <= 1e-12 * k[0]);
+            if isotropic {
+                self.b.add_suspension(NodeId(i), k[0], self.beta * k[0]);
+            } else {
+                self.maps
+                    .anisotropic_springs
+                    .push(s.nodes()[i].name.clone());
+                per_axis.push((i, *k));
+            }
         }
+        per_axis
     }
-    let members = structure.members().len();
-    let mut member_channels = Vec::with_capacity(members);
-    let mut member_scene_index = Vec::with_capacity(members);
-    for (i, m) in structure.members().iter().enumerate() {
-        member_channels.push(i);
-        if fixed[m.a.index()] && fixed[m.b.index()] {
-            // Between two fixed nodes: it loads only the supports, not the scene.
-            member_scene_index.push(None);
-            continue;
-        }
-        member_scene_index.push(Some(
-            b.add_member(
-                Member::strut(id(m.a), id(m.b), m.axial_stiffness())
+
+    /// Members as struts of stiffness `E A / L` on channel `i` (member `i`); members
+    /// between two fixed nodes are left out.
+    fn members(&mut self) {
+        for (i, m) in self.structure.members().iter().enumerate() {
+            self.maps.member_channels.push(i);
+            if self.fixed[m.a.index()] && self.fixed[m.b.index()] {
+                // Between two fixed nodes: it loads only the supports, not the scene.
+                self.maps.member_scene_index.push(None);
+                continue;
+            }
+            let k = m.axial_stiffness();
+            let index = self.b.add_member(
+                SceneMember::strut(m.a, m.b, k)
                     .thermal(m.section.cte * m.length, i)
-                    .damping(beta * m.axial_stiffness()),
-            ),
-        ));
-    }
-    let mut cable_channels = Vec::new();
-    let mut cable_members = Vec::new();
-    for (j, c) in structure.cables().iter().enumerate() {
-        cable_channels.push(members + j);
-        if fixed[c.a.index()] && fixed[c.b.index()] {
-            cable_members.push(usize::MAX);
-            continue;
+                    .damping(self.beta * k),
+            );
+            self.maps.member_scene_index.push(Some(index));
         }
-        let k = c.axial_stiffness();
-        let p0 = match c.pretension {
-            Pretension::Force(p) => p,
-            Pretension::RestLength(_) => k * c.preload_elongation(),
-        };
-        cable_members.push(
-            b.add_member(
-                Member::cable(id(c.a), id(c.b), k, p0.max(0.0))
+    }
+
+    /// Cables, tension-only with the structure's pretension, on channel `members + j`.
+    fn cables(&mut self) {
+        let members = self.structure.members().len();
+        for (j, c) in self.structure.cables().iter().enumerate() {
+            self.maps.cable_channels.push(members + j);
+            if self.fixed[c.a.index()] && self.fixed[c.b.index()] {
+                self.maps.cable_members.push(usize::MAX);
+                continue;
+            }
+            let k = c.axial_stiffness();
+            let p0 = match c.pretension {
+                Pretension::Force(p) => p,
+                Pretension::RestLength(_) => k * c.preload_elongation(),
+            };
+            let index = self.b.add_member(
+                SceneMember::cable(c.a, c.b, k, p0.max(0.0))
                     .thermal(c.section.cte * c.length, members + j)
-                    .damping(beta * k),
-            ),
-        );
+                    .damping(self.beta * k),
+            );
+            self.maps.cable_members.push(index);
+        }
     }
-    // Per-axis ground springs after the members and cables (their anchors after the
-    // structure's nodes), so structure indices stay scene indices.
-    for (i, k) in per_axis {
-        for (d, &kd) in k.iter().enumerate() {
-            if kd > 0.0 {
-                let mut dir = [0.0; 3];
-                dir[d] = 1.0;
-                let m = b.add_ground_spring(ids[i], dir, kd, beta * kd);
-                ground_springs.push((i, d, m));
+
+    /// One ground spring per axis with a rate.
+    fn ground_springs(&mut self, per_axis: Vec<(usize, [f64; 3])>) {
+        for (i, k) in per_axis {
+            for (d, &kd) in k.iter().enumerate() {
+                if kd > 0.0 {
+                    let mut dir = [0.0; 3];
+                    dir[d] = 1.0;
+                    let m = self.b.add_ground_spring(NodeId(i), dir, kd, self.beta * kd);
+                    self.maps.ground_springs.push((i, d, m));
+                }
             }
         }
     }
-    for j in structure.friction_joints() {
-        let law = Coulomb::new(j.static_force, j.kinetic_force).map_err(|e| {
-            let crate::friction::FrictionError::OutOfRange {
-                parameter,
-                value,
-                range,
-            } = e;
-            SceneError::OutOfRange {
-                parameter: format!("friction joint `{}` {parameter}", j.name),
-                value,
-                range,
-            }
-        })?;
-        let a = j.axis.into_inner();
-        let mut fj =
-            FrictionJointModel::new(id(j.pin), id(j.slider), [a.x, a.y, a.z], Box::new(law))
+
+    /// Friction joints: a Coulomb law with the structure's limits, laterally locked.
+    fn friction_joints(&mut self) -> Result<(), SceneError> {
+        for j in self.structure.friction_joints() {
+            let law = Coulomb::new(j.static_force, j.kinetic_force).map_err(|e| {
+                let crate::friction::FrictionError::OutOfRange {
+                    parameter,
+                    value,
+                    range,
+                } = e;
+                SceneError::OutOfRange {
+                    parameter: format!("friction joint `{}` {parameter}", j.name),
+                    value,
+                    range,
+                }
+            })?;
+            let a = j.axis.into_inner();
+            let mut fj = FrictionJointModel::new(j.pin, j.slider, [a.x, a.y, a.z], Box::new(law))
                 .initial_slip(j.initial_offset);
-        if let Some(k) = j.tangential_stiffness {
-            fj = fj.tangential_stiffness(k);
+            if let Some(k) = j.tangential_stiffness {
+                fj = fj.tangential_stiffness(k);
+            }
+            self.b.add_friction_joint(fj);
         }
-        b.add_friction_joint(fj);
+        Ok(())
     }
-    let model = b
-        .channels((members + structure.cables().len()).max(1))
-        .solver(solver)
-        .build()?;
-    Ok(LoweredScene {
-        model,
-        member_channels,
-        member_scene_index,
-        cable_channels,
-        cable_members,
-        partial_supports,
-        anisotropic_springs,
-        ground_springs,
-    })
 }

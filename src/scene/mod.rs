@@ -48,32 +48,44 @@
 //! ([`AssemblyMode::MultibodyTree`]: exact implicit springs, for small or quasi-static
 //! scenes). See `docs/rapier-scene.md` for measurements of both.
 
-mod assembly;
 mod builder;
+mod creak_joint;
+mod creak_joint_set;
 mod energy;
 mod error;
 mod events;
-mod joint_set;
-mod linear;
+mod friction_joint;
+pub(crate) mod linear;
 mod lowering;
+mod member;
 mod model;
+mod node;
 mod pipeline;
+mod rapier_assembly;
 pub mod reference;
-mod thermal;
+mod set;
+mod solver;
+mod supports;
+mod thermal_member;
+mod thermal_member_set;
 mod world;
 
+pub use crate::structure::NodeId;
 pub use builder::{SceneModelBuilder, GROUND_SPRING_LENGTH};
+pub use creak_joint::{CreakJoint, CreakJointBuilder, JointRow};
+pub use creak_joint_set::{CreakJointHandle, CreakJointSet};
 pub use energy::EnergyLedger;
 pub use error::SceneError;
 pub use events::SlipEvent;
-pub use joint_set::{CreakJoint, CreakJointBuilder, CreakJointHandle, CreakJointSet, JointRow};
-pub(crate) use linear::add_axial as linear_add_axial;
+pub use friction_joint::{FrictionJointModel, Lateral};
 pub use linear::LinearTruss;
 pub use lowering::{scene_from_structure, scene_from_structure_damped, LoweredScene};
-pub use model::{
-    AssemblyMode, FrictionJointModel, Lateral, Member, MemberKind, Node, NodeId, Restraint,
-    SceneModel, SolverSettings, Support, Suspension,
-};
+pub use member::{MemberKind, SceneMember};
+pub use model::SceneModel;
+pub use node::{NodeSupport, SceneNode};
 pub use pipeline::CreakPipeline;
-pub use thermal::{JointRef, ThermalMember, ThermalMemberHandle, ThermalMemberSet};
+pub use solver::{AssemblyMode, SolverSettings};
+pub use supports::{Restraint, Suspension};
+pub use thermal_member::{JointRef, ThermalMember, ThermalMemberBuilder};
+pub use thermal_member_set::{ThermalMemberHandle, ThermalMemberSet};
 pub use world::CreakWorld;

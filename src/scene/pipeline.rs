@@ -2,13 +2,15 @@
 
 use rapier3d_f64::prelude::{
     GenericJoint, GenericJointBuilder, ImpulseJointSet, IntegrationParameters, JointAxesMask,
-    MultibodyJointSet, Pose, RigidBody, RigidBodyAdditionalMassProps, RigidBodyHandle,
-    RigidBodySet, Rotation, Vector,
+    MultibodyJointSet, Pose, RigidBody, RigidBodyAdditionalMassProps, RigidBodySet, Rotation,
+    Vector,
 };
 
+use super::creak_joint::{CreakJointBuilder, StepClock};
+use super::creak_joint_set::{CreakJointHandle, CreakJointSet};
 use super::energy::EnergyLedger;
-use super::joint_set::{CreakJointBuilder, CreakJointHandle, CreakJointSet};
-use super::thermal::{JointRef, ThermalMember, ThermalMemberHandle, ThermalMemberSet};
+use super::thermal_member::{JointRef, ThermalMemberBuilder};
+use super::thermal_member_set::{ThermalMemberHandle, ThermalMemberSet};
 use super::SceneError;
 
 /// Thermal creak as two phases around `PhysicsPipeline::step`.
@@ -98,55 +100,24 @@ impl CreakPipeline {
         Ok(self.joints.insert(joint))
     }
 
-    /// Create an axial thermal strut between the centres of two (rotation-locked) bodies
-    /// as an impulse joint, insert it and register it. Returns the member's handle.
-    #[allow(clippy::too_many_arguments)]
-    pub fn insert_strut(
+    /// Create the rapier impulse joint of a thermal member (frames on the member axis, no
+    /// axis locked: the bodies' rotations must be locked), insert it, and register the
+    /// member. The bodies must be at their reference poses.
+    pub fn insert_member(
         &mut self,
+        builder: ThermalMemberBuilder,
         bodies: &RigidBodySet,
         impulse_joints: &mut ImpulseJointSet,
-        body_a: RigidBodyHandle,
-        body_b: RigidBodyHandle,
-        stiffness: f64,
-        thermal_elongation: f64,
-        channel: usize,
     ) -> Result<ThermalMemberHandle, SceneError> {
-        let stale = SceneError::StaleHandle {
-            what: "strut rigid body",
-        };
-        let pa = bodies.get(body_a).ok_or(stale.clone())?.translation();
-        let pb = bodies.get(body_b).ok_or(stale)?.translation();
-        let d = pb - pa;
-        let l = d.length();
-        if !(l > 0.0 && stiffness.is_finite() && stiffness > 0.0) {
-            return Err(SceneError::OutOfRange {
-                parameter: "strut.stiffness / length".into(),
-                value: if l > 0.0 { stiffness } else { l },
-                range: "(0, inf)",
-            });
-        }
-        let u = d / l;
-        let generic = member_joint(
-            [0.0; 3],
-            [0.0; 3],
-            [u.x, u.y, u.z],
-            l,
-            JointAxesMask::empty(),
-        );
-        let h = impulse_joints.insert(body_a, body_b, generic, true);
-        let mut m = ThermalMember::new(
-            body_a,
-            body_b,
-            [0.0; 3],
-            [0.0; 3],
-            [u.x, u.y, u.z],
-            l,
-            stiffness,
-            JointRef::Impulse { handle: h, axis: 0 },
-        );
-        m.thermal_elongation = thermal_elongation;
-        m.channel = channel;
-        Ok(self.members.insert(m))
+        let (axis, length) = builder.reference(bodies)?;
+        let (body_a, body_b) = builder.bodies();
+        let (anchor_a, anchor_b) = builder.attachment();
+        let generic = member_joint(anchor_a, anchor_b, axis, length, JointAxesMask::empty());
+        let handle = impulse_joints.insert(body_a, body_b, generic, true);
+        let member = builder
+            .geometry(axis, length)
+            .build(bodies, JointRef::Impulse { handle, axis: 0 })?;
+        Ok(self.members.insert(member))
     }
 
     fn check_temperatures(&self, delta_t: &[f64]) -> Result<(), SceneError> {
@@ -212,6 +183,20 @@ impl CreakPipeline {
             self.energy.initial = u + Self::kinetic_energy(bodies);
             self.last_stored = u;
         }
+        let work = self.apply_rows(delta_t, bodies, impulse_joints, multibody_joints)?;
+        self.energy.thermal_work += work;
+        Ok(())
+    }
+
+    /// Move every member's rest elongation to `delta_t`'s, write the members' springs and
+    /// the joints' rows into rapier; returns the thermal work of the moves (J).
+    fn apply_rows(
+        &mut self,
+        delta_t: &[f64],
+        bodies: &RigidBodySet,
+        impulse_joints: &mut ImpulseJointSet,
+        multibody_joints: &mut MultibodyJointSet,
+    ) -> Result<f64, SceneError> {
         let mut work = 0.0;
         for m in self.members.as_mut_slice() {
             let (e, _) = m.elongation(bodies).ok_or(SceneError::StaleHandle {
@@ -221,11 +206,10 @@ impl CreakPipeline {
             work += m.update_rest(rest, e);
             m.apply(impulse_joints, multibody_joints)?;
         }
-        self.energy.thermal_work += work;
         for j in self.joints.as_mut_slice() {
             j.apply(impulse_joints)?;
         }
-        Ok(())
+        Ok(work)
     }
 
     /// Re-initialise the creak state after the caller has moved the bodies to a
@@ -244,17 +228,8 @@ impl CreakPipeline {
         dropped_kinetic: f64,
     ) -> Result<(), SceneError> {
         self.check_temperatures(delta_t)?;
-        for m in self.members.as_mut_slice() {
-            let (e, _) = m.elongation(bodies).ok_or(SceneError::StaleHandle {
-                what: "thermal member rigid body",
-            })?;
-            let rest = m.rest_elongation(delta_t[m.channel]);
-            m.update_rest(rest, e);
-            m.apply(impulse_joints, multibody_joints)?;
-        }
-        for j in self.joints.as_mut_slice() {
-            j.apply(impulse_joints)?;
-        }
+        // The exact quasi-static work is booked below, not the step-wise estimate.
+        self.apply_rows(delta_t, bodies, impulse_joints, multibody_joints)?;
         let stored = self.stored_energy(bodies);
         let kinetic = Self::kinetic_energy(bodies);
         if self.started {
@@ -296,10 +271,16 @@ impl CreakPipeline {
             }
         }
         let mut friction = 0.0;
-        let (time, step, last) = (self.time, self.step, self.last_stored);
+        let clock = StepClock {
+            substep: h,
+            dt,
+            time: self.time,
+            step: self.step,
+        };
+        let last = self.last_stored;
         for j in self.joints.as_mut_slice() {
             let stored_now = stored + j.stored_energy();
-            friction += j.update(bodies, impulse_joints, h, dt, time, step, stored_now)?;
+            friction += j.update(bodies, impulse_joints, &clock, stored_now)?;
             j.set_pending_energy(last);
         }
         for (_, j) in self.joints.iter() {

@@ -1,8 +1,8 @@
 //! Reference scenes built with [`SceneModelBuilder`](super::SceneModelBuilder): the
 //! 9-bay box truss used by the benchmark and the dt study.
 
-use super::model::{NodeId, SceneModel, SolverSettings};
-use super::{Member, SceneError};
+use super::{SceneError, SceneMember, SceneModel, SolverSettings};
+use crate::structure::NodeId;
 
 /// Parameters of a box truss: square frames of four nodes joined by longerons, battens
 /// and crossing diagonals in the four side faces; the first frame fixed.
@@ -129,7 +129,11 @@ pub fn box_truss(spec: &BoxTrussSpec, solver: SolverSettings) -> Result<SceneMod
         let k = e * area(d) / l;
         let m_node = 0.5 * (mass[na.0] + mass[nb.0]);
         let c = 2.0 * spec.damping_ratio * (k * m_node).sqrt();
-        b.add_member(Member::strut(na, nb, k).thermal(alpha * l, ch).damping(c));
+        b.add_member(
+            SceneMember::strut(na, nb, k)
+                .thermal(alpha * l, ch)
+                .damping(c),
+        );
     }
     b.channels(BOX_TRUSS_CHANNELS).solver(solver).build()
 }

@@ -6,13 +6,15 @@ use rapier3d_f64::prelude::{
     Vector,
 };
 
-use super::assembly::assemble;
+use super::creak_joint_set::CreakJointSet;
 use super::energy::EnergyLedger;
 use super::events::SlipEvent;
-use super::joint_set::CreakJointSet;
-use super::model::{AssemblyMode, NodeId, SceneModel};
+use super::model::SceneModel;
 use super::pipeline::CreakPipeline;
+use super::rapier_assembly::assemble;
+use super::solver::AssemblyMode;
 use super::SceneError;
+use crate::structure::NodeId;
 
 /// A [`SceneModel`] brought to life: owns the rapier bodies and joints, rapier's
 /// `PhysicsPipeline` and the [`CreakPipeline`]. Zero gravity; sleeping off.

@@ -1,4 +1,4 @@
-//! Stick-slip friction joints: per-joint state, the rapier row they drive, and their set.
+//! Stick-slip friction joints: per-joint state and the rapier row they drive.
 
 use rapier3d_f64::prelude::{
     GenericJoint, GenericJointBuilder, ImpulseJointHandle, ImpulseJointSet, JointAxesMask,
@@ -6,7 +6,7 @@ use rapier3d_f64::prelude::{
 };
 
 use super::events::SlipEvent;
-use super::model::Lateral;
+use super::friction_joint::Lateral;
 use super::SceneError;
 use crate::friction::{FrictionInput, FrictionLaw, StickSlip};
 
@@ -17,6 +17,19 @@ const RIGID_ANCHOR: f64 = 1e20;
 const HARD_DAMPING: f64 = 1e20;
 /// A row is saturated when its impulse is this close (relative) to its cap.
 const SATURATION: f64 = 1e-9;
+
+/// The step a joint update belongs to.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct StepClock {
+    /// Substep length (s): the joint force is the last substep's impulse over it.
+    pub substep: f64,
+    /// Step length (s).
+    pub dt: f64,
+    /// Time at the end of the step (s).
+    pub time: f64,
+    /// Index of the step (the first is 0).
+    pub step: u64,
+}
 
 /// The row a friction joint currently has in rapier's solver.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -71,12 +84,14 @@ pub struct CreakJointBuilder {
 }
 
 impl CreakJointBuilder {
-    /// A joint between `slider` and `pin` slipping along the unit world axis `axis`, with
-    /// the law `law` (its committed state is the joint's initial state). Attachment points
-    /// default to the body centres; the reference offset `d0` to zero.
+    /// A joint between `pin` and `slider` (the order of
+    /// [`FrictionJointModel::new`](super::FrictionJointModel::new)) slipping along the unit
+    /// world axis `axis`, with the law `law` (its committed state is the joint's initial
+    /// state). Attachment points default to the body centres; the reference offset `d0` to
+    /// zero.
     pub fn new(
-        slider: RigidBodyHandle,
         pin: RigidBodyHandle,
+        slider: RigidBodyHandle,
         axis: [f64; 3],
         law: Box<dyn FrictionLaw>,
     ) -> Self {
@@ -107,12 +122,12 @@ impl CreakJointBuilder {
         }
     }
 
-    /// Attachment points relative to the body centres, world axes (m): the joint acts
-    /// between `x_slider + r_slider` and `x_pin + r_pin`.
+    /// Attachment points relative to the body centres, world axes (m), pin first: the
+    /// joint acts between `x_pin + r_pin` and `x_slider + r_slider`.
     #[must_use]
-    pub fn anchors(mut self, r_slider: [f64; 3], r_pin: [f64; 3]) -> Self {
-        self.joint.anchor_slider = r_slider;
+    pub fn anchors(mut self, r_pin: [f64; 3], r_slider: [f64; 3]) -> Self {
         self.joint.anchor_pin = r_pin;
+        self.joint.anchor_slider = r_slider;
         self
     }
 
@@ -324,17 +339,13 @@ impl CreakJoint {
     }
 
     /// After a rapier step: read the interface force, run the law's trial/commit and
-    /// switch the row. `h` is the substep length, `stored` the scene's stored elastic
-    /// energy now. Returns the friction work of this step (J).
-    #[allow(clippy::too_many_arguments)]
+    /// switch the row. `stored` is the scene's stored elastic energy now. Returns the
+    /// friction work of this step (J).
     pub(crate) fn update(
         &mut self,
         bodies: &RigidBodySet,
         impulse_joints: &ImpulseJointSet,
-        h: f64,
-        dt: f64,
-        time: f64,
-        step: u64,
+        clock: &StepClock,
         stored: f64,
     ) -> Result<f64, SceneError> {
         let handle = self.joint.ok_or(SceneError::StaleHandle {
@@ -347,7 +358,7 @@ impl CreakJoint {
         let (dx, v) = self.measure(bodies).ok_or(SceneError::StaleHandle {
             what: "creak joint rigid body",
         })?;
-        let force = motor.impulse / h;
+        let force = motor.impulse / clock.substep;
         let cap = motor.max_force;
         let saturated = force.abs() >= cap * (1.0 - SATURATION);
         let prev_slip = self.slip;
@@ -368,7 +379,7 @@ impl CreakJoint {
             slip: dx,
             velocity,
             hold_force: hold,
-            dt,
+            dt: clock.dt,
         });
         self.law.commit();
         let now = out.state;
@@ -385,71 +396,22 @@ impl CreakJoint {
             p.friction_work += work;
         }
 
+        let (time, step) = (clock.time, clock.step);
         match (was.is_slipping(), now.is_slipping()) {
             (false, true) => {
                 released_spring = self.stored_energy_at(dx);
-                self.pending = Some(SlipEvent {
-                    joint: self.index,
-                    direction: now,
-                    breakaway_time: time,
-                    breakaway_step: step,
-                    stick_time: f64::NAN,
-                    stick_step: 0,
-                    slip_before: prev_slip,
-                    slip_after: f64::NAN,
-                    step: f64::NAN,
-                    force_before: prev_force,
-                    force_after: f64::NAN,
-                    energy_released: 0.0,
-                    friction_work: work,
-                });
+                self.open_event(now, time, step, prev_slip, prev_force, work);
                 self.pending_energy = f64::NAN;
-                self.row = JointRow::Slip {
-                    direction: now.direction(),
-                };
             }
             (true, false) => {
                 self.row = JointRow::Anchor { slip: dx };
-                if let Some(mut p) = self.pending.take() {
-                    p.stick_time = time;
-                    p.stick_step = step;
-                    p.slip_after = dx;
-                    p.step = dx - p.slip_before;
-                    p.force_after = force;
-                    p.energy_released = self.pending_energy - stored;
-                    self.events.push(p);
-                }
+                self.close_event(time, step, dx, force, stored);
             }
             (true, true) if now != was => {
                 // Reversal without an intermediate stick: close the event and open another.
-                if let Some(mut p) = self.pending.take() {
-                    p.stick_time = time;
-                    p.stick_step = step;
-                    p.slip_after = dx;
-                    p.step = dx - p.slip_before;
-                    p.force_after = force;
-                    p.energy_released = self.pending_energy - stored;
-                    self.events.push(p);
-                }
-                self.pending = Some(SlipEvent {
-                    joint: self.index,
-                    direction: now,
-                    breakaway_time: time,
-                    breakaway_step: step,
-                    stick_time: f64::NAN,
-                    stick_step: 0,
-                    slip_before: dx,
-                    slip_after: f64::NAN,
-                    step: f64::NAN,
-                    force_before: force,
-                    force_after: f64::NAN,
-                    energy_released: 0.0,
-                    friction_work: 0.0,
-                });
+                self.close_event(time, step, dx, force, stored);
+                self.open_event(now, time, step, dx, force, 0.0);
                 self.pending_energy = stored;
-                self.row = JointRow::Slip {
-                    direction: now.direction(),
-                };
             }
             _ => {}
         }
@@ -459,8 +421,51 @@ impl CreakJoint {
         Ok(work + released_spring)
     }
 
-    /// Record the stored energy of the last stuck step (called by the pipeline with the
-    /// previous step's total when a breakaway is seen).
+    /// Start a slip event in direction `direction` at the end of step `step` (time `time`)
+    /// from slip `slip` and holding force `force`; the row becomes a slip row.
+    fn open_event(
+        &mut self,
+        direction: StickSlip,
+        time: f64,
+        step: u64,
+        slip: f64,
+        force: f64,
+        work: f64,
+    ) {
+        self.pending = Some(SlipEvent {
+            joint: self.index,
+            direction,
+            breakaway_time: time,
+            breakaway_step: step,
+            stick_time: f64::NAN,
+            stick_step: 0,
+            slip_before: slip,
+            slip_after: f64::NAN,
+            step: f64::NAN,
+            force_before: force,
+            force_after: f64::NAN,
+            energy_released: 0.0,
+            friction_work: work,
+        });
+        self.row = JointRow::Slip {
+            direction: direction.direction(),
+        };
+    }
+
+    /// Complete the pending slip event at slip `slip` and force `force` (`stored`: the
+    /// scene's stored energy now).
+    fn close_event(&mut self, time: f64, step: u64, slip: f64, force: f64, stored: f64) {
+        if let Some(mut p) = self.pending.take() {
+            p.stick_time = time;
+            p.stick_step = step;
+            p.slip_after = slip;
+            p.step = slip - p.slip_before;
+            p.force_after = force;
+            p.energy_released = self.pending_energy - stored;
+            self.events.push(p);
+        }
+    }
+
     /// Set the holding force of a stuck joint placed in a quasi-static state (N), so that
     /// an event breaking away in the first step reports the right force before.
     pub(crate) fn set_holding_force(&mut self, force: f64) {
@@ -468,6 +473,8 @@ impl CreakJoint {
         self.velocity = 0.0;
     }
 
+    /// Record the stored energy of the last stuck step (called by the pipeline with the
+    /// previous step's total when a breakaway is seen).
     pub(crate) fn set_pending_energy(&mut self, stored_before: f64) {
         if self.pending.is_some() && self.pending_energy.is_nan() {
             self.pending_energy = stored_before;
@@ -479,83 +486,5 @@ impl CreakJoint {
             (JointRow::Anchor { slip }, Some(kt)) => 0.5 * kt * (dx - slip).powi(2),
             _ => 0.0,
         }
-    }
-}
-
-/// Handle of a [`CreakJoint`] in a [`CreakJointSet`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct CreakJointHandle(pub(crate) usize);
-
-impl CreakJointHandle {
-    /// The joint's index in insertion order.
-    pub fn index(self) -> usize {
-        self.0
-    }
-}
-
-/// The friction joints of a scene, in insertion order.
-#[derive(Clone, Debug, Default)]
-pub struct CreakJointSet {
-    joints: Vec<CreakJoint>,
-}
-
-impl CreakJointSet {
-    /// An empty set.
-    pub fn new() -> Self {
-        Self::default()
-    }
-
-    /// Insert a (bound) joint.
-    pub fn insert(&mut self, mut joint: CreakJoint) -> CreakJointHandle {
-        joint.index = self.joints.len();
-        self.joints.push(joint);
-        CreakJointHandle(self.joints.len() - 1)
-    }
-
-    /// The joint behind `handle`.
-    pub fn get(&self, handle: CreakJointHandle) -> Option<&CreakJoint> {
-        self.joints.get(handle.0)
-    }
-
-    /// Number of joints.
-    pub fn len(&self) -> usize {
-        self.joints.len()
-    }
-
-    /// `true` without joints.
-    pub fn is_empty(&self) -> bool {
-        self.joints.is_empty()
-    }
-
-    /// Iterate in insertion order.
-    pub fn iter(&self) -> impl Iterator<Item = (CreakJointHandle, &CreakJoint)> {
-        self.joints
-            .iter()
-            .enumerate()
-            .map(|(i, j)| (CreakJointHandle(i), j))
-    }
-
-    /// Number of completed slip events of all joints (without collecting them).
-    pub fn event_count(&self) -> usize {
-        self.joints.iter().map(|j| j.events.len()).sum()
-    }
-
-    /// All completed slip events of all joints, ordered by breakaway step then joint.
-    pub fn events(&self) -> Vec<SlipEvent> {
-        let mut all: Vec<SlipEvent> = self
-            .joints
-            .iter()
-            .flat_map(|j| j.events.iter().cloned())
-            .collect();
-        all.sort_by(|a, b| {
-            a.breakaway_step
-                .cmp(&b.breakaway_step)
-                .then(a.joint.cmp(&b.joint))
-        });
-        all
-    }
-
-    pub(crate) fn as_mut_slice(&mut self) -> &mut [CreakJoint] {
-        &mut self.joints
     }
 }

@@ -5,7 +5,8 @@ use rapier3d_f64::prelude::{
     MultibodyJointSet, RigidBodyHandle, RigidBodySet, Vector,
 };
 
-use super::model::MemberKind;
+use super::error::{non_negative, positive, range};
+use super::member::MemberKind;
 use super::SceneError;
 
 /// The rapier joint that carries a thermal member's spring.
@@ -67,38 +68,163 @@ pub struct ThermalMember {
     pub(crate) applied: Option<(f64, f64, f64)>,
 }
 
-impl ThermalMember {
-    /// A member bound to `joint`; see the type's documentation for the meaning of the fields.
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        body_a: RigidBodyHandle,
-        body_b: RigidBodyHandle,
-        anchor_a: [f64; 3],
-        anchor_b: [f64; 3],
-        axis: [f64; 3],
-        length: f64,
-        stiffness: f64,
-        joint: JointRef,
-    ) -> Self {
+/// Builds a [`ThermalMember`] (and, through
+/// [`CreakPipeline::insert_member`](super::CreakPipeline::insert_member), the rapier impulse
+/// joint carrying its spring).
+///
+/// ```
+/// use rapier3d_f64::prelude::*;
+/// use thermal_creak::scene::{CreakPipeline, ThermalMemberBuilder};
+/// let mut bodies = RigidBodySet::new();
+/// let mut joints = ImpulseJointSet::new();
+/// let g = bodies.insert(RigidBodyBuilder::fixed());
+/// let n = bodies.insert(RigidBodyBuilder::dynamic().translation(Vector::new(2.0, 0.0, 0.0)).lock_rotations());
+/// let mut creak = CreakPipeline::new();
+/// let strut = ThermalMemberBuilder::new(g, n, 1e6).thermal(2.0 * 23e-6, 0).damping(5.0);
+/// let h = creak.insert_member(strut, &bodies, &mut joints).unwrap();
+/// let m = creak.members().get(h).unwrap();
+/// assert_eq!((m.length, m.axis), (2.0, [1.0, 0.0, 0.0]));
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct ThermalMemberBuilder {
+    body_a: RigidBodyHandle,
+    body_b: RigidBodyHandle,
+    anchor_a: [f64; 3],
+    anchor_b: [f64; 3],
+    geometry: Option<([f64; 3], f64)>,
+    stiffness: f64,
+    damping: f64,
+    thermal_elongation: f64,
+    channel: usize,
+    kind: MemberKind,
+}
+
+impl ThermalMemberBuilder {
+    /// A thermally inert, undamped strut of axial stiffness `stiffness` (N/m) from body a
+    /// to body b, attached at the body centres, its axis and length taken from the bodies'
+    /// poses when it is built.
+    pub fn new(body_a: RigidBodyHandle, body_b: RigidBodyHandle, stiffness: f64) -> Self {
         Self {
             body_a,
             body_b,
-            anchor_a,
-            anchor_b,
-            axis,
-            length,
+            anchor_a: [0.0; 3],
+            anchor_b: [0.0; 3],
+            geometry: None,
             stiffness,
             damping: 0.0,
             thermal_elongation: 0.0,
             channel: 0,
             kind: MemberKind::Strut,
+        }
+    }
+
+    /// Attachment points relative to the body centres, world axes (m).
+    #[must_use]
+    pub fn anchors(mut self, anchor_a: [f64; 3], anchor_b: [f64; 3]) -> Self {
+        self.anchor_a = anchor_a;
+        self.anchor_b = anchor_b;
+        self
+    }
+
+    /// The reference unit axis (a to b) and the reference distance of the attachment
+    /// points along it (m), instead of the bodies' poses (a zero length with a given axis
+    /// is a spring to the point itself, as a suspension's three axes are).
+    #[must_use]
+    pub fn geometry(mut self, axis: [f64; 3], length: f64) -> Self {
+        self.geometry = Some((axis, length));
+        self
+    }
+
+    /// Free thermal elongation `alpha L` per kelvin (m/K) driven by temperature `channel`.
+    #[must_use]
+    pub fn thermal(mut self, elongation_per_kelvin: f64, channel: usize) -> Self {
+        self.thermal_elongation = elongation_per_kelvin;
+        self.channel = channel;
+        self
+    }
+
+    /// Axial viscous damping (N s/m).
+    #[must_use]
+    pub fn damping(mut self, damping: f64) -> Self {
+        self.damping = damping;
+        self
+    }
+
+    /// Strut or tension-only cable (with its pretension).
+    #[must_use]
+    pub fn kind(mut self, kind: MemberKind) -> Self {
+        self.kind = kind;
+        self
+    }
+
+    /// The bodies.
+    pub(crate) fn bodies(&self) -> (RigidBodyHandle, RigidBodyHandle) {
+        (self.body_a, self.body_b)
+    }
+
+    /// The attachment points.
+    pub(crate) fn attachment(&self) -> ([f64; 3], [f64; 3]) {
+        (self.anchor_a, self.anchor_b)
+    }
+
+    /// Reference axis and length: as given, or from the bodies' current poses.
+    pub(crate) fn reference(&self, bodies: &RigidBodySet) -> Result<([f64; 3], f64), SceneError> {
+        if let Some(g) = self.geometry {
+            return Ok(g);
+        }
+        let stale = SceneError::StaleHandle {
+            what: "thermal member rigid body",
+        };
+        let pa = bodies.get(self.body_a).ok_or(stale.clone())?.translation();
+        let pb = bodies.get(self.body_b).ok_or(stale)?.translation();
+        let d = (pb + v3(self.anchor_b)) - (pa + v3(self.anchor_a));
+        let l = d.length();
+        if !(l.is_finite() && l > 0.0) {
+            return Err(range(
+                "thermal_member.length",
+                l,
+                "(0, inf) m (the attachment points coincide)",
+            ));
+        }
+        let u = d / l;
+        Ok(([u.x, u.y, u.z], l))
+    }
+
+    /// The member bound to `joint`, the rapier joint carrying its spring (`bodies` give the
+    /// reference geometry unless [`ThermalMemberBuilder::geometry`] set it).
+    pub fn build(
+        self,
+        bodies: &RigidBodySet,
+        joint: JointRef,
+    ) -> Result<ThermalMember, SceneError> {
+        positive("thermal_member.stiffness", self.stiffness)?;
+        non_negative("thermal_member.damping", self.damping)?;
+        let (axis, length) = self.reference(bodies)?;
+        Ok(ThermalMember {
+            body_a: self.body_a,
+            body_b: self.body_b,
+            anchor_a: self.anchor_a,
+            anchor_b: self.anchor_b,
+            axis,
+            length,
+            stiffness: self.stiffness,
+            damping: self.damping,
+            thermal_elongation: self.thermal_elongation,
+            channel: self.channel,
+            kind: self.kind,
             joint,
             rest: 0.0,
             taut: true,
             applied: None,
-        }
+        })
     }
+}
 
+fn v3(a: [f64; 3]) -> Vector {
+    Vector::new(a[0], a[1], a[2])
+}
+
+impl ThermalMember {
     /// The pretension offset `P0 / k` (zero for a strut).
     fn pre_offset(&self) -> f64 {
         match self.kind {
@@ -130,10 +256,8 @@ impl ThermalMember {
         let pb = b.translation();
         let va = a.linvel();
         let vb = b.linvel();
-        let u = Vector::new(self.axis[0], self.axis[1], self.axis[2]);
-        let ra = Vector::new(self.anchor_a[0], self.anchor_a[1], self.anchor_a[2]);
-        let rb = Vector::new(self.anchor_b[0], self.anchor_b[1], self.anchor_b[2]);
-        let e = ((pb + rb) - (pa + ra)).dot(u) - self.length;
+        let u = v3(self.axis);
+        let e = ((pb + v3(self.anchor_b)) - (pa + v3(self.anchor_a))).dot(u) - self.length;
         let de = (vb - va).dot(u);
         Some((e, de))
     }
@@ -239,70 +363,5 @@ pub(crate) fn lin_axis(axis: usize) -> JointAxis {
         0 => JointAxis::LinX,
         1 => JointAxis::LinY,
         _ => JointAxis::LinZ,
-    }
-}
-
-/// Handle of a [`ThermalMember`] in a [`ThermalMemberSet`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct ThermalMemberHandle(pub(crate) usize);
-
-impl ThermalMemberHandle {
-    /// The member's index in insertion order.
-    pub fn index(self) -> usize {
-        self.0
-    }
-}
-
-/// The thermal members of a scene, in insertion order.
-#[derive(Clone, Debug, Default)]
-pub struct ThermalMemberSet {
-    members: Vec<ThermalMember>,
-}
-
-impl ThermalMemberSet {
-    /// An empty set.
-    pub fn new() -> Self {
-        Self::default()
-    }
-
-    /// Insert a member; its initial rest elongation is that at `dT = 0`.
-    pub fn insert(&mut self, mut member: ThermalMember) -> ThermalMemberHandle {
-        member.rest = member.rest_elongation(0.0);
-        member.taut = true;
-        member.applied = None;
-        self.members.push(member);
-        ThermalMemberHandle(self.members.len() - 1)
-    }
-
-    /// The member behind `handle`.
-    pub fn get(&self, handle: ThermalMemberHandle) -> Option<&ThermalMember> {
-        self.members.get(handle.0)
-    }
-
-    /// Mutable access to the member behind `handle`.
-    pub fn get_mut(&mut self, handle: ThermalMemberHandle) -> Option<&mut ThermalMember> {
-        self.members.get_mut(handle.0)
-    }
-
-    /// Number of members.
-    pub fn len(&self) -> usize {
-        self.members.len()
-    }
-
-    /// `true` if there are no members.
-    pub fn is_empty(&self) -> bool {
-        self.members.is_empty()
-    }
-
-    /// Iterate in insertion order.
-    pub fn iter(&self) -> impl Iterator<Item = (ThermalMemberHandle, &ThermalMember)> {
-        self.members
-            .iter()
-            .enumerate()
-            .map(|(i, m)| (ThermalMemberHandle(i), m))
-    }
-
-    pub(crate) fn as_mut_slice(&mut self) -> &mut [ThermalMember] {
-        &mut self.members
     }
 }
