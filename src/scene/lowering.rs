@@ -208,9 +208,10 @@ impl<'a> Lowering<'a> {
         let mut springs = vec![[0.0f64; 3]; s.nodes().len()];
         for sp in s.supports() {
             let i = sp.node.index();
-            for d in 0..3 {
-                if !self.dofs[i][d] && sp.springs[d] > 0.0 {
-                    springs[i][d] += sp.springs[d];
+            let fixed = self.dofs[i];
+            for (d, k) in springs[i].iter_mut().enumerate() {
+                if !fixed[d] && sp.springs[d] > 0.0 {
+                    *k += sp.springs[d];
                 }
             }
         }

@@ -143,17 +143,17 @@ impl ThermalMemberBuilder {
         self
     }
 
-    /// Axial viscous damping (N s/m).
-    #[must_use]
-    pub fn damping(mut self, damping: f64) -> Self {
-        self.damping = damping;
-        self
-    }
-
     /// Strut or tension-only cable (with its pretension).
     #[must_use]
     pub fn kind(mut self, kind: MemberKind) -> Self {
         self.kind = kind;
+        self
+    }
+
+    /// Axial viscous damping (N s/m).
+    #[must_use]
+    pub fn damping(mut self, damping: f64) -> Self {
+        self.damping = damping;
         self
     }
 
