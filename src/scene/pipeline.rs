@@ -109,7 +109,8 @@ impl CreakPipeline {
         bodies: &RigidBodySet,
         impulse_joints: &mut ImpulseJointSet,
     ) -> Result<ThermalMemberHandle, SceneError> {
-        let (axis, length) = builder.reference(bodies)?;
+        // Everything is checked before the rapier joint goes in.
+        let (axis, length) = builder.checked_reference(bodies)?;
         let (body_a, body_b) = builder.bodies();
         let (anchor_a, anchor_b) = builder.attachment();
         let generic = member_joint(anchor_a, anchor_b, axis, length, JointAxesMask::empty());

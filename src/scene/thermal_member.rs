@@ -167,8 +167,18 @@ impl ThermalMemberBuilder {
         (self.anchor_a, self.anchor_b)
     }
 
+    /// The parameters checked (stiffness, damping); the reference axis and length.
+    pub(crate) fn checked_reference(
+        &self,
+        bodies: &RigidBodySet,
+    ) -> Result<([f64; 3], f64), SceneError> {
+        positive("thermal_member.stiffness", self.stiffness)?;
+        non_negative("thermal_member.damping", self.damping)?;
+        self.reference(bodies)
+    }
+
     /// Reference axis and length: as given, or from the bodies' current poses.
-    pub(crate) fn reference(&self, bodies: &RigidBodySet) -> Result<([f64; 3], f64), SceneError> {
+    fn reference(&self, bodies: &RigidBodySet) -> Result<([f64; 3], f64), SceneError> {
         if let Some(g) = self.geometry {
             return Ok(g);
         }
@@ -197,9 +207,7 @@ impl ThermalMemberBuilder {
         bodies: &RigidBodySet,
         joint: JointRef,
     ) -> Result<ThermalMember, SceneError> {
-        positive("thermal_member.stiffness", self.stiffness)?;
-        non_negative("thermal_member.damping", self.damping)?;
-        let (axis, length) = self.reference(bodies)?;
+        let (axis, length) = self.checked_reference(bodies)?;
         Ok(ThermalMember {
             body_a: self.body_a,
             body_b: self.body_b,
@@ -363,5 +371,50 @@ pub(crate) fn lin_axis(axis: usize) -> JointAxis {
         0 => JointAxis::LinX,
         1 => JointAxis::LinY,
         _ => JointAxis::LinZ,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::CreakPipeline;
+    use rapier3d_f64::prelude::RigidBodyBuilder;
+
+    #[test]
+    fn insert_member_rejects_coincident_bodies_and_bad_stiffness() {
+        let mut bodies = RigidBodySet::new();
+        let mut joints = ImpulseJointSet::new();
+        let a = bodies.insert(RigidBodyBuilder::fixed());
+        let b = bodies.insert(RigidBodyBuilder::dynamic().lock_rotations());
+        let c = bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(Vector::new(0.0, 3.0, 4.0))
+                .lock_rotations(),
+        );
+        let mut creak = CreakPipeline::new();
+        let parameter = |r: Result<_, SceneError>| match r {
+            Err(SceneError::OutOfRange { parameter, .. }) => parameter,
+            other => panic!("{other:?}"),
+        };
+        let same = creak.insert_member(ThermalMemberBuilder::new(a, b, 1e3), &bodies, &mut joints);
+        assert_eq!(parameter(same), "thermal_member.length");
+        let soft = ThermalMemberBuilder::new(a, c, -1.0);
+        let soft = creak.insert_member(soft, &bodies, &mut joints);
+        assert_eq!(parameter(soft), "thermal_member.stiffness");
+        let damped = ThermalMemberBuilder::new(a, c, 1.0).damping(f64::NAN);
+        let damped = creak.insert_member(damped, &bodies, &mut joints);
+        assert_eq!(parameter(damped), "thermal_member.damping");
+        assert!(creak.members().is_empty());
+        // Attachment points offset the geometry; the axis is normalised.
+        let ok = ThermalMemberBuilder::new(a, c, 1e3)
+            .anchors([0.0, 0.0, 1.0], [0.0; 3])
+            .thermal(1e-5, 2)
+            .kind(MemberKind::Cable { pretension: 5.0 });
+        let h = creak.insert_member(ok, &bodies, &mut joints).unwrap();
+        let m = creak.members().get(h).unwrap();
+        assert!((m.length - 3.0 * 2f64.sqrt()).abs() < 1e-15);
+        assert!((m.axis[1] - 0.5f64.sqrt()).abs() < 1e-15 && (m.axis[2] - m.axis[1]).abs() < 1e-15);
+        assert_eq!((m.channel, m.rest_elongation(0.0)), (2, -5.0 / 1e3));
+        assert_eq!(joints.len(), 1);
     }
 }

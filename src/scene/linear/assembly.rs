@@ -446,3 +446,113 @@ pub(crate) fn mass_scaled_eigen(
     let a = DMatrix::from_fn(n, n, |i, j| k[(i, j)] / (sq[i] * sq[j]));
     (SymmetricEigen::new(a), sq)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::friction::Coulomb;
+    use crate::scene::{FrictionJointModel, SceneMember};
+
+    /// A node on a strut and a cable, suspended, a roller on two axes and a laterally
+    /// locked joint with a tangential stiffness to a second node.
+    fn model() -> SceneModel {
+        let mut b = SceneModel::builder();
+        let g = b.add_fixed_node([0.0; 3]);
+        let n = b.add_node([1.0, 0.0, 0.0], 2.0);
+        let m = b.add_node([0.0, 1.0, 0.0], 3.0);
+        b.add_member(SceneMember::strut(g, n, 1e6).thermal(2e-5, 1).damping(4.0));
+        b.add_member(SceneMember::cable(g, m, 5e5, 30.0).thermal(1e-5, 0));
+        b.add_suspension(m, 10.0, 0.5);
+        b.add_restraint(n, [true, false, true]);
+        let law = Coulomb::new(10.0, 8.0).unwrap();
+        b.add_friction_joint(
+            FrictionJointModel::new(n, m, [0.0, 0.0, 2.0], Box::new(law)).tangential_stiffness(7e4),
+        );
+        b.build().unwrap()
+    }
+
+    #[test]
+    fn rows_come_in_assembly_order() {
+        let asm = LinearAssembly::new(&model());
+        assert_eq!(
+            (asm.ndof(), asm.dof_of()),
+            (6, &[None, Some(0), Some(3)][..])
+        );
+        assert_eq!(asm.mass(), &[2.0, 2.0, 2.0, 3.0, 3.0, 3.0]);
+        let kinds: Vec<SpringKind> = asm.springs.iter().map(|s| s.kind).collect();
+        use SpringKind as K;
+        assert_eq!(
+            kinds,
+            [
+                K::Strut { member: 0 },
+                K::Cable { member: 1 },
+                K::Suspension,
+                K::Suspension,
+                K::Suspension,
+                K::Restraint,
+                K::Restraint,
+                K::SlipAxis { joint: 0 },
+                K::Lateral { joint: 0 },
+                K::Lateral { joint: 0 },
+            ]
+        );
+        let constraints: Vec<bool> = asm.springs.iter().map(Spring::is_constraint).collect();
+        let expect = [
+            false, false, false, false, false, true, true, false, true, true,
+        ];
+        assert_eq!(constraints, expect);
+        assert_eq!(asm.restrained(), &[0, 2]);
+        // Joint rows run from the slider to the pin; the lateral directions are unit and
+        // perpendicular to the normalised slip axis and to each other.
+        let j = asm.joints()[0];
+        assert_eq!(
+            (j.pin, j.slider, j.axis),
+            (Some(0), Some(3), [0.0, 0.0, 1.0])
+        );
+        let (t1, t2) = j.lateral.unwrap();
+        for (a, b) in [(t1, t2), (t1, j.axis), (t2, j.axis)] {
+            assert!(dot(a, b).abs() < 1e-15);
+        }
+        assert!((dot(t1, t1) - 1.0).abs() < 1e-15 && (dot(t2, t2) - 1.0).abs() < 1e-15);
+        assert_eq!(asm.stiffest_member(), 1e6);
+    }
+
+    #[test]
+    fn loads_are_the_members_thermal_and_pretension_forces() {
+        let model = model();
+        let asm = LinearAssembly::new(&model);
+        let (thermal, pretension) = asm.thermal_loads();
+        assert_eq!(thermal.shape(), (6, 2));
+        // The strut (channel 1) pushes node n along +x by k alpha_l per kelvin; the cable
+        // (channel 0) pushes node m along +y, and its pretension pulls m towards the ground.
+        let mut expect = DMatrix::zeros(6, 2);
+        expect[(0, 1)] = 1e6 * 2e-5;
+        expect[(4, 0)] = 5e5 * 1e-5;
+        assert_eq!(thermal, expect);
+        let mut p = DVector::zeros(6);
+        p[4] = -30.0;
+        assert_eq!(pretension, p);
+        // A member's force in a displacement state: k (e - alpha_l dT) + P0.
+        let mut u = DVector::zeros(6);
+        u[4] = 1e-4;
+        let cable = asm.members()[1];
+        assert!(cable.cable);
+        assert!((cable.force(&u, 2.0) - (5e5 * (1e-4 - 2e-5) + 30.0)).abs() < 1e-9);
+        assert_eq!(asm.node_vectors(&u)[2], [0.0, 1e-4, 0.0]);
+        assert_eq!(asm.dof_vector(&asm.node_vectors(&u)), u);
+    }
+
+    #[test]
+    fn dense_assembly_is_symmetric_with_the_springs_on_their_axes() {
+        let asm = LinearAssembly::new(&model());
+        let mut k = DMatrix::zeros(6, 6);
+        asm.add_springs(&mut k, |s| s.stiffness);
+        assert_eq!(k, k.transpose());
+        // Node n: the strut on x; node m: the cable on y plus the suspension; the
+        // tangential spring on z between them; the constraints left out.
+        assert_eq!(k[(0, 0)], 1e6);
+        assert_eq!(k[(4, 4)], 5e5 + 10.0);
+        assert_eq!((k[(2, 2)], k[(5, 5)], k[(2, 5)]), (7e4, 7e4 + 10.0, -7e4));
+        assert_eq!(k[(1, 1)], 0.0);
+    }
+}
