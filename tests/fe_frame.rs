@@ -499,3 +499,42 @@ fn a_skew_cantilever_is_the_same_cantilever() {
     // Local y lies in the plane of the axis and the reference vector.
     assert!(ez.dot(&refv).abs() < 1e-12);
 }
+
+/// A skew member whose end b is a ball (bending released) on a node held in translation
+/// only: the node keeps one rotation, along the member axis (its torsion), found from the
+/// eigenvectors of the node's rotational stiffness; statics and modes run.
+#[test]
+fn a_skew_ball_end_keeps_only_its_torsion_rotation() {
+    let s = section();
+    let dir = nalgebra::Vector3::new(1.0, 2.0, -0.5).normalize();
+    let mut b = FrameModel::builder();
+    let a = b.add_node([0.0; 3]);
+    let c = b.add_node([dir.x, dir.y, dir.z]);
+    b.fix(a, CLAMPED).fix(c, TRANSLATIONS);
+    b.add_member(
+        FrameMemberDesc::new(a, c, s)
+            .segments(4)
+            .releases(EndReleases::BENDING_B),
+    );
+    let model = b.build().unwrap();
+    let basis = model.node_basis(1);
+    assert_eq!(basis.ncols(), 1);
+    let r = nalgebra::Vector3::new(basis[(3, 0)], basis[(4, 0)], basis[(5, 0)]);
+    assert!((r.dot(&dir).abs() - 1.0).abs() < 1e-9, "{r}");
+    let t = FrameThermal {
+        gradient_y: 10.0,
+        ..FrameThermal::default()
+    };
+    let st = frame_statics(&model, &FrameLoad::thermal(&model, t)).unwrap();
+    let last = st.end_forces[3];
+    let ei = s.youngs_modulus * s.iz;
+    let kz = ALPHA * 10.0 / D;
+    assert!(last[10].abs() < 1e-9 * ei * kz && last[11].abs() < 1e-9 * ei * kz);
+    let first = st.end_forces[0];
+    assert!(
+        rel(first[5].abs(), 1.5 * ei * kz) < 1e-9,
+        "clamp moment {}",
+        first[5]
+    );
+    assert!(modes(&model, MassModel::Consistent, true).modes[0].frequency_hz > 0.0);
+}
