@@ -25,6 +25,7 @@ pub mod plot;
 pub mod reduce;
 pub mod report;
 pub mod rom;
+pub mod rundir;
 pub mod scenario;
 pub mod scene;
 pub mod signal;

@@ -7,6 +7,8 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use thermal_creak::catalog::{plots, Catalog, CatalogError, CatalogOptions};
+use thermal_creak::rundir::{write_events, EventRecord, RunStatus, RunSummary};
+use thermal_creak::scene::EnergyLedger;
 use thermal_creak::structure::Structure;
 
 const FS: f64 = 51_200.0;
@@ -32,12 +34,20 @@ fn burst(t: f64, t0: f64, a: f64) -> f64 {
     }
 }
 
-fn event(t: f64, direction: f64, energy: f64) -> String {
-    format!(
-        r#"{{"joint": "element", "t": {t}, "stick_time": {}, "duration": 0.001, "step": {}, "direction": {direction}, "force_before": 10.0, "force_after": 6.0, "energy_released": {energy}, "friction_work": 1e-5, "mean_temperature_k": 295.0}}"#,
-        t + 0.001,
-        direction * 8e-6
-    )
+fn event(t: f64, direction: f64, energy: f64) -> EventRecord {
+    EventRecord {
+        joint: "element".into(),
+        t,
+        stick_time: Some(t + 0.001),
+        duration: Some(0.001),
+        step: direction * 8e-6,
+        direction,
+        force_before: 10.0,
+        force_after: 6.0,
+        energy_released: energy,
+        friction_work: 1e-5,
+        mean_temperature_k: 295.0,
+    }
 }
 
 /// Columns: `late` (delayed by 0.5 ms, along y) before `early` (along x) so that the
@@ -90,15 +100,26 @@ fn write_run(dir: &Path, drop_column: Option<&str>) {
         let _ = writeln!(csv, "{}", fields.join(","));
     }
     std::fs::write(dir.join("histories.csv"), csv).unwrap();
-    std::fs::write(
-        dir.join("events.json"),
-        format!("[{}, {}]", event(T1, 1.0, 1e-4), event(T2, -1.0, 3e-4)),
+    write_events(
+        &dir.join("events.json"),
+        &[event(T1, 1.0, 1e-4), event(T2, -1.0, 3e-4)],
     )
     .unwrap();
-    std::fs::write(
-        dir.join("summary.json"),
-        r#"{"structure": "creak_element", "load": "synthetic.toml", "dt": 1e-5, "substeps": 4}"#,
-    )
+    RunSummary {
+        structure: "creak_element".into(),
+        load: "synthetic.toml".into(),
+        integrator: "fixed".into(),
+        status: RunStatus::Completed,
+        simulated_seconds: 0.1,
+        wall_seconds: 0.0,
+        steps: 10_000,
+        events: 2,
+        dt: 1e-5,
+        substeps: 4,
+        energy: EnergyLedger::default(),
+        energy_residual_relative: 0.0,
+    }
+    .write(&dir.join("summary.json"))
     .unwrap();
 }
 
@@ -309,14 +330,11 @@ fn missing_and_malformed_inputs_are_typed_errors_naming_file_and_column() {
     // An event at a joint the structure does not have.
     let dir = tempfile::tempdir().unwrap();
     write_run(dir.path(), None);
-    std::fs::write(
-        dir.path().join("events.json"),
-        format!(
-            "[{}]",
-            event(T1, 1.0, 1e-4).replace("\"element\"", "\"nope\"")
-        ),
-    )
-    .unwrap();
+    let nope = EventRecord {
+        joint: "nope".into(),
+        ..event(T1, 1.0, 1e-4)
+    };
+    write_events(&dir.path().join("events.json"), &[nope]).unwrap();
     let e = Catalog::build(dir.path(), &s, &opts)
         .unwrap_err()
         .to_string();

@@ -7,7 +7,8 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use thermal_creak::catalog::{plots, uniform_resample, Catalog, CatalogOptions, Histories};
+use thermal_creak::catalog::{plots, uniform_resample, Catalog, CatalogOptions};
+use thermal_creak::rundir::{write_events, EventRecord, Histories};
 use thermal_creak::signal::{Butterworth, FilterKind};
 use thermal_creak::structure::Structure;
 
@@ -95,14 +96,20 @@ fn write_run(dir: &Path, times: &[f64]) {
         let _ = writeln!(csv, "{}", fields.join(","));
     }
     std::fs::write(dir.join("histories.csv"), csv).unwrap();
-    std::fs::write(
-        dir.join("events.json"),
-        format!(
-            r#"[{{"joint": "element", "t": {T1}, "stick_time": {}, "duration": 0.001, "step": 8e-6, "direction": 1.0, "force_before": 10.0, "force_after": 6.0, "energy_released": 1e-4}}]"#,
-            T1 + 0.001
-        ),
-    )
-    .unwrap();
+    let event = EventRecord {
+        joint: "element".into(),
+        t: T1,
+        stick_time: Some(T1 + 0.001),
+        duration: Some(0.001),
+        step: 8e-6,
+        direction: 1.0,
+        force_before: 10.0,
+        force_after: 6.0,
+        energy_released: 1e-4,
+        friction_work: 1e-4,
+        mean_temperature_k: 291.0,
+    };
+    write_events(&dir.join("events.json"), &[event]).unwrap();
 }
 
 #[test]

@@ -4,8 +4,9 @@
 
 use std::path::{Path, PathBuf};
 
-use thermal_creak::instruments::{SensorKind, TriggerSource};
+use thermal_creak::instruments::TriggerSource;
 use thermal_creak::scenario::{LoadFile, ScenarioError};
+use thermal_creak::structure::SensorKind;
 use thermal_creak::structure::{SensorTarget, Structure};
 
 const HEAD: &str = "t_end = 1\n[temperature]\nuniform = \"ramp:rate=1\"\n";

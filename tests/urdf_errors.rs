@@ -415,7 +415,7 @@ fn with_pin_sensor(xml: &str) -> String {
 
 #[test]
 fn sensors_load_in_file_order_with_their_targets() {
-    use thermal_creak::instruments::SensorKind;
+    use thermal_creak::structure::SensorKind;
     use thermal_creak::structure::SensorTarget;
     let t = with_pin_sensor(
         r#"<creak:accelerometer name="a_pin" direction="2 0 0" band="5 8000" filter_order="4" noise_rms="0.01"/><creak:thermocouple name="tc_pin" band="0 10"/>"#,

@@ -3,44 +3,17 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
+use crate::rundir::{
+    interpolate, median_spacing, read_events, EventRecord, Histories, RunSummary, SensorColumns,
+    EVENTS_FILE,
+};
 use crate::signal::{dominant_frequencies, AmplitudeSpectrum, Peak};
 use crate::structure::Structure;
 
-use super::histories::{interpolate, median_spacing, uniform_resample, Histories, SensorColumns};
+use super::resample::uniform_resample;
 use super::CatalogError;
-
-/// One slip event as read from `events.json` (the driver's event record).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct RunEvent {
-    /// Joint name.
-    pub joint: String,
-    /// Breakaway time (s).
-    pub t: f64,
-    /// Re-stick time (s), `None` if the run ended while slipping.
-    #[serde(default)]
-    pub stick_time: Option<f64>,
-    /// Slip duration (s).
-    #[serde(default)]
-    pub duration: Option<f64>,
-    /// Change of the relative displacement over the slip (m).
-    pub step: f64,
-    /// `+1` or `-1`.
-    pub direction: f64,
-    /// Interface force before the slip (N).
-    pub force_before: f64,
-    /// Interface force after re-sticking (N).
-    pub force_after: f64,
-    /// Stored elastic energy released (J).
-    pub energy_released: f64,
-    /// Work dissipated at the interface (J).
-    #[serde(default)]
-    pub friction_work: Option<f64>,
-    /// Mean member temperature at breakaway (K).
-    #[serde(default)]
-    pub mean_temperature_k: Option<f64>,
-}
 
 /// Options of [`Catalog::build`].
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -134,9 +107,9 @@ pub struct SensorResponse {
 pub struct CatalogEvent {
     /// 0-based index in `events.json`.
     pub index: usize,
-    /// The driver's record.
+    /// The run's record of the event.
     #[serde(flatten)]
-    pub event: RunEvent,
+    pub event: EventRecord,
     /// Each temperature group's temperature at breakaway (K).
     pub temperatures_k: BTreeMap<String, f64>,
     /// Analysis window `[start, end]` (s).
@@ -229,28 +202,6 @@ pub struct Catalog {
     pub events: Vec<CatalogEvent>,
 }
 
-fn read_text(path: &Path) -> Result<String, CatalogError> {
-    std::fs::read_to_string(path).map_err(|e| CatalogError::Io {
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    })
-}
-
-fn json_error(path: &Path, e: &serde_json::Error) -> CatalogError {
-    CatalogError::Malformed {
-        path: path.to_path_buf(),
-        line: e.line(),
-        column: e.column().to_string(),
-        message: e.to_string(),
-    }
-}
-
-/// Read `events.json`.
-pub(crate) fn read_events(path: &Path) -> Result<Vec<RunEvent>, CatalogError> {
-    let text = read_text(path)?;
-    serde_json::from_str(&text).map_err(|e| json_error(path, &e))
-}
-
 impl Catalog {
     /// Build the catalogue of the run in `dir` (`events.json`, `histories.csv`, optional
     /// `summary.json`) for `structure`.
@@ -260,21 +211,15 @@ impl Catalog {
         opts: &CatalogOptions,
     ) -> Result<Self, CatalogError> {
         opts.validate()?;
-        let events_path = dir.join("events.json");
+        let events_path = dir.join(EVENTS_FILE);
         let events = read_events(&events_path)?;
-        let histories = Histories::read(&dir.join("histories.csv"))?;
-        let summary_path = dir.join("summary.json");
-        let summary: Option<serde_json::Value> = if summary_path.exists() {
-            let text = read_text(&summary_path)?;
-            Some(serde_json::from_str(&text).map_err(|e| json_error(&summary_path, &e))?)
-        } else {
-            None
-        };
+        let histories = Histories::read_dir(dir)?;
+        let summary = RunSummary::read_dir(dir)?;
         let mut cat = Self::from_parts(events, &histories, structure, opts, &events_path)?;
         if let Some(s) = summary {
-            cat.load = s.get("load").and_then(|v| v.as_str()).map(str::to_string);
-            cat.dt = s.get("dt").and_then(serde_json::Value::as_f64);
-            cat.substeps = s.get("substeps").and_then(serde_json::Value::as_u64);
+            cat.load = Some(s.load);
+            cat.dt = Some(s.dt);
+            cat.substeps = Some(s.substeps as u64);
         }
         Ok(cat)
     }
@@ -282,7 +227,7 @@ impl Catalog {
     /// Build from events and histories already read (`events_path` names the events'
     /// source in errors).
     pub fn from_parts(
-        events: Vec<RunEvent>,
+        events: Vec<EventRecord>,
         histories: &Histories,
         structure: &Structure,
         opts: &CatalogOptions,
@@ -350,7 +295,7 @@ impl Catalog {
         let per_joint = joints
             .iter()
             .map(|j| {
-                let mine: Vec<&RunEvent> = events.iter().filter(|e| e.joint == j.name).collect();
+                let mine: Vec<&EventRecord> = events.iter().filter(|e| e.joint == j.name).collect();
                 JointCount {
                     joint: j.name.clone(),
                     static_force: j.static_force,

@@ -1,7 +1,8 @@
 //! Event catalogue of a run directory: what each slip did, where it was felt and when.
 //!
 //! [`Catalog::build`] reads a run directory written by [`crate::driver::run_fixed`]
-//! (`events.json`, `histories.csv`, `summary.json` if present) and, for every slip event,
+//! (`events.json`, `histories.csv`, `summary.json` if present, through
+//! [`crate::rundir`]) and, for every slip event,
 //! collects the joint, time, each temperature group's temperature at breakaway (linear
 //! interpolation of the histories), step, direction, duration and released energy, and
 //! per sensor in a window around the event. The sensors are the run's declared sensors
@@ -37,16 +38,16 @@
 //! the header); [`plots::write_plots`] draws the figures into `DIR/plots/`.
 
 mod build;
-mod histories;
 pub mod plots;
+mod resample;
 mod write;
 
-pub use build::{
-    Catalog, CatalogEvent, CatalogOptions, JointCount, RunEvent, RunFigures, SensorResponse,
-};
-pub use histories::{uniform_resample, Histories, SensorColumns, MAX_RESAMPLED, SENSOR_UNITS};
+pub use build::{Catalog, CatalogEvent, CatalogOptions, JointCount, RunFigures, SensorResponse};
+pub use resample::{uniform_resample, MAX_RESAMPLED};
 
 use std::path::PathBuf;
+
+use crate::rundir::RunDirError;
 
 /// Errors building, writing or plotting a catalogue.
 #[derive(Debug, thiserror::Error)]
@@ -108,4 +109,39 @@ pub enum CatalogError {
     /// A filter or spectrum could not be computed.
     #[error(transparent)]
     Signal(#[from] crate::signal::SignalError),
+}
+
+impl From<RunDirError> for CatalogError {
+    /// A run-directory file that cannot be read or is malformed (JSON positions keep
+    /// their column number as text).
+    fn from(e: RunDirError) -> Self {
+        match e {
+            RunDirError::Io { path, message } => CatalogError::Io { path, message },
+            RunDirError::Json {
+                path,
+                line,
+                column,
+                message,
+            } => CatalogError::Malformed {
+                path,
+                line,
+                column: column.to_string(),
+                message,
+            },
+            RunDirError::Malformed {
+                path,
+                line,
+                column,
+                message,
+            } => CatalogError::Malformed {
+                path,
+                line,
+                column,
+                message,
+            },
+            RunDirError::MissingColumn { path, column } => {
+                CatalogError::MissingColumn { path, column }
+            }
+        }
+    }
 }

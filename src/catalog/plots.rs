@@ -21,8 +21,10 @@ use crate::plot::{Heatmap, Panel, TimeSeriesFigure, XyPlot};
 use crate::signal::{Butterworth, FilterKind, Spectrogram};
 use crate::structure::Structure;
 
+use crate::rundir::{interpolate, joint_columns, Histories, SensorColumns};
+
 use super::build::{mean_temperature, window_rows};
-use super::{uniform_resample, Catalog, CatalogError, Histories, SensorColumns};
+use super::{uniform_resample, Catalog, CatalogError};
 
 /// Band-pass edges of the filtered-response plots (Hz).
 pub const BAND: (f64, f64) = (5.0, 8000.0);
@@ -80,7 +82,7 @@ pub fn write_plots(
     structure: &Structure,
     catalog: &Catalog,
 ) -> Result<Vec<PathBuf>, CatalogError> {
-    let h = Histories::read(&dir.join("histories.csv"))?;
+    let h = Histories::read_dir(dir)?;
     write_plots_from(&h, dir, structure, catalog)
 }
 
@@ -133,8 +135,9 @@ pub fn write_plots_from(
                 .events(event_times.clone())
                 .event_label(label.as_str());
         for j in joints {
-            let f = h.require(&format!("force_{}_N", j.name))?;
-            let s = h.require(&format!("slip_{}_m", j.name))?;
+            let [slip_column, force_column] = joint_columns(&j.name);
+            let f = h.require(&force_column)?;
+            let s = h.require(&slip_column)?;
             let fs = j.static_force;
             let ends = [time[0], time[time.len() - 1]];
             forces = forces.panel(
@@ -349,7 +352,7 @@ pub fn write_plots_from(
         let mut pts: Vec<(f64, f64)> = catalog
             .events
             .iter()
-            .map(|e| super::histories::interpolate(time, &mean, e.event.t))
+            .map(|e| interpolate(time, &mean, e.event.t))
             .enumerate()
             .map(|(i, temp)| (temp, (i + 1) as f64))
             .filter(|(t, _)| t.is_finite())

@@ -46,8 +46,8 @@ impl Catalog {
                 r.force_before,
                 r.force_after,
                 r.energy_released,
-                opt(r.friction_work),
-                opt(r.mean_temperature_k),
+                opt(Some(r.friction_work)),
+                opt(Some(r.mean_temperature_k)),
             );
             for g in &self.groups {
                 let _ = write!(s, ",{}", opt(e.temperatures_k.get(g).copied()));

@@ -2,29 +2,19 @@
 
 use std::path::Path;
 
-use serde::Serialize;
+use serde::{Serialize, Serializer};
 
 use crate::fe::FeError;
 use crate::load::LoadProfile;
 use crate::reduce::{reduce, CreakElementParams, ReduceOptions};
-use crate::rom::{CreakElement, CreakModel, ElementKind, Initial, RomRun, RunOptions};
+use crate::rom::{CreakElement, CreakModel, ElementKind, Initial, RomRun, RunOptions, SlipEvent};
+use crate::rundir::{read_events, EventRecord, EVENTS_FILE};
 use crate::scenario::{LoadFile, TemperatureField, TemperatureSpec};
 use crate::scene::{scene_from_structure, AssemblyMode, SolverSettings};
 use crate::structure::Structure;
 
 use super::fixed::{run_fixed, FixedRunOptions, Progress};
 use super::DriverError;
-
-/// One slip in a comparison.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct CompareSlip {
-    /// Breakaway time (s).
-    pub t: f64,
-    /// Change of the relative displacement over the slip (m).
-    pub step: f64,
-    /// `+1` / `-1`.
-    pub direction: f64,
-}
 
 /// Differences between the two runs (relative errors are against the ROM).
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -141,24 +131,96 @@ pub fn choose_element(choice: RomChoice, p: &CreakElementParams, h: f64) -> (Ele
     }
 }
 
-/// The result of [`compare`].
+/// The result of [`compare`]; serialises as `compare.json`.
 #[derive(Clone, Debug, Serialize)]
 pub struct Comparison {
+    /// The structure's name.
+    pub structure: String,
     /// The joint.
     pub joint: String,
+    /// The load file.
+    pub load: String,
+    /// End of both runs (s).
+    pub t_end: f64,
+    /// The rapier scene's step (s).
+    pub dt: f64,
+    /// The rapier scene's solver substeps.
+    pub substeps: usize,
     /// Creak-element parameters of the joint (from `reduce`).
     pub element: ElementSummary,
     /// Element kind and assembly used.
     pub setup: CompareSetup,
-    /// The rapier run's slips.
-    pub rapier: Vec<CompareSlip>,
-    /// The ROM's slips.
-    pub rom: Vec<CompareSlip>,
+    /// The rapier run's slips of the joint (as in its `events.json`); serialised as
+    /// `{"slips": [{"t", "step", "direction"}, ...]}`.
+    #[serde(serialize_with = "slips")]
+    pub rapier: Vec<EventRecord>,
+    /// The ROM's slips; serialised as the rapier ones.
+    #[serde(serialize_with = "slips")]
+    pub rom: Vec<SlipEvent>,
     /// Differences.
     pub errors: CompareErrors,
     /// The ROM run (samples for plots).
     #[serde(skip)]
     pub rom_run: RomRun,
+}
+
+/// What a comparison reads of a slip, whichever integrator recorded it.
+trait Breakaway {
+    /// Breakaway time (s).
+    fn time(&self) -> f64;
+    /// Change of the relative displacement over the slip (m).
+    fn step(&self) -> f64;
+    /// `+1` / `-1`.
+    fn direction(&self) -> f64;
+}
+
+impl Breakaway for EventRecord {
+    fn time(&self) -> f64 {
+        self.t
+    }
+    fn step(&self) -> f64 {
+        self.step
+    }
+    fn direction(&self) -> f64 {
+        self.direction
+    }
+}
+
+impl Breakaway for SlipEvent {
+    fn time(&self) -> f64 {
+        self.t
+    }
+    fn step(&self) -> f64 {
+        self.step
+    }
+    fn direction(&self) -> f64 {
+        self.direction
+    }
+}
+
+/// `{"slips": [{"t", "step", "direction"}, ...]}`.
+fn slips<S: Serializer, E: Breakaway>(events: &[E], s: S) -> Result<S::Ok, S::Error> {
+    #[derive(Serialize)]
+    struct Slip {
+        t: f64,
+        step: f64,
+        direction: f64,
+    }
+    #[derive(Serialize)]
+    struct Slips {
+        slips: Vec<Slip>,
+    }
+    Slips {
+        slips: events
+            .iter()
+            .map(|e| Slip {
+                t: e.time(),
+                step: e.step(),
+                direction: e.direction(),
+            })
+            .collect(),
+    }
+    .serialize(s)
 }
 
 /// The parameters of the joint's creak element used by the ROM.
@@ -253,8 +315,8 @@ fn rom_for_joint_with(
     Ok((model, p))
 }
 
-fn intervals(s: &[CompareSlip]) -> Vec<f64> {
-    s.windows(2).map(|w| w[1].t - w[0].t).collect()
+fn intervals(s: &[impl Breakaway]) -> Vec<f64> {
+    s.windows(2).map(|w| w[1].time() - w[0].time()).collect()
 }
 
 fn max_rel(a: &[f64], b: &[f64]) -> Option<f64> {
@@ -264,11 +326,12 @@ fn max_rel(a: &[f64], b: &[f64]) -> Option<f64> {
         .fold(None, |m: Option<f64>, v| Some(m.map_or(v, |m| m.max(v))))
 }
 
-/// Compare two slip lists (the second is the reference). `load_at(t)` converts a breakaway
-/// time into the thermal load at which it happened (for the first-slip error).
+/// Compare the rapier run's slips of a joint with the ROM's (the reference). `load_at(t)`
+/// converts a breakaway time into the thermal load at which it happened (for the
+/// first-slip error).
 pub fn compare_slips(
-    rapier: &[CompareSlip],
-    rom: &[CompareSlip],
+    rapier: &[EventRecord],
+    rom: &[SlipEvent],
     load_at: impl Fn(f64) -> f64,
 ) -> CompareErrors {
     let first_slip_rel = match (rapier.first(), rom.first()) {
@@ -403,38 +466,18 @@ pub fn compare_with(
         .friction_joint_by_name(joint)
         .map(|j| j.index())
         .unwrap_or(0);
-    let text =
-        std::fs::read_to_string(rapier_dir.join("events.json")).map_err(|e| DriverError::Io {
-            path: rapier_dir.join("events.json"),
-            message: e.to_string(),
-        })?;
-    let events: Vec<serde_json::Value> =
-        serde_json::from_str(&text).map_err(|e| DriverError::Io {
-            path: rapier_dir.join("events.json"),
-            message: e.to_string(),
-        })?;
     let name = &structure.friction_joints()[jid].name;
-    let rapier: Vec<CompareSlip> = events
-        .iter()
-        .filter(|e| e["joint"].as_str() == Some(name))
-        .map(|e| CompareSlip {
-            t: e["t"].as_f64().unwrap_or(f64::NAN),
-            step: e["step"].as_f64().unwrap_or(f64::NAN),
-            direction: e["direction"].as_f64().unwrap_or(0.0),
-        })
-        .collect();
-    let rom: Vec<CompareSlip> = rom_run
-        .slips
-        .iter()
-        .map(|s| CompareSlip {
-            t: s.t,
-            step: s.step,
-            direction: s.direction,
-        })
-        .collect();
+    let mut rapier = read_events(&rapier_dir.join(EVENTS_FILE))?;
+    rapier.retain(|e| &e.joint == name);
+    let rom = rom_run.slips.clone();
     let errors = compare_slips(&rapier, &rom, |t| x1t_profile.value(t));
     Ok(Comparison {
+        structure: structure.name().to_string(),
         joint: name.clone(),
+        load: load.path.display().to_string(),
+        t_end,
+        dt: options.solver.dt,
+        substeps: options.solver.substeps,
         element: ElementSummary {
             k1: p.k1,
             k2: p.k2,

@@ -1,20 +1,21 @@
 //! Brute-force stepping at one `dt`.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use nalgebra::DVector;
 
-use crate::scenario::TemperatureField;
+use crate::rundir::{EventRecord, RunStatus, RunSummary, SUMMARY_FILE};
+use crate::scenario::{Instrumentation, TemperatureField};
 use crate::scene::{CreakWorld, JointRow, LoweredScene, NodeId};
 use crate::structure::Structure;
 
-use super::output::{write_json, EventRecord, HistoryRow, HistoryWriter, RunSummary};
+use super::output::{EventRecorder, HistoryRecorder};
 use super::quasi_static::QuasiStatic;
+use super::recorder::{Recorder, RunEnd, StepData};
 use super::ringing::Ringing;
 use super::sensors::SensorSampler;
 use super::DriverError;
-use crate::instruments::Instrumentation;
 
 /// Options of [`run_fixed`] and [`super::run_multirate`].
 #[derive(Clone, Debug, PartialEq)]
@@ -59,24 +60,20 @@ impl Default for FixedRunOptions {
 /// Progress callback: `(simulated time, end time, events so far)`.
 pub type Progress<'a> = &'a mut dyn FnMut(f64, f64, usize);
 
-/// Shared state of the drivers: the world, the field, the history writer.
+/// Shared state of the drivers: the world, the per-step data and the recorders.
 pub(crate) struct Runner<'a> {
     pub structure: &'a Structure,
     pub scene: &'a LoweredScene,
     pub field: &'a TemperatureField,
     pub opts: &'a FixedRunOptions,
     pub world: CreakWorld,
-    pub history: HistoryWriter,
-    accel_ids: Vec<NodeId>,
-    last_v: Vec<[f64; 3]>,
-    pub tm: Vec<f64>,
-    pub tc: Vec<f64>,
-    pub channels: Vec<f64>,
-    joint_rows: Vec<(f64, f64)>,
-    accel: Vec<[f64; 3]>,
+    /// The state the recorders read, filled before each stage.
+    pub data: StepData<'a>,
+    /// In call order: the sensor sampler (it fills `data.sensors`), the histories, the
+    /// events.
+    recorders: Vec<Box<dyn Recorder + 'a>>,
+    out: PathBuf,
     pub started: Instant,
-    sensors: Option<SensorSampler>,
-    sensor_row: Vec<f64>,
 }
 
 impl<'a> Runner<'a> {
@@ -116,57 +113,77 @@ impl<'a> Runner<'a> {
         } else {
             opts.accel_nodes.clone()
         };
-        let mut accel_ids = Vec::new();
-        for n in &names {
-            let id = structure
-                .node_by_name(n)
-                .ok_or_else(|| DriverError::UnknownNode { name: n.clone() })?;
-            accel_ids.push(NodeId(id.index()));
-        }
         let world = CreakWorld::new(&scene.model)?;
-        let sensors = match &opts.instruments {
-            Some(i) => SensorSampler::new(structure, scene, i, scene.model.solver().dt)?,
-            None => SensorSampler::new(
-                structure,
-                scene,
-                &Instrumentation::of_structure(structure),
-                scene.model.solver().dt,
-            )?,
+        let own;
+        let instruments = match &opts.instruments {
+            Some(i) => i,
+            None => {
+                own = Instrumentation::of_structure(structure);
+                &own
+            }
         };
-        let sensor_columns = sensors
+        let dt = scene.model.solver().dt;
+        let sampler = SensorSampler::new(structure, scene, instruments, dt, out)?;
+        let sensor_columns = sampler
             .as_ref()
             .map_or_else(Vec::new, SensorSampler::column_names);
-        let history = HistoryWriter::create(out, structure, &names, &sensor_columns)?;
+        let history = HistoryRecorder::create(out, structure, &names, &sensor_columns)?;
+        let mut recorders: Vec<Box<dyn Recorder + 'a>> = Vec::new();
+        if let Some(s) = sampler {
+            recorders.push(Box::new(s));
+        }
+        recorders.push(Box::new(history));
+        recorders.push(Box::new(EventRecorder::new(out)));
+        let mut data = StepData::new(field);
+        data.sensors = vec![0.0; sensor_columns.len()];
         Ok(Self {
             structure,
             scene,
             field,
             opts,
-            last_v: vec![[0.0; 3]; accel_ids.len()],
-            accel: vec![[0.0; 3]; accel_ids.len()],
-            accel_ids,
             world,
-            history,
-            tm: Vec::new(),
-            tc: Vec::new(),
-            channels: Vec::new(),
-            joint_rows: Vec::new(),
+            data,
+            recorders,
+            out: out.to_path_buf(),
             started: Instant::now(),
-            sensor_row: vec![0.0; sensor_columns.len()],
-            sensors,
         })
     }
 
-    /// Channel temperature changes at `t` into `self.channels`.
+    /// Temperatures at `t` into `self.data` (members, cables, the scene's channels).
     pub(crate) fn temperatures_at(&mut self, t: f64) {
-        self.field.member_temperatures(t, &mut self.tm);
-        self.field.cable_temperatures(t, &mut self.tc);
+        let d = &mut self.data;
+        self.field.member_temperatures(t, &mut d.member_temps);
+        self.field.cable_temperatures(t, &mut d.cable_temps);
         self.scene.channel_values(
             self.field.reference(),
-            &self.tm,
-            &self.tc,
-            &mut self.channels,
+            &d.member_temps,
+            &d.cable_temps,
+            &mut d.channels,
         );
+    }
+
+    /// Run one stage of every recorder on `self.data`.
+    fn record(
+        &mut self,
+        stage: fn(&mut dyn Recorder, &CreakWorld, &mut StepData<'a>) -> Result<(), DriverError>,
+    ) -> Result<(), DriverError> {
+        for r in &mut self.recorders {
+            stage(r.as_mut(), &self.world, &mut self.data)?;
+        }
+        Ok(())
+    }
+
+    /// Start from the world's own state at `t` (the scene as built, at rest): the
+    /// recorders see it as a placement.
+    pub(crate) fn start_at_rest(&mut self, t: f64) -> Result<(), DriverError> {
+        self.temperatures_at(t);
+        self.data.t = t;
+        let n = self.world.model().nodes().len();
+        self.data.velocities.clear();
+        self.data
+            .velocities
+            .extend((0..n).map(|i| self.world.node_velocity(NodeId(i)).unwrap_or([0.0; 3])));
+        self.record(|r, w, d| r.on_place(w, d))
     }
 
     /// Place the world in the quasi-static state of `qs` at `t` with the world's slips,
@@ -179,7 +196,7 @@ impl<'a> Runner<'a> {
     /// The quasi-static state of `qs` at `t` with the world's slips: displacements and
     /// velocities per DOF (anchors projected; the velocity is the thermal load's forced
     /// response over one step) and the joints' holding forces. Leaves the temperatures at
-    /// `t` in `self.channels`.
+    /// `t` in `self.data`.
     pub(crate) fn quasi_static_state(
         &mut self,
         qs: &QuasiStatic,
@@ -188,9 +205,9 @@ impl<'a> Runner<'a> {
         let slips = self.slips();
         let h = self.world.model().solver().dt;
         self.temperatures_at(t + h);
-        let ahead = qs.placement(&self.channels, &slips);
+        let ahead = qs.placement(&self.data.channels, &slips);
         self.temperatures_at(t);
-        let (u, forces) = qs.placement_and_forces(&self.channels, &slips);
+        let (u, forces) = qs.placement_and_forces(&self.data.channels, &slips);
         let v = (ahead - &u) / h;
         (u, v, forces)
     }
@@ -212,25 +229,26 @@ impl<'a> Runner<'a> {
             ring.add_forces(t, &mut forces);
         }
         let now = qs.node_displacements(&u);
-        let v = qs.node_displacements(&v);
-        self.world
-            .place_quasi_static(t, &self.channels, &now, &v, &forces)?;
-        for (k, &id) in self.accel_ids.iter().enumerate() {
-            self.last_v[k] = v[id.0];
-        }
-        if let Some(s) = &mut self.sensors {
-            s.on_place(t, &self.world, &v, &self.tm, &self.tc, self.field);
-        }
-        Ok(())
+        self.data.velocities = qs.node_displacements(&v);
+        self.world.place_quasi_static(
+            t,
+            &self.data.channels,
+            &now,
+            &self.data.velocities,
+            &forces,
+        )?;
+        self.data.t = t;
+        self.record(|r, w, d| r.on_place(w, d))
     }
 
-    /// Whether the analyser is filling a record (a dynamic window should not end then:
-    /// the rest of the record would be the quasi-static continuation, without the
-    /// ring-down), and the longest such extension (s; zero without sensors).
+    /// Whether a recorder is capturing (a dynamic window should not end then: the rest
+    /// of the record would be the quasi-static continuation, without the ring-down), and
+    /// the longest such capture (s; zero when none is).
     pub(crate) fn capturing(&self) -> (bool, f64) {
-        self.sensors.as_ref().map_or((false, 0.0), |s| {
-            (s.is_capturing(), s.post_trigger_seconds())
-        })
+        self.recorders
+            .iter()
+            .filter_map(|r| r.capturing())
+            .fold((false, 0.0), |(_, m), c| (true, m.max(c)))
     }
 
     /// The joints' current slips: the anchor a stuck joint holds (what the quasi-static
@@ -247,20 +265,10 @@ impl<'a> Runner<'a> {
     }
 
     /// One dynamic step to `t`; returns a divergence message instead of failing.
-    pub(crate) fn step(&mut self, t: f64, write: bool) -> Result<Option<String>, DriverError> {
-        if self
-            .sensors
-            .as_ref()
-            .is_some_and(SensorSampler::needs_start)
-        {
-            let t0 = t - self.world.model().solver().dt;
-            self.temperatures_at(t0);
-            if let Some(s) = &mut self.sensors {
-                s.start_from_world(t0, &self.world, &self.tm, &self.tc, self.field);
-            }
-        }
+    /// `sample`: write a history row.
+    pub(crate) fn step(&mut self, t: f64, sample: bool) -> Result<Option<String>, DriverError> {
         self.temperatures_at(t);
-        if let Err(e) = self.world.step(&self.channels) {
+        if let Err(e) = self.world.step(&self.data.channels) {
             return Ok(Some(e.to_string()));
         }
         let energy = *self.world.energy();
@@ -280,32 +288,21 @@ impl<'a> Runner<'a> {
                 )));
             }
         }
-        let dt = self.world.model().solver().dt;
-        for (k, &id) in self.accel_ids.iter().enumerate() {
-            let v = self.world.node_velocity(id).unwrap_or([0.0; 3]);
-            let lv = self.last_v[k];
-            self.accel[k] = [
-                (v[0] - lv[0]) / dt,
-                (v[1] - lv[1]) / dt,
-                (v[2] - lv[2]) / dt,
-            ];
-            self.last_v[k] = v;
-        }
-        if let Some(s) = &mut self.sensors {
-            s.on_step(t, &self.world, &self.tm, &self.tc, self.field);
-            self.sensor_row.clear();
-            self.sensor_row.extend_from_slice(s.values());
-        }
-        if write {
-            self.joint_rows.clear();
-            self.joint_rows.extend(
+        let d = &mut self.data;
+        d.t = t;
+        d.sample = sample;
+        d.kinetic = energy.kinetic;
+        d.stored = energy.stored;
+        if sample {
+            d.joints.clear();
+            d.joints.extend(
                 self.world
                     .joints()
                     .iter()
                     .map(|(_, j)| (j.slip(), j.force())),
             );
-            self.write_row(t, energy.kinetic, energy.stored)?;
         }
+        self.record(|r, w, d| r.on_step(w, d))?;
         Ok(None)
     }
 
@@ -338,50 +335,28 @@ impl<'a> Runner<'a> {
         worst
     }
 
-    /// A history row with explicit joint forces (quasi-static phases).
+    /// A quasi-static history row at `t` with the joints' holding forces `forces`
+    /// (multi-rate driver between windows).
     pub(crate) fn write_static_row(&mut self, t: f64, forces: &[f64]) -> Result<(), DriverError> {
         self.temperatures_at(t);
         let slips = self.slips();
-        self.joint_rows.clear();
-        self.joint_rows
+        let d = &mut self.data;
+        d.t = t;
+        d.joints.clear();
+        d.joints
             .extend(slips.iter().copied().zip(forces.iter().copied()));
-        self.accel.iter_mut().for_each(|a| *a = [0.0; 3]);
-        if let Some(s) = &mut self.sensors {
-            s.static_values(
-                t,
-                &self.channels,
-                &slips,
-                &self.tm,
-                &self.tc,
-                self.field,
-                &mut self.sensor_row,
-            )?;
-        }
-        let stored = self.world.energy().stored;
-        self.write_row(t, 0.0, stored)
+        d.kinetic = 0.0;
+        d.stored = self.world.energy().stored;
+        self.record(|r, w, d| r.on_static(w, d))
     }
 
-    fn write_row(&mut self, t: f64, kinetic: f64, stored: f64) -> Result<(), DriverError> {
-        self.history.write(&HistoryRow {
-            t,
-            member_temps: &self.tm,
-            cable_temps: &self.tc,
-            joints: &self.joint_rows,
-            accelerations: &self.accel,
-            sensors: &self.sensor_row,
-            kinetic,
-            stored,
-        })
-    }
-
-    /// Write events.json and summary.json; return the summary (or the divergence).
+    /// Finish the recorders and write summary.json; return the summary (or the
+    /// divergence).
     pub(crate) fn finish(
-        mut self,
-        out: &Path,
+        self,
         integrator: &str,
         divergence: Option<(f64, String)>,
     ) -> Result<RunSummary, DriverError> {
-        self.history.flush()?;
         let field = self.field;
         let reference = field.reference();
         let temp_at = |t: f64| {
@@ -399,9 +374,12 @@ impl<'a> Runner<'a> {
             .iter()
             .map(|e| EventRecord::from_scene(e, self.structure, temp_at(e.breakaway_time)))
             .collect();
-        write_json(&out.join("events.json"), &events)?;
-        if let Some(s) = self.sensors.take() {
-            s.finish(out, &events, self.world.time())?;
+        let end = RunEnd {
+            events: &events,
+            end_time: self.world.time(),
+        };
+        for r in self.recorders {
+            r.finish(&end)?;
         }
         let energy = *self.world.energy();
         let scale = energy
@@ -415,11 +393,10 @@ impl<'a> Runner<'a> {
             load: self.opts.load_name.clone(),
             integrator: integrator.into(),
             status: if divergence.is_some() {
-                "diverged"
+                RunStatus::Diverged
             } else {
-                "completed"
-            }
-            .into(),
+                RunStatus::Completed
+            },
             simulated_seconds: self.world.time(),
             wall_seconds: self.started.elapsed().as_secs_f64(),
             steps: self.world.steps(),
@@ -429,12 +406,12 @@ impl<'a> Runner<'a> {
             energy,
             energy_residual_relative: energy.residual() / scale,
         };
-        write_json(&out.join("summary.json"), &summary)?;
+        summary.write(&self.out.join(SUMMARY_FILE))?;
         match divergence {
             Some((t, message)) => Err(DriverError::Diverged {
                 t,
                 message,
-                dir: out.to_path_buf(),
+                dir: self.out,
             }),
             None => Ok(summary),
         }
@@ -457,6 +434,8 @@ pub fn run_fixed(
     if opts.start_in_equilibrium {
         let qs = QuasiStatic::new(&scene.model)?;
         r.place(&qs, 0.0)?;
+    } else {
+        r.start_at_rest(0.0)?;
     }
     let dt = scene.model.solver().dt;
     let steps = (opts.t_end / dt).round().max(1.0) as u64;
@@ -473,7 +452,7 @@ pub fn run_fixed(
             progress(t, opts.t_end, r.world.event_count());
         }
     }
-    let summary = r.finish(out, "fixed", divergence);
+    let summary = r.finish("fixed", divergence);
     if let Ok(s) = &summary {
         progress(s.simulated_seconds, opts.t_end, s.events);
     }

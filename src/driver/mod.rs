@@ -11,21 +11,21 @@
 //! chain and how the multi-rate driver's gaps between windows are handled).
 
 mod compare;
+mod compare_output;
 mod fixed;
 mod multirate;
 mod output;
 mod quasi_static;
+mod recorder;
 mod ringing;
 mod sensors;
 
 pub use compare::{
     choose_element, compare, compare_slips, compare_with, rom_for_joint, CompareErrors,
-    CompareOptions, CompareSetup, CompareSlip, Comparison, ElementSummary, RomChoice,
-    STATIC_OMEGA_H,
+    CompareOptions, CompareSetup, Comparison, ElementSummary, RomChoice, STATIC_OMEGA_H,
 };
 pub use fixed::{run_fixed, FixedRunOptions, Progress};
 pub use multirate::{run_multirate, MultirateOptions};
-pub use output::{EventRecord, RunSummary};
 pub use quasi_static::QuasiStatic;
 
 use std::path::PathBuf;
@@ -92,4 +92,10 @@ pub enum DriverError {
     /// The scene failed.
     #[error(transparent)]
     Scene(#[from] crate::scene::SceneError),
+    /// A file of the run directory could not be written or read back.
+    #[error(transparent)]
+    RunDir(#[from] crate::rundir::RunDirError),
+    /// A figure could not be drawn.
+    #[error(transparent)]
+    Plot(#[from] crate::plot::PlotError),
 }

@@ -19,10 +19,10 @@ use crate::scene::{LoweredScene, NodeId};
 use crate::structure::Structure;
 
 use super::fixed::{FixedRunOptions, Progress, Runner};
-use super::output::RunSummary;
 use super::quasi_static::QuasiStatic;
 use super::ringing::Ringing;
 use super::DriverError;
+use crate::rundir::RunSummary;
 
 /// Options of the multi-rate driver (beyond [`FixedRunOptions`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -84,8 +84,8 @@ impl Search {
         slips: &[f64],
     ) -> Result<f64, DriverError> {
         r.temperatures_at(t);
-        self.qs.settle_cables(&r.channels, slips)?;
-        let u = self.qs.solve(&r.channels, slips);
+        self.qs.settle_cables(&r.data.channels, slips)?;
+        let u = self.qs.solve(&r.data.channels, slips);
         self.qs.joint_forces(&u, slips, &mut self.quasi);
         self.quasi
             .iter_mut()
@@ -405,7 +405,7 @@ pub fn run_multirate(
         // A window that ended without the predicted slip (the scene holds where the
         // quasi-static model says |F| >= Fs) simply starts the next window at `t`.
     }
-    let summary = r.finish(out, "multirate", divergence);
+    let summary = r.finish("multirate", divergence);
     if let Ok(s) = &summary {
         progress(s.simulated_seconds, t_end, s.events);
     }

@@ -269,7 +269,7 @@ mod tests {
             let t = t0 + k as f64 * solver.dt;
             assert!(r.step(t, false).unwrap().is_none());
             let rapier = r.world.joints().iter().next().unwrap().1.force();
-            let u = qs.solve(&r.channels, &slips);
+            let u = qs.solve(&r.data.channels, &slips);
             qs.joint_forces(&u, &slips, &mut f);
             let quasi = f[0];
             ring.add_forces(t, &mut f);

@@ -1,19 +1,22 @@
-//! Virtual instrumentation: sensor channels with band-limiting and a noise floor, a
+//! Virtual instrumentation: channel signal chains (band-limiting and a noise floor), a
 //! resampler onto an instrument clock, and a triggered analyser emulation (ring buffer,
-//! threshold, pre-trigger, records of N points, all channels captured together), as in
-//! the laboratory and flight tests of `shared/spec/thermal-and-sensing.md`.
+//! threshold, pre-trigger, records of N points, all channels captured together), as a
+//! laboratory or flight data-acquisition system records creak (see
+//! `docs/urdf-extension.md` for the sensors and the analyser settings).
+//!
+//! A leaf like [`crate::signal`]: channels are names and numbers here. What a sensor
+//! measures and where is declared in [`crate::structure`] ([`crate::structure::SensorSpec`]);
+//! the driver samples it.
 
 mod analyser;
-mod instrumentation;
+mod chain;
 mod noise;
 mod resample;
-mod sensor;
 
 pub use analyser::{AnalyserConfig, Record, TriggerSource, TriggeredAnalyser};
-pub use instrumentation::Instrumentation;
+pub use chain::{ChainSpec, ChannelProcessor};
 pub use noise::NoiseSource;
 pub use resample::Resampler;
-pub use sensor::{valid_sensor_name, ChannelProcessor, SensorKind, SensorSpec, SENSOR_KINDS};
 
 use std::path::PathBuf;
 

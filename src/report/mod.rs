@@ -1,9 +1,10 @@
 //! Self-contained HTML reports of a run directory.
 //!
-//! [`write_report`] reads what a run left in its directory — `summary.json` (any JSON
-//! object: shown as a table of its scalar fields, nested keys dotted), `events.json` (an
-//! array of event objects: the event table, one column per key), and every PNG in the
-//! directory and its `plots/` folder (inlined as data URIs) — and writes
+//! [`write_report`] reads what a run left in its directory through [`crate::rundir`] —
+//! `summary.json` (the [`RunSummary`]: shown as a table of its scalar fields, nested keys
+//! dotted), `events.json` (the [`EventRecord`]s: the event table, one column per field),
+//! and every PNG in the directory and its `plots/` folder (inlined as data URIs) — and
+//! writes
 //! `DIR/report.html`, readable offline with no other file. When `summary.json` is there
 //! the report opens with the run's inputs (structure, load file, integrator, dt,
 //! substeps); when `catalog.json` (the [`crate::catalog`]) is there it adds the
@@ -14,6 +15,8 @@ use std::path::{Path, PathBuf};
 
 use base64::Engine as _;
 use serde_json::Value;
+
+use crate::rundir::{read_events, EventRecord, RunDirError, RunSummary, EVENTS_FILE};
 
 /// Errors writing a report.
 #[derive(Debug, thiserror::Error)]
@@ -39,9 +42,33 @@ pub enum ReportError {
         /// The parser's message.
         message: String,
     },
+    /// Another run-directory file error.
+    #[error(transparent)]
+    RunDir(RunDirError),
 }
 
-fn read_json(path: &Path) -> Result<Option<Value>, ReportError> {
+impl From<RunDirError> for ReportError {
+    fn from(e: RunDirError) -> Self {
+        match e {
+            RunDirError::Json {
+                path,
+                line,
+                column,
+                message,
+            } => ReportError::Json {
+                path,
+                line,
+                column,
+                message,
+            },
+            RunDirError::Io { path, message } => ReportError::Io { path, message },
+            other => ReportError::RunDir(other),
+        }
+    }
+}
+
+/// `catalog.json` (written by [`crate::catalog::Catalog::write`]), if the run has one.
+fn read_catalog(path: &Path) -> Result<Option<Value>, ReportError> {
     if !path.exists() {
         return Ok(None);
     }
@@ -57,6 +84,11 @@ fn read_json(path: &Path) -> Result<Option<Value>, ReportError> {
             column: e.column(),
             message: e.to_string(),
         })
+}
+
+/// A typed value as the JSON object the tables render.
+fn as_value<T: serde::Serialize>(v: &T) -> Value {
+    serde_json::to_value(v).unwrap_or(Value::Null)
 }
 
 /// Escape text for HTML.
@@ -305,8 +337,13 @@ fn catalog_section(html: &mut String, c: &Value) {
 
 /// Write `dir/report.html` from the run's results; returns its path.
 pub fn write_report(dir: &Path, title: &str) -> Result<PathBuf, ReportError> {
-    let summary = read_json(&dir.join("summary.json"))?;
-    let events = read_json(&dir.join("events.json"))?;
+    let summary = RunSummary::read_dir(dir)?.map(|s| as_value(&s));
+    let events_path = dir.join(EVENTS_FILE);
+    let events: Option<Vec<EventRecord>> = if events_path.exists() {
+        Some(read_events(&events_path)?)
+    } else {
+        None
+    };
     let mut html = String::new();
     let t = escape(title);
     let _ = write!(
@@ -319,7 +356,7 @@ td.k{{text-align:left}}img{{max-width:100%;border:1px solid #ddd;margin:0.5em 0}
     if let Some(v) = &summary {
         inputs_section(&mut html, v);
     }
-    let catalog = read_json(&dir.join("catalog.json"))?;
+    let catalog = read_catalog(&dir.join("catalog.json"))?;
     if let Some(c) = &catalog {
         catalog_section(&mut html, c);
     }
@@ -342,11 +379,7 @@ td.k{{text-align:left}}img{{max-width:100%;border:1px solid #ddd;margin:0.5em 0}
         None => html.push_str("<p>No <code>summary.json</code> in this run directory.</p>\n"),
     }
     html.push_str("<h2>Events</h2>\n");
-    match events.as_ref().and_then(|v| {
-        v.as_array()
-            .cloned()
-            .or_else(|| v.get("events").and_then(Value::as_array).cloned())
-    }) {
+    match events.map(|list| list.iter().map(as_value).collect::<Vec<_>>()) {
         Some(list) if !list.is_empty() => {
             let mut columns: Vec<String> = Vec::new();
             for e in &list {
@@ -403,14 +436,41 @@ mod tests {
     #[test]
     fn report_contains_summary_events_and_inlined_images() {
         let dir = tempfile::tempdir().unwrap();
-        std::fs::write(
-            dir.path().join("summary.json"),
-            r#"{"simulated_seconds": 60.0, "events": 2, "energy": {"work": 1.5e-3}}"#,
-        )
+        RunSummary {
+            structure: "s".into(),
+            load: "l.toml".into(),
+            integrator: "fixed".into(),
+            status: crate::rundir::RunStatus::Completed,
+            simulated_seconds: 60.0,
+            wall_seconds: 1.0,
+            steps: 1000,
+            events: 2,
+            dt: 1e-5,
+            substeps: 4,
+            energy: crate::scene::EnergyLedger {
+                thermal_work: 1.5e-3,
+                ..Default::default()
+            },
+            energy_residual_relative: 0.0,
+        }
+        .write(&dir.path().join("summary.json"))
         .unwrap();
-        std::fs::write(
-            dir.path().join("events.json"),
-            r#"[{"joint": "j<1>", "t": 1.25, "step": 2e-7}, {"joint": "j2", "t": 3.0, "step": -1e-7}]"#,
+        let event = |joint: &str, t: f64, step: f64| EventRecord {
+            joint: joint.into(),
+            t,
+            stick_time: Some(t + 1e-3),
+            duration: Some(1e-3),
+            step,
+            direction: step.signum(),
+            force_before: 10.0,
+            force_after: 8.0,
+            energy_released: 1e-6,
+            friction_work: 1e-6,
+            mean_temperature_k: 300.0,
+        };
+        crate::rundir::write_events(
+            &dir.path().join("events.json"),
+            &[event("j<1>", 1.25, 2e-7), event("j2", 3.0, -1e-7)],
         )
         .unwrap();
         std::fs::write(dir.path().join("a.png"), [0x89, b'P', b'N', b'G']).unwrap();
@@ -418,7 +478,7 @@ mod tests {
         let html = std::fs::read_to_string(out).unwrap();
         assert!(html.contains("<title>Run &amp; test</title>"));
         assert!(
-            html.contains("energy.work") && html.contains("0.0015"),
+            html.contains("energy.thermal_work") && html.contains("0.0015"),
             "{html}"
         );
         assert!(html.contains("j&lt;1&gt;"));

@@ -29,13 +29,10 @@ use std::path::Path;
 use serde::Deserialize;
 use toml::Spanned;
 
-use crate::instruments::{
-    AnalyserConfig, InstrumentError, Instrumentation, SensorKind, SensorSpec, TriggerSource,
-    SENSOR_KINDS,
-};
-use crate::structure::{Structure, StructureError};
+use crate::instruments::{AnalyserConfig, TriggerSource};
+use crate::structure::{SensorKind, SensorSpec, Structure, StructureError, SENSOR_KINDS};
 
-use super::ScenarioError;
+use super::{Instrumentation, ScenarioError};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -197,7 +194,7 @@ pub(super) fn parse_sensors(
             filter_order,
             noise_rms: r.noise_rms.as_ref().map_or(0.0, |n| *n.get_ref()),
         };
-        if let Err(InstrumentError::InvalidSensor { field, message, .. }) = spec.validate() {
+        if let Err(StructureError::InvalidSensor { field, message, .. }) = spec.validate() {
             let p = positions.get(field).copied().unwrap_or(positions["name"]);
             return Err(cx.err(p, &key(field), message));
         }

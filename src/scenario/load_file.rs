@@ -6,11 +6,11 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 use toml::Spanned;
 
-use crate::instruments::Instrumentation;
 use crate::load::{parse_spec, LoadProfile};
 use crate::structure::Structure;
 use crate::thermal::Environment;
 
+use super::instrumentation::Instrumentation;
 use super::instruments::{
     instrumentation, parse_analyser, parse_sensors, AnalyserEntry, RawAnalyser, RawSensor,
     SensorEntry,

@@ -37,10 +37,12 @@
 //! is: it is read as `temperature.environment`.
 
 mod field;
+mod instrumentation;
 mod instruments;
 mod load_file;
 
 pub use field::TemperatureField;
+pub use instrumentation::Instrumentation;
 pub use instruments::{AnalyserEntry, SensorEntry};
 pub use load_file::{LoadFile, RunSettings, TemperatureSpec};
 

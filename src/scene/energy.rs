@@ -11,7 +11,7 @@
 ///
 /// [`EnergyLedger::residual`] is what is left: the integrator's own (numerical)
 /// dissipation plus bookkeeping error. It is small when `omega h` is small.
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct EnergyLedger {
     /// Cumulative thermal work (J).
     pub thermal_work: f64,

@@ -2,12 +2,10 @@
 
 use nalgebra::{Unit, Vector3};
 
-use crate::instruments::SensorSpec;
-
 use super::{
     Boundary, Buckling, Cable, CableId, Closure, FixedDofs, FrictionJoint, FrictionJointId, Member,
-    MemberId, Node, NodeId, Pretension, Section, Structure, StructureError, Support, SupportId,
-    ThermalProps,
+    MemberId, Node, NodeId, Pretension, Section, SensorSpec, Structure, StructureError, Support,
+    SupportId, ThermalProps,
 };
 
 /// Relative tolerance of a declared member length against the node distance.

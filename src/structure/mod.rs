@@ -44,7 +44,7 @@ pub use friction_joint::FrictionJoint;
 pub use handles::{CableId, FrictionJointId, MemberId, NodeId, SupportId};
 pub use member::{Buckling, Member, Section};
 pub use node::Node;
-pub use sensor::{Sensor, SensorTarget};
+pub use sensor::{valid_sensor_name, Sensor, SensorKind, SensorSpec, SensorTarget, SENSOR_KINDS};
 pub use support::{FixedDofs, Support};
 pub use thermal::ThermalProps;
 

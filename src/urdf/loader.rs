@@ -8,10 +8,10 @@ use roxmltree::{Document, Node as XNode};
 
 use super::{LoadError, LoadErrorKind, NAMESPACE, NAMESPACE_PREFIX};
 use crate::fe;
-use crate::instruments::{InstrumentError, SensorKind, SensorSpec, SENSOR_KINDS};
 use crate::structure::{
     Boundary, CableDesc, Closure, FixedDofs, FrictionJointDesc, MemberDesc, MemberId, NodeDesc,
-    Section, Structure, StructureBuilder, StructureError, SupportDesc, ThermalProps,
+    Section, SensorKind, SensorSpec, Structure, StructureBuilder, StructureError, SupportDesc,
+    ThermalProps, SENSOR_KINDS,
 };
 
 /// Load a structure file; checks the structure is not a mechanism.
@@ -1310,20 +1310,8 @@ fn sensor(cx: &Ctx<'_, '_>, c: XNode<'_, '_>, l: &LinkInfo<'_, '_>) -> R<SensorS
     };
     let structure_err =
         |field: &str, e: StructureError| cx.at(cx.attr_pos(c, field), LoadErrorKind::Structure(e));
-    if let Err(InstrumentError::InvalidSensor {
-        sensor,
-        field,
-        message,
-    }) = spec.validate()
-    {
-        return Err(structure_err(
-            field,
-            StructureError::InvalidSensor {
-                sensor,
-                field,
-                message,
-            },
-        ));
+    if let Err(e @ StructureError::InvalidSensor { field, .. }) = spec.validate() {
+        return Err(structure_err(field, e));
     }
     match l.kind {
         LinkKind::Node if tag == "strain_gauge" => {

@@ -1,13 +1,10 @@
 //! `creak compare`: the rapier scene against the reduced-order model of one joint.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use anyhow::Context;
 use clap::{Args, ValueEnum};
-use serde_json::json;
 
 use thermal_creak::driver::{compare_with, CompareOptions, DriverError, RomChoice};
-use thermal_creak::plot::{Panel, TimeSeriesFigure};
 use thermal_creak::scenario::LoadFile;
 use thermal_creak::scene::AssemblyMode;
 
@@ -63,29 +60,6 @@ enum Assembly {
     Multibody,
 }
 
-fn read_columns(path: &Path, names: &[String]) -> anyhow::Result<Vec<Vec<f64>>> {
-    let mut rdr =
-        csv::Reader::from_path(path).with_context(|| format!("reading {}", path.display()))?;
-    let headers = rdr.headers()?.clone();
-    let idx: Vec<usize> = names
-        .iter()
-        .map(|n| {
-            headers
-                .iter()
-                .position(|h| h == n)
-                .with_context(|| format!("{}: no column `{n}`", path.display()))
-        })
-        .collect::<anyhow::Result<_>>()?;
-    let mut cols = vec![Vec::new(); names.len()];
-    for rec in rdr.records() {
-        let rec = rec?;
-        for (c, &i) in cols.iter_mut().zip(&idx) {
-            c.push(rec[i].parse::<f64>().unwrap_or(f64::NAN));
-        }
-    }
-    Ok(cols)
-}
-
 /// Run `creak compare`.
 pub fn run(args: CompareArgs) -> Result<(), CliError> {
     let structure = thermal_creak::urdf::load_file(&args.file).map_err(usage)?;
@@ -138,53 +112,7 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
         }
         Err(e) => return Err(e.into()),
     };
-    let out = json!({
-        "structure": structure.name(),
-        "joint": c.joint,
-        "load": args.load.display().to_string(),
-        "t_end": t_end,
-        "dt": solver.dt,
-        "substeps": solver.substeps,
-        "element": c.element,
-        "setup": c.setup,
-        "rapier": {"slips": c.rapier},
-        "rom": {"slips": c.rom},
-        "errors": c.errors,
-    });
-    let text = serde_json::to_string_pretty(&out)?;
-    std::fs::write(args.out.join("compare.json"), &text)
-        .with_context(|| format!("writing {}", args.out.join("compare.json").display()))?;
-    // Overlay plot.
-    let hist = args.out.join("rapier").join("histories.csv");
-    let cols = read_columns(
-        &hist,
-        &[
-            "t_s".into(),
-            format!("slip_{}_m", c.joint),
-            format!("force_{}_N", c.joint),
-        ],
-    )?;
-    let rt: Vec<f64> = c.rom_run.samples.iter().map(|s| s.t).collect();
-    let rdx: Vec<f64> = c.rom_run.samples.iter().map(|s| s.dx).collect();
-    let rf: Vec<f64> = c.rom_run.samples.iter().map(|s| s.force).collect();
-    TimeSeriesFigure::new(format!(
-        "{} / {}: rapier vs reduced-order model",
-        structure.name(),
-        c.joint
-    ))
-    .x_label("time (s)")
-    .panel(
-        Panel::new("slip dx (m)")
-            .series("rapier", &cols[0], &cols[1])
-            .series("ROM", &rt, &rdx),
-    )
-    .panel(
-        Panel::new("interface force (N)")
-            .series("rapier", &cols[0], &cols[2])
-            .series("ROM", &rt, &rf),
-    )
-    .events(c.rapier.iter().map(|s| s.t).collect())
-    .save_png(args.out.join("compare.png"))?;
+    let text = c.write(&args.out)?;
     if args.json {
         println!("{text}");
     } else {

@@ -88,17 +88,20 @@ pub fn run(args: ReportArgs) -> Result<(), CliError> {
         }
         name = Some(cat.structure.clone());
     }
+    // A summary that cannot be read is reported by `write_report` below.
     let name = name.or_else(|| {
-        let text = std::fs::read_to_string(args.dir.join("summary.json")).ok()?;
-        let v: serde_json::Value = serde_json::from_str(&text).ok()?;
-        v.get("structure")?.as_str().map(str::to_string)
+        thermal_creak::rundir::RunSummary::read_dir(&args.dir)
+            .ok()
+            .flatten()
+            .map(|s| s.structure)
     });
     let title = args.title.clone().unwrap_or_else(|| match &name {
         Some(n) => format!("{n}: thermal creak run {}", args.dir.display()),
         None => format!("Thermal creak run {}", args.dir.display()),
     });
     let out = thermal_creak::report::write_report(&args.dir, &title).map_err(|e| match e {
-        e @ thermal_creak::report::ReportError::Json { .. } => usage(e),
+        e @ (thermal_creak::report::ReportError::Json { .. }
+        | thermal_creak::report::ReportError::RunDir(_)) => usage(e),
         e => e.into(),
     })?;
     if !args.quiet {

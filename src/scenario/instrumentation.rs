@@ -1,8 +1,7 @@
 //! The instruments of a run: resolved sensors and the analyser settings.
 
-use crate::structure::{Sensor, Structure};
-
-use super::{AnalyserConfig, SensorKind, TriggerSource};
+use crate::instruments::{AnalyserConfig, TriggerSource};
+use crate::structure::{Sensor, SensorKind, Structure};
 
 /// The sensors of a run and the analyser that records them. Built from the structure's
 /// own sensors ([`Instrumentation::of_structure`]) or from a run file, which adds to and

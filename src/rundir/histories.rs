@@ -1,8 +1,156 @@
-//! Reading a run's `histories.csv` by column name.
+//! `histories.csv`: the time histories of a run, written row by row and read by column
+//! name.
+//!
+//! Columns, in order: `t_s`; `T_<group>_K` per temperature group (the mean of its members
+//! and cables); `slip_<joint>_m`, `force_<joint>_N` per friction joint;
+//! `acc_<node>_<x|y|z>_m_s2` per acceleration node; `sensor_<name>_<unit>` per sensor
+//! (band-limited, no noise floor; units [`SENSOR_UNITS`]); `kinetic_J`, `stored_J`.
 
+use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
-use super::CatalogError;
+use crate::structure::Structure;
+
+use super::RunDirError;
+
+/// Unit suffixes of sensor columns (`sensor_<name>_<unit>`), in match order.
+pub const SENSOR_UNITS: &[&str] = &["m_s2", "strain", "K", "m"];
+
+/// The column of a sensor: `sensor_<name>_<unit>`.
+pub fn sensor_column(name: &str, unit: &str) -> String {
+    format!("sensor_{name}_{unit}")
+}
+
+/// The column of a node's acceleration component (`axis` = `x`, `y` or `z`):
+/// `acc_<node>_<axis>_m_s2`.
+pub fn acceleration_column(node: &str, axis: &str) -> String {
+    format!("acc_{node}_{axis}_m_s2")
+}
+
+/// The column of a joint's slip (`slip_<joint>_m`) or interface force (`force_<joint>_N`).
+pub fn joint_columns(joint: &str) -> [String; 2] {
+    [format!("slip_{joint}_m"), format!("force_{joint}_N")]
+}
+
+/// Streams `histories.csv` (see the module documentation for the columns).
+pub struct HistoryWriter {
+    path: PathBuf,
+    out: std::io::BufWriter<std::fs::File>,
+    member_group: Vec<usize>,
+    cable_group: Vec<usize>,
+    sums: Vec<(f64, usize)>,
+    row: String,
+}
+
+/// One row of `histories.csv`.
+#[derive(Clone, Copy, Debug)]
+pub struct HistoryRow<'a> {
+    /// Time (s).
+    pub t: f64,
+    /// Member temperatures (K), in structure order.
+    pub member_temps: &'a [f64],
+    /// Cable temperatures (K), in structure order.
+    pub cable_temps: &'a [f64],
+    /// Per friction joint: slip (m) and interface force (N).
+    pub joints: &'a [(f64, f64)],
+    /// Per acceleration node: acceleration (m/s²).
+    pub accelerations: &'a [[f64; 3]],
+    /// Per sensor: its band-limited value.
+    pub sensors: &'a [f64],
+    /// Kinetic energy (J).
+    pub kinetic: f64,
+    /// Stored elastic energy (J).
+    pub stored: f64,
+}
+
+impl HistoryWriter {
+    /// Create `dir/histories.csv` for `structure` with the acceleration nodes
+    /// `accel_names` and the sensor columns `sensor_columns` (from [`sensor_column`]), and
+    /// write its header.
+    pub fn create(
+        dir: &Path,
+        structure: &Structure,
+        accel_names: &[String],
+        sensor_columns: &[String],
+    ) -> Result<Self, RunDirError> {
+        let path = dir.join(super::HISTORIES_FILE);
+        let io = |e: std::io::Error| RunDirError::io(&path, &e);
+        let mut out = std::io::BufWriter::new(std::fs::File::create(&path).map_err(io)?);
+        let groups = structure.groups();
+        let find = |g: &str| groups.iter().position(|x| x == g).unwrap_or(0);
+        let member_group = structure.members().iter().map(|m| find(&m.group)).collect();
+        let cable_group = structure.cables().iter().map(|c| find(&c.group)).collect();
+        let mut header = String::from("t_s");
+        for g in &groups {
+            let _ = write!(header, ",T_{g}_K");
+        }
+        for j in structure.friction_joints() {
+            let [slip, force] = joint_columns(&j.name);
+            let _ = write!(header, ",{slip},{force}");
+        }
+        for n in accel_names {
+            for c in ["x", "y", "z"] {
+                let _ = write!(header, ",{}", acceleration_column(n, c));
+            }
+        }
+        for c in sensor_columns {
+            header.push(',');
+            header.push_str(c);
+        }
+        header.push_str(",kinetic_J,stored_J");
+        writeln!(out, "{header}").map_err(io)?;
+        Ok(Self {
+            out,
+            member_group,
+            cable_group,
+            sums: vec![(0.0, 0); groups.len()],
+            row: String::new(),
+            path,
+        })
+    }
+
+    /// Append one row.
+    pub fn write(&mut self, r: &HistoryRow<'_>) -> Result<(), RunDirError> {
+        self.sums.iter_mut().for_each(|s| *s = (0.0, 0));
+        for (t, &g) in r
+            .member_temps
+            .iter()
+            .zip(&self.member_group)
+            .chain(r.cable_temps.iter().zip(&self.cable_group))
+        {
+            self.sums[g].0 += t;
+            self.sums[g].1 += 1;
+        }
+        self.row.clear();
+        let _ = write!(self.row, "{}", r.t);
+        for (s, n) in &self.sums {
+            let _ = write!(
+                self.row,
+                ",{}",
+                if *n > 0 { s / *n as f64 } else { f64::NAN }
+            );
+        }
+        for (slip, force) in r.joints {
+            let _ = write!(self.row, ",{slip},{force}");
+        }
+        for a in r.accelerations {
+            let _ = write!(self.row, ",{},{},{}", a[0], a[1], a[2]);
+        }
+        for v in r.sensors {
+            let _ = write!(self.row, ",{v}");
+        }
+        let _ = write!(self.row, ",{},{}", r.kinetic, r.stored);
+        writeln!(self.out, "{}", self.row).map_err(|e| RunDirError::io(&self.path, &e))
+    }
+
+    /// Flush what is buffered to the file.
+    pub fn flush(&mut self) -> Result<(), RunDirError> {
+        self.out
+            .flush()
+            .map_err(|e| RunDirError::io(&self.path, &e))
+    }
+}
 
 /// The columns of `histories.csv`: `t_s`, then named columns of equal length.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,9 +178,6 @@ pub struct SensorColumns {
     pub declared: bool,
 }
 
-/// Unit suffixes of declared sensor columns (`sensor_<name>_<unit>`), in match order.
-pub const SENSOR_UNITS: &[&str] = &["m_s2", "strain", "K", "m"];
-
 impl SensorColumns {
     /// `true` for an acceleration sensor (the ones ranked by arrival).
     pub fn is_acceleration(&self) -> bool {
@@ -51,55 +196,50 @@ impl SensorColumns {
 
 impl Histories {
     /// Read `path`. Errors name the file and the line/column of a malformed value.
-    pub fn read(path: &Path) -> Result<Self, CatalogError> {
+    pub fn read(path: &Path) -> Result<Self, RunDirError> {
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(true)
             .trim(csv::Trim::All)
             .from_path(path)
-            .map_err(|e| CatalogError::Io {
-                path: path.to_path_buf(),
-                message: e.to_string(),
-            })?;
+            .map_err(|e| RunDirError::io(path, &e))?;
         let names: Vec<String> = reader
             .headers()
-            .map_err(|e| CatalogError::Io {
-                path: path.to_path_buf(),
-                message: e.to_string(),
-            })?
+            .map_err(|e| RunDirError::io(path, &e))?
             .iter()
             .map(str::to_string)
             .collect();
         if names.first().map(String::as_str) != Some("t_s") {
-            return Err(CatalogError::MissingColumn {
+            return Err(RunDirError::MissingColumn {
                 path: path.to_path_buf(),
                 column: "t_s".into(),
             });
         }
+        let malformed = |line: usize, column: String, message: String| RunDirError::Malformed {
+            path: path.to_path_buf(),
+            line,
+            column,
+            message,
+        };
         let mut columns = vec![Vec::new(); names.len()];
         for (row, record) in reader.records().enumerate() {
             let line = row + 2;
-            let record = record.map_err(|e| CatalogError::Malformed {
-                path: path.to_path_buf(),
-                line,
-                column: String::new(),
-                message: e.to_string(),
-            })?;
+            let record = record.map_err(|e| malformed(line, String::new(), e.to_string()))?;
             if record.len() != names.len() {
-                return Err(CatalogError::Malformed {
-                    path: path.to_path_buf(),
+                return Err(malformed(
                     line,
-                    column: String::new(),
-                    message: format!("{} fields, the header has {}", record.len(), names.len()),
-                });
+                    String::new(),
+                    format!("{} fields, the header has {}", record.len(), names.len()),
+                ));
             }
             for (c, field) in record.iter().enumerate() {
                 let v = match field {
                     "NaN" | "nan" => f64::NAN,
-                    s => s.parse::<f64>().map_err(|e| CatalogError::Malformed {
-                        path: path.to_path_buf(),
-                        line,
-                        column: names[c].clone(),
-                        message: format!("`{s}` is not a number ({e})"),
+                    s => s.parse::<f64>().map_err(|e| {
+                        malformed(
+                            line,
+                            names[c].clone(),
+                            format!("`{s}` is not a number ({e})"),
+                        )
                     })?,
                 };
                 columns[c].push(v);
@@ -110,6 +250,11 @@ impl Histories {
             names,
             columns,
         })
+    }
+
+    /// Read `dir/histories.csv`.
+    pub fn read_dir(dir: &Path) -> Result<Self, RunDirError> {
+        Self::read(&dir.join(super::HISTORIES_FILE))
     }
 
     /// Number of rows.
@@ -138,8 +283,8 @@ impl Histories {
     }
 
     /// A column that must be present: a typed error naming the file and column otherwise.
-    pub fn require(&self, name: &str) -> Result<&[f64], CatalogError> {
-        self.get(name).ok_or_else(|| CatalogError::MissingColumn {
+    pub fn require(&self, name: &str) -> Result<&[f64], RunDirError> {
+        self.get(name).ok_or_else(|| RunDirError::MissingColumn {
             path: self.path.clone(),
             column: name.to_string(),
         })
@@ -249,7 +394,8 @@ impl Histories {
     }
 }
 
-fn is_uniform(t: &[f64]) -> bool {
+/// Whether `t` is evenly spaced (to 1e-6 of its median spacing).
+pub(crate) fn is_uniform(t: &[f64]) -> bool {
     match median_spacing(t) {
         Some(h) => t.windows(2).all(|w| ((w[1] - w[0]) - h).abs() <= 1e-6 * h),
         None => true,
@@ -268,36 +414,6 @@ pub(crate) fn median_spacing(t: &[f64]) -> Option<f64> {
     }
     d.sort_by(f64::total_cmp);
     Some(d[d.len() / 2])
-}
-
-/// Most samples [`uniform_resample`] produces.
-pub const MAX_RESAMPLED: usize = 1 << 20;
-
-/// The samples `(t, x)` on a uniform grid: as they are when already evenly spaced, else
-/// linearly interpolated from `t[0]` at the median spacing of the rows (the dense rate
-/// of a multi-rate history), at most [`MAX_RESAMPLED`] points. Returns the sample rate
-/// (Hz) and the samples; `None` with fewer than two rows. Non-finite values count as 0.
-pub fn uniform_resample(t: &[f64], x: &[f64]) -> Option<(f64, Vec<f64>)> {
-    let n = t.len().min(x.len());
-    let h = median_spacing(&t[..n])?;
-    let clean: Vec<f64> = x[..n]
-        .iter()
-        .map(|v| if v.is_finite() { *v } else { 0.0 })
-        .collect();
-    if is_uniform(&t[..n]) {
-        return Some((1.0 / h, clean));
-    }
-    let span = t[n - 1] - t[0];
-    let m = ((span / h).floor() as usize + 1).min(MAX_RESAMPLED);
-    let h = if m > 1 && (span / h).floor() as usize + 1 > MAX_RESAMPLED {
-        span / (m - 1) as f64
-    } else {
-        h
-    };
-    let out = (0..m)
-        .map(|k| interpolate(&t[..n], &clean, t[0] + k as f64 * h))
-        .collect();
-    Some((1.0 / h, out))
 }
 
 /// Linear interpolation of `y(x)` at `t`, clamped at the ends; NaN for empty data.

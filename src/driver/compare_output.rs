@@ -1,0 +1,44 @@
+//! A comparison's files: `compare.json` and the overlay plot `compare.png`.
+
+use std::path::Path;
+
+use crate::plot::{Panel, TimeSeriesFigure};
+use crate::rundir::{joint_columns, Histories, RunDirError};
+
+use super::compare::Comparison;
+use super::DriverError;
+
+impl Comparison {
+    /// Write `out/compare.json` (this comparison) and `out/compare.png` (the joint's slip
+    /// and interface force, rapier from `out/rapier/histories.csv` against the ROM's
+    /// samples, rapier's breakaways marked); returns the JSON text.
+    pub fn write(&self, out: &Path) -> Result<String, DriverError> {
+        let json = out.join("compare.json");
+        let text = serde_json::to_string_pretty(self).map_err(|e| RunDirError::io(&json, &e))?;
+        std::fs::write(&json, &text).map_err(|e| RunDirError::io(&json, &e))?;
+        let h = Histories::read_dir(&out.join("rapier"))?;
+        let [slip, force] = joint_columns(&self.joint);
+        let (t, slip, force) = (h.time(), h.require(&slip)?, h.require(&force)?);
+        let rt: Vec<f64> = self.rom_run.samples.iter().map(|s| s.t).collect();
+        let rdx: Vec<f64> = self.rom_run.samples.iter().map(|s| s.dx).collect();
+        let rf: Vec<f64> = self.rom_run.samples.iter().map(|s| s.force).collect();
+        TimeSeriesFigure::new(format!(
+            "{} / {}: rapier vs reduced-order model",
+            self.structure, self.joint
+        ))
+        .x_label("time (s)")
+        .panel(
+            Panel::new("slip dx (m)")
+                .series("rapier", t, slip)
+                .series("ROM", &rt, &rdx),
+        )
+        .panel(
+            Panel::new("interface force (N)")
+                .series("rapier", t, force)
+                .series("ROM", &rt, &rf),
+        )
+        .events(self.rapier.iter().map(|s| s.t).collect())
+        .save_png(out.join("compare.png"))?;
+        Ok(text)
+    }
+}

@@ -1,0 +1,120 @@
+//! The run-directory format: what a run writes and every reader reads back.
+//!
+//! A run directory (`creak run --out DIR`, [`crate::driver::run_fixed`],
+//! [`crate::driver::run_multirate`]) holds
+//!
+//! * `events.json`: the slip events, an array of [`EventRecord`] in breakaway order;
+//! * `summary.json`: the [`RunSummary`] (inputs, status, steps, energy balance);
+//! * `histories.csv`: time histories written by [`HistoryWriter`] and read by
+//!   [`Histories`] (the column names are listed there);
+//! * with sensors, `records/index.json` ([`RecordIndex`]) and `records/record_NNNN.csv`
+//!   (the triggered analyser's records, [`crate::instruments::Record`]).
+//!
+//! The catalogue adds `catalog.json`, `events.csv` and `plots/`, the report
+//! `report.html`. Every type here serialises and deserialises, so a writer and its
+//! readers cannot drift apart; malformed files give a [`RunDirError`] naming the file and
+//! the line and column.
+
+mod events;
+mod histories;
+mod records;
+mod summary;
+
+pub use events::{read_events, write_events, EventRecord};
+pub use histories::{
+    acceleration_column, joint_columns, sensor_column, Histories, HistoryRow, HistoryWriter,
+    SensorColumns, SENSOR_UNITS,
+};
+pub(crate) use histories::{interpolate, is_uniform, median_spacing};
+pub use records::{ChannelEntry, NearestEvent, RecordEntry, RecordIndex};
+pub use summary::{RunStatus, RunSummary};
+
+use std::path::{Path, PathBuf};
+
+/// `events.json`.
+pub const EVENTS_FILE: &str = "events.json";
+/// `summary.json`.
+pub const SUMMARY_FILE: &str = "summary.json";
+/// `histories.csv`.
+pub const HISTORIES_FILE: &str = "histories.csv";
+/// `records/`: the triggered analyser's records and their `index.json`.
+pub const RECORDS_DIR: &str = "records";
+
+/// Errors reading or writing a run directory's files.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum RunDirError {
+    /// A file could not be read or written.
+    #[error("{}: {message}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// What happened.
+        message: String,
+    },
+    /// A JSON file is malformed or does not have the expected fields.
+    #[error("{}:{line}:{column}: {message}", path.display())]
+    Json {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// The parser's message.
+        message: String,
+    },
+    /// A CSV file is malformed (bad number, wrong field count).
+    #[error("{}:{line}{}: {message}", path.display(), if column.is_empty() { String::new() } else { format!(": column `{column}`") })]
+    Malformed {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// The column's name (empty if unknown).
+        column: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A column a reader needs is not in the file.
+    #[error("{}: no column `{column}`", path.display())]
+    MissingColumn {
+        /// The file.
+        path: PathBuf,
+        /// The missing column.
+        column: String,
+    },
+}
+
+impl RunDirError {
+    pub(crate) fn io(path: &Path, e: &dyn std::fmt::Display) -> Self {
+        Self::Io {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        }
+    }
+
+    fn json(path: &Path, e: &serde_json::Error) -> Self {
+        Self::Json {
+            path: path.to_path_buf(),
+            line: e.line(),
+            column: e.column(),
+            message: e.to_string(),
+        }
+    }
+}
+
+/// Write `value` as pretty JSON with a final newline.
+pub(crate) fn write_json<T: serde::Serialize + ?Sized>(
+    path: &Path,
+    value: &T,
+) -> Result<(), RunDirError> {
+    let text = serde_json::to_string_pretty(value).map_err(|e| RunDirError::io(path, &e))?;
+    std::fs::write(path, text + "\n").map_err(|e| RunDirError::io(path, &e))
+}
+
+/// Read a JSON file into `T`; malformed JSON and missing fields name the line and column.
+pub(crate) fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, RunDirError> {
+    let text = std::fs::read_to_string(path).map_err(|e| RunDirError::io(path, &e))?;
+    serde_json::from_str(&text).map_err(|e| RunDirError::json(path, &e))
+}
