@@ -69,6 +69,14 @@ pub enum RomError {
     /// A friction-law error.
     #[error(transparent)]
     Friction(#[from] FrictionError),
+    /// An output file could not be written.
+    #[error("cannot write {}: {message}", path.display())]
+    Io {
+        /// The file.
+        path: std::path::PathBuf,
+        /// What happened.
+        message: String,
+    },
 }
 
 /// Check `value` is finite and `> 0`.

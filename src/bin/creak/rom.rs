@@ -4,12 +4,11 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use clap::{Args, Subcommand, ValueEnum};
-use serde_json::json;
 
-use thermal_creak::load::{parse_spec, LoadProfile};
-use thermal_creak::plot::{Panel, TimeSeriesFigure, XyPlot};
+use thermal_creak::load::parse_spec;
 use thermal_creak::rom::{
-    closed_form, Dimensionless, ElementKind, Initial, RomRun, RunOptions, TransmissibilitySweep,
+    closed_form, Dimensionless, DimensionlessRun, Initial, RunOptions, SweepRun,
+    TransmissibilitySweep,
 };
 
 use crate::{usage, CliError};
@@ -233,10 +232,11 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
         .model_with_slider(load.clone(), slider.clone())
         .map_err(usage)?;
     let want_samples = a.csv.is_some() || a.plot.is_some();
-    let mut opts = RunOptions::default().initial(match a.initial {
+    let initial = match a.initial {
         InitialArg::Steady => Initial::Steady,
         InitialArg::Rest => Initial::Rest,
-    });
+    };
+    let mut opts = RunOptions::default().initial(initial);
     if want_samples {
         // Default: 4000 samples, refined to 16 per period of the fastest mode (at most
         // 200000 samples).
@@ -253,47 +253,23 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
         opts = opts.max_slips(n);
     }
     let run = model.run(t_end, opts).context("reduced-order run failed")?;
+    let out = DimensionlessRun {
+        dims: &dims,
+        initial: initial,
+        load: (&spec, &load),
+        load_slider: a.load_slider.as_deref().zip(slider.as_ref()),
+        t_end,
+        run: &run,
+    };
     if let Some(path) = &a.csv {
-        write_csv(path, &run).with_context(|| format!("cannot write {}", path.display()))?;
+        out.write_csv(path)?;
     }
     if let Some(path) = &a.plot {
-        plot_run(path, &run, &dims, &spec)?;
+        out.write_png(path)?;
     }
-    let cf = closed_forms(&dims, &load);
     let mut o = String::new();
     if a.json {
-        let slips: Vec<_> = run
-            .slips
-            .iter()
-            .map(|s| {
-                json!({
-                    "tau": s.t, "xi1t": s.x1t, "step": s.step, "duration": s.duration,
-                    "direction": s.direction, "force_before": s.force_before,
-                    "force_after": s.force_after, "accel_jump_start": s.accel_jump_start,
-                    "accel_jump_end": s.accel_jump_end, "end": s.end,
-                })
-            })
-            .collect();
-        let out = json!({
-            "element": match element { ElementArg::Static => "static", ElementArg::Dynamic => "dynamic" },
-            "parameters": {
-                "kappa": dims.kappa, "alpha_r": dims.alpha_r, "fk": dims.fk,
-                "mu": if element == ElementArg::Dynamic { Some(dims.mu) } else { None },
-                "kappa0": dims.kappa0, "mu0": dims.mu0, "zeta": dims.zeta,
-                "gamma": dims.gamma, "gamma0": dims.gamma0,
-                "initial": match a.initial { InitialArg::Steady => "steady", InitialArg::Rest => "rest" },
-            },
-            "load": { "spec": spec, "profile": load },
-            "load_slider": slider.as_ref().map(|p| json!({ "spec": a.load_slider, "profile": p })),
-            "t_end": t_end,
-            "closed_form": cf,
-            "slips": slips,
-            "slip_count": run.slips.len(),
-            "energy": run.energy,
-            "pieces": run.pieces,
-            "iterations": run.iterations,
-        });
-        outln!(o, "{}", serde_json::to_string_pretty(&out)?);
+        outln!(o, "{}", out.to_json()?);
     } else {
         outln!(
             o,
@@ -352,112 +328,6 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
     emit(&o)
 }
 
-fn closed_forms(d: &Dimensionless, load: &LoadProfile) -> serde_json::Value {
-    let mut v = json!({
-        "xi1t_cr": closed_form::xi1t_cr(d.kappa, d.alpha_r),
-        "step": closed_form::step(d.kappa, d.fk),
-        "load_between_slips": closed_form::load_between_slips(d.kappa, d.alpha_r, d.fk),
-    });
-    if let LoadProfile::Ramp { rate, .. } = load {
-        v["creak_frequency"] = json!(closed_form::creak_frequency(
-            1.0, *rate, d.kappa, d.alpha_r, d.fk
-        ));
-    }
-    if d.element == ElementKind::Dynamic {
-        v["accel_jump"] = json!(closed_form::dynamic_accel_jump(d.mu, d.fk));
-        v["step_upper_bound"] = json!(closed_form::dynamic_matched_step(d.kappa, d.fk));
-    }
-    v
-}
-
-fn write_csv(path: &std::path::Path, run: &RomRun) -> anyhow::Result<()> {
-    let mut w = csv::Writer::from_path(path)?;
-    w.write_record([
-        "tau", "xi1t", "xi2t", "xi1", "xi2", "xi3", "dxi", "dxi_ddot", "xi3_ddot", "f", "state",
-    ])?;
-    for s in &run.samples {
-        let state = format!("{:?}", s.state);
-        w.write_record(&[
-            s.t.to_string(),
-            s.x1t.to_string(),
-            s.x2t.to_string(),
-            s.x1.to_string(),
-            s.x2.to_string(),
-            s.x3.to_string(),
-            s.dx.to_string(),
-            s.rel_acc.to_string(),
-            s.a3.to_string(),
-            s.force.to_string(),
-            state,
-        ])?;
-    }
-    w.flush()?;
-    Ok(())
-}
-
-fn plot_run(
-    path: &std::path::Path,
-    run: &RomRun,
-    d: &Dimensionless,
-    spec: &str,
-) -> Result<(), CliError> {
-    let col =
-        |f: fn(&thermal_creak::rom::Sample) -> f64| run.samples.iter().map(f).collect::<Vec<f64>>();
-    let t = col(|s| s.t);
-    let title = format!(
-        "{} creak element: kappa {}, alpha_r {}, fk {}{}; load {spec}",
-        match d.element {
-            ElementKind::Static => "static",
-            ElementKind::Dynamic => "dynamic",
-        },
-        d.kappa,
-        d.alpha_r,
-        d.fk,
-        {
-            let mut extra = String::new();
-            if d.element == ElementKind::Dynamic {
-                extra += &format!(", mu {}", d.mu);
-            }
-            if let Some(k0) = d.kappa0 {
-                extra += &format!(", kappa0 {k0}");
-            }
-            if let Some(m0) = d.mu0 {
-                extra += &format!(", mu0 {m0}");
-            }
-            if d.zeta > 0.0 {
-                extra += &format!(", zeta {}", d.zeta);
-            }
-            extra
-        }
-    );
-    let mut disp = Panel::new("element displ. (x*)")
-        .series("xi1 pin", &t, &col(|s| s.x1))
-        .series("xi2 slider", &t, &col(|s| s.x2));
-    if run.samples.iter().any(|s| s.x3.is_finite()) {
-        disp = disp.series("xi3 structure", &t, &col(|s| s.x3));
-    }
-    let mut fig = TimeSeriesFigure::new(title)
-        .x_label("tau = omega t (-)")
-        .panel(
-            Panel::new("thermal displ. (x*)")
-                .series("xi1t", &t, &col(|s| s.x1t))
-                .series("xi2t", &t, &col(|s| s.x2t)),
-        )
-        .panel(disp)
-        .panel(Panel::new("slip dxi (x*)").series("dxi = xi1 - xi2", &t, &col(|s| s.dx)));
-    let mut acc = Panel::new("accel. (x* omega^2)").series("dxi''", &t, &col(|s| s.rel_acc));
-    if run.samples.iter().any(|s| s.a3.is_finite()) {
-        acc = acc.series("xi3''", &t, &col(|s| s.a3));
-    }
-    fig = fig
-        .panel(acc)
-        .panel(Panel::new("interface force (Fs)").series("f", &t, &col(|s| s.force)))
-        .events(run.slips.iter().map(|s| s.t).collect())
-        .event_label("slip");
-    fig.save_png(path)?;
-    Ok(())
-}
-
 fn transmissibility(a: TransArgs) -> Result<(), CliError> {
     if !(a.kappa.is_finite() && a.kappa > 0.0) {
         return Err(usage(anyhow::anyhow!(
@@ -501,29 +371,18 @@ fn transmissibility(a: TransArgs) -> Result<(), CliError> {
     let pts = sweep.run(a.ratio_min, a.ratio_max, a.points).map_err(|e| {
         CliError::Run(anyhow::Error::new(e).context("transmissibility sweep failed"))
     })?;
+    let out = SweepRun {
+        sweep: &sweep,
+        ratio_min: a.ratio_min,
+        ratio_max: a.ratio_max,
+        points: &pts,
+    };
     if let Some(path) = &a.plot {
-        let x: Vec<f64> = pts.iter().map(|p| p.ratio).collect();
-        let h: Vec<f64> = pts.iter().map(|p| p.h).collect();
-        let hp: Vec<f64> = pts.iter().map(|p| p.h_periodic).collect();
-        XyPlot::new(format!(
-            "Transmissibility, static element kappa {} fk {}, kappa0 {}, zeta {}",
-            a.kappa, a.fk, a.kappa0, a.zeta
-        ))
-        .labels("omega_c / omega (-)", "H = max|xi3''| / (1 - fk) (-)")
-        .series("periodic steps, weak-coupling limit", &x, &hp)
-        .series("simulated coupled model", &x, &h)
-        .markers(vec![1.0, 0.5, 1.0 / 3.0, 0.25])
-        .points(true)
-        .save_png(path)?;
+        out.write_png(path)?;
     }
     let mut o = String::new();
     if a.json {
-        let out = json!({
-            "parameters": { "kappa": a.kappa, "fk": a.fk, "kappa0": a.kappa0, "zeta": a.zeta,
-                "ratio_min": a.ratio_min, "ratio_max": a.ratio_max, "points": a.points },
-            "points": pts,
-        });
-        outln!(o, "{}", serde_json::to_string_pretty(&out)?);
+        outln!(o, "{}", out.to_json()?);
     } else {
         outln!(o, "omega_c/omega          H   H_periodic  slips");
         for p in &pts {
