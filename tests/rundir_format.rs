@@ -138,7 +138,10 @@ fn a_run_directory_reads_back_into_its_types_and_writes_again_identically() {
         assert!(h.len() > 100, "{integrator}: {} rows", h.len());
         // The last row is at most one history sample (10 steps) before the end.
         let gap = summary.simulated_seconds - h.time()[h.len() - 1];
-        assert!(gap > -1e-9 && gap <= 10.0 * summary.dt + 1e-9, "{integrator}: {gap}");
+        assert!(
+            gap > -1e-9 && gap <= 10.0 * summary.dt + 1e-9,
+            "{integrator}: {gap}"
+        );
     }
 }
 

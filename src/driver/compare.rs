@@ -152,10 +152,10 @@ pub struct Comparison {
     pub setup: CompareSetup,
     /// The rapier run's slips of the joint (as in its `events.json`); serialised as
     /// `{"slips": [{"t", "step", "direction"}, ...]}`.
-    #[serde(serialize_with = "slips")]
+    #[serde(serialize_with = "rapier_slips")]
     pub rapier: Vec<EventRecord>,
     /// The ROM's slips; serialised as the rapier ones.
-    #[serde(serialize_with = "slips")]
+    #[serde(serialize_with = "rom_slips")]
     pub rom: Vec<SlipEvent>,
     /// Differences.
     pub errors: CompareErrors,
@@ -164,42 +164,12 @@ pub struct Comparison {
     pub rom_run: RomRun,
 }
 
-/// What a comparison reads of a slip, whichever integrator recorded it.
-trait Breakaway {
-    /// Breakaway time (s).
-    fn time(&self) -> f64;
-    /// Change of the relative displacement over the slip (m).
-    fn step(&self) -> f64;
-    /// `+1` / `-1`.
-    fn direction(&self) -> f64;
-}
-
-impl Breakaway for EventRecord {
-    fn time(&self) -> f64 {
-        self.t
-    }
-    fn step(&self) -> f64 {
-        self.step
-    }
-    fn direction(&self) -> f64 {
-        self.direction
-    }
-}
-
-impl Breakaway for SlipEvent {
-    fn time(&self) -> f64 {
-        self.t
-    }
-    fn step(&self) -> f64 {
-        self.step
-    }
-    fn direction(&self) -> f64 {
-        self.direction
-    }
-}
-
-/// `{"slips": [{"t", "step", "direction"}, ...]}`.
-fn slips<S: Serializer, E: Breakaway>(events: &[E], s: S) -> Result<S::Ok, S::Error> {
+/// `{"slips": [{"t", "step", "direction"}, ...]}`: what a comparison reads of a slip,
+/// whichever integrator recorded it.
+fn write_slips<S: Serializer>(
+    slips: impl Iterator<Item = (f64, f64, f64)>,
+    s: S,
+) -> Result<S::Ok, S::Error> {
     #[derive(Serialize)]
     struct Slip {
         t: f64,
@@ -211,16 +181,19 @@ fn slips<S: Serializer, E: Breakaway>(events: &[E], s: S) -> Result<S::Ok, S::Er
         slips: Vec<Slip>,
     }
     Slips {
-        slips: events
-            .iter()
-            .map(|e| Slip {
-                t: e.time(),
-                step: e.step(),
-                direction: e.direction(),
-            })
+        slips: slips
+            .map(|(t, step, direction)| Slip { t, step, direction })
             .collect(),
     }
     .serialize(s)
+}
+
+fn rapier_slips<S: Serializer>(events: &[EventRecord], s: S) -> Result<S::Ok, S::Error> {
+    write_slips(events.iter().map(|e| (e.t, e.step, e.direction)), s)
+}
+
+fn rom_slips<S: Serializer>(slips: &[SlipEvent], s: S) -> Result<S::Ok, S::Error> {
+    write_slips(slips.iter().map(|e| (e.t, e.step, e.direction)), s)
 }
 
 /// The parameters of the joint's creak element used by the ROM.
@@ -315,8 +288,10 @@ fn rom_for_joint_with(
     Ok((model, p))
 }
 
-fn intervals(s: &[impl Breakaway]) -> Vec<f64> {
-    s.windows(2).map(|w| w[1].time() - w[0].time()).collect()
+/// Intervals between successive breakaway times.
+fn intervals(t: impl Iterator<Item = f64>) -> Vec<f64> {
+    let t: Vec<f64> = t.collect();
+    t.windows(2).map(|w| w[1] - w[0]).collect()
 }
 
 fn max_rel(a: &[f64], b: &[f64]) -> Option<f64> {
@@ -348,7 +323,10 @@ pub fn compare_slips(
         count_rom: rom.len(),
         first_slip_rel,
         step_rel_max: max_rel(&sa, &sb),
-        interval_rel_max: max_rel(&intervals(rapier), &intervals(rom)),
+        interval_rel_max: max_rel(
+            &intervals(rapier.iter().map(|e| e.t)),
+            &intervals(rom.iter().map(|e| e.t)),
+        ),
         direction_mismatches: rapier
             .iter()
             .zip(rom)

@@ -164,6 +164,270 @@ const RING_TOLERANCE: f64 = 1e-6;
 /// grazing crossing is not stepped over.
 const RING_SAMPLES_PER_PERIOD: f64 = 256.0;
 
+/// How a dynamic window ended.
+enum Window {
+    /// Every joint stuck again at `t`; `events_before` events had completed when the
+    /// window started, `samples` are the joints' holding forces (with their times) while
+    /// nothing slipped.
+    Ended {
+        t: f64,
+        events_before: usize,
+        samples: Vec<(f64, Vec<f64>)>,
+    },
+    /// The run's end was reached inside the window.
+    PastEnd,
+    /// The scene diverged at `t`.
+    Diverged(f64, String),
+}
+
+/// The multi-rate driver's state between phases: the breakaway search and the settings.
+struct Multirate<'o> {
+    search: Search,
+    mr: &'o MultirateOptions,
+    sample_every: u64,
+    dt: f64,
+    substep: f64,
+    t_end: f64,
+    /// Breakpoints of the temperature histories inside the run.
+    breaks: Vec<f64>,
+    /// Quasi-static scan steps taken.
+    scan_count: u64,
+}
+
+impl Multirate<'_> {
+    /// Quasi-static phase from `t` with the joints at `slips`: scan to the next crossing
+    /// of `|F| = Fs` (`None`: none before the end), writing the quasi-static rows.
+    fn scan(
+        &mut self,
+        r: &mut Runner<'_>,
+        t: f64,
+        slips: &[f64],
+        progress: &mut Progress<'_>,
+    ) -> Result<Option<f64>, DriverError> {
+        let mut t0 = t;
+        if self.search.utilisation(r, t0, slips)? >= 1.0 {
+            return Ok(Some(t0));
+        }
+        let mut q0 = self.search.quasi.clone();
+        while t0 < self.t_end {
+            let next_break = self.breaks.iter().copied().find(|b| *b > t0 + 1e-12);
+            let t1 = (t0 + self.mr.scan_dt)
+                .min(self.t_end)
+                .min(next_break.unwrap_or(f64::INFINITY));
+            let u1 = self.search.utilisation(r, t1, slips)?;
+            self.scan_count += 1;
+            let q1 = self.search.quasi.clone();
+            // Without ringing the quasi-static force is taken as monotonic between scan
+            // points; with it the interval is searched from its start (the ringing may
+            // reach Fs before t1 even when the force at t1 is beyond it).
+            let bracket = match (u1 >= 1.0 && self.search.ring.is_none()).then_some((t0, t1)) {
+                Some(b) => Some(b),
+                None => self.ringing_bracket(r, (t0, &q0), (t1, &q1), slips)?,
+            };
+            if let Some((lo, hi)) = bracket {
+                return Ok(Some(self.bisect(r, lo, hi, slips)?));
+            }
+            if self.scan_count % self.mr.static_sample_every == 0 {
+                self.search.utilisation(r, t1, slips)?;
+                let forces = self.search.forces.clone();
+                r.write_static_row(t1, &forces)?;
+            }
+            if let Some(ring) = &mut self.search.ring {
+                ring.prune(t1);
+                if ring.is_empty() {
+                    self.search.ring = None;
+                }
+            }
+            progress(t1, self.t_end, r.world.event_count());
+            t0 = t1;
+            q0 = q1;
+        }
+        Ok(None)
+    }
+
+    /// The carried ringing may reach Fs inside the scan interval `(t0, t1)` (quasi-static
+    /// forces `q0`, `q1`): where its bound does not rule that out, step by the largest step
+    /// on which the forces cannot reach Fs (margin over a bound of their rate), but never
+    /// finer than a fraction of the shortest carried period. Returns the first interval
+    /// in which a joint reaches Fs.
+    fn ringing_bracket(
+        &mut self,
+        r: &mut Runner<'_>,
+        (t0, q0): (f64, &[f64]),
+        (t1, q1): (f64, &[f64]),
+        slips: &[f64],
+    ) -> Result<Option<(f64, f64)>, DriverError> {
+        let search = &mut self.search;
+        let (mut a, mut qa) = (t0, q0.to_vec());
+        let span = (t1 - t0).max(1e-300);
+        let mut fresh = false;
+        while !search.ringing_clear(a, &qa, q1) {
+            if !fresh {
+                search.utilisation(r, a, slips)?;
+            }
+            let period = search
+                .ring
+                .as_ref()
+                .map_or(f64::INFINITY, |g| g.shortest_period());
+            let floor = (period / RING_SAMPLES_PER_PERIOD).max(0.25 * self.dt);
+            let step = search.safe_step(a, &qa, q1, span).max(floor);
+            let b = (a + step).min(t1);
+            if search.utilisation(r, b, slips)? >= 1.0 {
+                return Ok(Some((a, b)));
+            }
+            if b >= t1 {
+                break;
+            }
+            (a, qa, fresh) = (b, search.quasi.clone(), true);
+        }
+        Ok(None)
+    }
+
+    /// Bisect the crossing in `(lo, hi]`.
+    fn bisect(
+        &mut self,
+        r: &mut Runner<'_>,
+        mut lo: f64,
+        mut hi: f64,
+        slips: &[f64],
+    ) -> Result<f64, DriverError> {
+        let dt = self.dt;
+        while hi - lo > 1e-9 * self.t_end.max(1.0) && hi - lo > 0.25 * dt.min(hi - lo) {
+            let mid = 0.5 * (lo + hi);
+            if self.search.utilisation(r, mid, slips)? >= 1.0 {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+            if hi - lo < 1e-3 * dt {
+                break;
+            }
+        }
+        Ok(hi)
+    }
+
+    /// The dynamic window around the breakaway predicted at `tb` (the phase started at
+    /// `t` with the joints at `slips`).
+    fn window(
+        &mut self,
+        r: &mut Runner<'_>,
+        t: f64,
+        tb: f64,
+        slips: &[f64],
+    ) -> Result<Window, DriverError> {
+        let (dt, mr) = (self.dt, self.mr);
+        let start = (tb - mr.lead_steps as f64 * dt).max(t);
+        self.search.utilisation(r, start, slips)?;
+        r.place_with(&self.search.qs, start, self.search.ring.as_ref())?;
+        let events_before = r.world.event_count();
+        let mut peak_ke: f64 = 0.0;
+        // Holding forces of the joints (with their times) while nothing has slipped: the
+        // calibration averages them if the window ends without a slip.
+        let mut samples: Vec<(f64, Vec<f64>)> = Vec::new();
+        let mut k: u64 = 0;
+        loop {
+            let tk = start + (k + 1) as f64 * dt;
+            if tk > self.t_end + 0.5 * dt {
+                return Ok(Window::PastEnd);
+            }
+            let write = (k + 1) % self.sample_every == 0;
+            if let Some(msg) = r.step(tk, write)? {
+                return Ok(Window::Diverged(tk, msg));
+            }
+            k += 1;
+            let ke = r.world.energy().kinetic;
+            peak_ke = peak_ke.max(ke);
+            let joints = r.world.joints();
+            let all_stuck = joints.iter().all(|(_, j)| !j.state().is_slipping());
+            let slipped = r.world.event_count() > events_before;
+            let settled = ke <= mr.settle_fraction * peak_ke || peak_ke == 0.0;
+            let pending = joints.iter().any(|(_, j)| j.pending_event().is_some());
+            if !slipped && all_stuck && !pending {
+                samples.push((tk, joints.iter().map(|(_, j)| j.force()).collect()));
+            }
+            // A window only ends with every joint stuck: the quasi-static phase and the
+            // carried ringing assume it. One in which nothing slipped by `miss_steps` past
+            // the predicted breakaway ends there (the prediction was a hair early; the
+            // calibration corrects it and the scan resumes).
+            let missed = !slipped && tk >= tb + mr.miss_steps as f64 * dt;
+            // A record in progress is finished in rapier (its ring-down is measured, not
+            // padded with the quasi-static continuation), up to one record past
+            // `max_window`.
+            let (capturing, record) = r.capturing();
+            let long =
+                tk - start >= mr.max_window && !(capturing && tk - start < mr.max_window + record);
+            if all_stuck && ((slipped && settled && !capturing) || missed || long) {
+                return Ok(Window::Ended {
+                    t: tk,
+                    events_before,
+                    samples,
+                });
+            }
+        }
+    }
+
+    /// After a window that ended at `t`: carry the residual vibration into the
+    /// quasi-static phase, and calibrate the quasi-static forces when nothing slipped.
+    fn carry(
+        &mut self,
+        r: &mut Runner<'_>,
+        t: f64,
+        events_before: usize,
+        samples: &[(f64, Vec<f64>)],
+    ) -> Result<(), DriverError> {
+        let slips = r.slips();
+        let search = &mut self.search;
+        search.utilisation(r, t, &slips)?;
+        search.ring = None;
+        let (resid, resid_v) = residual(r, &search.qs, t);
+        let ring = Ringing::new(
+            &search.qs,
+            &resid,
+            &resid_v,
+            t,
+            self.substep,
+            &search.limits,
+            RING_TOLERANCE,
+        );
+        search.ring = (!ring.is_empty()).then_some(ring);
+        // A window in which nothing slipped although the quasi-static model predicted a
+        // breakaway (a joint approaching Fs tangentially, where a mismatch of 1e-6 Fs
+        // decides): calibrate the quasi-static forces against the scene's mean holding
+        // forces less the carried ringing, so that the scan does not reopen a window at
+        // once. The bias is kept for the joint until the next such window. Windows with a
+        // slip do not calibrate: right after a slip the fast modes ring at tens of newtons
+        // and the mean over their partial decay is biased (-0.014 N on MODE, where the
+        // breakaways showed a mismatch of about -0.005 N), which put every breakaway of
+        // the 60 s MODE heating 3.5 ms early.
+        let slipped = r.world.event_count() > events_before;
+        if slipped || samples.is_empty() {
+            return Ok(());
+        }
+        let n = samples.len() as f64;
+        let tm = samples.iter().map(|(t, _)| t).sum::<f64>() / n;
+        let nj = search.bias.len();
+        let mut mean = vec![0.0; nj];
+        let mut ring_f = vec![0.0; nj];
+        for (tk, f) in samples {
+            ring_f.iter_mut().for_each(|x| *x = 0.0);
+            if let Some(ring) = &search.ring {
+                ring.add_forces_before(*tk, 10.0, &mut ring_f);
+            }
+            for ((m, f), g) in mean.iter_mut().zip(f).zip(&ring_f) {
+                *m += (f - g) / n;
+            }
+        }
+        let ring = search.ring.take();
+        search.bias.iter_mut().for_each(|b| *b = 0.0);
+        let _ = search.utilisation(r, tm, &slips)?;
+        search.ring = ring;
+        for (b, (m, f)) in search.bias.iter_mut().zip(mean.iter().zip(&search.quasi)) {
+            *b = m - f;
+        }
+        Ok(())
+    }
+}
+
 /// Run `structure`'s scene through `field` with the multi-rate driver; the results are
 /// written as by [`super::run_fixed`] (`summary.json` says `multirate`).
 pub fn run_multirate(
@@ -173,7 +437,7 @@ pub fn run_multirate(
     opts: &FixedRunOptions,
     mr: &MultirateOptions,
     out: &Path,
-    progress: Progress<'_>,
+    mut progress: Progress<'_>,
 ) -> Result<RunSummary, DriverError> {
     if !(mr.scan_dt.is_finite() && mr.scan_dt > 0.0) {
         return Err(DriverError::OutOfRange {
@@ -190,215 +454,54 @@ pub fn run_multirate(
         });
     }
     let mut r = Runner::new(structure, scene, field, opts, out)?;
-    let qs = QuasiStatic::new(&scene.model)?;
     let dt = scene.model.solver().dt;
     let t_end = opts.t_end;
-    let mut search = Search {
-        qs,
-        limits: scene.model.static_limits(),
-        quasi: Vec::new(),
-        forces: Vec::new(),
-        bias: vec![0.0; scene.model.joints().len()],
-        ring: None,
-        bound: Vec::new(),
-    };
-    let substep = dt / scene.model.solver().substeps.max(1) as f64;
     let mut breaks: Vec<f64> = field.breakpoints().to_vec();
     breaks.retain(|t| *t > 0.0 && *t < t_end);
+    let mut d = Multirate {
+        search: Search {
+            qs: QuasiStatic::new(&scene.model)?,
+            limits: scene.model.static_limits(),
+            quasi: Vec::new(),
+            forces: Vec::new(),
+            bias: vec![0.0; scene.model.joints().len()],
+            ring: None,
+            bound: Vec::new(),
+        },
+        mr,
+        sample_every: opts.sample_every,
+        dt,
+        substep: dt / scene.model.solver().substeps.max(1) as f64,
+        t_end,
+        breaks,
+        scan_count: 0,
+    };
     let initial = r.slips();
-    search.utilisation(&mut r, 0.0, &initial)?;
-    r.place(&search.qs, 0.0)?;
+    d.search.utilisation(&mut r, 0.0, &initial)?;
+    r.place(&d.search.qs, 0.0)?;
     let mut t = 0.0;
     let mut divergence = None;
-    let mut scan_count: u64 = 0;
-    'outer: while t < t_end {
-        // Quasi-static phase: scan to the next crossing of |F| = Fs.
+    while t < t_end {
         let slips = r.slips();
-        let mut t0 = t;
-        let mut crossing = None;
-        if search.utilisation(&mut r, t0, &slips)? >= 1.0 {
-            crossing = Some(t0);
-        }
-        let mut q0 = search.quasi.clone();
-        while crossing.is_none() && t0 < t_end {
-            let next_break = breaks.iter().copied().find(|b| *b > t0 + 1e-12);
-            let t1 = (t0 + mr.scan_dt)
-                .min(t_end)
-                .min(next_break.unwrap_or(f64::INFINITY));
-            let u1 = search.utilisation(&mut r, t1, &slips)?;
-            scan_count += 1;
-            let q1 = search.quasi.clone();
-            // Without ringing the quasi-static force is taken as monotonic between scan
-            // points; with it the interval is searched from its start (the ringing may
-            // reach Fs before t1 even when the force at t1 is beyond it).
-            let mut bracket = (u1 >= 1.0 && search.ring.is_none()).then_some((t0, t1));
-            // The carried ringing may reach Fs inside the interval: where its bound does
-            // not rule that out, step by the largest step on which the forces cannot reach
-            // Fs (margin over a bound of their rate), but never finer than a fraction of the
-            // shortest carried period.
-            let (mut a, mut qa) = (t0, q0.clone());
-            let span = (t1 - t0).max(1e-300);
-            let mut fresh = false;
-            while bracket.is_none() && !search.ringing_clear(a, &qa, &q1) {
-                if !fresh {
-                    search.utilisation(&mut r, a, &slips)?;
-                }
-                let period = search
-                    .ring
-                    .as_ref()
-                    .map_or(f64::INFINITY, |g| g.shortest_period());
-                let floor = (period / RING_SAMPLES_PER_PERIOD).max(0.25 * dt);
-                let step = search.safe_step(a, &qa, &q1, span).max(floor);
-                let b = (a + step).min(t1);
-                if search.utilisation(&mut r, b, &slips)? >= 1.0 {
-                    bracket = Some((a, b));
-                }
-                if b >= t1 {
-                    break;
-                }
-                (a, qa, fresh) = (b, search.quasi.clone(), true);
-            }
-            if let Some((lo0, hi0)) = bracket {
-                // Bisect the crossing in (lo, hi].
-                let (mut lo, mut hi) = (lo0, hi0);
-                while hi - lo > 1e-9 * t_end.max(1.0) && hi - lo > 0.25 * dt.min(hi - lo) {
-                    let mid = 0.5 * (lo + hi);
-                    if search.utilisation(&mut r, mid, &slips)? >= 1.0 {
-                        hi = mid;
-                    } else {
-                        lo = mid;
-                    }
-                    if hi - lo < 1e-3 * dt {
-                        break;
-                    }
-                }
-                crossing = Some(hi);
-            } else {
-                if scan_count % mr.static_sample_every == 0 {
-                    search.utilisation(&mut r, t1, &slips)?;
-                    let forces = search.forces.clone();
-                    r.write_static_row(t1, &forces)?;
-                }
-                if let Some(ring) = &mut search.ring {
-                    ring.prune(t1);
-                    if ring.is_empty() {
-                        search.ring = None;
-                    }
-                }
-                progress(t1, t_end, r.world.event_count());
-                t0 = t1;
-                q0 = q1;
-            }
-        }
-        let Some(tb) = crossing else {
+        let Some(tb) = d.scan(&mut r, t, &slips, &mut progress)? else {
             // No more slips: end in the quasi-static state at t_end.
-            search.utilisation(&mut r, t_end, &slips)?;
-            r.place_with(&search.qs, t_end, search.ring.as_ref())?;
+            d.search.utilisation(&mut r, t_end, &slips)?;
+            r.place_with(&d.search.qs, t_end, d.search.ring.as_ref())?;
             break;
         };
-        // Dynamic window.
-        let start = (tb - mr.lead_steps as f64 * dt).max(t);
-        search.utilisation(&mut r, start, &slips)?;
-        r.place_with(&search.qs, start, search.ring.as_ref())?;
-        let events_before = r.world.event_count();
-        let mut peak_ke: f64 = 0.0;
-        // Holding forces of the joints (with their times) while nothing has slipped: the
-        // calibration below averages them if the window ends without a slip.
-        let mut samples: Vec<(f64, Vec<f64>)> = Vec::new();
-        let mut k: u64 = 0;
-        loop {
-            let tk = start + (k + 1) as f64 * dt;
-            if tk > t_end + 0.5 * dt {
-                break 'outer;
+        match d.window(&mut r, t, tb, &slips)? {
+            Window::Ended {
+                t: te,
+                events_before,
+                samples,
+            } => {
+                t = te;
+                d.carry(&mut r, t, events_before, &samples)?;
             }
-            let write = (k + 1) % opts.sample_every == 0;
-            if let Some(msg) = r.step(tk, write)? {
+            Window::PastEnd => break,
+            Window::Diverged(tk, msg) => {
                 divergence = Some((tk, msg));
-                break 'outer;
-            }
-            k += 1;
-            let ke = r.world.energy().kinetic;
-            peak_ke = peak_ke.max(ke);
-            let all_stuck = r
-                .world
-                .joints()
-                .iter()
-                .all(|(_, j)| !j.state().is_slipping());
-            let slipped = r.world.event_count() > events_before;
-            let settled = ke <= mr.settle_fraction * peak_ke || peak_ke == 0.0;
-            let pending = r
-                .world
-                .joints()
-                .iter()
-                .any(|(_, j)| j.pending_event().is_some());
-            if !slipped && all_stuck && !pending {
-                samples.push((
-                    tk,
-                    r.world.joints().iter().map(|(_, j)| j.force()).collect(),
-                ));
-            }
-            // A window only ends with every joint stuck: the quasi-static phase and the
-            // carried ringing assume it. One in which nothing slipped by `miss_steps` past
-            // the predicted breakaway ends there (the prediction was a hair early; the
-            // calibration below corrects it and the scan resumes).
-            let missed = !slipped && tk >= tb + mr.miss_steps as f64 * dt;
-            // A record in progress is finished in rapier (its ring-down is measured, not
-            // padded with the quasi-static continuation), up to one record past
-            // `max_window`.
-            let (capturing, record) = r.capturing();
-            let long =
-                tk - start >= mr.max_window && !(capturing && tk - start < mr.max_window + record);
-            if all_stuck && ((slipped && settled && !capturing) || missed || long) {
-                t = tk;
                 break;
-            }
-        }
-        // Carry the residual vibration into the quasi-static phase.
-        let slips = r.slips();
-        search.utilisation(&mut r, t, &slips)?;
-        search.ring = None;
-        let (resid, resid_v) = residual(&mut r, &search.qs, t);
-        let ring = Ringing::new(
-            &search.qs,
-            &resid,
-            &resid_v,
-            t,
-            substep,
-            &search.limits,
-            RING_TOLERANCE,
-        );
-        search.ring = (!ring.is_empty()).then_some(ring);
-        // A window in which nothing slipped although the quasi-static model predicted a
-        // breakaway (a joint approaching Fs tangentially, where a mismatch of 1e-6 Fs
-        // decides): calibrate the quasi-static forces against the scene's mean holding
-        // forces less the carried ringing, so that the scan does not reopen a window at
-        // once. The bias is kept for the joint until the next such window. Windows with a
-        // slip do not calibrate: right after a slip the fast modes ring at tens of newtons
-        // and the mean over their partial decay is biased (-0.014 N on MODE, where the
-        // breakaways showed a mismatch of about -0.005 N), which put every breakaway of
-        // the 60 s MODE heating 3.5 ms early.
-        let slipped = r.world.event_count() > events_before;
-        if !slipped && !samples.is_empty() {
-            let n = samples.len() as f64;
-            let tm = samples.iter().map(|(t, _)| t).sum::<f64>() / n;
-            let nj = search.bias.len();
-            let mut mean = vec![0.0; nj];
-            let mut ring_f = vec![0.0; nj];
-            for (tk, f) in &samples {
-                ring_f.iter_mut().for_each(|x| *x = 0.0);
-                if let Some(ring) = &search.ring {
-                    ring.add_forces_before(*tk, 10.0, &mut ring_f);
-                }
-                for ((m, f), g) in mean.iter_mut().zip(f).zip(&ring_f) {
-                    *m += (f - g) / n;
-                }
-            }
-            let ring = search.ring.take();
-            search.bias.iter_mut().for_each(|b| *b = 0.0);
-            let _ = search.utilisation(&mut r, tm, &slips)?;
-            search.ring = ring;
-            for (b, (m, f)) in search.bias.iter_mut().zip(mean.iter().zip(&search.quasi)) {
-                *b = m - f;
             }
         }
         progress(t, t_end, r.world.event_count());

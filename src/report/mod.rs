@@ -16,74 +16,19 @@ use std::path::{Path, PathBuf};
 use base64::Engine as _;
 use serde_json::Value;
 
-use crate::rundir::{read_events, EventRecord, RunDirError, RunSummary, EVENTS_FILE};
+use crate::rundir::{read_events, read_json, EventRecord, RunDirError, RunSummary, EVENTS_FILE};
 
-/// Errors writing a report.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum ReportError {
-    /// A file could not be read or written.
-    #[error("{}: {message}", path.display())]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// What happened.
-        message: String,
-    },
-    /// A results file is not valid JSON.
-    #[error("{}:{line}:{column}: {message}", path.display())]
-    Json {
-        /// The file.
-        path: PathBuf,
-        /// 1-based line.
-        line: usize,
-        /// 1-based column.
-        column: usize,
-        /// The parser's message.
-        message: String,
-    },
-    /// Another run-directory file error.
-    #[error(transparent)]
-    RunDir(RunDirError),
-}
-
-impl From<RunDirError> for ReportError {
-    fn from(e: RunDirError) -> Self {
-        match e {
-            RunDirError::Json {
-                path,
-                line,
-                column,
-                message,
-            } => ReportError::Json {
-                path,
-                line,
-                column,
-                message,
-            },
-            RunDirError::Io { path, message } => ReportError::Io { path, message },
-            other => ReportError::RunDir(other),
-        }
-    }
-}
+/// Errors writing a report: the run directory's files could not be read (malformed JSON
+/// names the file, line and column) or the report could not be written.
+pub type ReportError = RunDirError;
 
 /// `catalog.json` (written by [`crate::catalog::Catalog::write`]), if the run has one.
 fn read_catalog(path: &Path) -> Result<Option<Value>, ReportError> {
-    if !path.exists() {
-        return Ok(None);
+    if path.exists() {
+        read_json(path).map(Some)
+    } else {
+        Ok(None)
     }
-    let text = std::fs::read_to_string(path).map_err(|e| ReportError::Io {
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    })?;
-    serde_json::from_str(&text)
-        .map(Some)
-        .map_err(|e| ReportError::Json {
-            path: path.to_path_buf(),
-            line: e.line(),
-            column: e.column(),
-            message: e.to_string(),
-        })
 }
 
 /// A typed value as the JSON object the tables render.
@@ -184,10 +129,7 @@ fn images(dir: &Path) -> Result<Vec<(String, String)>, ReportError> {
             .collect();
         paths.sort();
         for p in paths {
-            let bytes = std::fs::read(&p).map_err(|e| ReportError::Io {
-                path: p.clone(),
-                message: e.to_string(),
-            })?;
+            let bytes = std::fs::read(&p).map_err(|e| RunDirError::io(&p, &e))?;
             let name = p.strip_prefix(dir).unwrap_or(&p).display().to_string();
             found.push((
                 name,
@@ -422,10 +364,7 @@ td.k{{text-align:left}}img{{max-width:100%;border:1px solid #ddd;margin:0.5em 0}
     }
     html.push_str("</body></html>\n");
     let out = dir.join("report.html");
-    std::fs::write(&out, html).map_err(|e| ReportError::Io {
-        path: out.clone(),
-        message: e.to_string(),
-    })?;
+    std::fs::write(&out, html).map_err(|e| RunDirError::io(&out, &e))?;
     Ok(out)
 }
 

@@ -4,6 +4,8 @@ use std::path::PathBuf;
 
 use clap::Args;
 
+use thermal_creak::rundir::RunDirError;
+
 use crate::plot::{catalog, check_dir, classify, draw};
 use crate::{usage, CliError};
 
@@ -100,8 +102,9 @@ pub fn run(args: ReportArgs) -> Result<(), CliError> {
         None => format!("Thermal creak run {}", args.dir.display()),
     });
     let out = thermal_creak::report::write_report(&args.dir, &title).map_err(|e| match e {
-        e @ (thermal_creak::report::ReportError::Json { .. }
-        | thermal_creak::report::ReportError::RunDir(_)) => usage(e),
+        e @ (RunDirError::Json { .. }
+        | RunDirError::Malformed { .. }
+        | RunDirError::MissingColumn { .. }) => usage(e),
         e => e.into(),
     })?;
     if !args.quiet {

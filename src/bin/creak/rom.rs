@@ -255,7 +255,7 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
     let run = model.run(t_end, opts).context("reduced-order run failed")?;
     let out = DimensionlessRun {
         dims: &dims,
-        initial: initial,
+        initial,
         load: (&spec, &load),
         load_slider: a.load_slider.as_deref().zip(slider.as_ref()),
         t_end,
