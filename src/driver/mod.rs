@@ -4,6 +4,15 @@
 //! [`run_fixed`] steps the scene at one `dt` from start to end (brute force: the
 //! reference, and the right choice for short windows).
 //!
+//! [`run_multirate`] steps it only in dynamic windows around the slips and follows the
+//! quasi-static equilibrium between them.
+//!
+//! Both drivers fill one per-step data struct and drive the same recorders through the
+//! same stages (placement, dynamic step, quasi-static row, end of run; see the
+//! `recorder` module source): the sensor sampler, the `histories.csv` writer and the
+//! `events.json` writer. The file formats are [`crate::rundir`]'s
+//! (`docs/run-directory.md`).
+//!
 //! With sensors (declared in the structure file or given in
 //! [`FixedRunOptions::instruments`]) a run also writes the triggered analyser's records,
 //! `records/record_NNNN.csv` and `records/index.json`, and one `sensor_<name>_<unit>`

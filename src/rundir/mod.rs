@@ -13,7 +13,22 @@
 //! The catalogue adds `catalog.json`, `events.csv` and `plots/`, the report
 //! `report.html`. Every type here serialises and deserialises, so a writer and its
 //! readers cannot drift apart; malformed files give a [`RunDirError`] naming the file and
-//! the line and column.
+//! the line and column. `docs/run-directory.md` lists every field and column with its
+//! unit.
+//!
+//! ```no_run
+//! use std::path::Path;
+//! use thermal_creak::rundir::{read_events, Histories, RunSummary};
+//!
+//! let dir = Path::new("out/mode");
+//! let events = read_events(&dir.join("events.json"))?;
+//! let summary = RunSummary::read(&dir.join("summary.json"))?;
+//! let h = Histories::read_dir(dir)?;
+//! let force = h.require("force_end_bay_longeron_pin_N")?;
+//! println!("{} events, {} rows, last force {} N", events.len(), h.len(), force[force.len() - 1]);
+//! assert_eq!(summary.events, events.len());
+//! # Ok::<(), thermal_creak::rundir::RunDirError>(())
+//! ```
 
 mod events;
 mod histories;
