@@ -34,12 +34,12 @@ pub enum InstrumentError {
         /// Allowed range in words.
         range: String,
     },
-    /// A sensor declaration with a bad field.
+    /// A channel's signal chain with a bad field.
     #[error("sensor `{sensor}`: `{field}` {message}")]
     InvalidSensor {
-        /// The sensor's name.
+        /// The channel's (sensor's) name.
         sensor: String,
-        /// The field (`name`, `direction`, `at`, `band`, `filter_order`, `noise_rms`).
+        /// The field (`band`, `filter_order`, `noise_rms`).
         field: &'static str,
         /// What is wrong.
         message: String,
