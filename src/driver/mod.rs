@@ -4,6 +4,15 @@
 //! [`run_fixed`] steps the scene at one `dt` from start to end (brute force: the
 //! reference, and the right choice for short windows).
 //!
+//! [`run_multirate`] steps it only in dynamic windows around the slips and follows the
+//! quasi-static equilibrium between them.
+//!
+//! Both drivers fill one per-step data struct and drive the same recorders through the
+//! same stages (placement, dynamic step, quasi-static row, end of run; see the
+//! `recorder` module source): the sensor sampler, the `histories.csv` writer and the
+//! `events.json` writer. The file formats are [`crate::rundir`]'s
+//! (`docs/run-directory.md`).
+//!
 //! With sensors (declared in the structure file or given in
 //! [`FixedRunOptions::instruments`]) a run also writes the triggered analyser's records,
 //! `records/record_NNNN.csv` and `records/index.json`, and one `sensor_<name>_<unit>`
@@ -11,21 +20,21 @@
 //! chain and how the multi-rate driver's gaps between windows are handled).
 
 mod compare;
+mod compare_output;
 mod fixed;
 mod multirate;
 mod output;
 mod quasi_static;
+mod recorder;
 mod ringing;
 mod sensors;
 
 pub use compare::{
     choose_element, compare, compare_slips, compare_with, rom_for_joint, CompareErrors,
-    CompareOptions, CompareSetup, CompareSlip, Comparison, ElementSummary, RomChoice,
-    STATIC_OMEGA_H,
+    CompareOptions, CompareSetup, Comparison, ElementSummary, RomChoice, STATIC_OMEGA_H,
 };
 pub use fixed::{run_fixed, FixedRunOptions, Progress};
 pub use multirate::{run_multirate, MultirateOptions};
-pub use output::{EventRecord, RunSummary};
 pub use quasi_static::QuasiStatic;
 pub use ringing::Ringing;
 
@@ -93,4 +102,10 @@ pub enum DriverError {
     /// The scene failed.
     #[error(transparent)]
     Scene(#[from] crate::scene::SceneError),
+    /// A file of the run directory could not be written or read back.
+    #[error(transparent)]
+    RunDir(#[from] crate::rundir::RunDirError),
+    /// A figure could not be drawn.
+    #[error(transparent)]
+    Plot(#[from] crate::plot::PlotError),
 }
