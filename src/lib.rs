@@ -29,5 +29,6 @@ pub mod scenario;
 pub mod scene;
 pub mod signal;
 pub mod structure;
+pub mod sweep;
 pub mod thermal;
 pub mod urdf;
