@@ -16,6 +16,7 @@ mod rom;
 mod run;
 mod statics;
 mod stepping;
+mod sweep;
 mod thermal;
 
 use clap::{Parser, Subcommand};
@@ -55,6 +56,9 @@ enum Command {
     Plot(plot::PlotArgs),
     /// Event catalogue, plots and a self-contained HTML report of a run directory.
     Report(report::ReportArgs),
+    /// Monte Carlo sweeps over uncertain parameters: plan, run (all cores or a Slurm
+    /// array task's shard), merge into Parquet.
+    Sweep(sweep::SweepArgs),
 }
 
 fn main() {
@@ -71,6 +75,7 @@ fn main() {
         Command::Generate(a) => generate::run(a),
         Command::Plot(a) => plot::run(a),
         Command::Report(a) => report::run(a),
+        Command::Sweep(a) => sweep::run(a),
     };
     if let Err(e) = result {
         eprintln!("creak: {e}");
