@@ -3,15 +3,15 @@
 
 mod sweep_support;
 
-use std::fs::File;
 use std::path::Path;
 use std::process::Stdio;
 use std::time::{Duration, Instant};
 
-use arrow_array::RecordBatch;
 use arrow_schema::DataType;
-use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
-use sweep_support::{bytes, case_entries, complete_cases, copy_plan, creak, creak_ok, plan};
+use sweep_support::{
+    bytes, case_entries, complete_cases, copy_plan, creak, creak_ok, plan, read_table,
+    same_cases_but_wall_time,
+};
 use thermal_creak::sweep::CaseRecord;
 
 const ELEMENT: &str = "urdf/creak_element.urdf";
@@ -20,18 +20,6 @@ const VARY: [&str; 2] = [
     "joints.*.static_force=lognormal(sigma=0.2)",
     "joints.element.kinetic_ratio=uniform(0.85,0.98)",
 ];
-
-/// A small Parquet table as one batch.
-fn read_table(path: &Path) -> RecordBatch {
-    let mut reader = ParquetRecordBatchReaderBuilder::try_new(File::open(path).unwrap())
-        .unwrap()
-        .with_batch_size(1 << 20)
-        .build()
-        .unwrap();
-    let batch = reader.next().unwrap().unwrap();
-    assert!(reader.next().is_none());
-    batch
-}
 
 fn s(p: &Path) -> &str {
     p.to_str().unwrap()
@@ -44,8 +32,25 @@ fn shards_and_threads_give_the_same_tables_and_a_case_reruns_by_hand() {
     plan(ELEMENT, RAMP, 5, 4, &VARY, &all);
     copy_plan(&all, &sharded);
     creak_ok(&["sweep", "run", s(&all), "--threads", "2", "--quiet"]);
-    creak_ok(&["sweep", "run", s(&sharded), "--shard", "1/2", "--threads", "1", "--quiet"]);
-    let o = creak_ok(&["sweep", "run", s(&sharded), "--cases", "0..5", "--threads", "1"]);
+    creak_ok(&[
+        "sweep",
+        "run",
+        s(&sharded),
+        "--shard",
+        "1/2",
+        "--threads",
+        "1",
+        "--quiet",
+    ]);
+    let o = creak_ok(&[
+        "sweep",
+        "run",
+        s(&sharded),
+        "--cases",
+        "0..5",
+        "--threads",
+        "1",
+    ]);
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(
         stdout.contains("5 cases selected: 2 complete before, 3 run and completed, 0 failed"),
@@ -55,7 +60,10 @@ fn shards_and_threads_give_the_same_tables_and_a_case_reruns_by_hand() {
         creak_ok(&["sweep", "merge", s(d)]);
     }
     for f in ["events.parquet", "stats.json"] {
-        assert!(bytes(&all.join(f)) == bytes(&sharded.join(f)), "{f} differs");
+        assert!(
+            bytes(&all.join(f)) == bytes(&sharded.join(f)),
+            "{f} differs"
+        );
     }
     // The Parquet tables: types, units, one row per event.
     let events = read_table(&all.join("events.parquet"));
@@ -78,7 +86,11 @@ fn shards_and_threads_give_the_same_tables_and_a_case_reruns_by_hand() {
         assert_eq!(f.metadata().get("unit").map(String::as_str), unit, "{name}");
     }
     let cases = read_table(&all.join("cases.parquet"));
-    let f = cases.schema().field_with_name("joints.element.static_force").unwrap().clone();
+    let f = cases
+        .schema()
+        .field_with_name("joints.element.static_force")
+        .unwrap()
+        .clone();
     assert_eq!(f.metadata()["unit"], "N");
     assert_eq!(f.metadata()["spec"], VARY[0]);
     assert_eq!(cases.num_rows(), 5);
@@ -95,7 +107,9 @@ fn shards_and_threads_give_the_same_tables_and_a_case_reruns_by_hand() {
         assert!(!r.events.is_empty(), "every case of the ramp slips");
         for (i, e) in r.events.iter().enumerate() {
             assert_eq!(t.value(total + i).to_bits(), e.event.t.to_bits());
-            assert!(e.mean_temperature_rate_k_per_s > 9.99 && e.mean_temperature_rate_k_per_s < 10.01);
+            assert!(
+                e.mean_temperature_rate_k_per_s > 9.99 && e.mean_temperature_rate_k_per_s < 10.01
+            );
         }
         total += r.events.len();
     }
@@ -105,21 +119,19 @@ fn shards_and_threads_give_the_same_tables_and_a_case_reruns_by_hand() {
     let again = dir.path().join("again");
     let o = creak()
         .current_dir(&case)
-        .args(["run", "inputs/structure.urdf", "--load", "inputs/load.toml", "--quiet", "--out", s(&again)])
+        .args([
+            "run",
+            "inputs/structure.urdf",
+            "--load",
+            "inputs/load.toml",
+            "--quiet",
+            "--out",
+            s(&again),
+        ])
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(bytes(&case.join("events.json")) == bytes(&again.join("events.json")));
-}
-
-/// Every column of two case tables except the wall times.
-fn same_cases_but_wall_time(a: &RecordBatch, b: &RecordBatch) {
-    assert_eq!(a.schema(), b.schema());
-    for (i, f) in a.schema().fields().iter().enumerate() {
-        if f.name() != "wall_seconds" {
-            assert_eq!(a.column(i).to_data(), b.column(i).to_data(), "column {}", f.name());
-        }
-    }
 }
 
 #[test]
@@ -140,14 +152,20 @@ fn a_killed_run_resumes_with_the_remaining_cases_only() {
         .unwrap();
     let deadline = Instant::now() + Duration::from_secs(300);
     while complete_cases(&killed).len() < 2 {
-        assert!(child.try_wait().unwrap().is_none(), "the run ended before it was killed");
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the run ended before it was killed"
+        );
         assert!(Instant::now() < deadline, "no case completed in 300 s");
         std::thread::sleep(Duration::from_millis(5));
     }
     child.kill().unwrap();
     child.wait().unwrap();
     let done = complete_cases(&killed);
-    assert!(done.len() >= 2 && done.len() < n, "killed mid-way: {done:?}");
+    assert!(
+        done.len() >= 2 && done.len() < n,
+        "killed mid-way: {done:?}"
+    );
 
     let o = creak_ok(&["sweep", "run", s(&killed), "--threads", "1"]);
     let stdout = String::from_utf8_lossy(&o.stdout);
@@ -159,12 +177,22 @@ fn a_killed_run_resumes_with_the_remaining_cases_only() {
     assert!(stdout.contains(&expect), "{stdout}");
     let rerun: Vec<String> = String::from_utf8_lossy(&o.stderr)
         .lines()
-        .filter_map(|l| l.strip_prefix("case ")?.split(':').next().map(|k| format!("case_{:06}", k.parse::<usize>().unwrap())))
+        .filter_map(|l| {
+            l.strip_prefix("case ")?
+                .split(':')
+                .next()
+                .map(|k| format!("case_{:06}", k.parse::<usize>().unwrap()))
+        })
         .collect();
     assert_eq!(rerun.len(), n - done.len());
-    assert!(rerun.iter().all(|c| !done.contains(c)), "complete cases are not rerun: {rerun:?}");
     assert!(
-        case_entries(&killed).iter().all(|e| !e.contains(".partial-")),
+        rerun.iter().all(|c| !done.contains(c)),
+        "complete cases are not rerun: {rerun:?}"
+    );
+    assert!(
+        case_entries(&killed)
+            .iter()
+            .all(|e| !e.contains(".partial-")),
         "the interrupted case's partial folder is gone: {:?}",
         case_entries(&killed)
     );
@@ -205,7 +233,11 @@ fn sensor_peaks_and_failed_cases() {
     creak_ok(&["sweep", "run", s(&sweep), "--quiet", "--lean"]);
     creak_ok(&["sweep", "merge", s(&sweep)]);
     let events = read_table(&sweep.join("events.parquet"));
-    let f = events.schema().field_with_name("peak_acc_pin").unwrap().clone();
+    let f = events
+        .schema()
+        .field_with_name("peak_acc_pin")
+        .unwrap()
+        .clone();
     assert_eq!(f.metadata()["unit"], "m/s^2");
     let peaks = events
         .column_by_name("peak_acc_pin")
@@ -215,20 +247,41 @@ fn sensor_peaks_and_failed_cases() {
         .unwrap()
         .clone();
     assert!(events.num_rows() > 0 && peaks.iter().all(|p| p.is_some_and(|p| p > 0.0)));
-    assert!(!sweep.join("cases/case_000000/histories.csv").exists(), "--lean drops the histories");
+    assert!(
+        !sweep.join("cases/case_000000/histories.csv").exists(),
+        "--lean drops the histories"
+    );
 
     // Time steps whose Nyquist frequency is below the 8 kHz band edge: every case fails
     // in the driver, the exit status counts them, a rerun runs them again.
     let failing = dir.path().join("failing");
-    plan(ELEMENT, s(&load), 3, 1, &["run.dt=uniform(1e-4,2e-4)"], &failing);
+    plan(
+        ELEMENT,
+        s(&load),
+        3,
+        1,
+        &["run.dt=uniform(1e-4,2e-4)"],
+        &failing,
+    );
     for _ in 0..2 {
-        let o = creak().args(["sweep", "run", s(&failing), "--quiet"]).output().unwrap();
-        assert_eq!(o.status.code(), Some(103), "{}", String::from_utf8_lossy(&o.stderr));
+        let o = creak()
+            .args(["sweep", "run", s(&failing), "--quiet"])
+            .output()
+            .unwrap();
+        assert_eq!(
+            o.status.code(),
+            Some(103),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
         assert!(String::from_utf8_lossy(&o.stderr).contains("Nyquist"));
-        assert!(String::from_utf8_lossy(&o.stdout).contains("3 cases selected: 0 complete before, 0 run and completed, 3 failed"));
+        assert!(String::from_utf8_lossy(&o.stdout)
+            .contains("3 cases selected: 0 complete before, 0 run and completed, 3 failed"));
     }
     let out = creak_ok(&["sweep", "merge", s(&failing)]);
-    assert!(String::from_utf8_lossy(&out.stdout).contains("3 cases: 0 completed, 3 failed, 0 missing"));
+    assert!(
+        String::from_utf8_lossy(&out.stdout).contains("3 cases: 0 completed, 3 failed, 0 missing")
+    );
     let cases = read_table(&failing.join("cases.parquet"));
     let status = cases
         .column_by_name("status")
@@ -254,19 +307,33 @@ fn bad_run_arguments_and_changed_inputs_exit_2_before_anything_runs() {
         (vec!["--cases", "3..1"], "--cases"),
         (vec!["--threads", "0"], "--threads"),
     ] {
-        let o = creak().args(["sweep", "run", s(&sweep)]).args(&args).output().unwrap();
+        let o = creak()
+            .args(["sweep", "run", s(&sweep)])
+            .args(&args)
+            .output()
+            .unwrap();
         assert_eq!(o.status.code(), Some(2), "{args:?}");
-        assert!(String::from_utf8_lossy(&o.stderr).contains(needle), "{args:?}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains(needle),
+            "{args:?}"
+        );
     }
     // A hand-edited plan with a value the loader refuses.
     let plan_path = sweep.join("plan.toml");
     let text = std::fs::read_to_string(&plan_path).unwrap();
-    let edited = text.replacen("\"joints.element.static_force\" = ", "\"joints.element.static_force\" = -", 1);
+    let edited = text.replacen(
+        "\"joints.element.static_force\" = ",
+        "\"joints.element.static_force\" = -",
+        1,
+    );
     std::fs::write(&plan_path, &edited).unwrap();
     let o = creak().args(["sweep", "run", s(&sweep)]).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("case 0") && err.contains("static_force"), "{err}");
+    assert!(
+        err.contains("case 0") && err.contains("static_force"),
+        "{err}"
+    );
     std::fs::write(&plan_path, &text).unwrap();
     // The base structure edited after planning.
     let t = std::fs::read_to_string(&urdf).unwrap();

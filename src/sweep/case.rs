@@ -142,7 +142,8 @@ fn thermal_context(
         .collect();
     let h = 1e-6 * t_end.max(1.0);
     let (a, b) = ((t - h).max(0.0), t + h);
-    let rate = (mean_member_temperature(field, b, &mut tm) - mean_member_temperature(field, a, &mut tm))
+    let rate = (mean_member_temperature(field, b, &mut tm)
+        - mean_member_temperature(field, a, &mut tm))
         / (b - a);
     (temps, rate)
 }

@@ -176,7 +176,9 @@ impl BaseInputs {
                     key,
                 } => match specs.iter_mut().find(|s| s.0 == *file && s.1 == *range) {
                     Some(s) => s.3.push((key.clone(), v)),
-                    None => specs.push((*file, range.clone(), spec.clone(), vec![(key.clone(), v)])),
+                    None => {
+                        specs.push((*file, range.clone(), spec.clone(), vec![(key.clone(), v)]))
+                    }
                 },
                 Site::SunAngle {
                     file,
@@ -207,7 +209,11 @@ impl BaseInputs {
             let e = Edit {
                 range,
                 text: string_text(&rewrite_spec(&spec, &keys)),
-                owner: keys.iter().map(|k| k.0.clone()).collect::<Vec<_>>().join(", "),
+                owner: keys
+                    .iter()
+                    .map(|k| k.0.clone())
+                    .collect::<Vec<_>>()
+                    .join(", "),
             };
             self.toml_edits(file, &mut load, &mut env).push(e);
         }
@@ -340,7 +346,10 @@ mod tests {
             text: "x".into(),
             owner: o.into(),
         };
-        assert_eq!(splice("abcdef", vec![e(4..5, "b"), e(1..2, "a")]).unwrap(), "axcdxf");
+        assert_eq!(
+            splice("abcdef", vec![e(4..5, "b"), e(1..2, "a")]).unwrap(),
+            "axcdxf"
+        );
         assert!(splice("abcdef", vec![e(1..3, "a"), e(2..4, "b")])
             .unwrap_err()
             .contains("`a` and `b`"));

@@ -109,11 +109,7 @@ pub fn merge(dir: &Path) -> Result<MergeReport, SweepError> {
         completed,
         failed: present - completed,
         missing: records.len() - present,
-        events: records
-            .iter()
-            .flatten()
-            .map(|r| r.events.len())
-            .sum(),
+        events: records.iter().flatten().map(|r| r.events.len()).sum(),
         files: vec![cases_path, events_path, stats_path],
     })
 }
@@ -130,11 +126,17 @@ fn cases_table(plan: &SweepPlan, records: &[Option<CaseRecord>]) -> Table {
             .collect(),
     );
     for p in &plan.parameters {
-        let base = p.base.map(super::toml_sites::float_text).unwrap_or_default();
+        let base = p
+            .base
+            .map(super::toml_sites::float_text)
+            .unwrap_or_default();
         t.f64(
             &p.name,
             &p.unit,
-            plan.cases.iter().map(|c| c.values.get(&p.name).copied()).collect(),
+            plan.cases
+                .iter()
+                .map(|c| c.values.get(&p.name).copied())
+                .collect(),
             &[("spec", p.spec.as_str()), ("base", base.as_str())],
         );
     }
@@ -146,27 +148,60 @@ fn cases_table(plan: &SweepPlan, records: &[Option<CaseRecord>]) -> Table {
         "status",
         records
             .iter()
-            .map(|r| Some(r.as_ref().map_or("missing", |r| r.status.keyword()).to_string()))
+            .map(|r| {
+                Some(
+                    r.as_ref()
+                        .map_or("missing", |r| r.status.keyword())
+                        .to_string(),
+                )
+            })
             .collect(),
     );
     t.str(
         "message",
-        records.iter().map(|r| r.as_ref().and_then(|r| r.message.clone())).collect(),
+        records
+            .iter()
+            .map(|r| r.as_ref().and_then(|r| r.message.clone()))
+            .collect(),
     );
-    t.i64("events", "", records.iter().map(|r| done(r).map(|r| r.events.len() as i64)).collect());
+    t.i64(
+        "events",
+        "",
+        records
+            .iter()
+            .map(|r| done(r).map(|r| r.events.len() as i64))
+            .collect(),
+    );
     let per_case = |f: &dyn Fn(&CaseRecord) -> Option<f64>| -> Vec<Option<f64>> {
         records.iter().map(|r| done(r).and_then(f)).collect()
     };
-    t.f64("energy_released", "J", per_case(&|r| Some(r.events.iter().map(|e| e.event.energy_released).sum())), &[]);
+    t.f64(
+        "energy_released",
+        "J",
+        per_case(&|r| Some(r.events.iter().map(|e| e.event.energy_released).sum())),
+        &[],
+    );
     t.i64(
         "heating_events",
         "",
         records
             .iter()
-            .map(|r| done(r).map(|r| r.events.iter().filter(|e| e.mean_temperature_rate_k_per_s > 0.0).count() as i64))
+            .map(|r| {
+                done(r).map(|r| {
+                    r.events
+                        .iter()
+                        .filter(|e| e.mean_temperature_rate_k_per_s > 0.0)
+                        .count() as i64
+                })
+            })
             .collect(),
     );
-    t.f64("first_event_time", "s", per_case(&|r| r.events.first().map(|e| e.event.t)), &[]);
+    t.f64(
+        "first_event_time",
+        "s",
+        per_case(&|r| r.events.first().map(|e| e.event.t)),
+        &[],
+    );
     t.str(
         "first_joint",
         records
@@ -186,17 +221,29 @@ fn cases_table(plan: &SweepPlan, records: &[Option<CaseRecord>]) -> Table {
         }),
         &[],
     );
-    t.f64("simulated_seconds", "s", per_case(&|r| Some(r.simulated_seconds)), &[]);
+    t.f64(
+        "simulated_seconds",
+        "s",
+        per_case(&|r| Some(r.simulated_seconds)),
+        &[],
+    );
     t.f64(
         "wall_seconds",
         "s",
-        records.iter().map(|r| r.as_ref().map(|r| r.wall_seconds)).collect(),
+        records
+            .iter()
+            .map(|r| r.as_ref().map(|r| r.wall_seconds))
+            .collect(),
         &[],
     );
     t
 }
 
-fn events_table(records: &[Option<CaseRecord>], groups: &[String], sensors: &[SensorChannel]) -> Table {
+fn events_table(
+    records: &[Option<CaseRecord>],
+    groups: &[String],
+    sensors: &[SensorChannel],
+) -> Table {
     let rows: Vec<(&CaseRecord, usize)> = records
         .iter()
         .flatten()
@@ -207,12 +254,35 @@ fn events_table(records: &[Option<CaseRecord>], groups: &[String], sensors: &[Se
     let col = |f: &dyn Fn(&CaseRecord, usize) -> Option<f64>| -> Vec<Option<f64>> {
         rows.iter().map(|&(r, k)| f(r, k)).collect()
     };
-    t.i64("case", "", rows.iter().map(|&(r, _)| Some(r.index as i64)).collect());
-    t.i64("event", "", rows.iter().map(|&(_, k)| Some(k as i64)).collect());
-    t.str("joint", rows.iter().map(|&(r, k)| Some(r.events[k].event.joint.clone())).collect());
+    t.i64(
+        "case",
+        "",
+        rows.iter().map(|&(r, _)| Some(r.index as i64)).collect(),
+    );
+    t.i64(
+        "event",
+        "",
+        rows.iter().map(|&(_, k)| Some(k as i64)).collect(),
+    );
+    t.str(
+        "joint",
+        rows.iter()
+            .map(|&(r, k)| Some(r.events[k].event.joint.clone()))
+            .collect(),
+    );
     t.f64("t", "s", col(&|r, k| Some(r.events[k].event.t)), &[]);
-    t.f64("stick_time", "s", col(&|r, k| r.events[k].event.stick_time), &[]);
-    t.f64("duration", "s", col(&|r, k| r.events[k].event.duration), &[]);
+    t.f64(
+        "stick_time",
+        "s",
+        col(&|r, k| r.events[k].event.stick_time),
+        &[],
+    );
+    t.f64(
+        "duration",
+        "s",
+        col(&|r, k| r.events[k].event.duration),
+        &[],
+    );
     t.i8(
         "direction",
         "",
@@ -221,21 +291,56 @@ fn events_table(records: &[Option<CaseRecord>], groups: &[String], sensors: &[Se
             .collect(),
     );
     t.f64("step", "m", col(&|r, k| Some(r.events[k].event.step)), &[]);
-    t.f64("force_before", "N", col(&|r, k| Some(r.events[k].event.force_before)), &[]);
-    t.f64("force_after", "N", col(&|r, k| Some(r.events[k].event.force_after)), &[]);
-    t.f64("energy_released", "J", col(&|r, k| Some(r.events[k].event.energy_released)), &[]);
-    t.f64("friction_work", "J", col(&|r, k| r.events[k].event.friction_work), &[]);
-    t.f64("mean_temperature", "K", col(&|r, k| r.events[k].event.mean_temperature_k), &[]);
+    t.f64(
+        "force_before",
+        "N",
+        col(&|r, k| Some(r.events[k].event.force_before)),
+        &[],
+    );
+    t.f64(
+        "force_after",
+        "N",
+        col(&|r, k| Some(r.events[k].event.force_after)),
+        &[],
+    );
+    t.f64(
+        "energy_released",
+        "J",
+        col(&|r, k| Some(r.events[k].event.energy_released)),
+        &[],
+    );
+    t.f64(
+        "friction_work",
+        "J",
+        col(&|r, k| r.events[k].event.friction_work),
+        &[],
+    );
+    t.f64(
+        "mean_temperature",
+        "K",
+        col(&|r, k| r.events[k].event.mean_temperature_k),
+        &[],
+    );
     t.f64(
         "dT",
         "K",
-        col(&|r, k| r.events[k].event.mean_temperature_k.map(|m| m - r.reference_temperature_k)),
+        col(&|r, k| {
+            r.events[k]
+                .event
+                .mean_temperature_k
+                .map(|m| m - r.reference_temperature_k)
+        }),
         &[],
     );
     t.f64(
         "abs_dT",
         "K",
-        col(&|r, k| r.events[k].event.mean_temperature_k.map(|m| (m - r.reference_temperature_k).abs())),
+        col(&|r, k| {
+            r.events[k]
+                .event
+                .mean_temperature_k
+                .map(|m| (m - r.reference_temperature_k).abs())
+        }),
         &[],
     );
     t.f64(

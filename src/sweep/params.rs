@@ -74,14 +74,23 @@ pub(crate) fn expand(
         "members" => p(&[UrdfKind::Member, UrdfKind::Cable]),
         "fittings" => p(&[UrdfKind::Fitting]),
         "thermal" => p(&[UrdfKind::Thermal]),
-        "structure" if rest == "t_ref" => {
-            urdf_params(base, prefix, &[UrdfKind::Structure], "structure.t_ref", spec, relative)
-        }
-        "structure" => Err(format!("`{pattern}`: the only structure parameter is structure.t_ref")),
+        "structure" if rest == "t_ref" => urdf_params(
+            base,
+            prefix,
+            &[UrdfKind::Structure],
+            "structure.t_ref",
+            spec,
+            relative,
+        ),
+        "structure" => Err(format!(
+            "`{pattern}`: the only structure parameter is structure.t_ref"
+        )),
         "temperature" => temperature_params(base, rest, spec),
         "run" => run_params(base, rest, spec),
         "environment" => environment_params(base, rest, spec),
-        other => Err(format!("unknown parameter prefix `{other}` (expected one of {PREFIXES})")),
+        other => Err(format!(
+            "unknown parameter prefix `{other}` (expected one of {PREFIXES})"
+        )),
     }
 }
 
@@ -125,9 +134,9 @@ fn urdf_params(
     relative: bool,
 ) -> Result<Vec<Parameter>, String> {
     let file = base.structure_path.display();
-    let (sel, attr) = rest
-        .rsplit_once('.')
-        .ok_or_else(|| format!("expected {prefix}.SELECTOR.ATTRIBUTE (SELECTOR: a name, `*` or `group:NAME`)"))?;
+    let (sel, attr) = rest.rsplit_once('.').ok_or_else(|| {
+        format!("expected {prefix}.SELECTOR.ATTRIBUTE (SELECTOR: a name, `*` or `group:NAME`)")
+    })?;
     let candidates: Vec<(usize, &UrdfItem)> = base
         .items
         .iter()
@@ -232,15 +241,19 @@ fn temperature_params(base: &BaseInputs, rest: &str, spec: &str) -> Result<Vec<P
         ));
     }
     let doc = TomlDoc::parse(&base.load_text)?;
-    let (target, key) = rest
-        .rsplit_once('.')
-        .ok_or_else(|| "expected temperature.uniform.KEY or temperature.groups.GROUP.KEY".to_string())?;
+    let (target, key) = rest.rsplit_once('.').ok_or_else(|| {
+        "expected temperature.uniform.KEY or temperature.groups.GROUP.KEY".to_string()
+    })?;
     let groups: Vec<String> = match target {
         "uniform" => vec![String::new()],
         "groups.*" => doc.keys(&["temperature", "groups"]),
         t => match t.strip_prefix("groups.") {
             Some(g) => vec![g.to_string()],
-            None => return Err(format!("expected temperature.uniform.{key} or temperature.groups.GROUP.{key}")),
+            None => {
+                return Err(format!(
+                    "expected temperature.uniform.{key} or temperature.groups.GROUP.{key}"
+                ))
+            }
         },
     };
     let wildcard = target == "groups.*";
@@ -290,7 +303,9 @@ fn temperature_params(base: &BaseInputs, rest: &str, spec: &str) -> Result<Vec<P
 fn run_params(base: &BaseInputs, rest: &str, spec: &str) -> Result<Vec<Parameter>, String> {
     let file = base.load_path.display();
     if base.load_is_environment {
-        return Err(format!("{file} is an environment file: it has no [run] table"));
+        return Err(format!(
+            "{file} is an environment file: it has no [run] table"
+        ));
     }
     let doc = TomlDoc::parse(&base.load_text)?;
     let (range, value) = doc
@@ -343,9 +358,9 @@ fn environment_params(base: &BaseInputs, rest: &str, spec: &str) -> Result<Vec<P
         .to_string();
     let doc = TomlDoc::parse(base.toml_text(file))?;
     let (unit, value, site) = if rest == "sun_angle" {
-        let (range, d) = doc
-            .vector3(&["solar", "direction"])
-            .map_err(|m| format!("{m} in {shown}: environment.sun_angle turns [solar] direction"))?;
+        let (range, d) = doc.vector3(&["solar", "direction"]).map_err(|m| {
+            format!("{m} in {shown}: environment.sun_angle turns [solar] direction")
+        })?;
         let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
         let elevation = (d[2] / n).clamp(-1.0, 1.0).asin().to_degrees();
         let azimuth = d[1].atan2(d[0]);

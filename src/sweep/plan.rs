@@ -218,7 +218,10 @@ impl PlanBuilder {
                 if s.distribution.is_relative() && p.base == Some(0.0) {
                     return Err(SweepError::Spec {
                         spec: s.text.clone(),
-                        message: format!("`{}` is 0 in the file: a relative distribution cannot vary it", p.name),
+                        message: format!(
+                            "`{}` is 0 in the file: a relative distribution cannot vary it",
+                            p.name
+                        ),
                     });
                 }
                 params.push(p);
@@ -370,7 +373,11 @@ impl SweepPlan {
         let _ = writeln!(s, "format = {}", self.format);
         let _ = writeln!(s, "seed = {}", self.seed);
         let _ = writeln!(s, "samples = {}", self.samples);
-        let _ = writeln!(s, "structure = {}", q(&self.structure.display().to_string()));
+        let _ = writeln!(
+            s,
+            "structure = {}",
+            q(&self.structure.display().to_string())
+        );
         let _ = writeln!(s, "structure_sha256 = {}", q(&self.structure_sha256));
         let _ = writeln!(s, "load = {}", q(&self.load.display().to_string()));
         let _ = writeln!(s, "load_sha256 = {}", q(&self.load_sha256));
@@ -393,7 +400,12 @@ impl SweepPlan {
             let _ = writeln!(s, "scan_dt = {}", float_text(d));
         }
         for p in &self.parameters {
-            let _ = write!(s, "\n[[parameters]]\nname = {}\nunit = {}\n", q(&p.name), q(&p.unit));
+            let _ = write!(
+                s,
+                "\n[[parameters]]\nname = {}\nunit = {}\n",
+                q(&p.name),
+                q(&p.unit)
+            );
             if let Some(b) = p.base {
                 let _ = writeln!(s, "base = {}", float_text(b));
             }
@@ -403,7 +415,11 @@ impl SweepPlan {
             let values: Vec<String> = self
                 .parameters
                 .iter()
-                .filter_map(|p| c.values.get(&p.name).map(|v| format!("{} = {}", q(&p.name), float_text(*v))))
+                .filter_map(|p| {
+                    c.values
+                        .get(&p.name)
+                        .map(|v| format!("{} = {}", q(&p.name), float_text(*v)))
+                })
                 .collect();
             let _ = write!(
                 s,

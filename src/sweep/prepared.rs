@@ -59,7 +59,11 @@ impl PreparedSweep {
                 })
             }
         };
-        check(&base.structure_path, &plan.structure_sha256, &base.structure_text)?;
+        check(
+            &base.structure_path,
+            &plan.structure_sha256,
+            &base.structure_text,
+        )?;
         check(&base.load_path, &plan.load_sha256, &base.load_text)?;
         if let (Some(e), Some(h)) = (&base.environment, &plan.environment_sha256) {
             check(&e.path, h, &e.text)?;
@@ -68,14 +72,19 @@ impl PreparedSweep {
             .parameters
             .iter()
             .map(|p| {
-                resolve(&base, &p.name, &p.spec).map_err(|m| bad(format!("parameter `{}`: {m}", p.name)))
+                resolve(&base, &p.name, &p.spec)
+                    .map_err(|m| bad(format!("parameter `{}`: {m}", p.name)))
             })
             .collect::<Result<Vec<_>, _>>()?;
         for c in &plan.cases {
             if let Some(p) = params.iter().find(|p| !c.values.contains_key(&p.name)) {
                 return Err(bad(format!("case {}: no value for `{}`", c.index, p.name)));
             }
-            if let Some(k) = c.values.keys().find(|k| !params.iter().any(|p| &p.name == *k)) {
+            if let Some(k) = c
+                .values
+                .keys()
+                .find(|k| !params.iter().any(|p| &p.name == *k))
+            {
                 return Err(bad(format!(
                     "case {}: `{k}` is not one of the plan's parameters",
                     c.index

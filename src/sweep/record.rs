@@ -135,7 +135,8 @@ pub(crate) fn read_run_outputs(
         message,
     };
     let summary_path = dir.join("summary.json");
-    let text = std::fs::read_to_string(&summary_path).map_err(|e| SweepError::io(&summary_path, e))?;
+    let text =
+        std::fs::read_to_string(&summary_path).map_err(|e| SweepError::io(&summary_path, e))?;
     let summary: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| output(&summary_path, e.to_string()))?;
     let field = |k: &str| {
@@ -149,7 +150,8 @@ pub(crate) fn read_run_outputs(
     let steps = field("steps")?.as_u64().unwrap_or(0);
     let catalog_error = |e: crate::catalog::CatalogError| output(dir, e.to_string());
     let (events, sensors, peaks) = if with_sensors {
-        let cat = Catalog::build(dir, structure, &CatalogOptions::default()).map_err(catalog_error)?;
+        let cat =
+            Catalog::build(dir, structure, &CatalogOptions::default()).map_err(catalog_error)?;
         let sensors: Vec<SensorChannel> = cat
             .sensors
             .iter()
@@ -169,7 +171,11 @@ pub(crate) fn read_run_outputs(
                     .collect()
             })
             .collect();
-        (cat.events.into_iter().map(|e| e.event).collect(), sensors, peaks)
+        (
+            cat.events.into_iter().map(|e| e.event).collect(),
+            sensors,
+            peaks,
+        )
     } else {
         let path = dir.join("events.json");
         let text = std::fs::read_to_string(&path).map_err(|e| SweepError::io(&path, e))?;

@@ -164,7 +164,9 @@ pub fn case_dir(sweep_dir: &Path, index: usize) -> PathBuf {
 
 /// The folder of failed case `index`.
 pub fn failed_case_dir(sweep_dir: &Path, index: usize) -> PathBuf {
-    sweep_dir.join("cases").join(format!("case_{index:06}.failed"))
+    sweep_dir
+        .join("cases")
+        .join(format!("case_{index:06}.failed"))
 }
 
 fn host_name() -> String {
@@ -280,13 +282,21 @@ impl<'a> SweepRun<'a> {
         }
     }
 
-    fn attempt(&self, index: usize, partial: &Path, started: Instant) -> Result<CaseOutcome, SweepError> {
+    fn attempt(
+        &self,
+        index: usize,
+        partial: &Path,
+        started: Instant,
+    ) -> Result<CaseOutcome, SweepError> {
         let dir = self.sweep.dir();
         let plan = self.sweep.plan();
         if partial.exists() {
             std::fs::remove_dir_all(partial).map_err(|e| SweepError::io(partial, e))?;
         }
-        let (structure, load) = self.sweep.case_texts(index)?.write(&partial.join("inputs"))?;
+        let (structure, load) = self
+            .sweep
+            .case_texts(index)?
+            .write(&partial.join("inputs"))?;
         let run = run_case_files(&structure, &load, partial, &plan.run);
         let mut record = CaseRecord {
             format: RECORD_FORMAT,

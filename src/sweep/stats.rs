@@ -49,9 +49,9 @@ impl Summary {
             })
         };
         let mean = (n > 0).then(|| v.iter().sum::<f64>() / n as f64);
-        let sd = mean.filter(|_| n > 1).map(|m| {
-            (v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (n - 1) as f64).sqrt()
-        });
+        let sd = mean
+            .filter(|_| n > 1)
+            .map(|m| (v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (n - 1) as f64).sqrt());
         Self {
             n,
             mean,
@@ -180,14 +180,21 @@ fn fraction(part: usize, whole: usize) -> Option<f64> {
 
 impl SweepStats {
     /// The figures of `records` (the cases of `plan`, `None` when missing).
-    pub fn compute(plan: &SweepPlan, records: &[Option<CaseRecord>], sensors: &[SensorChannel]) -> Self {
+    pub fn compute(
+        plan: &SweepPlan,
+        records: &[Option<CaseRecord>],
+        sensors: &[SensorChannel],
+    ) -> Self {
         let done: Vec<&CaseRecord> = records
             .iter()
             .flatten()
             .filter(|r| r.status == CaseStatus::Completed)
             .collect();
         let present = records.iter().flatten().count();
-        let events = || done.iter().flat_map(|r| r.events.iter().map(move |e| (*r, e)));
+        let events = || {
+            done.iter()
+                .flat_map(|r| r.events.iter().map(move |e| (*r, e)))
+        };
         let abs_dt = || {
             events().filter_map(|(r, e)| {
                 e.event
@@ -196,9 +203,18 @@ impl SweepStats {
             })
         };
         let total = events().count();
-        let heating = events().filter(|(_, e)| e.mean_temperature_rate_k_per_s > 0.0).count();
-        let cooling = events().filter(|(_, e)| e.mean_temperature_rate_k_per_s < 0.0).count();
-        let energy = |r: &CaseRecord| r.events.iter().map(|e| e.event.energy_released).sum::<f64>();
+        let heating = events()
+            .filter(|(_, e)| e.mean_temperature_rate_k_per_s > 0.0)
+            .count();
+        let cooling = events()
+            .filter(|(_, e)| e.mean_temperature_rate_k_per_s < 0.0)
+            .count();
+        let energy = |r: &CaseRecord| {
+            r.events
+                .iter()
+                .map(|e| e.event.energy_released)
+                .sum::<f64>()
+        };
         let mut joints: Vec<JointFigures> = Vec::new();
         for r in &done {
             for (k, e) in r.events.iter().enumerate() {
@@ -231,7 +247,13 @@ impl SweepStats {
             .map(|p| {
                 let x: Vec<f64> = done
                     .iter()
-                    .map(|r| plan.cases[r.index].values.get(&p.name).copied().unwrap_or(f64::NAN))
+                    .map(|r| {
+                        plan.cases[r.index]
+                            .values
+                            .get(&p.name)
+                            .copied()
+                            .unwrap_or(f64::NAN)
+                    })
                     .collect();
                 Sensitivity {
                     parameter: p.name.clone(),
@@ -267,7 +289,10 @@ impl SweepStats {
                     .filter(|r| r.simulated_seconds > 0.0)
                     .map(|r| r.events.len() as f64 * 3600.0 / r.simulated_seconds),
             ),
-            fraction_without_events: fraction(done.iter().filter(|r| r.events.is_empty()).count(), done.len()),
+            fraction_without_events: fraction(
+                done.iter().filter(|r| r.events.is_empty()).count(),
+                done.len(),
+            ),
             abs_dt_k: Summary::of(abs_dt()),
             critical_abs_dt_k: abs_dt().min_by(f64::total_cmp),
             heating_fraction: fraction(heating, total),
@@ -295,9 +320,15 @@ mod tests {
     #[test]
     fn quantiles_and_ranks() {
         let s = Summary::of([3.0, 1.0, 2.0, 4.0, f64::NAN]);
-        assert_eq!((s.n, s.min, s.p50, s.max), (4, Some(1.0), Some(2.5), Some(4.0)));
+        assert_eq!(
+            (s.n, s.min, s.p50, s.max),
+            (4, Some(1.0), Some(2.5), Some(4.0))
+        );
         assert_eq!(ranks(&[10.0, 20.0, 10.0]), vec![1.5, 3.0, 1.5]);
-        assert_eq!(spearman(&[1.0, 2.0, 3.0, 4.0], &[1.0, 4.0, 9.0, 16.0]), Some(1.0));
+        assert_eq!(
+            spearman(&[1.0, 2.0, 3.0, 4.0], &[1.0, 4.0, 9.0, 16.0]),
+            Some(1.0)
+        );
         assert_eq!(spearman(&[1.0, 2.0, 3.0], &[5.0, 5.0, 5.0]), None);
         let r = spearman(&[1.0, 2.0, 3.0, 4.0], &[4.0, 3.0, 2.0, 1.0]).unwrap();
         assert!((r + 1.0).abs() < 1e-15);

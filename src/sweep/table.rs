@@ -35,35 +35,71 @@ impl Table {
     }
 
     /// A `float64` column in `unit` (extra metadata pairs after it).
-    pub(crate) fn f64(&mut self, name: &str, unit: &str, values: Vec<Option<f64>>, extra: &[(&str, &str)]) {
+    pub(crate) fn f64(
+        &mut self,
+        name: &str,
+        unit: &str,
+        values: Vec<Option<f64>>,
+        extra: &[(&str, &str)],
+    ) {
         let mut meta = vec![("unit", unit)];
         meta.extend_from_slice(extra);
-        self.push(name, DataType::Float64, Arc::new(Float64Array::from(values)), &meta);
+        self.push(
+            name,
+            DataType::Float64,
+            Arc::new(Float64Array::from(values)),
+            &meta,
+        );
     }
 
     /// An `int64` column.
     pub(crate) fn i64(&mut self, name: &str, unit: &str, values: Vec<Option<i64>>) {
-        self.push(name, DataType::Int64, Arc::new(Int64Array::from(values)), &[("unit", unit)]);
+        self.push(
+            name,
+            DataType::Int64,
+            Arc::new(Int64Array::from(values)),
+            &[("unit", unit)],
+        );
     }
 
     /// An `int8` column.
     pub(crate) fn i8(&mut self, name: &str, unit: &str, values: Vec<Option<i8>>) {
-        self.push(name, DataType::Int8, Arc::new(Int8Array::from(values)), &[("unit", unit)]);
+        self.push(
+            name,
+            DataType::Int8,
+            Arc::new(Int8Array::from(values)),
+            &[("unit", unit)],
+        );
     }
 
     /// A `uint64` column.
     pub(crate) fn u64(&mut self, name: &str, values: Vec<Option<u64>>) {
-        self.push(name, DataType::UInt64, Arc::new(UInt64Array::from(values)), &[]);
+        self.push(
+            name,
+            DataType::UInt64,
+            Arc::new(UInt64Array::from(values)),
+            &[],
+        );
     }
 
     /// A `utf8` column.
     pub(crate) fn str(&mut self, name: &str, values: Vec<Option<String>>) {
-        self.push(name, DataType::Utf8, Arc::new(StringArray::from(values)), &[]);
+        self.push(
+            name,
+            DataType::Utf8,
+            Arc::new(StringArray::from(values)),
+            &[],
+        );
     }
 
     /// A `bool` column.
     pub(crate) fn bool(&mut self, name: &str, values: Vec<Option<bool>>) {
-        self.push(name, DataType::Boolean, Arc::new(BooleanArray::from(values)), &[]);
+        self.push(
+            name,
+            DataType::Boolean,
+            Arc::new(BooleanArray::from(values)),
+            &[],
+        );
     }
 
     /// Write the table to `path` (through a temporary file, renamed when complete), with

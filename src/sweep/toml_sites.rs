@@ -50,7 +50,9 @@ impl<'i> TomlDoc<'i> {
     /// The keys of the table at `path` (empty when it is not a table).
     pub(crate) fn keys(&self, path: &[&str]) -> Vec<String> {
         match self.get(path) {
-            Found::Value(DeValue::Table(t), _) => t.keys().map(|k| k.get_ref().to_string()).collect(),
+            Found::Value(DeValue::Table(t), _) => {
+                t.keys().map(|k| k.get_ref().to_string()).collect()
+            }
             _ => Vec::new(),
         }
     }

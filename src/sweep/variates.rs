@@ -99,7 +99,10 @@ mod tests {
         let var = z.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / n as f64;
         // 4.5 standard errors: sd(mean) = 1/sqrt(n), sd(var) = sqrt(2/n).
         assert!(mean.abs() < 4.5 / (n as f64).sqrt(), "mean {mean}");
-        assert!((var - 1.0).abs() < 4.5 * (2.0 / n as f64).sqrt(), "var {var}");
+        assert!(
+            (var - 1.0).abs() < 4.5 * (2.0 / n as f64).sqrt(),
+            "var {var}"
+        );
     }
 
     #[test]

@@ -107,10 +107,7 @@ mod tests {
         assert_eq!(s.path, "joints.*.static_force");
         assert_eq!(s.distribution, Distribution::LogNormal { sigma: 0.2 });
         let s = VarySpec::parse(" joints.j.kinetic_ratio = uniform(0.85, 0.98) ").unwrap();
-        assert_eq!(
-            s.distribution,
-            Distribution::Uniform { lo: 0.85, hi: 0.98 }
-        );
+        assert_eq!(s.distribution, Distribution::Uniform { lo: 0.85, hi: 0.98 });
         let s = VarySpec::parse("members.group:cable.pretension=normal(rel=0.05, shared)").unwrap();
         assert!(s.shared);
         assert_eq!(s.distribution, Distribution::NormalRelative { rel: 0.05 });
@@ -125,7 +122,10 @@ mod tests {
             ("a.b=uniform(2, 1)", "`hi` = 1"),
             ("a.b=normal(rel=0)", "`rel` = 0"),
             ("a.b=gamma(1)", "unknown distribution `gamma`"),
-            ("a.b=uniform(1)", "expected uniform(lo, hi) or uniform(rel=R)"),
+            (
+                "a.b=uniform(1)",
+                "expected uniform(lo, hi) or uniform(rel=R)",
+            ),
             ("a.b", "expected PATH=DISTRIBUTION(ARGS)"),
             ("a.b=normal(rel=x)", "`x` is not a number"),
             ("a.b=normal(rel=0.1", "closing"),

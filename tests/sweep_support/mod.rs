@@ -1,8 +1,12 @@
 //! Helpers shared by the sweep tests.
 #![allow(dead_code)]
 
+use std::fs::File;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+
+use arrow_array::RecordBatch;
+use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 
 /// The `creak` binary, run in the crate root.
 pub fn creak() -> Command {
@@ -30,7 +34,14 @@ pub fn creak_ok(args: &[&str]) -> Output {
 }
 
 /// `creak sweep plan STRUCTURE --load LOAD --samples N --seed S --vary ... --out DIR`.
-pub fn plan_args(structure: &str, load: &str, samples: usize, seed: u64, vary: &[&str], out: &Path) -> Vec<String> {
+pub fn plan_args(
+    structure: &str,
+    load: &str,
+    samples: usize,
+    seed: u64,
+    vary: &[&str],
+    out: &Path,
+) -> Vec<String> {
     let mut a: Vec<String> = [
         "sweep",
         "plan",
@@ -77,7 +88,11 @@ pub fn complete_cases(sweep: &Path) -> Vec<String> {
 /// Every entry of `sweep/cases`.
 pub fn case_entries(sweep: &Path) -> Vec<String> {
     let mut v: Vec<String> = std::fs::read_dir(sweep.join("cases"))
-        .map(|d| d.flatten().map(|e| e.file_name().to_string_lossy().to_string()).collect())
+        .map(|d| {
+            d.flatten()
+                .map(|e| e.file_name().to_string_lossy().to_string())
+                .collect()
+        })
         .unwrap_or_default();
     v.sort();
     v
@@ -92,4 +107,31 @@ pub fn copy_plan(from: &Path, to: &Path) {
 /// The bytes of a file.
 pub fn bytes(path: &Path) -> Vec<u8> {
     std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// A small Parquet table as one batch.
+pub fn read_table(path: &Path) -> RecordBatch {
+    let mut reader = ParquetRecordBatchReaderBuilder::try_new(File::open(path).unwrap())
+        .unwrap()
+        .with_batch_size(1 << 20)
+        .build()
+        .unwrap();
+    let batch = reader.next().unwrap().unwrap();
+    assert!(reader.next().is_none());
+    batch
+}
+
+/// Every column of two case tables except the wall times (which differ between runs).
+pub fn same_cases_but_wall_time(a: &RecordBatch, b: &RecordBatch) {
+    assert_eq!(a.schema(), b.schema());
+    for (i, f) in a.schema().fields().iter().enumerate() {
+        if f.name() != "wall_seconds" {
+            assert_eq!(
+                a.column(i).to_data(),
+                b.column(i).to_data(),
+                "column {}",
+                f.name()
+            );
+        }
+    }
 }

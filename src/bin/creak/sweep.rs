@@ -226,7 +226,10 @@ fn run_cases(a: RunArgs) -> Result<(), CliError> {
         report.completed,
         report.failed.len(),
         if report.removed_partials > 0 {
-            format!(" ({} interrupted cases' partial folders removed)", report.removed_partials)
+            format!(
+                " ({} interrupted cases' partial folders removed)",
+                report.removed_partials
+            )
         } else {
             String::new()
         }
