@@ -56,6 +56,14 @@ pub struct CaseTexts {
     pub environment: Option<String>,
 }
 
+/// The keys of one load SPEC string that a case changes.
+struct SpecEdit {
+    file: TomlFile,
+    range: Range<usize>,
+    spec: String,
+    keys: Vec<(String, f64)>,
+}
+
 /// One text replacement: `range` of the base text becomes `text`.
 struct Edit {
     range: Range<usize>,
@@ -146,7 +154,7 @@ impl BaseInputs {
         let mut load = Vec::new();
         let mut env = Vec::new();
         // Load SPEC strings edited by several keys are rebuilt once, with all of them.
-        let mut specs: Vec<(TomlFile, Range<usize>, String, Vec<(String, f64)>)> = Vec::new();
+        let mut specs: Vec<SpecEdit> = Vec::new();
         for &(p, v) in values {
             let owner = p.name.clone();
             match &p.site {
@@ -174,11 +182,17 @@ impl BaseInputs {
                     range,
                     spec,
                     key,
-                } => match specs.iter_mut().find(|s| s.0 == *file && s.1 == *range) {
-                    Some(s) => s.3.push((key.clone(), v)),
-                    None => {
-                        specs.push((*file, range.clone(), spec.clone(), vec![(key.clone(), v)]))
-                    }
+                } => match specs
+                    .iter_mut()
+                    .find(|s| s.file == *file && s.range == *range)
+                {
+                    Some(s) => s.keys.push((key.clone(), v)),
+                    None => specs.push(SpecEdit {
+                        file: *file,
+                        range: range.clone(),
+                        spec: spec.clone(),
+                        keys: vec![(key.clone(), v)],
+                    }),
                 },
                 Site::SunAngle {
                     file,
@@ -205,17 +219,18 @@ impl BaseInputs {
                 }
             }
         }
-        for (file, range, spec, keys) in specs {
+        for s in specs {
             let e = Edit {
-                range,
-                text: string_text(&rewrite_spec(&spec, &keys)),
-                owner: keys
+                range: s.range,
+                text: string_text(&rewrite_spec(&s.spec, &s.keys)),
+                owner: s
+                    .keys
                     .iter()
                     .map(|k| k.0.clone())
                     .collect::<Vec<_>>()
                     .join(", "),
             };
-            self.toml_edits(file, &mut load, &mut env).push(e);
+            self.toml_edits(s.file, &mut load, &mut env).push(e);
         }
         if let (Some(name), Some(e)) = (environment_name, &self.environment) {
             load.push(Edit {
