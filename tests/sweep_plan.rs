@@ -6,10 +6,20 @@ mod sweep_support;
 use std::path::Path;
 
 use sweep_support::{creak, plan, plan_args, root};
-use thermal_creak::sweep::{PlanBuilder, PreparedSweep, SweepError, SweepPlan};
+use thermal_creak::sweep::{CaseTexts, PlanBuilder, PreparedSweep, SweepError, SweepPlan};
 
 const ELEMENT: &str = "urdf/creak_element.urdf";
 const RAMP: &str = "scenarios/creak_element_ramp.toml";
+
+/// Case `k`'s inputs of `plan`, written and opened again as `creak sweep run` does.
+fn case_texts(plan: &SweepPlan, k: usize) -> CaseTexts {
+    let dir = tempfile::tempdir().unwrap();
+    plan.write(dir.path()).unwrap();
+    PreparedSweep::open(dir.path())
+        .unwrap()
+        .case_texts(k)
+        .unwrap()
+}
 
 fn builder(load: &str) -> PlanBuilder {
     PlanBuilder::new(root().join(ELEMENT), root().join(load))
@@ -90,12 +100,7 @@ fn selectors_groups_shared_draws_and_inserted_attributes() {
         assert!((1e6..1e8).contains(&v["joints.element.tangential_stiffness"]));
     }
     assert_ne!(p.cases[0].values["members.k1_bar.cte"], 1e-5);
-    let dir = tempfile::tempdir().unwrap();
-    p.write(dir.path()).unwrap();
-    let texts = PreparedSweep::open(dir.path())
-        .unwrap()
-        .case_texts(0)
-        .unwrap();
+    let texts = case_texts(&p, 0);
     let k = p.cases[0].values["joints.element.tangential_stiffness"];
     assert!(
         texts.structure.contains(&format!(
@@ -127,12 +132,7 @@ fn environment_and_load_parameters() {
     .unwrap();
     assert_eq!(p.parameters[0].unit, "deg");
     assert!((p.parameters[0].base.unwrap() - 45.0).abs() < 1e-6);
-    let dir = tempfile::tempdir().unwrap();
-    p.write(dir.path()).unwrap();
-    let texts = PreparedSweep::open(dir.path())
-        .unwrap()
-        .case_texts(1)
-        .unwrap();
+    let texts = case_texts(&p, 1);
     let env =
         thermal_creak::thermal::Environment::from_toml_str(&texts.load, Path::new("case.toml"))
             .unwrap();
@@ -150,12 +150,7 @@ fn environment_and_load_parameters() {
     .vary("run.damping_ratio=uniform(0.01,0.02)")
     .build()
     .unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    p.write(dir.path()).unwrap();
-    let texts = PreparedSweep::open(dir.path())
-        .unwrap()
-        .case_texts(0)
-        .unwrap();
+    let texts = case_texts(&p, 0);
     assert!(texts.load.contains("environment = \"environment.toml\""));
     let h = p.cases[0].values["environment.convection.h"];
     assert!(texts.environment.unwrap().contains(&format!("h = {h:?}")));

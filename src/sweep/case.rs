@@ -10,28 +10,19 @@ use crate::scenario::{LoadFile, TemperatureField};
 use crate::structure::Structure;
 
 use super::plan::{CaseRunOptions, Integrator};
-use super::record::{read_run_outputs, CaseEvent, CaseStatus, SensorChannel};
-
-/// The run part of a case's record.
-pub(crate) struct CaseRun {
-    pub simulated_seconds: f64,
-    pub steps: u64,
-    pub reference_temperature_k: f64,
-    pub groups: Vec<String>,
-    pub sensors: Vec<SensorChannel>,
-    pub events: Vec<CaseEvent>,
-}
+use super::record::{read_run_outputs, CaseEvent, CaseRecord, CaseStatus};
 
 /// Run the case whose inputs are `structure_path` and `load_path` into the run directory
 /// `out`: the same scene, field, instruments and driver options as `creak run FILE --load
 /// LOAD --out DIR` (with `--integrator`, `--sample-every`, `--scan-dt`, `--max-window`
-/// from `opts`), so the case reruns by hand bit for bit.
+/// from `opts`), so the case reruns by hand bit for bit. Fills the run part of `record`.
 pub(crate) fn run_case_files(
     structure_path: &Path,
     load_path: &Path,
     out: &Path,
     opts: &CaseRunOptions,
-) -> Result<CaseRun, (CaseStatus, String)> {
+    record: &mut CaseRecord,
+) -> Result<(), (CaseStatus, String)> {
     let fail = |e: &dyn std::fmt::Display| (CaseStatus::Failed, e.to_string());
     let structure = crate::urdf::load_file(structure_path).map_err(|e| fail(&e))?;
     let load = LoadFile::from_file(load_path).map_err(|e| fail(&e))?;
@@ -72,7 +63,7 @@ pub(crate) fn run_case_files(
         return Err(fail(&format!("summary.json says `{}`", outputs.status)));
     }
     let groups = structure.groups();
-    let events = outputs
+    record.events = outputs
         .events
         .into_iter()
         .zip(outputs.peaks)
@@ -87,14 +78,12 @@ pub(crate) fn run_case_files(
             }
         })
         .collect();
-    Ok(CaseRun {
-        simulated_seconds: outputs.simulated_seconds,
-        steps: outputs.steps,
-        reference_temperature_k: structure.reference_temperature(),
-        groups,
-        sensors: outputs.sensors,
-        events,
-    })
+    record.simulated_seconds = outputs.simulated_seconds;
+    record.steps = outputs.steps;
+    record.reference_temperature_k = structure.reference_temperature();
+    record.groups = groups;
+    record.sensors = outputs.sensors;
+    Ok(())
 }
 
 /// The mean member temperature at `t` (K), as the drivers write it into `events.json`.

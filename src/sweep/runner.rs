@@ -297,7 +297,6 @@ impl<'a> SweepRun<'a> {
             .sweep
             .case_texts(index)?
             .write(&partial.join("inputs"))?;
-        let run = run_case_files(&structure, &load, partial, &plan.run);
         let mut record = CaseRecord {
             format: RECORD_FORMAT,
             index,
@@ -312,19 +311,11 @@ impl<'a> SweepRun<'a> {
             sensors: Vec::new(),
             events: Vec::new(),
         };
-        match run {
-            Ok(r) => {
-                record.simulated_seconds = r.simulated_seconds;
-                record.steps = r.steps;
-                record.reference_temperature_k = r.reference_temperature_k;
-                record.groups = r.groups;
-                record.sensors = r.sensors;
-                record.events = r.events;
-            }
-            Err((status, message)) => {
-                record.status = status;
-                record.message = Some(message);
-            }
+        if let Err((status, message)) =
+            run_case_files(&structure, &load, partial, &plan.run, &mut record)
+        {
+            record.status = status;
+            record.message = Some(message);
         }
         record.wall_seconds = started.elapsed().as_secs_f64();
         record.write(&partial.join("sweep_case.json"))?;
