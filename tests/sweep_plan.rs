@@ -218,6 +218,13 @@ fn bad_specs_exit_2_naming_the_spec() {
         &["--samples", "0", "1 to"],
     );
     refused(
+        "urdf/nope.urdf",
+        RAMP,
+        4,
+        &["joints.*.static_force=lognormal(sigma=0.2)"],
+        &["urdf/nope.urdf", "cannot read"],
+    );
+    refused(
         ELEMENT,
         RAMP,
         4,

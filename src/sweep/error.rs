@@ -91,7 +91,15 @@ pub enum SweepError {
     /// The base environment file does not load.
     #[error(transparent)]
     Environment(#[from] crate::thermal::ThermalError),
-    /// A file could not be read or written.
+    /// An input file (structure, load, environment, plan) could not be read.
+    #[error("{}: cannot read: {message}", path.display())]
+    Input {
+        /// The file.
+        path: PathBuf,
+        /// What happened.
+        message: String,
+    },
+    /// A file could not be read or written while running or merging.
     #[error("{}: {message}", path.display())]
     Io {
         /// The file or folder.
@@ -122,6 +130,13 @@ impl SweepError {
     /// `true` for bad input (exit status 2 on the command line): nothing has run.
     pub fn is_bad_input(&self) -> bool {
         !matches!(self, SweepError::Io { .. } | SweepError::Output { .. })
+    }
+
+    pub(crate) fn input(path: impl Into<PathBuf>, e: impl std::fmt::Display) -> Self {
+        SweepError::Input {
+            path: path.into(),
+            message: e.to_string(),
+        }
     }
 
     pub(crate) fn io(path: impl Into<PathBuf>, e: impl std::fmt::Display) -> Self {

@@ -72,7 +72,7 @@ struct Edit {
 }
 
 fn read(path: &Path) -> Result<String, SweepError> {
-    std::fs::read_to_string(path).map_err(|e| SweepError::io(path, e))
+    std::fs::read_to_string(path).map_err(|e| SweepError::input(path, e))
 }
 
 impl BaseInputs {

@@ -196,7 +196,7 @@ impl PlanBuilder {
             .iter()
             .map(|s| VarySpec::parse(s))
             .collect::<Result<Vec<_>, _>>()?;
-        let abs = |p: &Path| std::fs::canonicalize(p).map_err(|e| SweepError::io(p, e));
+        let abs = |p: &Path| std::fs::canonicalize(p).map_err(|e| SweepError::input(p, e));
         let base = BaseInputs::read(&abs(&self.structure)?, &abs(&self.load)?)?;
         check_base_run(&base)?;
         let mut params: Vec<Parameter> = Vec::new();
@@ -445,7 +445,7 @@ impl SweepPlan {
     /// Read `dir/plan.toml` (errors name the file, line and column).
     pub fn read(dir: &Path) -> Result<Self, SweepError> {
         let path = dir.join("plan.toml");
-        let text = std::fs::read_to_string(&path).map_err(|e| SweepError::io(&path, e))?;
+        let text = std::fs::read_to_string(&path).map_err(|e| SweepError::input(&path, e))?;
         let mut plan: SweepPlan = toml::from_str(&text).map_err(|e| {
             let (line, column) = e
                 .span()

@@ -15,6 +15,7 @@ use parquet::file::properties::WriterProperties;
 use super::SweepError;
 
 /// Columns of one table, in order; each field carries its unit as metadata (`unit`).
+/// Every field is nullable (the schema does not depend on which values are missing).
 #[derive(Default)]
 pub(crate) struct Table {
     fields: Vec<Field>,
@@ -23,14 +24,13 @@ pub(crate) struct Table {
 
 impl Table {
     fn push(&mut self, name: &str, dt: DataType, array: ArrayRef, meta: &[(&str, &str)]) {
-        let nullable = array.null_count() > 0;
         let metadata: HashMap<String, String> = meta
             .iter()
             .filter(|(_, v)| !v.is_empty())
             .map(|(k, v)| (k.to_string(), v.to_string()))
             .collect();
         self.fields
-            .push(Field::new(name, dt, nullable).with_metadata(metadata));
+            .push(Field::new(name, dt, true).with_metadata(metadata));
         self.arrays.push(array);
     }
 

@@ -143,6 +143,10 @@ mod tests {
         assert!(doc.number(&["title"]).unwrap_err().contains("not a number"));
         assert_eq!(doc.keys(&["run"]), vec!["dt", "substeps"]);
         assert_eq!(float_text(10.0), "10.0");
-        assert_eq!(string_text("a\"b"), "\"a\\\"b\"");
+        for text in ["a\"b", "x'y\"z", "plain"] {
+            let doc = format!("k = {}", string_text(text));
+            let back: toml::Table = toml::from_str(&doc).unwrap();
+            assert_eq!(back["k"].as_str(), Some(text), "{doc}");
+        }
     }
 }
