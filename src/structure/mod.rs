@@ -34,6 +34,7 @@ mod node;
 mod sensor;
 mod support;
 mod thermal;
+mod validate;
 
 pub use builder::{
     CableDesc, FrictionJointDesc, MemberDesc, NodeDesc, StructureBuilder, SupportDesc,
@@ -47,6 +48,7 @@ pub use node::Node;
 pub use sensor::{Sensor, SensorTarget};
 pub use support::{FixedDofs, Support};
 pub use thermal::ThermalProps;
+pub(crate) use validate::{BuildFailure, Item, Part};
 
 /// The intended boundary condition of a structure.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -17,8 +17,13 @@
 //! * `<creak:structure>` gives T_ref and the boundary kind; `<creak:support>` fixes DOFs
 //!   or adds suspension springs.
 
+mod attrs;
+mod compile;
+mod elements;
 mod error;
 mod loader;
+mod source;
+mod tree;
 
 pub use error::{LoadError, LoadErrorKind};
 pub use loader::{load_file, load_str, load_str_unchecked};

@@ -1,0 +1,554 @@
+//! Validation of a [`StructureBuilder`] into a [`Structure`], one step per item kind.
+//!
+//! Every error is tagged with the item it is about (kind and insertion index) so that a
+//! reader (the URDF loader) can place it on the element and attribute it came from.
+
+use std::collections::BTreeSet;
+
+use nalgebra::Unit;
+
+use super::builder::LENGTH_TOLERANCE;
+use super::builder::{CableDesc, FrictionJointDesc, MemberDesc, NodeDesc, SupportDesc};
+use super::{
+    Boundary, Cable, FrictionJoint, Member, Node, NodeId, Pretension, Section, Structure,
+    StructureBuilder, StructureError, Support, ThermalProps,
+};
+
+/// Relative round-off allowed when kinetic friction exceeds static friction (Fk computed
+/// as mu_k N n against Fs = mu_s N n); within it Fk is clamped to Fs.
+pub(crate) const KINETIC_ROUNDOFF: f64 = 1e-12;
+
+/// The item a build error is about: its kind and insertion index.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Item {
+    /// The structure as a whole (reference temperature, boundary).
+    Structure,
+    /// A node.
+    Node(usize),
+    /// An axial member.
+    Member(usize),
+    /// A cable.
+    Cable(usize),
+    /// A friction joint.
+    FrictionJoint(usize),
+    /// A support.
+    Support(usize),
+    /// A sensor.
+    Sensor(usize),
+}
+
+/// Which part of an item's description a rejected quantity belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Part {
+    /// A value given in the description (or the item's name, ends, handles).
+    Given,
+    /// One of the item's thermal slots.
+    Thermal,
+    /// A quantity the builder computed (a length from the node positions).
+    Derived,
+}
+
+/// A failed build: the error, the item and the part of it at fault.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct BuildFailure {
+    /// The error.
+    pub error: StructureError,
+    /// The item it is about.
+    pub item: Item,
+    /// The part of the item at fault.
+    pub part: Part,
+}
+
+type V<T> = Result<T, BuildFailure>;
+
+fn tag(item: Item, part: Part) -> impl Fn(StructureError) -> BuildFailure {
+    move |error| BuildFailure { error, item, part }
+}
+
+fn given(item: Item) -> impl Fn(StructureError) -> BuildFailure {
+    tag(item, Part::Given)
+}
+
+pub(super) fn nonphys(
+    item: &str,
+    parameter: &'static str,
+    value: f64,
+    range: &'static str,
+) -> StructureError {
+    StructureError::NonPhysical {
+        item: item.to_string(),
+        parameter,
+        value,
+        range,
+    }
+}
+
+/// `Ok` when `v` is finite and positive.
+fn positive(
+    item: &str,
+    parameter: &'static str,
+    v: f64,
+    range: &'static str,
+) -> Result<(), StructureError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(nonphys(item, parameter, v, range))
+    }
+}
+
+impl StructureBuilder {
+    /// Validate and freeze, naming the item at fault on failure.
+    pub(crate) fn build_traced(self) -> V<Structure> {
+        positive(
+            &self.name,
+            "reference_temperature",
+            self.reference_temperature,
+            "(0, inf) K",
+        )
+        .map_err(given(Item::Structure))?;
+        let nodes = build_nodes(self.nodes)?;
+        let mut link_names = BTreeSet::new();
+        let members = build_members(self.members, &nodes, &mut link_names)?;
+        let cables = build_cables(self.cables, &nodes, &mut link_names)?;
+        let (friction_joints, slider_of) = build_joints(self.joints, &nodes, members.len())?;
+        check_joint_loops(&friction_joints, &slider_of, &nodes)?;
+        let supports = build_supports(self.supports, &nodes, &slider_of, &friction_joints)?;
+        check_boundary(self.boundary, &supports).map_err(given(Item::Structure))?;
+        let mut s = Structure {
+            name: self.name,
+            reference_temperature: self.reference_temperature,
+            boundary: self.boundary,
+            nodes,
+            members,
+            cables,
+            friction_joints,
+            supports,
+            closures: self.closures,
+            sensors: Vec::new(),
+        };
+        check_connected(&s)?;
+        let mut sensor_names = BTreeSet::new();
+        let mut sensors = Vec::with_capacity(self.sensors.len());
+        for (i, spec) in self.sensors.iter().enumerate() {
+            if !sensor_names.insert(spec.name.clone()) {
+                return Err(given(Item::Sensor(i))(StructureError::DuplicateName {
+                    kind: "sensor",
+                    name: spec.name.clone(),
+                }));
+            }
+            sensors.push(s.resolve_sensor(spec).map_err(given(Item::Sensor(i)))?);
+        }
+        s.sensors = sensors;
+        Ok(s)
+    }
+}
+
+fn build_nodes(descs: Vec<NodeDesc>) -> V<Vec<Node>> {
+    let mut names = BTreeSet::new();
+    let mut nodes = Vec::with_capacity(descs.len());
+    for (i, d) in descs.into_iter().enumerate() {
+        let at = Item::Node(i);
+        let e = given(at);
+        if !names.insert(d.name.clone()) {
+            return Err(e(StructureError::DuplicateName {
+                kind: "node",
+                name: d.name,
+            }));
+        }
+        if !d.position.iter().all(|v| v.is_finite()) {
+            return Err(e(nonphys(
+                &d.name,
+                "position",
+                f64::NAN,
+                "finite coordinates",
+            )));
+        }
+        if !(d.mass.is_finite() && d.mass >= 0.0) {
+            return Err(e(nonphys(&d.name, "mass", d.mass, "[0, inf) kg")));
+        }
+        check_thermal(&d.name, &d.thermal).map_err(tag(at, Part::Thermal))?;
+        nodes.push(Node {
+            name: d.name,
+            position: d.position,
+            mass: d.mass,
+            group: d.group,
+            thermal: d.thermal,
+        });
+    }
+    Ok(nodes)
+}
+
+fn check_node(nodes: &[Node], item: &str, id: NodeId) -> Result<(), StructureError> {
+    if id.0 >= nodes.len() {
+        Err(StructureError::InvalidHandle {
+            item: item.to_string(),
+            what: "node",
+            index: id.0,
+        })
+    } else {
+        Ok(())
+    }
+}
+
+/// The length between two end nodes, checked against a declared length.
+fn span(nodes: &[Node], at: Item, name: &str, ends: [NodeId; 2], declared: Option<f64>) -> V<f64> {
+    let e = given(at);
+    let [a, b] = ends;
+    check_node(nodes, name, a).map_err(&e)?;
+    check_node(nodes, name, b).map_err(&e)?;
+    if a == b {
+        return Err(e(StructureError::SameEnds {
+            item: name.to_string(),
+            node: nodes[a.0].name.clone(),
+        }));
+    }
+    let l = (nodes[b.0].position - nodes[a.0].position).norm();
+    if l <= 0.0 {
+        let range = "(0, inf) m (coincident end nodes)";
+        return Err(tag(at, Part::Derived)(nonphys(name, "length", l, range)));
+    }
+    if let Some(d) = declared {
+        positive(name, "length", d, "(0, inf) m").map_err(&e)?;
+        if (d - l).abs() > LENGTH_TOLERANCE * l {
+            return Err(e(StructureError::LengthMismatch {
+                item: name.to_string(),
+                declared: d,
+                geometric: l,
+            }));
+        }
+    }
+    Ok(l)
+}
+
+fn unique_link(names: &mut BTreeSet<String>, name: &str) -> Result<(), StructureError> {
+    if names.insert(name.to_string()) {
+        Ok(())
+    } else {
+        Err(StructureError::DuplicateName {
+            kind: "member",
+            name: name.to_string(),
+        })
+    }
+}
+
+fn build_members(
+    descs: Vec<MemberDesc>,
+    nodes: &[Node],
+    link_names: &mut BTreeSet<String>,
+) -> V<Vec<Member>> {
+    let mut members = Vec::with_capacity(descs.len());
+    for (i, d) in descs.into_iter().enumerate() {
+        let at = Item::Member(i);
+        let e = given(at);
+        unique_link(link_names, &d.name).map_err(&e)?;
+        check_section(&d.name, &d.section).map_err(&e)?;
+        let length = span(nodes, at, &d.name, [d.a, d.b], d.length)?;
+        if let Some(bk) = d.buckling {
+            positive(&d.name, "second_moment", bk.second_moment, "(0, inf) m^4").map_err(&e)?;
+            positive(&d.name, "end_fixity", bk.end_fixity, "(0, inf)").map_err(&e)?;
+        }
+        check_thermal(&d.name, &d.thermal).map_err(tag(at, Part::Thermal))?;
+        members.push(Member {
+            name: d.name,
+            a: d.a,
+            b: d.b,
+            group: d.group,
+            section: d.section,
+            length,
+            buckling: d.buckling,
+            thermal: d.thermal,
+        });
+    }
+    Ok(members)
+}
+
+fn build_cables(
+    descs: Vec<CableDesc>,
+    nodes: &[Node],
+    link_names: &mut BTreeSet<String>,
+) -> V<Vec<Cable>> {
+    let mut cables = Vec::with_capacity(descs.len());
+    for (i, d) in descs.into_iter().enumerate() {
+        let at = Item::Cable(i);
+        let e = given(at);
+        unique_link(link_names, &d.name).map_err(&e)?;
+        check_section(&d.name, &d.section).map_err(&e)?;
+        let length = span(nodes, at, &d.name, [d.a, d.b], d.length)?;
+        match d.pretension {
+            Pretension::Force(p) if !(p.is_finite() && p >= 0.0) => {
+                return Err(e(nonphys(&d.name, "pretension", p, "[0, inf) N")));
+            }
+            Pretension::RestLength(l0) => {
+                positive(&d.name, "rest_length", l0, "(0, inf) m").map_err(&e)?;
+            }
+            _ => {}
+        }
+        check_thermal(&d.name, &d.thermal).map_err(tag(at, Part::Thermal))?;
+        cables.push(Cable {
+            name: d.name,
+            a: d.a,
+            b: d.b,
+            group: d.group,
+            section: d.section,
+            length,
+            pretension: d.pretension,
+            thermal: d.thermal,
+        });
+    }
+    Ok(cables)
+}
+
+/// One friction joint's limits, stiffness and offset; returns Fk (clamped to Fs within
+/// [`KINETIC_ROUNDOFF`]).
+fn check_friction(d: &FrictionJointDesc) -> Result<f64, StructureError> {
+    let norm = d.axis.norm();
+    positive(&d.name, "axis", norm, "a non-zero finite vector")?;
+    positive(&d.name, "static_force", d.static_force, "(0, inf) N")?;
+    positive(&d.name, "kinetic_force", d.kinetic_force, "(0, Fs] N")?;
+    if d.kinetic_force > d.static_force * (1.0 + KINETIC_ROUNDOFF) {
+        return Err(StructureError::KineticExceedsStatic {
+            joint: d.name.clone(),
+            kinetic: d.kinetic_force,
+            static_force: d.static_force,
+        });
+    }
+    if let Some(k) = d.tangential_stiffness {
+        positive(&d.name, "tangential_stiffness", k, "(0, inf) N/m")?;
+    }
+    if !d.initial_offset.is_finite() {
+        let v = d.initial_offset;
+        return Err(nonphys(&d.name, "initial_offset", v, "finite m"));
+    }
+    Ok(d.kinetic_force.min(d.static_force))
+}
+
+fn build_joints(
+    descs: Vec<FrictionJointDesc>,
+    nodes: &[Node],
+    member_count: usize,
+) -> V<(Vec<FrictionJoint>, Vec<Option<usize>>)> {
+    let mut names = BTreeSet::new();
+    let mut slider_of: Vec<Option<usize>> = vec![None; nodes.len()];
+    let mut joints = Vec::with_capacity(descs.len());
+    for (i, d) in descs.into_iter().enumerate() {
+        let e = given(Item::FrictionJoint(i));
+        if !names.insert(d.name.clone()) {
+            return Err(e(StructureError::DuplicateName {
+                kind: "friction joint",
+                name: d.name,
+            }));
+        }
+        check_node(nodes, &d.name, d.pin).map_err(&e)?;
+        check_node(nodes, &d.name, d.slider).map_err(&e)?;
+        if d.pin == d.slider {
+            return Err(e(StructureError::SameEnds {
+                item: d.name.clone(),
+                node: nodes[d.pin.0].name.clone(),
+            }));
+        }
+        let kinetic_force = check_friction(&d).map_err(&e)?;
+        if let Some(m) = d.slipping_members.iter().find(|m| m.0 >= member_count) {
+            return Err(e(StructureError::InvalidHandle {
+                item: d.name.clone(),
+                what: "member",
+                index: m.0,
+            }));
+        }
+        if slider_of[d.slider.0].is_some() {
+            return Err(e(StructureError::JointTopology {
+                joint: d.name,
+                node: nodes[d.slider.0].name.clone(),
+            }));
+        }
+        slider_of[d.slider.0] = Some(joints.len());
+        joints.push(FrictionJoint {
+            name: d.name,
+            pin: d.pin,
+            slider: d.slider,
+            axis: Unit::new_normalize(d.axis),
+            static_force: d.static_force,
+            kinetic_force,
+            tangential_stiffness: d.tangential_stiffness,
+            initial_offset: d.initial_offset,
+            slipping_members: d.slipping_members,
+        });
+    }
+    Ok((joints, slider_of))
+}
+
+/// Chains slider -> pin must not loop back. Each node is the slider of at most one joint,
+/// so the chains form a functional graph: one linear pass finds its cycles. The error
+/// names the first node (in node order) on a cycle and the joint whose pin it is.
+fn check_joint_loops(
+    joints: &[FrictionJoint],
+    slider_of: &[Option<usize>],
+    nodes: &[Node],
+) -> V<()> {
+    // 0 unvisited, 1 on the current walk, 2 done.
+    let mut state = vec![0u8; nodes.len()];
+    let mut on_cycle = vec![false; nodes.len()];
+    let mut walk = Vec::new();
+    for start in 0..nodes.len() {
+        let mut cur = start;
+        while state[cur] == 0 {
+            state[cur] = 1;
+            walk.push(cur);
+            match slider_of[cur] {
+                Some(j) => cur = joints[j].pin.0,
+                None => break,
+            }
+        }
+        if state[cur] == 1 && slider_of[cur].is_some() {
+            // `cur` was reached again on this walk: the walk's tail from `cur` is a cycle.
+            if let Some(k) = walk.iter().position(|&n| n == cur) {
+                for &n in &walk[k..] {
+                    on_cycle[n] = true;
+                }
+            }
+        }
+        for n in walk.drain(..) {
+            state[n] = 2;
+        }
+    }
+    let Some(start) = on_cycle.iter().position(|&c| c) else {
+        return Ok(());
+    };
+    // The joint closing the cycle on `start`: the one whose pin is `start`, walking the
+    // cycle from it.
+    let mut cur = start;
+    loop {
+        let j = slider_of[cur].unwrap_or(0);
+        cur = joints[j].pin.0;
+        if cur == start {
+            return Err(given(Item::FrictionJoint(j))(
+                StructureError::JointTopology {
+                    joint: joints[j].name.clone(),
+                    node: nodes[start].name.clone(),
+                },
+            ));
+        }
+    }
+}
+
+fn build_supports(
+    descs: Vec<SupportDesc>,
+    nodes: &[Node],
+    slider_of: &[Option<usize>],
+    joints: &[FrictionJoint],
+) -> V<Vec<Support>> {
+    let mut supports = Vec::with_capacity(descs.len());
+    for (i, d) in descs.into_iter().enumerate() {
+        let e = given(Item::Support(i));
+        check_node(nodes, "support", d.node).map_err(&e)?;
+        let name = &nodes[d.node.0].name;
+        if let Some(&k) = d.springs.iter().find(|k| !(k.is_finite() && **k >= 0.0)) {
+            return Err(e(nonphys(name, "spring", k, "[0, inf) N/m")));
+        }
+        if let Some(j) = slider_of[d.node.0] {
+            return Err(e(StructureError::SupportOnSlider {
+                node: name.clone(),
+                joint: joints[j].name.clone(),
+            }));
+        }
+        supports.push(Support {
+            node: d.node,
+            fixed: d.fixed,
+            springs: d.springs,
+        });
+    }
+    Ok(supports)
+}
+
+fn check_boundary(boundary: Boundary, supports: &[Support]) -> Result<(), StructureError> {
+    match boundary {
+        Boundary::Free if supports.iter().any(|s| s.fixed.any()) => Err(StructureError::Boundary {
+            boundary: "free",
+            reason: "a free-free structure has no fixed DOFs (use springs for a suspension)",
+        }),
+        Boundary::Supported if supports.is_empty() => Err(StructureError::Boundary {
+            boundary: "supported",
+            reason: "no supports given (declare the boundary free for a free-free structure)",
+        }),
+        _ => Ok(()),
+    }
+}
+
+fn check_section(item: &str, s: &Section) -> Result<(), StructureError> {
+    positive(item, "youngs_modulus", s.youngs_modulus, "(0, inf) Pa")?;
+    positive(item, "area", s.area, "(0, inf) m^2")?;
+    positive(item, "density", s.density, "(0, inf) kg/m^3")?;
+    if !s.cte.is_finite() {
+        return Err(nonphys(item, "cte", s.cte, "finite 1/K"));
+    }
+    Ok(())
+}
+
+fn check_thermal(item: &str, t: &ThermalProps) -> Result<(), StructureError> {
+    let pos = [
+        ("specific_heat", t.specific_heat, "(0, inf) J/(kg K)"),
+        ("conductivity", t.conductivity, "(0, inf) W/(m K)"),
+        ("diameter", t.diameter, "(0, inf) m"),
+        ("surface_area", t.surface_area, "(0, inf) m^2"),
+        ("projected_area", t.projected_area, "(0, inf) m^2"),
+        ("mass", t.mass, "(0, inf) kg"),
+    ];
+    for (p, v, r) in pos {
+        if let Some(v) = v {
+            positive(item, p, v, r)?;
+        }
+    }
+    for (p, v) in [
+        ("absorptivity", t.absorptivity),
+        ("emissivity", t.emissivity),
+    ] {
+        if let Some(v) = v {
+            if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
+                return Err(nonphys(item, p, v, "[0, 1]"));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn check_connected(s: &Structure) -> V<()> {
+    let n = s.nodes.len();
+    if n == 0 {
+        return Ok(());
+    }
+    let mut adj: Vec<Vec<usize>> = vec![Vec::new(); n];
+    let mut link = |a: NodeId, b: NodeId| {
+        adj[a.0].push(b.0);
+        adj[b.0].push(a.0);
+    };
+    for m in &s.members {
+        link(m.a, m.b);
+    }
+    for c in &s.cables {
+        link(c.a, c.b);
+    }
+    for j in &s.friction_joints {
+        link(j.pin, j.slider);
+    }
+    let mut seen = vec![false; n];
+    let mut stack = vec![0usize];
+    seen[0] = true;
+    while let Some(i) = stack.pop() {
+        for &k in &adj[i] {
+            if !seen[k] {
+                seen[k] = true;
+                stack.push(k);
+            }
+        }
+    }
+    let count = seen.iter().filter(|v| !**v).count();
+    if count > 0 {
+        let ex = seen.iter().position(|v| !*v).unwrap_or(0);
+        return Err(given(Item::Node(ex))(StructureError::Disconnected {
+            root: s.nodes[0].name.clone(),
+            count,
+            example: s.nodes[ex].name.clone(),
+        }));
+    }
+    Ok(())
+}

@@ -1,0 +1,449 @@
+//! The tree and kinematics pass: links and joints (roxmltree), their standard URDF data
+//! (urdf-rs), forward kinematics from the root link, and the classification of links into
+//! nodes and members and of joints into rigid connections and friction joints.
+
+use std::collections::HashMap;
+
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use roxmltree::Node as XNode;
+
+use super::source::{is_creak, is_urdf, Source, R};
+use super::LoadErrorKind;
+use crate::instruments::SENSOR_KINDS;
+
+/// What a link is in the truss.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum LinkKind {
+    /// A node (fitting, ground point, joint half).
+    Node,
+    /// An axial member (`<creak:member>`).
+    Member,
+    /// A cable (`<creak:cable>`).
+    Cable,
+}
+
+/// A `<link>` and its extension elements.
+pub(super) struct Link<'a, 'input> {
+    /// The link name.
+    pub name: &'a str,
+    /// The `<link>` element.
+    pub x: XNode<'a, 'input>,
+    /// Node, member or cable.
+    pub kind: LinkKind,
+    /// `<creak:member>` or `<creak:cable>`.
+    pub body: Option<XNode<'a, 'input>>,
+    /// `<creak:fitting>`.
+    pub fitting: Option<XNode<'a, 'input>>,
+    /// `<creak:thermal>`.
+    pub thermal: Option<XNode<'a, 'input>>,
+    /// The sensor elements, in file order.
+    pub sensors: Vec<XNode<'a, 'input>>,
+    /// The URDF `<inertial><mass value>` (0 when absent).
+    pub inertial_mass: f64,
+    /// The link frame in the structure (root) frame.
+    pub world: Isometry3<f64>,
+    /// The joint whose child this link is.
+    pub parent_joint: Option<usize>,
+    /// For members: the node links joined to it (by joints, then closures).
+    pub ends: Vec<usize>,
+}
+
+/// A `<joint>`.
+pub(super) struct Joint<'a, 'input> {
+    /// The joint name.
+    pub name: &'a str,
+    /// The `<joint>` element.
+    pub x: XNode<'a, 'input>,
+    /// Parent link index.
+    pub parent: usize,
+    /// Child link index.
+    pub child: usize,
+    /// `<creak:friction>`.
+    pub friction: Option<XNode<'a, 'input>>,
+    /// The joint origin (urdf-rs).
+    pub origin: Isometry3<f64>,
+    /// The joint axis in the joint frame (urdf-rs).
+    pub axis: Vector3<f64>,
+    /// The joint type (urdf-rs).
+    pub kind: urdf_rs::JointType,
+}
+
+/// Links and joints of a file, placed and classified.
+pub(super) struct Tree<'a, 'input> {
+    /// The `<robot>` element.
+    pub robot: XNode<'a, 'input>,
+    /// The robot name (urdf-rs).
+    pub name: String,
+    /// Links in file order.
+    pub links: Vec<Link<'a, 'input>>,
+    /// Link index by name.
+    pub link_index: HashMap<&'a str, usize>,
+    /// Joints in file order.
+    pub joints: Vec<Joint<'a, 'input>>,
+    /// The friction joints (indices into `joints`), in file order.
+    pub friction_joints: Vec<usize>,
+}
+
+const LINK_CHILDREN: &str = "in <link> (allowed: creak:member, creak:cable, creak:fitting, creak:thermal, creak:accelerometer, creak:strain_gauge, creak:thermocouple, creak:displacement_gauge)";
+
+impl<'a, 'input> Tree<'a, 'input> {
+    /// Read links and joints, attach urdf-rs's data, place and classify.
+    pub fn read(src: &Source<'a, 'input>, robot: XNode<'a, 'input>, text: &str) -> R<Self> {
+        let mut tree = Tree {
+            robot,
+            name: String::new(),
+            links: Vec::new(),
+            link_index: HashMap::new(),
+            joints: Vec::new(),
+            friction_joints: Vec::new(),
+        };
+        tree.read_links(src)?;
+        tree.read_joints(src)?;
+        tree.attach_urdf(src, text)?;
+        tree.place(src)?;
+        tree.connect(src)?;
+        Ok(tree)
+    }
+
+    fn read_links(&mut self, src: &Source<'a, 'input>) -> R<()> {
+        for n in self.robot.children().filter(|n| is_urdf(n, "link")) {
+            let name = src.req_str(n, "name")?;
+            if let Some(&i) = self.link_index.get(name) {
+                return Err(src.attr_err(
+                    n,
+                    "name",
+                    LoadErrorKind::Duplicate {
+                        what: "link",
+                        name: name.to_string(),
+                        first_line: src.line(self.links[i].x),
+                    },
+                ));
+            }
+            let link = read_link(src, n, name)?;
+            self.link_index.insert(name, self.links.len());
+            self.links.push(link);
+        }
+        if self.links.is_empty() {
+            return Err(src.node_err(
+                self.robot,
+                LoadErrorKind::Urdf("the robot has no links".into()),
+            ));
+        }
+        Ok(())
+    }
+
+    fn read_joints(&mut self, src: &Source<'a, 'input>) -> R<()> {
+        let mut joint_index: HashMap<&str, usize> = HashMap::new();
+        for n in self.robot.children().filter(|n| is_urdf(n, "joint")) {
+            let name = src.req_str(n, "name")?;
+            if let Some(&i) = joint_index.get(name) {
+                return Err(src.attr_err(
+                    n,
+                    "name",
+                    LoadErrorKind::Duplicate {
+                        what: "joint",
+                        name: name.to_string(),
+                        first_line: src.line(self.joints[i].x),
+                    },
+                ));
+            }
+            let joint = self.read_joint(src, n, name)?;
+            joint_index.insert(name, self.joints.len());
+            self.joints.push(joint);
+        }
+        Ok(())
+    }
+
+    fn read_joint(
+        &self,
+        src: &Source<'a, 'input>,
+        n: XNode<'a, 'input>,
+        name: &'a str,
+    ) -> R<Joint<'a, 'input>> {
+        let mut ends = [0usize; 2];
+        for (k, tag) in ["parent", "child"].iter().enumerate() {
+            let e = n.children().find(|c| is_urdf(c, tag)).ok_or_else(|| {
+                src.node_err(
+                    n,
+                    LoadErrorKind::Urdf(format!("joint `{name}` has no <{tag}>")),
+                )
+            })?;
+            let l = src.req_str(e, "link")?;
+            ends[k] = *self
+                .link_index
+                .get(l)
+                .ok_or_else(|| src.unknown_ref(e, "link", "link", l))?;
+        }
+        let mut friction = None;
+        for c in n.children().filter(is_creak) {
+            if c.tag_name().name() != "friction" || friction.is_some() {
+                return Err(src.node_err(
+                    c,
+                    LoadErrorKind::UnexpectedElement {
+                        name: c.tag_name().name().to_string(),
+                        context: "in <joint> (allowed: one creak:friction)".into(),
+                    },
+                ));
+            }
+            friction = Some(c);
+        }
+        Ok(Joint {
+            name,
+            x: n,
+            parent: ends[0],
+            child: ends[1],
+            friction,
+            origin: Isometry3::identity(),
+            axis: Vector3::x(),
+            kind: urdf_rs::JointType::Fixed,
+        })
+    }
+
+    /// The standard part, read by urdf-rs: joint origins, axes and types, link masses.
+    fn attach_urdf(&mut self, src: &Source<'a, 'input>, text: &str) -> R<()> {
+        let robot_rs = urdf_rs::read_from_string(text)
+            .map_err(|e| src.node_err(self.robot, LoadErrorKind::Urdf(e.to_string())))?;
+        let rs_joints: HashMap<&str, &urdf_rs::Joint> = robot_rs
+            .joints
+            .iter()
+            .map(|j| (j.name.as_str(), j))
+            .collect();
+        let rs_links: HashMap<&str, &urdf_rs::Link> = robot_rs
+            .links
+            .iter()
+            .map(|l| (l.name.as_str(), l))
+            .collect();
+        for j in &mut self.joints {
+            let rs = rs_joints.get(j.name).ok_or_else(|| {
+                src.node_err(
+                    j.x,
+                    LoadErrorKind::Urdf(format!("urdf-rs did not read joint `{}`", j.name)),
+                )
+            })?;
+            let o = &rs.origin;
+            let t = Translation3::new(o.xyz[0], o.xyz[1], o.xyz[2]);
+            let r = UnitQuaternion::from_euler_angles(o.rpy[0], o.rpy[1], o.rpy[2]);
+            j.origin = Isometry3::from_parts(t, r);
+            j.axis = Vector3::new(rs.axis.xyz[0], rs.axis.xyz[1], rs.axis.xyz[2]);
+            j.kind = rs.joint_type.clone();
+        }
+        for l in &mut self.links {
+            l.inertial_mass = rs_links
+                .get(l.name)
+                .map(|r| r.inertial.mass.value)
+                .unwrap_or(0.0);
+        }
+        self.name = robot_rs.name;
+        Ok(())
+    }
+
+    /// The tree from the root link and forward kinematics of the joint origins.
+    fn place(&mut self, src: &Source<'a, 'input>) -> R<()> {
+        for (ji, j) in self.joints.iter().enumerate() {
+            let child = &mut self.links[j.child];
+            if let Some(prev) = child.parent_joint {
+                return Err(src.node_err(
+                    j.x,
+                    LoadErrorKind::Topology {
+                        item: j.name.to_string(),
+                        message: format!(
+                            "link `{}` already has parent joint `{}`: URDF is a tree, close loops with <creak:closure>",
+                            child.name, self.joints[prev].name
+                        ),
+                    },
+                ));
+            }
+            child.parent_joint = Some(ji);
+        }
+        let root = self.root(src)?;
+        let mut children: Vec<Vec<usize>> = vec![Vec::new(); self.links.len()];
+        for (ji, j) in self.joints.iter().enumerate() {
+            children[j.parent].push(ji);
+        }
+        let mut placed = vec![false; self.links.len()];
+        placed[root] = true;
+        let mut stack = vec![root];
+        while let Some(l) = stack.pop() {
+            for &ji in &children[l] {
+                let j = &self.joints[ji];
+                let w = self.links[l].world * j.origin;
+                self.links[j.child].world = w;
+                placed[j.child] = true;
+                stack.push(j.child);
+            }
+        }
+        if let Some(i) = placed.iter().position(|p| !p) {
+            return Err(src.node_err(
+                self.links[i].x,
+                LoadErrorKind::Topology {
+                    item: self.links[i].name.to_string(),
+                    message: "link is on a loop of joints and not reachable from the root".into(),
+                },
+            ));
+        }
+        Ok(())
+    }
+
+    /// The one root link (no parent joint).
+    fn root(&self, src: &Source<'a, 'input>) -> R<usize> {
+        let roots: Vec<usize> = (0..self.links.len())
+            .filter(|&i| self.links[i].parent_joint.is_none())
+            .collect();
+        if roots.len() == 1 {
+            return Ok(roots[0]);
+        }
+        let at = roots.get(1).map(|&i| self.links[i].x).unwrap_or(self.robot);
+        let names: Vec<&str> = roots.iter().map(|&i| self.links[i].name).collect();
+        Err(src.node_err(
+            at,
+            LoadErrorKind::Topology {
+                item: roots
+                    .get(1)
+                    .map(|&i| self.links[i].name.to_string())
+                    .unwrap_or_default(),
+                message: format!(
+                    "the joints must form one tree; found {} root links ({})",
+                    roots.len(),
+                    names.join(", ")
+                ),
+            },
+        ))
+    }
+
+    /// Member ends from the joints; friction joints.
+    fn connect(&mut self, src: &Source<'a, 'input>) -> R<()> {
+        for ji in 0..self.joints.len() {
+            let j = &self.joints[ji];
+            let (kp, kc) = (self.links[j.parent].kind, self.links[j.child].kind);
+            let bad = |msg: String| {
+                src.node_err(
+                    j.x,
+                    LoadErrorKind::Topology {
+                        item: j.name.to_string(),
+                        message: msg,
+                    },
+                )
+            };
+            use urdf_rs::JointType;
+            if matches!(j.kind, JointType::Floating | JointType::Planar) {
+                return Err(bad(
+                    "floating and planar joints do not connect a truss".into()
+                ));
+            }
+            if j.friction.is_some() || j.kind == JointType::Prismatic {
+                if j.kind != JointType::Prismatic {
+                    return Err(bad(
+                        "<creak:friction> requires a prismatic joint (its axis is the slip axis)"
+                            .into(),
+                    ));
+                }
+                if j.friction.is_none() {
+                    return Err(bad("a prismatic joint must carry <creak:friction> (the only sliding DOF of a truss)".into()));
+                }
+                if kp != LinkKind::Node || kc != LinkKind::Node {
+                    return Err(bad(
+                        "a friction joint must join two node (fitting) links".into()
+                    ));
+                }
+                self.friction_joints.push(ji);
+                continue;
+            }
+            let (parent, child) = (j.parent, j.child);
+            match (kp == LinkKind::Node, kc == LinkKind::Node) {
+                (true, true) => {
+                    return Err(bad(format!(
+                        "joins node links `{}` and `{}`: put a member between them, or make it a prismatic friction joint",
+                        self.links[parent].name, self.links[child].name
+                    )))
+                }
+                (false, false) => {
+                    return Err(bad(format!(
+                        "joins member links `{}` and `{}`: members meet at node (fitting) links",
+                        self.links[parent].name, self.links[child].name
+                    )))
+                }
+                (true, false) => self.links[child].ends.push(parent),
+                (false, true) => self.links[parent].ends.push(child),
+            }
+        }
+        Ok(())
+    }
+
+    /// Half the size of the structure: the largest distance of a link frame from the root.
+    pub fn extent(&self) -> f64 {
+        self.links
+            .iter()
+            .map(|l| l.world.translation.vector.norm())
+            .fold(0.0, f64::max)
+    }
+}
+
+/// One `<link>`: its kind and extension elements.
+fn read_link<'a, 'input>(
+    src: &Source<'a, 'input>,
+    n: XNode<'a, 'input>,
+    name: &'a str,
+) -> R<Link<'a, 'input>> {
+    let mut link = Link {
+        name,
+        x: n,
+        kind: LinkKind::Node,
+        body: None,
+        fitting: None,
+        thermal: None,
+        sensors: Vec::new(),
+        inertial_mass: 0.0,
+        world: Isometry3::identity(),
+        parent_joint: None,
+        ends: Vec::new(),
+    };
+    for c in n.children().filter(is_creak) {
+        if SENSOR_KINDS.contains(&c.tag_name().name()) {
+            link.sensors.push(c);
+            continue;
+        }
+        let slot = match c.tag_name().name() {
+            "member" => {
+                link.kind = LinkKind::Member;
+                &mut link.body
+            }
+            "cable" => {
+                link.kind = LinkKind::Cable;
+                &mut link.body
+            }
+            "fitting" => &mut link.fitting,
+            "thermal" => &mut link.thermal,
+            other => {
+                return Err(src.node_err(
+                    c,
+                    LoadErrorKind::UnexpectedElement {
+                        name: other.to_string(),
+                        context: LINK_CHILDREN.into(),
+                    },
+                ))
+            }
+        };
+        if slot.is_some() {
+            return Err(src.node_err(
+                c,
+                LoadErrorKind::UnexpectedElement {
+                    name: c.tag_name().name().to_string(),
+                    context: format!("repeated in link `{name}` (one member/cable, fitting and thermal element per link)"),
+                },
+            ));
+        }
+        *slot = Some(c);
+    }
+    if link.kind != LinkKind::Node {
+        if let Some(f) = link.fitting {
+            return Err(src.node_err(
+                f,
+                LoadErrorKind::UnexpectedElement {
+                    name: "fitting".into(),
+                    context: format!("in member link `{name}` (fittings are node links)"),
+                },
+            ));
+        }
+    }
+    Ok(link)
+}
