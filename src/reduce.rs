@@ -237,6 +237,16 @@ pub fn reduce(
         .map_err(|err| FeError::Structure(fe::describe_mechanism(&model, &kmat, err.equation)))?;
     let phi_s = chol.solve(&l);
     let flex: f64 = l.iter().zip(&phi_s).map(|(a, b)| a * b).sum();
+    if !(flex > 0.0 && flex.is_finite()) {
+        return Err(FeError::BadInput {
+            parameter: "joint",
+            message: format!(
+                "the pin side of `{}` does not move along the slip axis (pin `{}` and the structure it holds are fully restrained: k1 is infinite); free a DOF of the pin side along the axis",
+                j.name,
+                s.node(j.pin).name
+            ),
+        });
+    }
     let k1 = 1.0 / flex;
     // Thermal displacement of the pin side.
     let pin_side = StaticsOptions {

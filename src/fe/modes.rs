@@ -157,6 +157,9 @@ pub(crate) fn eigenpairs(
     dense_limit: usize,
 ) -> Result<(Vec<EigenPair>, bool), FeError> {
     let n = k.dim();
+    if n == 0 {
+        return Ok((Vec::new(), false)); // every DOF restrained: no modes
+    }
     let count = count.min(n);
     let (mut pairs, lanczos) = if n <= dense_limit || 3 * count >= n {
         (dense_eigen(model, k, m, free)?, false)
