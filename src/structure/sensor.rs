@@ -78,11 +78,26 @@ impl Structure {
     /// of a kind the sensor can sit on (accelerometers and displacement gauges: a node,
     /// member or cable; strain gauges: a member or cable; thermocouples: any link).
     pub fn resolve_sensor(&self, spec: &SensorSpec) -> Result<Sensor, StructureError> {
+        let link = spec.kind.link();
+        let (node, member, cable) = (
+            self.node_by_name(link),
+            self.member_by_name(link),
+            self.cable_by_name(link),
+        );
+        self.resolve_sensor_at(spec, node, member, cable)
+    }
+
+    /// [`resolve_sensor`](Self::resolve_sensor) with the sensor's link already looked up
+    /// (the builder looks names up in an index).
+    pub(crate) fn resolve_sensor_at(
+        &self,
+        spec: &SensorSpec,
+        node: Option<NodeId>,
+        member: Option<MemberId>,
+        cable: Option<CableId>,
+    ) -> Result<Sensor, StructureError> {
         spec.validate().map_err(invalid)?;
         let link = spec.kind.link();
-        let node = self.node_by_name(link);
-        let member = self.member_by_name(link);
-        let cable = self.cable_by_name(link);
         if node.is_none() && member.is_none() && cable.is_none() {
             return Err(StructureError::UnknownSensorLink {
                 sensor: spec.name.clone(),

@@ -3,20 +3,26 @@
 //! Every error is tagged with the item it is about (kind and insertion index) so that a
 //! reader (the URDF loader) can place it on the element and attribute it came from.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeSet, HashMap, HashSet};
 
 use nalgebra::Unit;
 
 use super::builder::LENGTH_TOLERANCE;
 use super::builder::{CableDesc, FrictionJointDesc, MemberDesc, NodeDesc, SupportDesc};
+use crate::instruments::SensorSpec;
+
 use super::{
-    Boundary, Cable, FrictionJoint, Member, Node, NodeId, Pretension, Section, Structure,
-    StructureBuilder, StructureError, Support, ThermalProps,
+    Boundary, Cable, CableId, FrictionJoint, Member, MemberId, Node, NodeId, Pretension, Section,
+    Sensor, Structure, StructureBuilder, StructureError, Support, ThermalProps,
 };
 
 /// Relative round-off allowed when kinetic friction exceeds static friction (Fk computed
 /// as mu_k N n against Fs = mu_s N n); within it Fk is clamped to Fs.
 pub(crate) const KINETIC_ROUNDOFF: f64 = 1e-12;
+
+/// Largest coordinate of a node, and largest slip offset, m: 1000 km (f64 then still
+/// resolves lengths to better than 1e-9 m).
+pub const MAX_COORDINATE: f64 = 1e6;
 
 /// The item a build error is about: its kind and insertion index.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -128,20 +134,44 @@ impl StructureBuilder {
             sensors: Vec::new(),
         };
         check_connected(&s)?;
-        let mut sensor_names = BTreeSet::new();
-        let mut sensors = Vec::with_capacity(self.sensors.len());
-        for (i, spec) in self.sensors.iter().enumerate() {
-            if !sensor_names.insert(spec.name.clone()) {
-                return Err(given(Item::Sensor(i))(StructureError::DuplicateName {
-                    kind: "sensor",
-                    name: spec.name.clone(),
-                }));
-            }
-            sensors.push(s.resolve_sensor(spec).map_err(given(Item::Sensor(i)))?);
-        }
-        s.sensors = sensors;
+        s.sensors = resolve_sensors(&s, &self.sensors)?;
         Ok(s)
     }
+}
+
+/// The items named by sensors: node, member and cable handles by name.
+type LinkIndex<'s> = HashMap<&'s str, (Option<NodeId>, Option<MemberId>, Option<CableId>)>;
+
+/// Resolve the sensors against the structure through a name index (linear in the
+/// number of items and sensors).
+fn resolve_sensors(s: &Structure, specs: &[SensorSpec]) -> V<Vec<Sensor>> {
+    if specs.is_empty() {
+        return Ok(Vec::new());
+    }
+    let mut index: LinkIndex<'_> = HashMap::new();
+    for (i, n) in s.nodes.iter().enumerate().rev() {
+        index.entry(&n.name).or_default().0 = Some(NodeId(i));
+    }
+    for (i, m) in s.members.iter().enumerate().rev() {
+        index.entry(&m.name).or_default().1 = Some(MemberId(i));
+    }
+    for (i, c) in s.cables.iter().enumerate().rev() {
+        index.entry(&c.name).or_default().2 = Some(CableId(i));
+    }
+    let mut names = HashSet::new();
+    let mut sensors = Vec::with_capacity(specs.len());
+    for (i, spec) in specs.iter().enumerate() {
+        let e = given(Item::Sensor(i));
+        if !names.insert(spec.name.as_str()) {
+            return Err(e(StructureError::DuplicateName {
+                kind: "sensor",
+                name: spec.name.clone(),
+            }));
+        }
+        let (node, member, cable) = index.get(spec.kind.link()).copied().unwrap_or_default();
+        sensors.push(s.resolve_sensor_at(spec, node, member, cable).map_err(&e)?);
+    }
+    Ok(sensors)
 }
 
 fn build_nodes(descs: Vec<NodeDesc>) -> V<Vec<Node>> {
@@ -156,13 +186,9 @@ fn build_nodes(descs: Vec<NodeDesc>) -> V<Vec<Node>> {
                 name: d.name,
             }));
         }
-        if !d.position.iter().all(|v| v.is_finite()) {
-            return Err(e(nonphys(
-                &d.name,
-                "position",
-                f64::NAN,
-                "finite coordinates",
-            )));
+        if let Some(&x) = d.position.iter().find(|x| !(x.abs() <= MAX_COORDINATE)) {
+            let range = "finite coordinates, |x| <= 1e6 m";
+            return Err(e(nonphys(&d.name, "position", x, range)));
         }
         if !(d.mass.is_finite() && d.mass >= 0.0) {
             return Err(e(nonphys(&d.name, "mass", d.mass, "[0, inf) kg")));
@@ -244,9 +270,13 @@ fn build_members(
         unique_link(link_names, &d.name).map_err(&e)?;
         check_section(&d.name, &d.section).map_err(&e)?;
         let length = span(nodes, at, &d.name, [d.a, d.b], d.length)?;
+        check_products(&d.name, &d.section, length).map_err(tag(at, Part::Derived))?;
         if let Some(bk) = d.buckling {
             positive(&d.name, "second_moment", bk.second_moment, "(0, inf) m^4").map_err(&e)?;
             positive(&d.name, "end_fixity", bk.end_fixity, "(0, inf)").map_err(&e)?;
+            let ei = d.section.youngs_modulus * bk.second_moment;
+            positive(&d.name, "bending rigidity E I", ei, OVERFLOW)
+                .map_err(tag(at, Part::Derived))?;
         }
         check_thermal(&d.name, &d.thermal).map_err(tag(at, Part::Thermal))?;
         members.push(Member {
@@ -275,12 +305,17 @@ fn build_cables(
         unique_link(link_names, &d.name).map_err(&e)?;
         check_section(&d.name, &d.section).map_err(&e)?;
         let length = span(nodes, at, &d.name, [d.a, d.b], d.length)?;
+        check_products(&d.name, &d.section, length).map_err(tag(at, Part::Derived))?;
         match d.pretension {
             Pretension::Force(p) if !(p.is_finite() && p >= 0.0) => {
                 return Err(e(nonphys(&d.name, "pretension", p, "[0, inf) N")));
             }
             Pretension::RestLength(l0) => {
                 positive(&d.name, "rest_length", l0, "(0, inf) m").map_err(&e)?;
+            }
+            Pretension::Force(p) if !(p / d.section.axial_rigidity()).is_finite() => {
+                let range = "[0, inf) N with P / (E A) finite";
+                return Err(e(nonphys(&d.name, "pretension", p, range)));
             }
             _ => {}
         }
@@ -316,9 +351,14 @@ fn check_friction(d: &FrictionJointDesc) -> Result<f64, StructureError> {
     if let Some(k) = d.tangential_stiffness {
         positive(&d.name, "tangential_stiffness", k, "(0, inf) N/m")?;
     }
-    if !d.initial_offset.is_finite() {
+    if !(d.initial_offset.abs() <= MAX_COORDINATE) {
         let v = d.initial_offset;
-        return Err(nonphys(&d.name, "initial_offset", v, "finite m"));
+        return Err(nonphys(
+            &d.name,
+            "initial_offset",
+            v,
+            "finite, |offset| <= 1e6 m",
+        ));
     }
     Ok(d.kinetic_force.min(d.static_force))
 }
@@ -482,6 +522,18 @@ fn check_section(item: &str, s: &Section) -> Result<(), StructureError> {
         return Err(nonphys(item, "cte", s.cte, "finite 1/K"));
     }
     Ok(())
+}
+
+/// The range of a product that must stay finite and non-zero.
+const OVERFLOW: &str = "(0, inf): the product overflows or underflows";
+
+/// Products of a section and a length: E A (an overflow would read as a mechanism),
+/// E A / L, rho A L.
+fn check_products(item: &str, s: &Section, length: f64) -> Result<(), StructureError> {
+    let ea = s.axial_rigidity();
+    positive(item, "axial rigidity E A", ea, OVERFLOW)?;
+    positive(item, "axial stiffness E A / L", ea / length, OVERFLOW)?;
+    positive(item, "mass rho A L", s.density * s.area * length, OVERFLOW)
 }
 
 fn check_thermal(item: &str, t: &ThermalProps) -> Result<(), StructureError> {

@@ -81,6 +81,22 @@ impl Source<'_, '_> {
         )
     }
 
+    /// A required name (robot, link, joint, closure id, sensor) within the length limit.
+    pub fn name<'n>(&self, n: XNode<'n, '_>, attr: &str) -> R<&'n str> {
+        let name = self.req_str(n, attr)?;
+        if name.len() > self.limits.max_name_bytes {
+            return Err(self.attr_err(
+                n,
+                attr,
+                LoadErrorKind::Limit {
+                    what: "name length, bytes",
+                    limit: self.limits.max_name_bytes,
+                },
+            ));
+        }
+        Ok(name)
+    }
+
     /// A required attribute's text.
     pub fn req_str<'n>(&self, n: XNode<'n, '_>, name: &str) -> R<&'n str> {
         n.attribute(name).ok_or_else(|| self.missing(n, name))

@@ -7,7 +7,7 @@ use std::collections::HashMap;
 use roxmltree::Node as XNode;
 
 use super::elements::{self, BodyKind, TopLevel};
-use super::source::{Source, R};
+use super::source::{is_urdf, Source, R};
 use super::tree::{LinkKind, Tree};
 use super::{LoadError, LoadErrorKind};
 use crate::fe::FeError;
@@ -28,7 +28,8 @@ pub(super) struct SourceMap<'a, 'input> {
     cables: Vec<usize>,
     /// Joint index and the attributes of Fs and Fk, per friction joint.
     joints: Vec<(usize, &'static str, &'static str)>,
-    supports: Vec<XNode<'a, 'input>>,
+    /// Each support and whether it fixes a DOF.
+    supports: Vec<(XNode<'a, 'input>, bool)>,
     sensors: Vec<XNode<'a, 'input>>,
 }
 
@@ -251,7 +252,7 @@ impl<'a, 'input> Compiler<'_, 'a, 'input> {
             };
             self.b
                 .add_support(SupportDesc::fixed(node, s.fixed).with_springs(s.springs));
-            self.map.supports.push(sp);
+            self.map.supports.push((sp, s.fixed.any()));
         }
         Ok(())
     }
@@ -315,28 +316,69 @@ impl SourceMap<'_, '_> {
             (Item::Structure, _) if param == "reference_temperature" => {
                 at_attr(src, Some(self.structure), "t_ref", tree.robot, error)
             }
-            (Item::Structure, _) => src.node_err(tree.robot, LoadErrorKind::Structure(error)),
-            (Item::Node(i), Part::Given) => {
-                let l = &tree.links[self.nodes[i]];
-                let fitting = l.fitting.filter(|f| f.has_attribute("mass"));
-                match (param, fitting) {
-                    ("mass", Some(f)) => at_attr(src, Some(f), "mass", l.x, error),
-                    ("mass", None) => src.node_err(l.x, as_attribute(error, "inertial mass")),
-                    _ => src.node_err(l.x, LoadErrorKind::Structure(error)),
-                }
-            }
+            (Item::Structure, _) => self.boundary_error(src, tree, error),
+            (Item::Node(i), Part::Given) => self.node_error(src, tree, self.nodes[i], error),
             (Item::Node(i), _) => self.thermal_error(src, tree, self.nodes[i], part, error),
             (Item::Member(i), _) => self.body_error(src, tree, self.members[i], part, error),
             (Item::Cable(i), _) => self.body_error(src, tree, self.cables[i], part, error),
             (Item::FrictionJoint(i), _) => self.joint_error(src, tree, i, error),
-            (Item::Support(i), _) => at_attr(
-                src,
-                Some(self.supports[i]),
-                "springs",
-                self.supports[i],
-                error,
-            ),
+            (Item::Support(i), _) => {
+                let sp = self.supports[i].0;
+                at_attr(src, Some(sp), "springs", sp, error)
+            }
             (Item::Sensor(i), _) => self.sensor_error(src, i, error),
+        }
+    }
+
+    /// A node's mass (the fitting's, else the URDF inertial one) or position (given by
+    /// its parent joint's `<origin>`).
+    fn node_error(
+        &self,
+        src: &Source<'_, '_>,
+        tree: &Tree<'_, '_>,
+        li: usize,
+        e: StructureError,
+    ) -> LoadError {
+        let l = &tree.links[li];
+        match parameter(&e) {
+            Some("mass") => match (l.fitting.filter(|f| f.has_attribute("mass")), l.mass_el) {
+                (Some(f), _) => at_attr(src, Some(f), "mass", l.x, e),
+                (None, Some(m)) => src.attr_err(m, "value", as_attribute(e, "inertial mass")),
+                (None, None) => src.node_err(l.x, as_attribute(e, "inertial mass")),
+            },
+            Some("position") => {
+                let origin = l
+                    .parent_joint
+                    .and_then(|j| tree.joints[j].x.children().find(|c| is_urdf(c, "origin")));
+                match origin {
+                    Some(o) => src.attr_err(o, "xyz", LoadErrorKind::Structure(e)),
+                    None => src.node_err(l.x, LoadErrorKind::Structure(e)),
+                }
+            }
+            _ => src.node_err(l.x, LoadErrorKind::Structure(e)),
+        }
+    }
+
+    /// An inconsistent boundary: on the first fixed support of a free structure, on
+    /// `<creak:structure boundary>` of a supported one without supports.
+    fn boundary_error(
+        &self,
+        src: &Source<'_, '_>,
+        tree: &Tree<'_, '_>,
+        e: StructureError,
+    ) -> LoadError {
+        let fixed = self.supports.iter().find(|s| s.1).map(|s| s.0);
+        match (&e, fixed) {
+            (
+                StructureError::Boundary {
+                    boundary: "free", ..
+                },
+                Some(s),
+            ) => src.attr_err(s, "fix", LoadErrorKind::Structure(e)),
+            (StructureError::Boundary { .. }, _) => {
+                src.attr_err(self.structure, "boundary", LoadErrorKind::Structure(e))
+            }
+            _ => src.node_err(tree.robot, LoadErrorKind::Structure(e)),
         }
     }
 

@@ -16,13 +16,39 @@ pub struct LoadError {
     pub kind: LoadErrorKind,
 }
 
-/// The kinds of load failure.
+/// Longest piece of the input (a name, a value) echoed in a message, in characters.
+pub const MAX_ECHO_CHARS: usize = 200;
+
+/// `s` cut to [`MAX_ECHO_CHARS`] characters, with its full size when cut.
+pub(super) fn clip(s: &str) -> String {
+    match s.char_indices().nth(MAX_ECHO_CHARS) {
+        None => s.to_string(),
+        Some((end, _)) => format!("{}... ({} bytes)", &s[..end], s.len()),
+    }
+}
+
+/// The kinds of load failure. Messages echo at most [`MAX_ECHO_CHARS`] characters of
+/// any piece of input.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum LoadErrorKind {
     /// The file could not be read.
     #[error("cannot read the file: {0}")]
     Io(String),
+    /// The text is not UTF-8.
+    #[error("the file is not valid UTF-8 (invalid byte at offset {offset})")]
+    Utf8 {
+        /// Byte offset of the first invalid byte.
+        offset: usize,
+    },
+    /// An input limit exceeded (see [`Limits`](super::Limits)).
+    #[error("input limit: {what} exceeds {limit}")]
+    Limit {
+        /// What is limited (`file size, bytes`, `nesting depth`, ...).
+        what: &'static str,
+        /// The limit.
+        limit: usize,
+    },
     /// Not well-formed XML.
     #[error("malformed XML: {0}")]
     Xml(String),
@@ -147,4 +173,83 @@ pub enum LoadErrorKind {
     /// The structure is invalid as a whole (mechanism, disconnected, ...).
     #[error(transparent)]
     Structure(StructureError),
+}
+
+impl LoadErrorKind {
+    /// The same error with every piece of echoed input cut to [`MAX_ECHO_CHARS`].
+    pub(super) fn clipped(self) -> Self {
+        use LoadErrorKind as K;
+        match self {
+            K::Io(m) => K::Io(clip(&m)),
+            K::Xml(m) => K::Xml(clip(&m)),
+            K::Urdf(m) => K::Urdf(clip(&m)),
+            K::UnknownReference {
+                attribute,
+                what,
+                name,
+            } => K::UnknownReference {
+                attribute: clip(&attribute),
+                what,
+                name: clip(&name),
+            },
+            K::MissingAttribute { element, attribute } => K::MissingAttribute {
+                element: clip(&element),
+                attribute,
+            },
+            K::InvalidValue {
+                attribute,
+                value,
+                expected,
+            } => K::InvalidValue {
+                attribute,
+                value: clip(&value),
+                expected,
+            },
+            K::NonPhysical {
+                item,
+                attribute,
+                value,
+                range,
+            } => K::NonPhysical {
+                item: clip(&item),
+                attribute,
+                value,
+                range,
+            },
+            K::Duplicate {
+                what,
+                name,
+                first_line,
+            } => K::Duplicate {
+                what,
+                name: clip(&name),
+                first_line,
+            },
+            K::UnexpectedElement { name, context } => K::UnexpectedElement {
+                name: clip(&name),
+                context,
+            },
+            K::UnknownAttribute {
+                element,
+                attribute,
+                allowed,
+            } => K::UnknownAttribute {
+                element: clip(&element),
+                attribute: clip(&attribute),
+                allowed,
+            },
+            K::Topology { item, message } => K::Topology {
+                item: clip(&item),
+                message,
+            },
+            K::ClosureMismatch { id, a, b, distance } => K::ClosureMismatch {
+                id: clip(&id),
+                a: clip(&a),
+                b: clip(&b),
+                distance,
+            },
+            K::UnsupportedNamespace { uri } => K::UnsupportedNamespace { uri: clip(&uri) },
+            other => other,
+        }
+    }
 }

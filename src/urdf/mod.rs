@@ -21,12 +21,16 @@ mod attrs;
 mod compile;
 mod elements;
 mod error;
+mod limits;
 mod loader;
 mod source;
+mod standard;
 mod tree;
+mod urdf_check;
 
-pub use error::{LoadError, LoadErrorKind};
-pub use loader::{load_file, load_str, load_str_unchecked};
+pub use error::{LoadError, LoadErrorKind, MAX_ECHO_CHARS};
+pub use limits::Limits;
+pub use loader::{load_file, load_str, load_str_unchecked, Loader};
 
 /// The extension namespace URI (version 1) read by this loader.
 pub const NAMESPACE: &str = "https://thermal-creak.dev/urdf/1";

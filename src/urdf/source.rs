@@ -5,7 +5,7 @@
 
 use roxmltree::{Document, Node as XNode};
 
-use super::{LoadError, LoadErrorKind, NAMESPACE};
+use super::{Limits, LoadError, LoadErrorKind, NAMESPACE};
 
 /// A load result.
 pub(super) type R<T> = Result<T, LoadError>;
@@ -16,17 +16,19 @@ pub(super) struct Source<'a, 'input> {
     pub file: &'a str,
     /// The parsed document.
     pub doc: &'a Document<'input>,
+    /// The input limits.
+    pub limits: Limits,
 }
 
 impl Source<'_, '_> {
-    /// An error at a byte offset of the text.
+    /// An error at a byte offset of the text (echoed input clipped).
     pub fn at(&self, pos: usize, kind: LoadErrorKind) -> LoadError {
         let p = self.doc.text_pos_at(pos);
         LoadError {
             file: self.file.to_string(),
             line: p.row,
             column: p.col,
-            kind,
+            kind: kind.clipped(),
         }
     }
 
@@ -44,6 +46,22 @@ impl Source<'_, '_> {
     pub fn line(&self, n: XNode<'_, '_>) -> u32 {
         self.doc.text_pos_at(n.range().start).row
     }
+}
+
+/// 1-based line and column (in characters) of byte offset `pos` of `text`, as roxmltree
+/// counts them.
+pub(super) fn text_pos(text: &str, pos: usize) -> (u32, u32) {
+    let mut end = pos.min(text.len());
+    while !text.is_char_boundary(end) {
+        end -= 1;
+    }
+    let before = &text[..end];
+    let line = before.bytes().filter(|&b| b == b'\n').count() + 1;
+    let column = before.chars().rev().take_while(|&c| c != '\n').count() + 1;
+    (
+        u32::try_from(line).unwrap_or(u32::MAX),
+        u32::try_from(column).unwrap_or(u32::MAX),
+    )
 }
 
 /// Byte offset of the value of attribute `name` (no namespace), else of the element.

@@ -1,14 +1,15 @@
-//! The tree and kinematics pass: links and joints (roxmltree), their standard URDF data
-//! (urdf-rs), forward kinematics from the root link, and the classification of links into
-//! nodes and members and of joints into rigid connections and friction joints.
+//! The tree and kinematics pass: links and joints with their standard URDF data (joint
+//! type, origin, axis; inertial mass), the rest of the standard part checked by urdf-rs,
+//! forward kinematics from the root link, and the classification of links into nodes and
+//! members and of joints into rigid connections and friction joints.
 
 use std::collections::HashMap;
 
-use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Vector3};
 use roxmltree::Node as XNode;
 
 use super::source::{is_creak, is_urdf, Source, R};
-use super::LoadErrorKind;
+use super::{standard, urdf_check, LoadErrorKind};
 use crate::instruments::SENSOR_KINDS;
 
 /// What a link is in the truss.
@@ -40,6 +41,8 @@ pub(super) struct Link<'a, 'input> {
     pub sensors: Vec<XNode<'a, 'input>>,
     /// The URDF `<inertial><mass value>` (0 when absent).
     pub inertial_mass: f64,
+    /// The `<mass>` element of `<inertial>`.
+    pub mass_el: Option<XNode<'a, 'input>>,
     /// The link frame in the structure (root) frame.
     pub world: Isometry3<f64>,
     /// The joint whose child this link is.
@@ -60,11 +63,11 @@ pub(super) struct Joint<'a, 'input> {
     pub child: usize,
     /// `<creak:friction>`.
     pub friction: Option<XNode<'a, 'input>>,
-    /// The joint origin (urdf-rs).
+    /// The joint origin.
     pub origin: Isometry3<f64>,
-    /// The joint axis in the joint frame (urdf-rs).
+    /// The joint axis in the joint frame.
     pub axis: Vector3<f64>,
-    /// The joint type (urdf-rs).
+    /// The joint type.
     pub kind: urdf_rs::JointType,
 }
 
@@ -72,7 +75,7 @@ pub(super) struct Joint<'a, 'input> {
 pub(super) struct Tree<'a, 'input> {
     /// The `<robot>` element.
     pub robot: XNode<'a, 'input>,
-    /// The robot name (urdf-rs).
+    /// The robot name.
     pub name: String,
     /// Links in file order.
     pub links: Vec<Link<'a, 'input>>,
@@ -87,11 +90,17 @@ pub(super) struct Tree<'a, 'input> {
 const LINK_CHILDREN: &str = "in <link> (allowed: creak:member, creak:cable, creak:fitting, creak:thermal, creak:accelerometer, creak:strain_gauge, creak:thermocouple, creak:displacement_gauge)";
 
 impl<'a, 'input> Tree<'a, 'input> {
-    /// Read links and joints, attach urdf-rs's data, place and classify.
-    pub fn read(src: &Source<'a, 'input>, robot: XNode<'a, 'input>, text: &str) -> R<Self> {
+    /// Read links and joints, check the rest of the standard part with urdf-rs (unless
+    /// `check_urdf` is false), place and classify.
+    pub fn read(
+        src: &Source<'a, 'input>,
+        robot: XNode<'a, 'input>,
+        text: &str,
+        check_urdf: bool,
+    ) -> R<Self> {
         let mut tree = Tree {
             robot,
-            name: String::new(),
+            name: robot.attribute("name").unwrap_or_default().to_string(),
             links: Vec::new(),
             link_index: HashMap::new(),
             joints: Vec::new(),
@@ -99,7 +108,9 @@ impl<'a, 'input> Tree<'a, 'input> {
         };
         tree.read_links(src)?;
         tree.read_joints(src)?;
-        tree.attach_urdf(src, text)?;
+        if check_urdf {
+            urdf_check::check(src, robot, text)?;
+        }
         tree.place(src)?;
         tree.connect(src)?;
         Ok(tree)
@@ -107,7 +118,7 @@ impl<'a, 'input> Tree<'a, 'input> {
 
     fn read_links(&mut self, src: &Source<'a, 'input>) -> R<()> {
         for n in self.robot.children().filter(|n| is_urdf(n, "link")) {
-            let name = src.req_str(n, "name")?;
+            let name = src.name(n, "name")?;
             if let Some(&i) = self.link_index.get(name) {
                 return Err(src.attr_err(
                     n,
@@ -135,7 +146,7 @@ impl<'a, 'input> Tree<'a, 'input> {
     fn read_joints(&mut self, src: &Source<'a, 'input>) -> R<()> {
         let mut joint_index: HashMap<&str, usize> = HashMap::new();
         for n in self.robot.children().filter(|n| is_urdf(n, "joint")) {
-            let name = src.req_str(n, "name")?;
+            let name = src.name(n, "name")?;
             if let Some(&i) = joint_index.get(name) {
                 return Err(src.attr_err(
                     n,
@@ -162,7 +173,7 @@ impl<'a, 'input> Tree<'a, 'input> {
     ) -> R<Joint<'a, 'input>> {
         let mut ends = [0usize; 2];
         for (k, tag) in ["parent", "child"].iter().enumerate() {
-            let e = n.children().find(|c| is_urdf(c, tag)).ok_or_else(|| {
+            let e = standard::single_child(src, n, tag)?.ok_or_else(|| {
                 src.node_err(
                     n,
                     LoadErrorKind::Urdf(format!("joint `{name}` has no <{tag}>")),
@@ -193,48 +204,10 @@ impl<'a, 'input> Tree<'a, 'input> {
             parent: ends[0],
             child: ends[1],
             friction,
-            origin: Isometry3::identity(),
-            axis: Vector3::x(),
-            kind: urdf_rs::JointType::Fixed,
+            origin: standard::origin(src, n, standard::version(self.robot))?,
+            axis: standard::axis(src, n)?,
+            kind: standard::joint_type(src, n)?,
         })
-    }
-
-    /// The standard part, read by urdf-rs: joint origins, axes and types, link masses.
-    fn attach_urdf(&mut self, src: &Source<'a, 'input>, text: &str) -> R<()> {
-        let robot_rs = urdf_rs::read_from_string(text)
-            .map_err(|e| src.node_err(self.robot, LoadErrorKind::Urdf(e.to_string())))?;
-        let rs_joints: HashMap<&str, &urdf_rs::Joint> = robot_rs
-            .joints
-            .iter()
-            .map(|j| (j.name.as_str(), j))
-            .collect();
-        let rs_links: HashMap<&str, &urdf_rs::Link> = robot_rs
-            .links
-            .iter()
-            .map(|l| (l.name.as_str(), l))
-            .collect();
-        for j in &mut self.joints {
-            let rs = rs_joints.get(j.name).ok_or_else(|| {
-                src.node_err(
-                    j.x,
-                    LoadErrorKind::Urdf(format!("urdf-rs did not read joint `{}`", j.name)),
-                )
-            })?;
-            let o = &rs.origin;
-            let t = Translation3::new(o.xyz[0], o.xyz[1], o.xyz[2]);
-            let r = UnitQuaternion::from_euler_angles(o.rpy[0], o.rpy[1], o.rpy[2]);
-            j.origin = Isometry3::from_parts(t, r);
-            j.axis = Vector3::new(rs.axis.xyz[0], rs.axis.xyz[1], rs.axis.xyz[2]);
-            j.kind = rs.joint_type.clone();
-        }
-        for l in &mut self.links {
-            l.inertial_mass = rs_links
-                .get(l.name)
-                .map(|r| r.inertial.mass.value)
-                .unwrap_or(0.0);
-        }
-        self.name = robot_rs.name;
-        Ok(())
     }
 
     /// The tree from the root link and forward kinematics of the joint origins.
@@ -293,7 +266,10 @@ impl<'a, 'input> Tree<'a, 'input> {
             return Ok(roots[0]);
         }
         let at = roots.get(1).map(|&i| self.links[i].x).unwrap_or(self.robot);
-        let names: Vec<&str> = roots.iter().map(|&i| self.links[i].name).collect();
+        let mut names: Vec<&str> = roots.iter().take(8).map(|&i| self.links[i].name).collect();
+        if roots.len() > names.len() {
+            names.push("...");
+        }
         Err(src.node_err(
             at,
             LoadErrorKind::Topology {
@@ -368,14 +344,6 @@ impl<'a, 'input> Tree<'a, 'input> {
         }
         Ok(())
     }
-
-    /// Half the size of the structure: the largest distance of a link frame from the root.
-    pub fn extent(&self) -> f64 {
-        self.links
-            .iter()
-            .map(|l| l.world.translation.vector.norm())
-            .fold(0.0, f64::max)
-    }
 }
 
 /// One `<link>`: its kind and extension elements.
@@ -384,6 +352,7 @@ fn read_link<'a, 'input>(
     n: XNode<'a, 'input>,
     name: &'a str,
 ) -> R<Link<'a, 'input>> {
+    let (inertial_mass, mass_el) = standard::inertial_mass(src, n)?;
     let mut link = Link {
         name,
         x: n,
@@ -392,7 +361,8 @@ fn read_link<'a, 'input>(
         fitting: None,
         thermal: None,
         sensors: Vec::new(),
-        inertial_mass: 0.0,
+        inertial_mass,
+        mass_el,
         world: Isometry3::identity(),
         parent_joint: None,
         ends: Vec::new(),

@@ -28,12 +28,11 @@ pub(in crate::urdf) fn closures<'a>(
     tree: &mut Tree<'a, '_>,
     elements: &[XNode<'a, '_>],
 ) -> R<Vec<ClosureEl<'a>>> {
-    let tol = 1e-6 * (1.0 + tree.extent());
     let mut first: HashMap<&str, XNode<'_, '_>> = HashMap::new();
     let mut out = Vec::with_capacity(elements.len());
     for &c in elements {
         src.check_attrs(c, CLOSURE_ATTRS)?;
-        let id = src.req_str(c, "id")?;
+        let id = src.name(c, "id")?;
         if let Some(&f) = first.get(id) {
             return Err(src.attr_err(
                 c,
@@ -46,20 +45,21 @@ pub(in crate::urdf) fn closures<'a>(
             ));
         }
         first.insert(id, c);
-        let closure = closure(src, tree, c, id, tol)?;
+        let closure = closure(src, tree, c, id)?;
         tree.links[closure.member].ends.push(closure.node);
         out.push(closure);
     }
     Ok(out)
 }
 
-/// One closure: one member and one node link whose points coincide within `tol` m.
+/// One closure: one member and one node link whose points coincide within
+/// `1e-6 (1 + r)` m, `r` the distance of the points from the structure origin (so one far
+/// node does not loosen the check of the others).
 fn closure<'a>(
     src: &Source<'a, '_>,
     tree: &Tree<'a, '_>,
     c: XNode<'a, '_>,
     id: &'a str,
-    tol: f64,
 ) -> R<ClosureEl<'a>> {
     let a = src.req_str(c, "a")?;
     let b = src.req_str(c, "b")?;
@@ -92,7 +92,8 @@ fn closure<'a>(
     let wa = tree.links[ia].world * Point3::from(Vector3::from(pa));
     let wb = tree.links[ib].world * Point3::from(Vector3::from(pb));
     let d = (wa - wb).norm();
-    if d > tol {
+    let tol = 1e-6 * (1.0 + wa.coords.norm().max(wb.coords.norm()));
+    if !(d <= tol) {
         return Err(src.node_err(
             c,
             LoadErrorKind::ClosureMismatch {

@@ -30,7 +30,7 @@ pub(in crate::urdf) fn sensor(src: &Source<'_, '_>, c: XNode<'_, '_>, link: &str
             SCALAR_SENSOR_ATTRS
         },
     )?;
-    let name = src.req_str(c, "name")?.to_string();
+    let name = src.name(c, "name")?.to_string();
     let (at, direction) = if point {
         let direction = src
             .opt_array::<3>(c, "direction", "three finite numbers")?
