@@ -187,3 +187,21 @@ fn generate_box_truss_writes_a_loadable_file() {
     assert_eq!(code, 2);
     assert!(err.contains("missing A or d"), "{err}");
 }
+
+#[test]
+fn reduce_with_a_rigid_pin_side_is_a_clear_error() {
+    // The pin fixed in x as well: nothing on the pin side moves along the slip axis (the
+    // dense eigen solve used to panic on the empty matrix).
+    let text = std::fs::read_to_string(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("urdf/creak_element.urdf"),
+    )
+    .unwrap();
+    let from = "<creak:support ref=\"pin\" fix=\"yz\"/>";
+    assert!(text.contains(from));
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("pin_fixed.urdf");
+    std::fs::write(&p, text.replace(from, "<creak:support ref=\"pin\" fix=\"xyz\"/>")).unwrap();
+    let (code, _, err) = creak(&["reduce", p.to_str().unwrap(), "--joint", "element"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("pin side of `element`") && !err.contains("panicked"), "{err}");
+}

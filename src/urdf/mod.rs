@@ -2,10 +2,15 @@
 //! `creak:` extension namespace ([`NAMESPACE`]) for the physics. See
 //! `docs/urdf-extension.md` for the dialect and a complete example.
 //!
-//! Two passes: urdf-rs reads the standard part (so every file is a valid URDF for the
-//! usual tools) and gives the joint origins and axes; a namespace-aware roxmltree pass
-//! reads the `creak:` elements (urdf-rs drops them) and provides line:column positions
-//! for every error.
+//! Split as MuJoCo splits its XML reader: [`Limits`] are checked on the raw text and the
+//! roxmltree document (`limits.rs`); attribute helpers (`attrs.rs`, `source.rs`: positions
+//! computed only for the error reported); the tree and kinematics pass (`tree.rs`, with
+//! the standard URDF data in `standard.rs` and urdf-rs checking the rest of the standard
+//! part on a reduced document in `urdf_check.rs`); one reader per `creak:` element
+//! (`elements/`); the compile step into the
+//! [`StructureBuilder`](crate::structure::StructureBuilder), which alone checks ranges
+//! and the structure as a whole, its errors placed back on the element and attribute
+//! (`compile.rs`).
 //!
 //! Mapping to the pin-jointed [`Structure`](crate::structure::Structure):
 //! * a link with `<creak:member>` is an axial member, with `<creak:cable>` a cable; its
