@@ -3,7 +3,7 @@
 //! Every error is tagged with the item it is about (kind and insertion index) so that a
 //! reader (the URDF loader) can place it on the element and attribute it came from.
 
-use std::collections::{BTreeSet, HashMap, HashSet};
+use std::collections::{HashMap, HashSet};
 
 use nalgebra::Unit;
 
@@ -114,9 +114,16 @@ impl StructureBuilder {
         )
         .map_err(given(Item::Structure))?;
         let nodes = build_nodes(self.nodes)?;
-        let mut link_names = BTreeSet::new();
-        let members = build_members(self.members, &nodes, &mut link_names)?;
-        let cables = build_cables(self.cables, &nodes, &mut link_names)?;
+        // Members and cables share one namespace.
+        let mut link_repeats = repeats(
+            self.members
+                .iter()
+                .map(|d| d.name.as_str())
+                .chain(self.cables.iter().map(|d| d.name.as_str())),
+        );
+        let cable_repeats = link_repeats.split_off(self.members.len());
+        let members = build_members(self.members, &nodes, &link_repeats)?;
+        let cables = build_cables(self.cables, &nodes, &cable_repeats)?;
         let (friction_joints, slider_of) = build_joints(self.joints, &nodes, members.len())?;
         check_joint_loops(&friction_joints, &slider_of, &nodes)?;
         let supports = build_supports(self.supports, &nodes, &slider_of, &friction_joints)?;
@@ -174,13 +181,19 @@ fn resolve_sensors(s: &Structure, specs: &[SensorSpec]) -> V<Vec<Sensor>> {
     Ok(sensors)
 }
 
+/// Per name, whether it repeats an earlier one.
+fn repeats<'a>(names: impl Iterator<Item = &'a str>) -> Vec<bool> {
+    let mut seen = HashSet::new();
+    names.map(|n| !seen.insert(n)).collect()
+}
+
 fn build_nodes(descs: Vec<NodeDesc>) -> V<Vec<Node>> {
-    let mut names = BTreeSet::new();
+    let repeated = repeats(descs.iter().map(|d| d.name.as_str()));
     let mut nodes = Vec::with_capacity(descs.len());
     for (i, d) in descs.into_iter().enumerate() {
         let at = Item::Node(i);
         let e = given(at);
-        if !names.insert(d.name.clone()) {
+        if repeated[i] {
             return Err(e(StructureError::DuplicateName {
                 kind: "node",
                 name: d.name,
@@ -247,27 +260,23 @@ fn span(nodes: &[Node], at: Item, name: &str, ends: [NodeId; 2], declared: Optio
     Ok(l)
 }
 
-fn unique_link(names: &mut BTreeSet<String>, name: &str) -> Result<(), StructureError> {
-    if names.insert(name.to_string()) {
-        Ok(())
-    } else {
+fn unique_link(repeated: bool, name: &str) -> Result<(), StructureError> {
+    if repeated {
         Err(StructureError::DuplicateName {
             kind: "member",
             name: name.to_string(),
         })
+    } else {
+        Ok(())
     }
 }
 
-fn build_members(
-    descs: Vec<MemberDesc>,
-    nodes: &[Node],
-    link_names: &mut BTreeSet<String>,
-) -> V<Vec<Member>> {
+fn build_members(descs: Vec<MemberDesc>, nodes: &[Node], repeated: &[bool]) -> V<Vec<Member>> {
     let mut members = Vec::with_capacity(descs.len());
     for (i, d) in descs.into_iter().enumerate() {
         let at = Item::Member(i);
         let e = given(at);
-        unique_link(link_names, &d.name).map_err(&e)?;
+        unique_link(repeated[i], &d.name).map_err(&e)?;
         check_section(&d.name, &d.section).map_err(&e)?;
         let length = span(nodes, at, &d.name, [d.a, d.b], d.length)?;
         check_products(&d.name, &d.section, length).map_err(tag(at, Part::Derived))?;
@@ -293,16 +302,12 @@ fn build_members(
     Ok(members)
 }
 
-fn build_cables(
-    descs: Vec<CableDesc>,
-    nodes: &[Node],
-    link_names: &mut BTreeSet<String>,
-) -> V<Vec<Cable>> {
+fn build_cables(descs: Vec<CableDesc>, nodes: &[Node], repeated: &[bool]) -> V<Vec<Cable>> {
     let mut cables = Vec::with_capacity(descs.len());
     for (i, d) in descs.into_iter().enumerate() {
         let at = Item::Cable(i);
         let e = given(at);
-        unique_link(link_names, &d.name).map_err(&e)?;
+        unique_link(repeated[i], &d.name).map_err(&e)?;
         check_section(&d.name, &d.section).map_err(&e)?;
         let length = span(nodes, at, &d.name, [d.a, d.b], d.length)?;
         check_products(&d.name, &d.section, length).map_err(tag(at, Part::Derived))?;
@@ -368,12 +373,12 @@ fn build_joints(
     nodes: &[Node],
     member_count: usize,
 ) -> V<(Vec<FrictionJoint>, Vec<Option<usize>>)> {
-    let mut names = BTreeSet::new();
+    let repeated = repeats(descs.iter().map(|d| d.name.as_str()));
     let mut slider_of: Vec<Option<usize>> = vec![None; nodes.len()];
     let mut joints = Vec::with_capacity(descs.len());
     for (i, d) in descs.into_iter().enumerate() {
         let e = given(Item::FrictionJoint(i));
-        if !names.insert(d.name.clone()) {
+        if repeated[i] {
             return Err(e(StructureError::DuplicateName {
                 kind: "friction joint",
                 name: d.name,

@@ -169,7 +169,6 @@ impl<'a, 'input> Compiler<'_, 'a, 'input> {
         ends.sort_by_key(|&i| self.node_of_link[i].map(|n| n.0));
         ends.dedup();
         if ends.len() != 2 || ends[0] == ends[1] {
-            let names: Vec<&str> = ends.iter().map(|&i| tree.links[i].name).collect();
             return Err(self.src.node_err(
                 l.x,
                 LoadErrorKind::Topology {
@@ -177,7 +176,7 @@ impl<'a, 'input> Compiler<'_, 'a, 'input> {
                     message: format!(
                         "a member spans exactly two node links, this one is joined to {} ({}); add a joint or a <creak:closure>",
                         ends.len(),
-                        names.join(", ")
+                        tree.link_names(&ends)
                     ),
                 },
             ));

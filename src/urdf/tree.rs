@@ -117,6 +117,9 @@ impl<'a, 'input> Tree<'a, 'input> {
     }
 
     fn read_links(&mut self, src: &Source<'a, 'input>) -> R<()> {
+        let count = self.robot.children().filter(|n| is_urdf(n, "link")).count();
+        self.links.reserve(count);
+        self.link_index.reserve(count);
         for n in self.robot.children().filter(|n| is_urdf(n, "link")) {
             let name = src.name(n, "name")?;
             if let Some(&i) = self.link_index.get(name) {
@@ -144,7 +147,13 @@ impl<'a, 'input> Tree<'a, 'input> {
     }
 
     fn read_joints(&mut self, src: &Source<'a, 'input>) -> R<()> {
-        let mut joint_index: HashMap<&str, usize> = HashMap::new();
+        let count = self
+            .robot
+            .children()
+            .filter(|n| is_urdf(n, "joint"))
+            .count();
+        let mut joint_index: HashMap<&str, usize> = HashMap::with_capacity(count);
+        self.joints.reserve(count);
         for n in self.robot.children().filter(|n| is_urdf(n, "joint")) {
             let name = src.name(n, "name")?;
             if let Some(&i) = joint_index.get(name) {
@@ -257,6 +266,15 @@ impl<'a, 'input> Tree<'a, 'input> {
         Ok(())
     }
 
+    /// The names of some links, for a message: the first eight, then `...`.
+    pub fn link_names(&self, links: &[usize]) -> String {
+        let mut names: Vec<&str> = links.iter().take(8).map(|&i| self.links[i].name).collect();
+        if links.len() > names.len() {
+            names.push("...");
+        }
+        names.join(", ")
+    }
+
     /// The one root link (no parent joint).
     fn root(&self, src: &Source<'a, 'input>) -> R<usize> {
         let roots: Vec<usize> = (0..self.links.len())
@@ -266,10 +284,6 @@ impl<'a, 'input> Tree<'a, 'input> {
             return Ok(roots[0]);
         }
         let at = roots.get(1).map(|&i| self.links[i].x).unwrap_or(self.robot);
-        let mut names: Vec<&str> = roots.iter().take(8).map(|&i| self.links[i].name).collect();
-        if roots.len() > names.len() {
-            names.push("...");
-        }
         Err(src.node_err(
             at,
             LoadErrorKind::Topology {
@@ -280,7 +294,7 @@ impl<'a, 'input> Tree<'a, 'input> {
                 message: format!(
                     "the joints must form one tree; found {} root links ({})",
                     roots.len(),
-                    names.join(", ")
+                    self.link_names(&roots)
                 ),
             },
         ))

@@ -46,28 +46,30 @@ impl<'a, 'i> Reduced<'_, 'a, 'i> {
 
     /// A unit's text with one edit: a byte range of the text cut out or replaced.
     fn unit_text(&self, u: &Unit<'_, '_>, edit: Option<(Range<usize>, &str)>) -> String {
-        let mut out = String::new();
-        let mut push = |r: Range<usize>| match &edit {
-            Some((e, with)) if e.start >= r.start && e.end <= r.end => {
-                out.push_str(&self.text[r.start..e.start]);
-                out.push_str(with);
-                out.push_str(&self.text[e.end..r.end]);
-            }
-            _ => out.push_str(&self.text[r]),
-        };
-        if u.whole {
-            push(u.x.range());
-            return out;
-        }
         let start = u.x.range().start;
-        push(start..start + self.start_tag(u.x).len());
-        for c in &u.children {
-            push(c.range());
+        let mut pieces: Vec<Range<usize>> = Vec::with_capacity(u.children.len() + 1);
+        if u.whole {
+            pieces.push(u.x.range());
+        } else {
+            pieces.push(start..start + self.start_tag(u.x).len());
+            pieces.extend(u.children.iter().map(|c| c.range()));
         }
-        drop(push);
-        out.push_str("</");
-        out.push_str(u.x.tag_name().name());
-        out.push('>');
+        let mut out = String::new();
+        for r in pieces {
+            match &edit {
+                Some((e, with)) if e.start >= r.start && e.end <= r.end => {
+                    out.push_str(&self.text[r.start..e.start]);
+                    out.push_str(with);
+                    out.push_str(&self.text[e.end..r.end]);
+                }
+                _ => out.push_str(&self.text[r]),
+            }
+        }
+        if !u.whole {
+            out.push_str("</");
+            out.push_str(u.x.tag_name().name());
+            out.push('>');
+        }
         out
     }
 
