@@ -271,15 +271,32 @@ fn unique_link(repeated: bool, name: &str) -> Result<(), StructureError> {
     }
 }
 
+/// What members and cables share: a unique name, the section, the length between the
+/// end nodes (returned) and the products of the section and the length.
+fn check_axial(
+    nodes: &[Node],
+    at: Item,
+    repeated: bool,
+    name: &str,
+    ends: [NodeId; 2],
+    section: &Section,
+    declared: Option<f64>,
+) -> V<f64> {
+    let e = given(at);
+    unique_link(repeated, name).map_err(&e)?;
+    check_section(name, section).map_err(&e)?;
+    let length = span(nodes, at, name, ends, declared)?;
+    check_products(name, section, length).map_err(tag(at, Part::Derived))?;
+    Ok(length)
+}
+
 fn build_members(descs: Vec<MemberDesc>, nodes: &[Node], repeated: &[bool]) -> V<Vec<Member>> {
     let mut members = Vec::with_capacity(descs.len());
     for (i, d) in descs.into_iter().enumerate() {
         let at = Item::Member(i);
         let e = given(at);
-        unique_link(repeated[i], &d.name).map_err(&e)?;
-        check_section(&d.name, &d.section).map_err(&e)?;
-        let length = span(nodes, at, &d.name, [d.a, d.b], d.length)?;
-        check_products(&d.name, &d.section, length).map_err(tag(at, Part::Derived))?;
+        let ends = [d.a, d.b];
+        let length = check_axial(nodes, at, repeated[i], &d.name, ends, &d.section, d.length)?;
         if let Some(bk) = d.buckling {
             positive(&d.name, "second_moment", bk.second_moment, "(0, inf) m^4").map_err(&e)?;
             positive(&d.name, "end_fixity", bk.end_fixity, "(0, inf)").map_err(&e)?;
@@ -307,10 +324,8 @@ fn build_cables(descs: Vec<CableDesc>, nodes: &[Node], repeated: &[bool]) -> V<V
     for (i, d) in descs.into_iter().enumerate() {
         let at = Item::Cable(i);
         let e = given(at);
-        unique_link(repeated[i], &d.name).map_err(&e)?;
-        check_section(&d.name, &d.section).map_err(&e)?;
-        let length = span(nodes, at, &d.name, [d.a, d.b], d.length)?;
-        check_products(&d.name, &d.section, length).map_err(tag(at, Part::Derived))?;
+        let ends = [d.a, d.b];
+        let length = check_axial(nodes, at, repeated[i], &d.name, ends, &d.section, d.length)?;
         match d.pretension {
             Pretension::Force(p) if !(p.is_finite() && p >= 0.0) => {
                 return Err(e(nonphys(&d.name, "pretension", p, "[0, inf) N")));

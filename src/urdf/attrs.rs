@@ -62,6 +62,23 @@ impl Source<'_, '_> {
         )
     }
 
+    /// Name `name` (attribute `attr` of `n`) already defined by element `first`.
+    pub fn duplicate(
+        &self,
+        n: XNode<'_, '_>,
+        attr: &str,
+        what: &'static str,
+        name: &str,
+        first: XNode<'_, '_>,
+    ) -> LoadError {
+        let kind = LoadErrorKind::Duplicate {
+            what,
+            name: name.to_string(),
+            first_line: self.line(first),
+        };
+        self.attr_err(n, attr, kind)
+    }
+
     /// A reference to no known item.
     pub fn unknown_ref(
         &self,

@@ -317,9 +317,9 @@ impl SourceMap<'_, '_> {
             }
             (Item::Structure, _) => self.boundary_error(src, tree, error),
             (Item::Node(i), Part::Given) => self.node_error(src, tree, self.nodes[i], error),
-            (Item::Node(i), _) => self.thermal_error(src, tree, self.nodes[i], part, error),
-            (Item::Member(i), _) => self.body_error(src, tree, self.members[i], part, error),
-            (Item::Cable(i), _) => self.body_error(src, tree, self.cables[i], part, error),
+            (Item::Node(i), _) => self.link_error(src, tree, self.nodes[i], part, error),
+            (Item::Member(i), _) => self.link_error(src, tree, self.members[i], part, error),
+            (Item::Cable(i), _) => self.link_error(src, tree, self.cables[i], part, error),
             (Item::FrictionJoint(i), _) => self.joint_error(src, tree, i, error),
             (Item::Support(i), _) => {
                 let sp = self.supports[i].0;
@@ -381,7 +381,9 @@ impl SourceMap<'_, '_> {
         }
     }
 
-    fn thermal_error(
+    /// A member's, a cable's or a node's thermal error (nodes' given values go to
+    /// [`node_error`](Self::node_error)).
+    fn link_error(
         &self,
         src: &Source<'_, '_>,
         tree: &Tree<'_, '_>,
@@ -390,31 +392,19 @@ impl SourceMap<'_, '_> {
         e: StructureError,
     ) -> LoadError {
         let l = &tree.links[li];
-        match (part, parameter(&e)) {
-            (Part::Thermal, Some(p)) => at_attr(src, l.thermal, p, l.x, e),
+        match (part, parameter(&e), l.body) {
+            (Part::Thermal, Some(p), _) => at_attr(src, l.thermal, p, l.x, e),
+            (Part::Given, Some(p), Some(body)) => {
+                // The area and the second moment of a solid round section come from
+                // `diameter`.
+                let attr = match p {
+                    "area" | "second_moment" if !body.has_attribute(p) => "diameter",
+                    p => p,
+                };
+                at_attr(src, Some(body), attr, l.x, e)
+            }
             _ => src.node_err(l.x, LoadErrorKind::Structure(e)),
         }
-    }
-
-    fn body_error(
-        &self,
-        src: &Source<'_, '_>,
-        tree: &Tree<'_, '_>,
-        li: usize,
-        part: Part,
-        e: StructureError,
-    ) -> LoadError {
-        let l = &tree.links[li];
-        let (Part::Given, Some(p)) = (part, parameter(&e)) else {
-            return self.thermal_error(src, tree, li, part, e);
-        };
-        let body = l.body.unwrap_or(l.x);
-        // The area and the second moment of a solid round section come from `diameter`.
-        let attr = match p {
-            "area" | "second_moment" if !body.has_attribute(p) => "diameter",
-            p => p,
-        };
-        at_attr(src, Some(body), attr, l.x, e)
     }
 
     fn joint_error(
@@ -459,15 +449,7 @@ impl SourceMap<'_, '_> {
                     .iter()
                     .find(|s| s.attribute("name") == Some(name.as_str()))
                     .map_or(c, |s| *s);
-                src.attr_err(
-                    c,
-                    "name",
-                    LoadErrorKind::Duplicate {
-                        what: "sensor",
-                        name,
-                        first_line: src.line(first),
-                    },
-                )
+                src.duplicate(c, "name", "sensor", &name, first)
             }
             StructureError::InvalidSensor { field, .. } => {
                 src.attr_err(c, field, LoadErrorKind::Structure(e))

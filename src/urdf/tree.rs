@@ -123,15 +123,7 @@ impl<'a, 'input> Tree<'a, 'input> {
         for n in self.robot.children().filter(|n| is_urdf(n, "link")) {
             let name = src.name(n, "name")?;
             if let Some(&i) = self.link_index.get(name) {
-                return Err(src.attr_err(
-                    n,
-                    "name",
-                    LoadErrorKind::Duplicate {
-                        what: "link",
-                        name: name.to_string(),
-                        first_line: src.line(self.links[i].x),
-                    },
-                ));
+                return Err(src.duplicate(n, "name", "link", name, self.links[i].x));
             }
             let link = read_link(src, n, name)?;
             self.link_index.insert(name, self.links.len());
@@ -157,15 +149,7 @@ impl<'a, 'input> Tree<'a, 'input> {
         for n in self.robot.children().filter(|n| is_urdf(n, "joint")) {
             let name = src.name(n, "name")?;
             if let Some(&i) = joint_index.get(name) {
-                return Err(src.attr_err(
-                    n,
-                    "name",
-                    LoadErrorKind::Duplicate {
-                        what: "joint",
-                        name: name.to_string(),
-                        first_line: src.line(self.joints[i].x),
-                    },
-                ));
+                return Err(src.duplicate(n, "name", "joint", name, self.joints[i].x));
             }
             let joint = self.read_joint(src, n, name)?;
             joint_index.insert(name, self.joints.len());

@@ -34,15 +34,7 @@ pub(in crate::urdf) fn closures<'a>(
         src.check_attrs(c, CLOSURE_ATTRS)?;
         let id = src.name(c, "id")?;
         if let Some(&f) = first.get(id) {
-            return Err(src.attr_err(
-                c,
-                "id",
-                LoadErrorKind::Duplicate {
-                    what: "closure",
-                    name: id.to_string(),
-                    first_line: src.line(f),
-                },
-            ));
+            return Err(src.duplicate(c, "id", "closure", id, f));
         }
         first.insert(id, c);
         let closure = closure(src, tree, c, id)?;
