@@ -81,21 +81,19 @@ pub(super) fn nodes_limit(limits: &Limits) -> u32 {
     u32::try_from(limits.max_elements.saturating_mul(2).saturating_add(16)).unwrap_or(u32::MAX)
 }
 
-/// Nesting depth of the parsed document, before any recursive reader sees it (one pass
-/// in document order: an element is one deeper than its parent).
+/// Nesting depth of the parsed document, before any recursive reader sees it: an
+/// element's ancestors are counted up to one past the limit.
 pub(super) fn check_depth(src: &Source<'_, '_>, doc: &Document<'_>) -> R<()> {
-    let mut depth = vec![0usize; doc.descendants().count() + 1];
+    let max = src.limits.max_depth;
     for n in doc.descendants().filter(|n| n.is_element()) {
-        let parent = n.parent().map_or(0, |p| depth[p.id().get() as usize]);
-        let d = parent + 1;
-        if d > src.limits.max_depth {
+        // The ancestors include the element and the document root.
+        if n.ancestors().take(max + 2).count() > max + 1 {
             let kind = LoadErrorKind::Limit {
                 what: "nesting depth",
-                limit: src.limits.max_depth,
+                limit: max,
             };
             return Err(src.node_err(n, kind));
         }
-        depth[n.id().get() as usize] = d;
     }
     Ok(())
 }

@@ -9,7 +9,7 @@ use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use roxmltree::Node as XNode;
 use urdf_rs::JointType;
 
-use super::source::{is_urdf, Source, R};
+use super::source::{Source, R};
 use super::LoadErrorKind;
 
 /// The URDF version of `<robot version="major.minor">` (1.0 when absent or malformed).
@@ -49,35 +49,54 @@ pub(super) fn joint_type(src: &Source<'_, '_>, j: XNode<'_, '_>) -> R<JointType>
         })
 }
 
+/// The standard children `<names[k]>` of `parent`, in one pass over its children (a
+/// repeated one is an error).
+pub(super) fn children<'a, 'i, const N: usize>(
+    src: &Source<'_, '_>,
+    parent: XNode<'a, 'i>,
+    names: [&str; N],
+) -> R<[Option<XNode<'a, 'i>>; N]> {
+    let mut found = [None; N];
+    for c in parent.children() {
+        if !c.is_element() || c.tag_name().namespace().is_some() {
+            continue;
+        }
+        let Some(k) = names.iter().position(|n| *n == c.tag_name().name()) else {
+            continue;
+        };
+        if found[k].is_some() {
+            return Err(src.node_err(
+                c,
+                LoadErrorKind::Urdf(format!(
+                    "<{}> repeated in <{}>",
+                    names[k],
+                    parent.tag_name().name()
+                )),
+            ));
+        }
+        found[k] = Some(c);
+    }
+    Ok(found)
+}
+
 /// The one child `<name>` of `parent`, if any (a repeated one is an error).
 pub(super) fn single_child<'a, 'i>(
     src: &Source<'_, '_>,
     parent: XNode<'a, 'i>,
     name: &str,
 ) -> R<Option<XNode<'a, 'i>>> {
-    let mut found = parent.children().filter(|c| is_urdf(c, name));
-    let first = found.next();
-    if let Some(again) = found.next() {
-        return Err(src.node_err(
-            again,
-            LoadErrorKind::Urdf(format!(
-                "<{name}> repeated in <{}>",
-                parent.tag_name().name()
-            )),
-        ));
-    }
-    Ok(first)
+    Ok(children(src, parent, [name])?[0])
 }
 
 const THREE: &str = "three finite numbers";
 
-/// `<origin xyz rpy | quat_xyzw>` of a joint (identity when absent).
+/// A joint's `<origin xyz rpy | quat_xyzw>` (identity when absent).
 pub(super) fn origin(
     src: &Source<'_, '_>,
-    j: XNode<'_, '_>,
+    o: Option<XNode<'_, '_>>,
     version: (u32, u32),
 ) -> R<Isometry3<f64>> {
-    let Some(o) = single_child(src, j, "origin")? else {
+    let Some(o) = o else {
         return Ok(Isometry3::identity());
     };
     let xyz = src.opt_array::<3>(o, "xyz", THREE)?.unwrap_or_default();
@@ -120,9 +139,9 @@ fn quaternion_to_rpy([x, y, z, w]: [f64; 4]) -> [f64; 3] {
     }
 }
 
-/// `<axis xyz>` of a joint, in the joint frame (`1 0 0` when absent).
-pub(super) fn axis(src: &Source<'_, '_>, j: XNode<'_, '_>) -> R<Vector3<f64>> {
-    match single_child(src, j, "axis")? {
+/// A joint's `<axis xyz>`, in the joint frame (`1 0 0` when absent).
+pub(super) fn axis(src: &Source<'_, '_>, a: Option<XNode<'_, '_>>) -> R<Vector3<f64>> {
+    match a {
         None => Ok(Vector3::x()),
         Some(a) => {
             let v = src.opt_array::<3>(a, "xyz", THREE)?;

@@ -77,6 +77,8 @@ pub(super) struct Tree<'a, 'input> {
     pub robot: XNode<'a, 'input>,
     /// The robot name.
     pub name: String,
+    /// The URDF version of `<robot version>`.
+    pub version: (u32, u32),
     /// Links in file order.
     pub links: Vec<Link<'a, 'input>>,
     /// Link index by name.
@@ -101,6 +103,7 @@ impl<'a, 'input> Tree<'a, 'input> {
         let mut tree = Tree {
             robot,
             name: robot.attribute("name").unwrap_or_default().to_string(),
+            version: standard::version(robot),
             links: Vec::new(),
             link_index: HashMap::new(),
             joints: Vec::new(),
@@ -164,9 +167,14 @@ impl<'a, 'input> Tree<'a, 'input> {
         n: XNode<'a, 'input>,
         name: &'a str,
     ) -> R<Joint<'a, 'input>> {
+        let [parent, child, origin, axis] =
+            standard::children(src, n, ["parent", "child", "origin", "axis"])?;
         let mut ends = [0usize; 2];
-        for (k, tag) in ["parent", "child"].iter().enumerate() {
-            let e = standard::single_child(src, n, tag)?.ok_or_else(|| {
+        for (k, (tag, e)) in [("parent", parent), ("child", child)]
+            .into_iter()
+            .enumerate()
+        {
+            let e = e.ok_or_else(|| {
                 src.node_err(
                     n,
                     LoadErrorKind::Urdf(format!("joint `{name}` has no <{tag}>")),
@@ -197,8 +205,8 @@ impl<'a, 'input> Tree<'a, 'input> {
             parent: ends[0],
             child: ends[1],
             friction,
-            origin: standard::origin(src, n, standard::version(self.robot))?,
-            axis: standard::axis(src, n)?,
+            origin: standard::origin(src, origin, self.version)?,
+            axis: standard::axis(src, axis)?,
             kind: standard::joint_type(src, n)?,
         })
     }
@@ -222,15 +230,25 @@ impl<'a, 'input> Tree<'a, 'input> {
             child.parent_joint = Some(ji);
         }
         let root = self.root(src)?;
-        let mut children: Vec<Vec<usize>> = vec![Vec::new(); self.links.len()];
+        // The child joints of each link, in file order: joints sorted by parent (CSR).
+        let mut start = vec![0usize; self.links.len() + 1];
+        for j in &self.joints {
+            start[j.parent + 1] += 1;
+        }
+        for i in 0..self.links.len() {
+            start[i + 1] += start[i];
+        }
+        let mut fill = start.clone();
+        let mut by_parent = vec![0usize; self.joints.len()];
         for (ji, j) in self.joints.iter().enumerate() {
-            children[j.parent].push(ji);
+            by_parent[fill[j.parent]] = ji;
+            fill[j.parent] += 1;
         }
         let mut placed = vec![false; self.links.len()];
         placed[root] = true;
         let mut stack = vec![root];
         while let Some(l) = stack.pop() {
-            for &ji in &children[l] {
+            for &ji in &by_parent[start[l]..start[l + 1]] {
                 let j = &self.joints[ji];
                 let w = self.links[l].world * j.origin;
                 self.links[j.child].world = w;
