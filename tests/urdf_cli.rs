@@ -200,8 +200,15 @@ fn reduce_with_a_rigid_pin_side_is_a_clear_error() {
     assert!(text.contains(from));
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("pin_fixed.urdf");
-    std::fs::write(&p, text.replace(from, "<creak:support ref=\"pin\" fix=\"xyz\"/>")).unwrap();
+    std::fs::write(
+        &p,
+        text.replace(from, "<creak:support ref=\"pin\" fix=\"xyz\"/>"),
+    )
+    .unwrap();
     let (code, _, err) = creak(&["reduce", p.to_str().unwrap(), "--joint", "element"]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("pin side of `element`") && !err.contains("panicked"), "{err}");
+    assert!(
+        err.contains("pin side of `element`") && !err.contains("panicked"),
+        "{err}"
+    );
 }

@@ -189,7 +189,8 @@ fn mutate(t: &mut String, seed: &Seed, rng: &mut Rng) {
         }
         _ => {
             // Swap two attribute values (names, references, numbers).
-            if let (Some((a, b)), Some((c, d))) = (pick(t, rng, &seed.values), pick(t, rng, &seed.values))
+            if let (Some((a, b)), Some((c, d))) =
+                (pick(t, rng, &seed.values), pick(t, rng, &seed.values))
             {
                 if b <= c {
                     let (x, y) = (t[a..b].to_string(), t[c..d].to_string());
