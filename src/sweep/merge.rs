@@ -215,8 +215,7 @@ fn cases_table(plan: &SweepPlan, records: &[Option<CaseRecord>]) -> Table {
         per_case(&|r| {
             r.events
                 .iter()
-                .filter_map(|e| e.event.mean_temperature_k)
-                .map(|m| (m - r.reference_temperature_k).abs())
+                .map(|e| (e.event.mean_temperature_k - r.reference_temperature_k).abs())
                 .min_by(f64::total_cmp)
         }),
         &[],
@@ -312,23 +311,20 @@ fn events_table(
     t.f64(
         "friction_work",
         "J",
-        col(&|r, k| r.events[k].event.friction_work),
+        col(&|r, k| Some(r.events[k].event.friction_work)),
         &[],
     );
     t.f64(
         "mean_temperature",
         "K",
-        col(&|r, k| r.events[k].event.mean_temperature_k),
+        col(&|r, k| Some(r.events[k].event.mean_temperature_k)),
         &[],
     );
     t.f64(
         "dT",
         "K",
         col(&|r, k| {
-            r.events[k]
-                .event
-                .mean_temperature_k
-                .map(|m| m - r.reference_temperature_k)
+            Some(r.events[k].event.mean_temperature_k - r.reference_temperature_k)
         }),
         &[],
     );
@@ -336,10 +332,7 @@ fn events_table(
         "abs_dT",
         "K",
         col(&|r, k| {
-            r.events[k]
-                .event
-                .mean_temperature_k
-                .map(|m| (m - r.reference_temperature_k).abs())
+            Some((r.events[k].event.mean_temperature_k - r.reference_temperature_k).abs())
         }),
         &[],
     );

@@ -5,7 +5,8 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use crate::catalog::{Catalog, CatalogOptions, RunEvent};
+use crate::catalog::{Catalog, CatalogOptions};
+use crate::rundir::EventRecord;
 use crate::structure::Structure;
 
 use super::SweepError;
@@ -50,7 +51,7 @@ pub struct SensorChannel {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CaseEvent {
     /// The event as the run wrote it.
-    pub event: RunEvent,
+    pub event: EventRecord,
     /// Mean temperature of each group at breakaway (K), in [`CaseRecord::groups`] order.
     pub group_temperatures_k: Vec<f64>,
     /// Rate of the mean member temperature at breakaway (K/s; > 0 heating, < 0 cooling).
@@ -116,7 +117,7 @@ pub(crate) struct RunOutputs {
     /// Dynamic steps.
     pub steps: u64,
     /// The events (`events.json`).
-    pub events: Vec<RunEvent>,
+    pub events: Vec<EventRecord>,
     /// The declared sensors, and per event each one's peak.
     pub sensors: Vec<SensorChannel>,
     pub peaks: Vec<Vec<Option<f64>>>,
@@ -179,7 +180,7 @@ pub(crate) fn read_run_outputs(
     } else {
         let path = dir.join("events.json");
         let text = std::fs::read_to_string(&path).map_err(|e| SweepError::io(&path, e))?;
-        let events: Vec<RunEvent> =
+        let events: Vec<EventRecord> =
             serde_json::from_str(&text).map_err(|e| output(&path, e.to_string()))?;
         let n = events.len();
         (events, Vec::new(), vec![Vec::new(); n])

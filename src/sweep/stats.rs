@@ -196,11 +196,7 @@ impl SweepStats {
                 .flat_map(|r| r.events.iter().map(move |e| (*r, e)))
         };
         let abs_dt = || {
-            events().filter_map(|(r, e)| {
-                e.event
-                    .mean_temperature_k
-                    .map(|m| (m - r.reference_temperature_k).abs())
-            })
+            events().map(|(r, e)| (e.event.mean_temperature_k - r.reference_temperature_k).abs())
         };
         let total = events().count();
         let heating = events()
