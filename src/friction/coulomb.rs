@@ -55,16 +55,10 @@ impl Coulomb {
     fn respond(&self, from: StickSlip, input: &FrictionInput) -> FrictionOutput {
         let stick_or_break = |hold: f64| {
             if hold.abs() < self.fs {
-                FrictionOutput {
-                    state: StickSlip::Stick,
-                    force: hold,
-                }
+                FrictionOutput::rigid(StickSlip::Stick, hold)
             } else {
                 let state = StickSlip::slip_towards(hold);
-                FrictionOutput {
-                    state,
-                    force: self.fk * state.direction(),
-                }
+                FrictionOutput::rigid(state, self.fk * state.direction())
             }
         };
         match from {
@@ -72,10 +66,7 @@ impl Coulomb {
             slip => {
                 let dir = slip.direction();
                 if input.velocity * dir > 0.0 {
-                    FrictionOutput {
-                        state: slip,
-                        force: self.fk * dir,
-                    }
+                    FrictionOutput::rigid(slip, self.fk * dir)
                 } else {
                     stick_or_break(input.hold_force)
                 }
@@ -125,6 +116,10 @@ impl FrictionLaw for Coulomb {
 
     fn boxed_clone(&self) -> Box<dyn FrictionLaw> {
         Box::new(self.clone())
+    }
+
+    fn name(&self) -> &'static str {
+        "coulomb"
     }
 }
 

@@ -1,0 +1,343 @@
+//! Segalman's four-parameter Iwan model, integrated exactly over its continuum of
+//! Jenkins elements.
+
+use super::law::{FrictionInput, FrictionLaw, FrictionOutput, Presliding, StickSlip};
+use super::stretch::Stretch;
+use super::{check, FrictionError};
+
+#[derive(Clone, Debug, PartialEq)]
+struct State {
+    slip: f64,
+    stretch: Stretch,
+    force: f64,
+    /// Direction of the current branch (`0` before any motion).
+    branch: f64,
+    /// Macroslip direction (`0` in microslip).
+    macroslip: f64,
+}
+
+/// Iwan model with Segalman's density
+/// `rho(phi) = R phi^chi [H(phi) - H(phi - phi_max)] + S delta(phi - phi_max)` of
+/// Jenkins elements (unit spring, slider breaking at a stretch `phi`), from the joint
+/// parameters `F_S` (macroslip force), `K_T` (stiffness), `chi` (`-1 < chi <= 0`) and
+/// `beta` (`S` over the continuous part's stiffness):
+/// `phi_max = F_S (1 + beta) / (K_T (beta + c))`, `R = F_S (chi + 1) / (phi_max^(chi+2)
+/// (beta + c))`, `S = F_S beta / (phi_max (beta + c))`, `c = (chi + 1) / (chi + 2)`.
+///
+/// The continuum is not discretised: the elements' stretches form a piecewise-affine
+/// function of `phi` (one piece per remembered reversal), moved and clipped exactly,
+/// and the force is its closed-form integral against the density. So the virgin curve
+/// is exactly `K_T u - R u^(chi+2) / ((chi+1)(chi+2))` and the microslip dissipation
+/// per cycle exactly `4 R u0^(chi+3) / ((chi+2)(chi+3))`, to round-off.
+///
+/// Regimes: `Stick` is microslip (some elements hold); macroslip
+/// ([`StickSlip::SlipPositive`]/`SlipNegative`) starts when the last element (`phi_max`)
+/// breaks, at `F = F_S`, and lasts while the slip goes on in that direction. During
+/// macroslip every slider holds `fk` times its strength, so the force is `fk F_S`:
+/// `fk = 1` (the default, Segalman's model) yields at constant force; `fk < 1` drops the
+/// force at breakaway (a creak event). Event function: microslip,
+/// `K_T (phi_max - |s(phi_max) + dx|)` (N), the last element's margin; macroslip,
+/// `d * velocity`. Reversal function: `branch * velocity`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Iwan {
+    fs: f64,
+    kt: f64,
+    chi: f64,
+    beta: f64,
+    fk: f64,
+    phi_max: f64,
+    r: f64,
+    s: f64,
+    committed: State,
+    trial: State,
+}
+
+impl Iwan {
+    /// Segalman's model from `F_S > 0` (N), `K_T > 0` (N/m), `chi` in `(-1, 0]` and
+    /// `beta >= 0`; no kinetic drop (`fk = 1`).
+    pub fn new(fs: f64, kt: f64, chi: f64, beta: f64) -> Result<Self, FrictionError> {
+        check("fs", fs, "(0, inf) N", |v| v > 0.0)?;
+        check("kt", kt, "(0, inf) N/m", |v| v > 0.0)?;
+        check("chi", chi, "(-1, 0]", |v| v > -1.0 && v <= 0.0)?;
+        check("beta", beta, "[0, inf)", |v| v >= 0.0)?;
+        let c = (chi + 1.0) / (chi + 2.0);
+        let phi_max = fs * (1.0 + beta) / (kt * (beta + c));
+        let r = fs * (chi + 1.0) / (phi_max.powf(chi + 2.0) * (beta + c));
+        let s = fs / phi_max * beta / (beta + c);
+        let state = State {
+            slip: 0.0,
+            stretch: Stretch::zero(phi_max),
+            force: 0.0,
+            branch: 0.0,
+            macroslip: 0.0,
+        };
+        Ok(Self {
+            fs,
+            kt,
+            chi,
+            beta,
+            fk: 1.0,
+            phi_max,
+            r,
+            s,
+            committed: state.clone(),
+            trial: state,
+        })
+    }
+
+    /// The kinetic ratio `fk` in `(0, 1]`: the force in macroslip is `fk F_S`.
+    pub fn with_kinetic_ratio(mut self, fk: f64) -> Result<Self, FrictionError> {
+        check("fk", fk, "(0, 1]", |v| v > 0.0 && v <= 1.0)?;
+        self.fk = fk;
+        Ok(self)
+    }
+
+    /// Break displacement of the strongest element, `phi_max` (m): macroslip starts at
+    /// this slip on the virgin curve.
+    pub fn phi_max(&self) -> f64 {
+        self.phi_max
+    }
+
+    /// Coefficient `R` of the continuous density (N m^(-chi-2)).
+    pub fn density_coefficient(&self) -> f64 {
+        self.r
+    }
+
+    /// Point mass `S` of the density at `phi_max` (N/m).
+    pub fn point_mass(&self) -> f64 {
+        self.s
+    }
+
+    /// Joint stiffness `K_T` (N/m).
+    pub fn stiffness(&self) -> f64 {
+        self.kt
+    }
+
+    /// `chi`.
+    pub fn chi(&self) -> f64 {
+        self.chi
+    }
+
+    /// `beta`.
+    pub fn beta(&self) -> f64 {
+        self.beta
+    }
+
+    /// Number of affine pieces of the committed stretch profile (the loading memory).
+    pub fn memory(&self) -> usize {
+        self.committed.stretch.len()
+    }
+
+    /// Closed-form virgin (backbone) curve `F(u)`, odd in `u`.
+    pub fn backbone(&self, u: f64) -> f64 {
+        let a = u.abs();
+        let f = if a >= self.phi_max {
+            self.fs
+        } else {
+            let e = self.chi + 2.0;
+            self.kt * a - self.r * a.powf(e) / ((self.chi + 1.0) * e)
+        };
+        f.copysign(u)
+    }
+
+    /// Closed-form dissipation per cycle at slip amplitude `u0` (J), microslip
+    /// (`u0 < phi_max`, Masing): `4 R u0^(chi+3) / ((chi+2)(chi+3))`; beyond, with
+    /// `fk = 1`: `4 F_S u0 - 8 F_S phi_max + 8 int_0^phi_max F dphi` of the backbone.
+    pub fn dissipation_per_cycle(&self, u0: f64) -> f64 {
+        let (c, p) = (self.chi, self.phi_max);
+        if u0 < p {
+            4.0 * self.r * u0.powf(c + 3.0) / ((c + 2.0) * (c + 3.0))
+        } else {
+            let area = 0.5 * self.kt * p * p
+                - self.r * p.powf(c + 3.0) / ((c + 1.0) * (c + 2.0) * (c + 3.0));
+            4.0 * self.fs * u0 - 8.0 * self.fs * p + 8.0 * area
+        }
+    }
+
+    fn respond(&self, input: &FrictionInput) -> (State, FrictionOutput) {
+        let c = &self.committed;
+        let d = input.motion(c.slip);
+        let branch = if d != 0.0 { d } else { c.branch };
+        let slipping = |dir: f64, stretch: Stretch, force: f64| {
+            let st = State {
+                slip: input.slip,
+                stretch,
+                force,
+                branch: dir,
+                macroslip: dir,
+            };
+            let out = FrictionOutput {
+                state: StickSlip::slip_towards(dir),
+                force,
+                stiffness: 0.0,
+                damping: 0.0,
+            };
+            (st, out)
+        };
+        if c.macroslip != 0.0 && d == c.macroslip {
+            return slipping(d, c.stretch.clone(), c.force);
+        }
+        let moved = c.stretch.moved(input.slip - c.slip);
+        let last = moved.last();
+        if d != 0.0 && last.abs() >= self.phi_max {
+            let dir = last.signum();
+            let stretch = Stretch::line(self.phi_max, dir * self.fk);
+            let force = stretch.force(self.chi, self.r, self.s);
+            return slipping(dir, stretch, force);
+        }
+        let force = moved.force(self.chi, self.r, self.s);
+        let dir = if branch != 0.0 { branch } else { 1.0 };
+        let stiffness = moved.tangent(self.chi, self.r, self.s, dir);
+        let st = State {
+            slip: input.slip,
+            stretch: moved,
+            force,
+            branch,
+            macroslip: 0.0,
+        };
+        let out = FrictionOutput {
+            state: StickSlip::Stick,
+            force,
+            stiffness,
+            damping: 0.0,
+        };
+        (st, out)
+    }
+}
+
+impl FrictionLaw for Iwan {
+    fn static_limit(&self) -> f64 {
+        self.fs
+    }
+
+    fn kinetic_limit(&self) -> f64 {
+        self.fk * self.fs
+    }
+
+    fn trial(&mut self, input: &FrictionInput) -> FrictionOutput {
+        let (state, out) = self.respond(input);
+        self.trial = state;
+        out
+    }
+
+    fn commit(&mut self) {
+        self.committed.clone_from(&self.trial);
+    }
+
+    fn revert_to_last_commit(&mut self) {
+        self.trial.clone_from(&self.committed);
+    }
+
+    fn committed_state(&self) -> StickSlip {
+        if self.committed.macroslip != 0.0 {
+            StickSlip::slip_towards(self.committed.macroslip)
+        } else {
+            StickSlip::Stick
+        }
+    }
+
+    fn set_committed_state(&mut self, state: StickSlip) {
+        let c = &mut self.committed;
+        if state.is_slipping() {
+            let dir = state.direction();
+            c.stretch = Stretch::line(self.phi_max, dir * self.fk);
+            c.force = c.stretch.force(self.chi, self.r, self.s);
+            c.branch = dir;
+            c.macroslip = dir;
+        } else {
+            c.macroslip = 0.0;
+        }
+        self.trial.clone_from(&self.committed);
+    }
+
+    fn event_function(&self, input: &FrictionInput) -> f64 {
+        let c = &self.committed;
+        if c.macroslip != 0.0 {
+            c.macroslip * input.step_velocity(c.slip)
+        } else {
+            self.kt * (self.phi_max - (c.stretch.last() + input.slip - c.slip).abs())
+        }
+    }
+
+    fn boxed_clone(&self) -> Box<dyn FrictionLaw> {
+        Box::new(self.clone())
+    }
+
+    fn presliding(&self) -> Presliding {
+        Presliding::Compliant { stiffness: self.kt }
+    }
+
+    fn reversal_function(&self, input: &FrictionInput) -> Option<f64> {
+        let c = &self.committed;
+        (c.branch != 0.0).then(|| c.branch * input.step_velocity(c.slip))
+    }
+
+    fn committed_slip(&self) -> Option<f64> {
+        Some(self.committed.slip)
+    }
+
+    fn committed_force(&self) -> Option<f64> {
+        Some(self.committed.force)
+    }
+
+    fn reset(&mut self) {
+        self.committed = State {
+            slip: 0.0,
+            stretch: Stretch::zero(self.phi_max),
+            force: 0.0,
+            branch: 0.0,
+            macroslip: 0.0,
+        };
+        self.trial.clone_from(&self.committed);
+    }
+
+    fn name(&self) -> &'static str {
+        "iwan"
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parameters_invert_to_the_joint_stiffness_and_macroslip_force() {
+        for (chi, beta) in [(-0.5, 0.1), (0.0, 0.0), (-0.9, 3.0)] {
+            let i = Iwan::new(100.0, 1e6, chi, beta).unwrap();
+            let (p, r, s) = (i.phi_max(), i.density_coefficient(), i.point_mass());
+            let kt = r * p.powf(chi + 1.0) / (chi + 1.0) + s;
+            let fs = r * p.powf(chi + 2.0) / (chi + 2.0) + s * p;
+            assert!((kt / 1e6 - 1.0).abs() < 1e-13);
+            assert!((fs / 100.0 - 1.0).abs() < 1e-13);
+            assert!((s / (r * p.powf(chi + 1.0) / (chi + 1.0)) - beta).abs() < 1e-13);
+        }
+    }
+
+    #[test]
+    fn tangent_is_kt_at_rest_and_after_a_reversal() {
+        let mut i = Iwan::new(100.0, 1e6, -0.5, 0.1).unwrap();
+        let out = i.trial(&FrictionInput::displacement(1e-18, 0.0, 0.0));
+        assert!((out.stiffness - 1e6).abs() < 1e-6 * 1e6);
+        i.trial(&FrictionInput::displacement(5e-5, 0.0, 0.0));
+        i.commit();
+        let back = i.trial(&FrictionInput::displacement(5e-5 - 1e-12, 0.0, 0.0));
+        assert!(
+            (back.stiffness - 1e6).abs() < 1e-3 * 1e6,
+            "{}",
+            back.stiffness
+        );
+    }
+
+    #[test]
+    fn rejects_bad_parameters() {
+        assert!(Iwan::new(-1.0, 1.0, -0.5, 0.1).is_err());
+        assert!(Iwan::new(1.0, 0.0, -0.5, 0.1).is_err());
+        assert!(Iwan::new(1.0, 1.0, -1.0, 0.1).is_err());
+        assert!(Iwan::new(1.0, 1.0, 0.1, 0.1).is_err());
+        assert!(Iwan::new(1.0, 1.0, -0.5, -0.1).is_err());
+        assert!(Iwan::new(1.0, 1.0, -0.5, 0.1)
+            .unwrap()
+            .with_kinetic_ratio(1.2)
+            .is_err());
+    }
+}

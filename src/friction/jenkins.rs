@@ -1,0 +1,189 @@
+//! The Jenkins element: a Coulomb slider in series with a tangential spring.
+
+use super::coulomb::Coulomb;
+use super::law::{FrictionInput, FrictionLaw, FrictionOutput, Presliding, StickSlip};
+use super::{check, FrictionError};
+
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+struct State {
+    /// Slip across the element (spring plus slider), m.
+    slip: f64,
+    /// Slider position, m.
+    slider: f64,
+    /// Force, N.
+    force: f64,
+}
+
+/// Spring `k` in series with a Coulomb slider (`Fs`, `Fk`): the force is
+/// `k (slip - slider)`; the slider moves when the spring force reaches `Fs` and then
+/// holds the force at `Fk` while the slip goes on in the same direction. The stick/slip
+/// decision is the Coulomb law's, fed with the spring force as its holding force, so the
+/// element behaves exactly as Coulomb behind a spring.
+///
+/// Compliant, presliding stiffness `k`. Event function: Coulomb's, with the holding force
+/// `k (slip - slider)` of the committed slider. No reversal function (a reversal while
+/// stuck does not change the spring; one while slipping ends the slip, an event).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Jenkins {
+    slider: Coulomb,
+    k: f64,
+    committed: State,
+    trial: State,
+}
+
+impl Jenkins {
+    /// A Jenkins element of stiffness `k` (N/m, `> 0`) and slider `slider`.
+    pub fn new(slider: Coulomb, k: f64) -> Result<Self, FrictionError> {
+        check("k", k, "(0, inf) N/m", |v| v > 0.0)?;
+        Ok(Self {
+            slider,
+            k,
+            committed: State::default(),
+            trial: State::default(),
+        })
+    }
+
+    /// The spring stiffness (N/m).
+    pub fn stiffness(&self) -> f64 {
+        self.k
+    }
+
+    /// The slider's committed position (m).
+    pub fn slider_position(&self) -> f64 {
+        self.committed.slider
+    }
+
+    fn hold(&self, input: &FrictionInput) -> FrictionInput {
+        FrictionInput {
+            slip: self.committed.slider,
+            velocity: input.step_velocity(self.committed.slip),
+            hold_force: self.k * (input.slip - self.committed.slider),
+            dt: input.dt,
+        }
+    }
+}
+
+impl FrictionLaw for Jenkins {
+    fn static_limit(&self) -> f64 {
+        self.slider.static_limit()
+    }
+
+    fn kinetic_limit(&self) -> f64 {
+        self.slider.kinetic_limit()
+    }
+
+    fn trial(&mut self, input: &FrictionInput) -> FrictionOutput {
+        let hold = self.hold(input);
+        let out = self.slider.trial(&hold);
+        let (slider, stiffness) = if out.state.is_slipping() {
+            (input.slip - out.force / self.k, 0.0)
+        } else {
+            (self.committed.slider, self.k)
+        };
+        self.trial = State {
+            slip: input.slip,
+            slider,
+            force: out.force,
+        };
+        FrictionOutput {
+            state: out.state,
+            force: out.force,
+            stiffness,
+            damping: 0.0,
+        }
+    }
+
+    fn commit(&mut self) {
+        self.slider.commit();
+        self.committed = self.trial;
+    }
+
+    fn revert_to_last_commit(&mut self) {
+        self.slider.revert_to_last_commit();
+        self.trial = self.committed;
+    }
+
+    fn committed_state(&self) -> StickSlip {
+        self.slider.committed_state()
+    }
+
+    fn set_committed_state(&mut self, state: StickSlip) {
+        self.slider.set_committed_state(state);
+        if state.is_slipping() {
+            let f = self.slider.kinetic_limit() * state.direction();
+            self.committed.slider = self.committed.slip - f / self.k;
+            self.committed.force = f;
+        }
+        self.trial = self.committed;
+    }
+
+    fn event_function(&self, input: &FrictionInput) -> f64 {
+        self.slider.event_function(&self.hold(input))
+    }
+
+    fn boxed_clone(&self) -> Box<dyn FrictionLaw> {
+        Box::new(self.clone())
+    }
+
+    fn presliding(&self) -> Presliding {
+        Presliding::Compliant { stiffness: self.k }
+    }
+
+    fn committed_slip(&self) -> Option<f64> {
+        Some(self.committed.slip)
+    }
+
+    fn committed_force(&self) -> Option<f64> {
+        Some(self.committed.force)
+    }
+
+    fn reset(&mut self) {
+        self.slider.set_committed_state(StickSlip::Stick);
+        self.committed = State::default();
+        self.trial = State::default();
+    }
+
+    fn name(&self) -> &'static str {
+        "jenkins"
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn drive(law: &mut Jenkins, slip: f64) -> FrictionOutput {
+        let out = law.trial(&FrictionInput::displacement(slip, 0.0, 1e-3));
+        law.commit();
+        out
+    }
+
+    #[test]
+    fn elastic_then_slips_at_fs_and_holds_fk() {
+        let mut j = Jenkins::new(Coulomb::new(10.0, 8.0).unwrap(), 1e3).unwrap();
+        let out = drive(&mut j, 5e-3);
+        assert_eq!(out.state, StickSlip::Stick);
+        assert_eq!(out.force, 5.0);
+        assert_eq!(out.stiffness, 1e3);
+        // Crossing Fs / k = 1e-2: the slider jumps to hold Fk.
+        let out = drive(&mut j, 1.2e-2);
+        assert_eq!(out.state, StickSlip::SlipPositive);
+        assert_eq!(out.force, 8.0);
+        assert_eq!(out.stiffness, 0.0);
+        assert!((j.slider_position() - (1.2e-2 - 8e-3)).abs() < 1e-15);
+        // Reversal: stuck again, unloading along the spring.
+        let out = drive(&mut j, 1.1e-2);
+        assert_eq!(out.state, StickSlip::Stick);
+        assert!((out.force - 7.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn event_function_is_the_spring_force_margin() {
+        let j = Jenkins::new(Coulomb::new(10.0, 10.0).unwrap(), 1e3).unwrap();
+        let e = |u: f64| j.event_function(&FrictionInput::displacement(u, 0.0, 0.0));
+        assert!(e(9.9e-3) > 0.0);
+        assert!(e(1.01e-2) < 0.0);
+        assert!(e(-1.01e-2) < 0.0);
+        assert!(Jenkins::new(Coulomb::new(1.0, 1.0).unwrap(), -1.0).is_err());
+    }
+}
