@@ -54,6 +54,16 @@ impl Dahl {
         })
     }
 
+    /// Closed-form dissipation per cycle of the steady symmetric loop of slip amplitude
+    /// `x0` (J), `alpha = 1` only: `(4 Fc^2 / sigma0) (s - tanh s)`, `s = sigma0 x0 / Fc`
+    /// (turning force `Fc tanh s`). `None` for other exponents.
+    pub fn dissipation_per_cycle(&self, x0: f64) -> Option<f64> {
+        (self.alpha == 1.0).then(|| {
+            let s = self.sigma0 * x0 / self.fc;
+            4.0 * self.fc * self.fc / self.sigma0 * (s - s.tanh())
+        })
+    }
+
     /// `w` after a normalised slip `s >= 0` along the branch, from `w0 >= 0`.
     fn advance(&self, w0: f64, s: f64) -> f64 {
         let a = self.alpha;

@@ -48,6 +48,19 @@ impl Jenkins {
         self.k
     }
 
+    /// Closed-form dissipation per cycle of the steady loop of slip amplitude `x0` (J):
+    /// zero while `k x0 <= Fs`, or once the slider no longer slips back
+    /// (`2 k x0 < Fk + Fs`); otherwise `4 Fk x0 - (3 Fk - Fs)(Fk + Fs) / k`
+    /// (`4 Fs (x0 - Fs / k)` for `Fk = Fs`).
+    pub fn dissipation_per_cycle(&self, x0: f64) -> f64 {
+        let (fs, fk, k) = (self.static_limit(), self.kinetic_limit(), self.k);
+        if k * x0 <= fs || 2.0 * k * x0 < fk + fs {
+            0.0
+        } else {
+            4.0 * fk * x0 - (3.0 * fk - fs) * (fk + fs) / k
+        }
+    }
+
     /// The slider's committed position (m).
     pub fn slider_position(&self) -> f64 {
         self.committed.slider

@@ -7,6 +7,7 @@ mod check;
 mod cli_error;
 mod compare;
 mod generate;
+mod hysteresis;
 mod modes;
 mod plot;
 mod progress;
@@ -55,6 +56,8 @@ enum Command {
     Plot(plot::PlotArgs),
     /// Event catalogue, plots and a self-contained HTML report of a run directory.
     Report(report::ReportArgs),
+    /// Drive one friction law through slip cycles: hysteresis loops and dissipation per cycle.
+    Hysteresis(hysteresis::HysteresisArgs),
 }
 
 fn main() {
@@ -71,6 +74,7 @@ fn main() {
         Command::Generate(a) => generate::run(a),
         Command::Plot(a) => plot::run(a),
         Command::Report(a) => report::run(a),
+        Command::Hysteresis(a) => hysteresis::run(a),
     };
     if let Err(e) = result {
         eprintln!("creak: {e}");
