@@ -1,5 +1,6 @@
 //! `creak hysteresis`: one friction law through displacement-controlled cycles.
 
+use std::io::Write as _;
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
@@ -77,7 +78,7 @@ pub struct HysteresisArgs {
     #[arg(long, allow_negative_numbers = true)]
     beta: Option<f64>,
     /// Slip amplitudes (m), comma separated.
-    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     amplitudes: Vec<f64>,
     /// Cycles per amplitude (the last is reported).
     #[arg(long, default_value_t = 3)]
@@ -267,6 +268,7 @@ pub fn run(a: HysteresisArgs) -> Result<(), CliError> {
     if let Some(path) = &a.plot {
         plot(path, &name, &loops)?;
     }
+    let mut out = std::io::stdout().lock();
     if a.json {
         let v = json!({
             "law": {"name": name, "parameters": params},
@@ -281,22 +283,24 @@ pub fn run(a: HysteresisArgs) -> Result<(), CliError> {
             "frequency": a.frequency,
             "loops": loops.iter().map(|l| l.last_cycle.clone()).collect::<Vec<_>>(),
         });
-        println!("{}", serde_json::to_string(&v)?);
+        writeln!(out, "{}", serde_json::to_string(&v)?)?;
     } else {
-        println!("law {name}: {}", Value::Object(params));
-        println!(
+        writeln!(out, "law {name}: {}", Value::Object(params))?;
+        writeln!(
+            out,
             "  amplitude (m)   dissipation/cycle (J)   closed form (J)   peak |F| (N)   breakaways"
-        );
+        )?;
         for (l, c) in loops.iter().zip(&closed) {
             let c = c.map_or("-".to_string(), |c| format!("{c:.6e}"));
-            println!(
+            writeln!(
+                out,
                 "  {:>13.6e}   {:>21.6e}   {:>15}   {:>12.6e}   {:>10}",
                 l.amplitude,
                 l.dissipation_per_cycle(),
                 c,
                 l.peak_force,
                 l.breakaways
-            );
+            )?;
         }
     }
     Ok(())
