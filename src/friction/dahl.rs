@@ -1,17 +1,8 @@
 //! Dahl's friction law, integrated in closed form along the slip.
 
-use super::law::{FrictionInput, FrictionLaw, FrictionOutput, Presliding, StickSlip};
+use super::compliant::{CompliantLaw, Memory, Track};
+use super::law::{FrictionInput, FrictionOutput, StickSlip};
 use super::{check, FrictionError};
-
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-struct State {
-    slip: f64,
-    force: f64,
-    /// Direction of the current branch (`+1`, `-1`; `0` before any motion).
-    branch: f64,
-    /// At the limit force `branch * Fc` (reached in a finite slip only for `alpha < 1`).
-    at_limit: bool,
-}
 
 /// Dahl: `dF/dx = sigma0 |1 - (F/Fc) sgn(v)|^alpha sgn(1 - (F/Fc) sgn(v))`.
 ///
@@ -28,14 +19,13 @@ struct State {
 /// state is `Stick` (presliding). Event function: stuck, `alpha < 1`, the force-scaled
 /// slip left to the limit along the motion, `Fc w0^(1-alpha) / (1-alpha) - sigma0 |dx|`
 /// (N); stuck, `alpha >= 1`, `+inf`; at the limit, `d * velocity`. Reversal function:
-/// `branch * velocity`.
+/// `branch * velocity`. The state is the slip, the force and the branch direction.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Dahl {
     fc: f64,
     sigma0: f64,
     alpha: f64,
-    committed: State,
-    trial: State,
+    mem: Memory<Track>,
 }
 
 impl Dahl {
@@ -49,8 +39,7 @@ impl Dahl {
             fc,
             sigma0,
             alpha,
-            committed: State::default(),
-            trial: State::default(),
+            mem: Memory::new(Track::default()),
         })
     }
 
@@ -83,9 +72,21 @@ impl Dahl {
             }
         }
     }
+}
 
-    fn respond(&self, input: &FrictionInput) -> (State, FrictionOutput) {
-        let c = self.committed;
+impl CompliantLaw for Dahl {
+    type State = Track;
+
+    fn memory(&self) -> &Memory<Track> {
+        &self.mem
+    }
+
+    fn memory_mut(&mut self) -> &mut Memory<Track> {
+        &mut self.mem
+    }
+
+    fn respond(&self, input: &FrictionInput) -> (Track, FrictionOutput) {
+        let c = self.mem.committed;
         let dx = input.slip - c.slip;
         let d = input.motion(c.slip);
         let dir = if d != 0.0 { d } else { c.branch };
@@ -96,74 +97,51 @@ impl Dahl {
         } else {
             dir * self.fc * (1.0 - w)
         };
-        let at_limit = d != 0.0 && w == 0.0;
-        let state = State {
+        let state = Track {
             slip: input.slip,
             force,
             branch: dir,
-            at_limit,
+            regime: StickSlip::gross(d != 0.0 && w == 0.0, dir),
         };
         let tangent = if dir == 0.0 { 1.0 } else { w.powf(self.alpha) };
         let out = FrictionOutput {
-            state: if at_limit {
-                StickSlip::slip_towards(dir)
-            } else {
-                StickSlip::Stick
-            },
+            state: state.regime,
             force,
             stiffness: self.sigma0 * tangent,
             damping: 0.0,
         };
         (state, out)
     }
-}
 
-impl FrictionLaw for Dahl {
-    fn static_limit(&self) -> f64 {
-        self.fc
+    fn track(state: &Track) -> Track {
+        *state
     }
 
-    fn kinetic_limit(&self) -> f64 {
-        self.fc
-    }
-
-    fn trial(&mut self, input: &FrictionInput) -> FrictionOutput {
-        let (state, out) = self.respond(input);
-        self.trial = state;
-        out
-    }
-
-    fn commit(&mut self) {
-        self.committed = self.trial;
-    }
-
-    fn revert_to_last_commit(&mut self) {
-        self.trial = self.committed;
-    }
-
-    fn committed_state(&self) -> StickSlip {
-        if self.committed.at_limit {
-            StickSlip::slip_towards(self.committed.branch)
-        } else {
-            StickSlip::Stick
+    fn with_regime(&self, state: &Track, regime: StickSlip) -> Track {
+        let mut s = *state;
+        s.regime = regime;
+        if regime.is_slipping() {
+            s.branch = regime.direction();
+            s.force = s.branch * self.fc;
         }
+        s
     }
 
-    fn set_committed_state(&mut self, state: StickSlip) {
-        let c = &mut self.committed;
-        if state.is_slipping() {
-            c.branch = state.direction();
-            c.force = c.branch * self.fc;
-            c.at_limit = true;
-        } else {
-            c.at_limit = false;
-        }
-        self.trial = self.committed;
+    fn virgin(&self) -> Track {
+        Track::default()
     }
 
-    fn event_function(&self, input: &FrictionInput) -> f64 {
-        let c = self.committed;
-        if c.at_limit {
+    fn limits(&self) -> (f64, f64) {
+        (self.fc, self.fc)
+    }
+
+    fn rest_stiffness(&self) -> f64 {
+        self.sigma0
+    }
+
+    fn regime_event(&self, input: &FrictionInput) -> f64 {
+        let c = self.mem.committed;
+        if c.regime.is_slipping() {
             return c.branch * input.step_velocity(c.slip);
         }
         if self.alpha >= 1.0 {
@@ -176,35 +154,7 @@ impl FrictionLaw for Dahl {
         self.fc * w0.powf(p) / p - self.sigma0 * (input.slip - c.slip).abs()
     }
 
-    fn boxed_clone(&self) -> Box<dyn FrictionLaw> {
-        Box::new(self.clone())
-    }
-
-    fn presliding(&self) -> Presliding {
-        Presliding::Compliant {
-            stiffness: self.sigma0,
-        }
-    }
-
-    fn reversal_function(&self, input: &FrictionInput) -> Option<f64> {
-        let c = self.committed;
-        (c.branch != 0.0).then(|| c.branch * input.step_velocity(c.slip))
-    }
-
-    fn committed_slip(&self) -> Option<f64> {
-        Some(self.committed.slip)
-    }
-
-    fn committed_force(&self) -> Option<f64> {
-        Some(self.committed.force)
-    }
-
-    fn reset(&mut self) {
-        self.committed = State::default();
-        self.trial = State::default();
-    }
-
-    fn name(&self) -> &'static str {
+    fn law_name(&self) -> &'static str {
         "dahl"
     }
 }
@@ -212,6 +162,7 @@ impl FrictionLaw for Dahl {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::friction::FrictionLaw;
 
     #[test]
     fn virgin_curve_and_tangent() {

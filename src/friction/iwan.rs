@@ -1,19 +1,25 @@
 //! Segalman's four-parameter Iwan model, integrated exactly over its continuum of
 //! Jenkins elements.
 
-use super::law::{FrictionInput, FrictionLaw, FrictionOutput, Presliding, StickSlip};
+use super::compliant::{CompliantLaw, Memory, Track};
+use super::law::{FrictionInput, FrictionOutput, StickSlip};
 use super::stretch::Stretch;
 use super::{check, FrictionError};
 
+/// Iwan's internal state.
 #[derive(Clone, Debug, PartialEq)]
-struct State {
-    slip: f64,
+pub struct State {
+    /// Slip, force, branch; gross slip is macroslip.
+    track: Track,
+    /// The elements' stretches.
     stretch: Stretch,
-    force: f64,
-    /// Direction of the current branch (`0` before any motion).
-    branch: f64,
-    /// Macroslip direction (`0` in microslip).
-    macroslip: f64,
+}
+
+fn virgin(phi_max: f64) -> State {
+    State {
+        track: Track::default(),
+        stretch: Stretch::zero(phi_max),
+    }
 }
 
 /// Iwan model with Segalman's density
@@ -48,8 +54,7 @@ pub struct Iwan {
     phi_max: f64,
     r: f64,
     s: f64,
-    committed: State,
-    trial: State,
+    mem: Memory<State>,
 }
 
 impl Iwan {
@@ -64,13 +69,6 @@ impl Iwan {
         let phi_max = fs * (1.0 + beta) / (kt * (beta + c));
         let r = fs * (chi + 1.0) / (phi_max.powf(chi + 2.0) * (beta + c));
         let s = fs / phi_max * beta / (beta + c);
-        let state = State {
-            slip: 0.0,
-            stretch: Stretch::zero(phi_max),
-            force: 0.0,
-            branch: 0.0,
-            macroslip: 0.0,
-        };
         Ok(Self {
             fs,
             kt,
@@ -80,8 +78,7 @@ impl Iwan {
             phi_max,
             r,
             s,
-            committed: state.clone(),
-            trial: state,
+            mem: Memory::new(virgin(phi_max)),
         })
     }
 
@@ -125,7 +122,7 @@ impl Iwan {
 
     /// Number of affine pieces of the committed stretch profile (the loading memory).
     pub fn memory(&self) -> usize {
-        self.committed.stretch.len()
+        self.mem.committed.stretch.len()
     }
 
     /// Closed-form virgin (backbone) curve `F(u)`, odd in `u`.
@@ -153,47 +150,58 @@ impl Iwan {
             4.0 * self.fs * u0 - 8.0 * self.fs * p + 8.0 * area
         }
     }
+}
+
+impl CompliantLaw for Iwan {
+    type State = State;
+
+    fn memory(&self) -> &Memory<State> {
+        &self.mem
+    }
+
+    fn memory_mut(&mut self) -> &mut Memory<State> {
+        &mut self.mem
+    }
 
     fn respond(&self, input: &FrictionInput) -> (State, FrictionOutput) {
-        let c = &self.committed;
-        let d = input.motion(c.slip);
-        let branch = if d != 0.0 { d } else { c.branch };
-        let slipping = |dir: f64, stretch: Stretch, force: f64| {
-            let st = State {
+        let c = &self.mem.committed;
+        let d = input.motion(c.track.slip);
+        let macroslip = |dir: f64, stretch: Stretch, force: f64| {
+            let track = Track {
                 slip: input.slip,
-                stretch,
                 force,
                 branch: dir,
-                macroslip: dir,
+                regime: StickSlip::slip_towards(dir),
             };
             let out = FrictionOutput {
-                state: StickSlip::slip_towards(dir),
+                state: track.regime,
                 force,
                 stiffness: 0.0,
                 damping: 0.0,
             };
-            (st, out)
+            (State { track, stretch }, out)
         };
-        if c.macroslip != 0.0 && d == c.macroslip {
-            return slipping(d, c.stretch.clone(), c.force);
+        let gross = c.track.regime.direction();
+        if gross != 0.0 && d == gross {
+            return macroslip(d, c.stretch.clone(), c.track.force);
         }
-        let moved = c.stretch.moved(input.slip - c.slip);
+        let moved = c.stretch.moved(input.slip - c.track.slip);
         let last = moved.last();
         if d != 0.0 && last.abs() >= self.phi_max {
             let dir = last.signum();
             let stretch = Stretch::line(self.phi_max, dir * self.fk);
             let force = stretch.force(self.chi, self.r, self.s);
-            return slipping(dir, stretch, force);
+            return macroslip(dir, stretch, force);
         }
         let force = moved.force(self.chi, self.r, self.s);
-        let dir = if branch != 0.0 { branch } else { 1.0 };
-        let stiffness = moved.tangent(self.chi, self.r, self.s, dir);
-        let st = State {
+        let branch = if d != 0.0 { d } else { c.track.branch };
+        let along = if branch != 0.0 { branch } else { 1.0 };
+        let stiffness = moved.tangent(self.chi, self.r, self.s, along);
+        let track = Track {
             slip: input.slip,
-            stretch: moved,
             force,
             branch,
-            macroslip: 0.0,
+            regime: StickSlip::Stick,
         };
         let out = FrictionOutput {
             state: StickSlip::Stick,
@@ -201,97 +209,54 @@ impl Iwan {
             stiffness,
             damping: 0.0,
         };
-        (st, out)
-    }
-}
-
-impl FrictionLaw for Iwan {
-    fn static_limit(&self) -> f64 {
-        self.fs
-    }
-
-    fn kinetic_limit(&self) -> f64 {
-        self.fk * self.fs
+        (
+            State {
+                track,
+                stretch: moved,
+            },
+            out,
+        )
     }
 
-    fn trial(&mut self, input: &FrictionInput) -> FrictionOutput {
-        let (state, out) = self.respond(input);
-        self.trial = state;
-        out
+    fn track(state: &State) -> Track {
+        state.track
     }
 
-    fn commit(&mut self) {
-        self.committed.clone_from(&self.trial);
+    fn with_regime(&self, state: &State, regime: StickSlip) -> State {
+        let mut s = state.clone();
+        s.track.regime = regime;
+        if regime.is_slipping() {
+            let dir = regime.direction();
+            s.stretch = Stretch::line(self.phi_max, dir * self.fk);
+            s.track.force = s.stretch.force(self.chi, self.r, self.s);
+            s.track.branch = dir;
+        }
+        s
     }
 
-    fn revert_to_last_commit(&mut self) {
-        self.trial.clone_from(&self.committed);
+    fn virgin(&self) -> State {
+        virgin(self.phi_max)
     }
 
-    fn committed_state(&self) -> StickSlip {
-        if self.committed.macroslip != 0.0 {
-            StickSlip::slip_towards(self.committed.macroslip)
+    fn limits(&self) -> (f64, f64) {
+        (self.fs, self.fk * self.fs)
+    }
+
+    fn rest_stiffness(&self) -> f64 {
+        self.kt
+    }
+
+    fn regime_event(&self, input: &FrictionInput) -> f64 {
+        let c = &self.mem.committed;
+        let t = c.track;
+        if t.regime.is_slipping() {
+            t.regime.direction() * input.step_velocity(t.slip)
         } else {
-            StickSlip::Stick
+            self.kt * (self.phi_max - (c.stretch.last() + input.slip - t.slip).abs())
         }
     }
 
-    fn set_committed_state(&mut self, state: StickSlip) {
-        let c = &mut self.committed;
-        if state.is_slipping() {
-            let dir = state.direction();
-            c.stretch = Stretch::line(self.phi_max, dir * self.fk);
-            c.force = c.stretch.force(self.chi, self.r, self.s);
-            c.branch = dir;
-            c.macroslip = dir;
-        } else {
-            c.macroslip = 0.0;
-        }
-        self.trial.clone_from(&self.committed);
-    }
-
-    fn event_function(&self, input: &FrictionInput) -> f64 {
-        let c = &self.committed;
-        if c.macroslip != 0.0 {
-            c.macroslip * input.step_velocity(c.slip)
-        } else {
-            self.kt * (self.phi_max - (c.stretch.last() + input.slip - c.slip).abs())
-        }
-    }
-
-    fn boxed_clone(&self) -> Box<dyn FrictionLaw> {
-        Box::new(self.clone())
-    }
-
-    fn presliding(&self) -> Presliding {
-        Presliding::Compliant { stiffness: self.kt }
-    }
-
-    fn reversal_function(&self, input: &FrictionInput) -> Option<f64> {
-        let c = &self.committed;
-        (c.branch != 0.0).then(|| c.branch * input.step_velocity(c.slip))
-    }
-
-    fn committed_slip(&self) -> Option<f64> {
-        Some(self.committed.slip)
-    }
-
-    fn committed_force(&self) -> Option<f64> {
-        Some(self.committed.force)
-    }
-
-    fn reset(&mut self) {
-        self.committed = State {
-            slip: 0.0,
-            stretch: Stretch::zero(self.phi_max),
-            force: 0.0,
-            branch: 0.0,
-            macroslip: 0.0,
-        };
-        self.trial.clone_from(&self.committed);
-    }
-
-    fn name(&self) -> &'static str {
+    fn law_name(&self) -> &'static str {
         "iwan"
     }
 }
@@ -299,6 +264,7 @@ impl FrictionLaw for Iwan {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::friction::FrictionLaw;
 
     #[test]
     fn parameters_invert_to_the_joint_stiffness_and_macroslip_force() {

@@ -1,17 +1,18 @@
 //! The Jenkins element: a Coulomb slider in series with a tangential spring.
 
+use super::compliant::{CompliantLaw, Memory, Track};
 use super::coulomb::Coulomb;
-use super::law::{FrictionInput, FrictionLaw, FrictionOutput, Presliding, StickSlip};
+use super::law::{FrictionInput, FrictionLaw, FrictionOutput, StickSlip};
 use super::{check, FrictionError};
 
+/// The Jenkins element's internal state.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
-struct State {
-    /// Slip across the element (spring plus slider), m.
-    slip: f64,
+pub struct State {
+    /// Slip across the element (spring plus slider), force, the slider's regime; no
+    /// branch memory.
+    track: Track,
     /// Slider position, m.
     slider: f64,
-    /// Force, N.
-    force: f64,
 }
 
 /// Spring `k` in series with a Coulomb slider (`Fs`, `Fk`): the force is
@@ -27,8 +28,7 @@ struct State {
 pub struct Jenkins {
     slider: Coulomb,
     k: f64,
-    committed: State,
-    trial: State,
+    mem: Memory<State>,
 }
 
 impl Jenkins {
@@ -38,8 +38,7 @@ impl Jenkins {
         Ok(Self {
             slider,
             k,
-            committed: State::default(),
-            trial: State::default(),
+            mem: Memory::new(State::default()),
         })
     }
 
@@ -63,100 +62,91 @@ impl Jenkins {
 
     /// The slider's committed position (m).
     pub fn slider_position(&self) -> f64 {
-        self.committed.slider
+        self.mem.committed.slider
+    }
+
+    /// The Coulomb slider in the committed regime.
+    fn rule(&self) -> Coulomb {
+        let mut c = self.slider.clone();
+        c.set_committed_state(self.mem.committed.track.regime);
+        c
     }
 
     fn hold(&self, input: &FrictionInput) -> FrictionInput {
         FrictionInput {
-            slip: self.committed.slider,
-            velocity: input.step_velocity(self.committed.slip),
-            hold_force: self.k * (input.slip - self.committed.slider),
+            slip: self.mem.committed.slider,
+            velocity: input.step_velocity(self.mem.committed.track.slip),
+            hold_force: self.k * (input.slip - self.mem.committed.slider),
             dt: input.dt,
         }
     }
 }
 
-impl FrictionLaw for Jenkins {
-    fn static_limit(&self) -> f64 {
-        self.slider.static_limit()
+impl CompliantLaw for Jenkins {
+    type State = State;
+
+    fn memory(&self) -> &Memory<State> {
+        &self.mem
     }
 
-    fn kinetic_limit(&self) -> f64 {
-        self.slider.kinetic_limit()
+    fn memory_mut(&mut self) -> &mut Memory<State> {
+        &mut self.mem
     }
 
-    fn trial(&mut self, input: &FrictionInput) -> FrictionOutput {
-        let hold = self.hold(input);
-        let out = self.slider.trial(&hold);
+    fn respond(&self, input: &FrictionInput) -> (State, FrictionOutput) {
+        let out = self.rule().trial(&self.hold(input));
         let (slider, stiffness) = if out.state.is_slipping() {
             (input.slip - out.force / self.k, 0.0)
         } else {
-            (self.committed.slider, self.k)
+            (self.mem.committed.slider, self.k)
         };
-        self.trial = State {
+        let track = Track {
             slip: input.slip,
-            slider,
             force: out.force,
+            branch: 0.0,
+            regime: out.state,
         };
-        FrictionOutput {
+        let state = State { track, slider };
+        let out = FrictionOutput {
             state: out.state,
             force: out.force,
             stiffness,
             damping: 0.0,
+        };
+        (state, out)
+    }
+
+    fn track(state: &State) -> Track {
+        state.track
+    }
+
+    fn with_regime(&self, state: &State, regime: StickSlip) -> State {
+        let mut s = *state;
+        s.track.regime = regime;
+        if regime.is_slipping() {
+            s.track.force = self.slider.kinetic_limit() * regime.direction();
+            s.slider = s.track.slip - s.track.force / self.k;
         }
+        s
     }
 
-    fn commit(&mut self) {
-        self.slider.commit();
-        self.committed = self.trial;
+    fn virgin(&self) -> State {
+        State::default()
     }
 
-    fn revert_to_last_commit(&mut self) {
-        self.slider.revert_to_last_commit();
-        self.trial = self.committed;
+    fn limits(&self) -> (f64, f64) {
+        (self.slider.static_limit(), self.slider.kinetic_limit())
     }
 
-    fn committed_state(&self) -> StickSlip {
-        self.slider.committed_state()
+    fn rest_stiffness(&self) -> f64 {
+        self.k
     }
 
-    fn set_committed_state(&mut self, state: StickSlip) {
-        self.slider.set_committed_state(state);
-        if state.is_slipping() {
-            let f = self.slider.kinetic_limit() * state.direction();
-            self.committed.slider = self.committed.slip - f / self.k;
-            self.committed.force = f;
-        }
-        self.trial = self.committed;
+    fn regime_event(&self, input: &FrictionInput) -> f64 {
+        self.rule().event_function(&self.hold(input))
     }
 
-    fn event_function(&self, input: &FrictionInput) -> f64 {
-        self.slider.event_function(&self.hold(input))
-    }
-
-    fn boxed_clone(&self) -> Box<dyn FrictionLaw> {
-        Box::new(self.clone())
-    }
-
-    fn presliding(&self) -> Presliding {
-        Presliding::Compliant { stiffness: self.k }
-    }
-
-    fn committed_slip(&self) -> Option<f64> {
-        Some(self.committed.slip)
-    }
-
-    fn committed_force(&self) -> Option<f64> {
-        Some(self.committed.force)
-    }
-
-    fn reset(&mut self) {
-        self.slider.set_committed_state(StickSlip::Stick);
-        self.committed = State::default();
-        self.trial = State::default();
-    }
-
-    fn name(&self) -> &'static str {
+    fn law_name(&self) -> &'static str {
         "jenkins"
     }
 }

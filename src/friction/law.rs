@@ -53,6 +53,15 @@ impl StickSlip {
         }
     }
 
+    /// Slipping towards the sign of `dir` when `slipping`, else stuck.
+    pub fn gross(slipping: bool, dir: f64) -> Self {
+        if slipping {
+            Self::slip_towards(dir)
+        } else {
+            StickSlip::Stick
+        }
+    }
+
     /// `true` while slipping in either direction.
     pub fn is_slipping(self) -> bool {
         self != StickSlip::Stick

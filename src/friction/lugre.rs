@@ -1,18 +1,16 @@
 //! The LuGre friction law (bristle model with Stribeck velocity weakening).
 
-use super::law::{FrictionInput, FrictionLaw, FrictionOutput, Presliding, StickSlip};
+use super::compliant::{CompliantLaw, Memory, Track};
+use super::law::{FrictionInput, FrictionOutput, StickSlip};
 use super::{check, FrictionError};
 
+/// LuGre's internal state.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
-struct State {
-    slip: f64,
+pub struct State {
+    /// Slip, force, branch; gross slip while the bristles relax (`sigma0 d z > g(v)`).
+    track: Track,
     /// Mean bristle deflection `z` (m).
     z: f64,
-    force: f64,
-    /// Direction of the current branch (`0` before any motion).
-    branch: f64,
-    /// Gross slip: the bristles relax (`sigma0 d z > g(v)`).
-    slipping: bool,
 }
 
 /// The bristle update of one trial and its derivatives.
@@ -51,8 +49,7 @@ pub struct LuGre {
     sigma1: f64,
     sigma2: f64,
     vs: f64,
-    committed: State,
-    trial: State,
+    mem: Memory<State>,
 }
 
 impl LuGre {
@@ -80,8 +77,7 @@ impl LuGre {
             sigma1,
             sigma2,
             vs,
-            committed: State::default(),
-            trial: State::default(),
+            mem: Memory::new(State::default()),
         })
     }
 
@@ -108,15 +104,14 @@ impl LuGre {
     }
 
     fn step(&self, input: &FrictionInput) -> Step {
-        let c = self.committed;
-        let dx = input.slip - c.slip;
-        let v = input.step_velocity(c.slip);
-        let motion = input.motion(c.slip);
+        let c = self.mem.committed;
+        let (dx, v) = (input.slip - c.track.slip, input.step_velocity(c.track.slip));
+        let motion = input.motion(c.track.slip);
         // Direction of the derivatives at rest: the branch, or forward when virgin.
         let dir = if motion != 0.0 {
             motion
-        } else if c.branch != 0.0 {
-            c.branch
+        } else if c.track.branch != 0.0 {
+            c.track.branch
         } else {
             1.0
         };
@@ -152,105 +147,76 @@ impl LuGre {
     }
 }
 
-impl FrictionLaw for LuGre {
-    fn static_limit(&self) -> f64 {
-        self.fs
+impl CompliantLaw for LuGre {
+    type State = State;
+
+    fn memory(&self) -> &Memory<State> {
+        &self.mem
     }
 
-    fn kinetic_limit(&self) -> f64 {
-        self.fc
+    fn memory_mut(&mut self) -> &mut Memory<State> {
+        &mut self.mem
     }
 
-    fn trial(&mut self, input: &FrictionInput) -> FrictionOutput {
+    fn respond(&self, input: &FrictionInput) -> (State, FrictionOutput) {
         let st = self.step(input);
         let slipping = st.dir != 0.0 && self.sigma0 * st.dir * st.z > st.g;
         let branch = if st.dir != 0.0 {
             st.dir
         } else {
-            self.committed.branch
+            self.mem.committed.track.branch
         };
-        self.trial = State {
+        let track = Track {
             slip: input.slip,
-            z: st.z,
             force: st.force,
             branch,
-            slipping,
+            regime: StickSlip::gross(slipping, st.dir),
         };
-        FrictionOutput {
-            state: if slipping {
-                StickSlip::slip_towards(st.dir)
-            } else {
-                StickSlip::Stick
-            },
+        let out = FrictionOutput {
+            state: track.regime,
             force: st.force,
             stiffness: st.stiffness,
             damping: st.damping,
+        };
+        (State { track, z: st.z }, out)
+    }
+
+    fn track(state: &State) -> Track {
+        state.track
+    }
+
+    fn with_regime(&self, state: &State, regime: StickSlip) -> State {
+        let mut s = *state;
+        s.track.regime = regime;
+        if regime.is_slipping() {
+            s.track.branch = regime.direction();
         }
+        s
     }
 
-    fn commit(&mut self) {
-        self.committed = self.trial;
+    fn virgin(&self) -> State {
+        State::default()
     }
 
-    fn revert_to_last_commit(&mut self) {
-        self.trial = self.committed;
+    fn limits(&self) -> (f64, f64) {
+        (self.fs, self.fc)
     }
 
-    fn committed_state(&self) -> StickSlip {
-        if self.committed.slipping {
-            StickSlip::slip_towards(self.committed.branch)
-        } else {
-            StickSlip::Stick
-        }
+    fn rest_stiffness(&self) -> f64 {
+        self.sigma0
     }
 
-    fn set_committed_state(&mut self, state: StickSlip) {
-        self.committed.slipping = state.is_slipping();
-        if state.is_slipping() {
-            self.committed.branch = state.direction();
-        }
-        self.trial = self.committed;
-    }
-
-    fn event_function(&self, input: &FrictionInput) -> f64 {
+    fn regime_event(&self, input: &FrictionInput) -> f64 {
         let st = self.step(input);
-        let c = self.committed;
-        if c.slipping {
+        let c = self.mem.committed.track;
+        if c.regime.is_slipping() {
             self.sigma0 * c.branch * st.z - st.g
         } else {
             st.g - self.sigma0 * st.dir * st.z
         }
     }
 
-    fn boxed_clone(&self) -> Box<dyn FrictionLaw> {
-        Box::new(self.clone())
-    }
-
-    fn presliding(&self) -> Presliding {
-        Presliding::Compliant {
-            stiffness: self.sigma0,
-        }
-    }
-
-    fn reversal_function(&self, input: &FrictionInput) -> Option<f64> {
-        let c = self.committed;
-        (c.branch != 0.0).then(|| c.branch * input.step_velocity(c.slip))
-    }
-
-    fn committed_slip(&self) -> Option<f64> {
-        Some(self.committed.slip)
-    }
-
-    fn committed_force(&self) -> Option<f64> {
-        Some(self.committed.force)
-    }
-
-    fn reset(&mut self) {
-        self.committed = State::default();
-        self.trial = State::default();
-    }
-
-    fn name(&self) -> &'static str {
+    fn law_name(&self) -> &'static str {
         "lugre"
     }
 }
@@ -258,6 +224,7 @@ impl FrictionLaw for LuGre {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::friction::FrictionLaw;
 
     fn law() -> LuGre {
         LuGre::new(1.5, 1.0, 1e5, 300.0, 0.4, 1e-3).unwrap()

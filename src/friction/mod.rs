@@ -8,6 +8,7 @@
 //! joint-mechanics test; [`force_controlled`] through a force history. The equations,
 //! ranges and closed forms are in `docs/friction-laws.md`.
 
+mod compliant;
 mod coulomb;
 mod dahl;
 mod hysteresis;
@@ -17,6 +18,7 @@ mod law;
 mod lugre;
 mod stretch;
 
+pub use compliant::{CompliantLaw, Memory};
 pub use coulomb::Coulomb;
 pub use dahl::Dahl;
 pub use hysteresis::{
