@@ -1,6 +1,7 @@
 //! Displacement- and force-controlled tests of one friction law.
 
 use super::law::{FrictionInput, FrictionLaw, Presliding};
+use super::solve::increasing_root;
 
 /// Options of [`hysteresis`].
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -273,57 +274,10 @@ fn solve_slip(
     k0: f64,
     tol: f64,
 ) -> Option<f64> {
-    let mut eval = |x: f64| {
+    let r0 = law.trial(&FrictionInput::displacement(x0, 0.0, h)).force - target;
+    let eval = |x: f64| {
         let o = law.trial(&FrictionInput::displacement(x, 0.0, h));
-        (o.force - target, o.stiffness)
+        (o.force - target, o.stiffness, o.state.direction())
     };
-    let (r0, _) = eval(x0);
-    if r0.abs() <= tol {
-        return Some(x0);
-    }
-    // Bracket: the force grows with the slip, so move against the residual.
-    let dir = -r0.signum();
-    let mut step = (r0.abs() / k0).max(1e-300);
-    let (mut lo, mut hi) = (x0, x0 + dir * step);
-    let mut expansions = 0;
-    loop {
-        let (r, _) = eval(hi);
-        if r.abs() <= tol {
-            return Some(hi);
-        }
-        if r.signum() != r0.signum() {
-            break;
-        }
-        expansions += 1;
-        if expansions > 80 {
-            return None;
-        }
-        lo = hi;
-        step *= 2.0;
-        hi = x0 + dir * step;
-    }
-    // Safeguarded Newton inside [lo, hi] (lo keeps the sign of r0).
-    let mut x = 0.5 * (lo + hi);
-    for _ in 0..200 {
-        let (r, k) = eval(x);
-        if r.abs() <= tol {
-            return Some(x);
-        }
-        if r.signum() == r0.signum() {
-            lo = x;
-        } else {
-            hi = x;
-        }
-        let newton = x - r / k;
-        let inside = (newton - lo) * (newton - hi) < 0.0;
-        x = if k > 0.0 && k.is_finite() && inside {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        if (hi - lo).abs() <= 4.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE) {
-            return Some(x);
-        }
-    }
-    Some(x)
+    increasing_root(eval, x0, r0.abs() / k0, tol).map(|(x, _)| x)
 }

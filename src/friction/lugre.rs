@@ -19,6 +19,8 @@ struct Step {
     force: f64,
     g: f64,
     dir: f64,
+    /// The velocity the step used.
+    v: f64,
     stiffness: f64,
     damping: f64,
 }
@@ -34,12 +36,14 @@ struct Step {
 /// of each step (second order in the step).
 ///
 /// Regimes: `Stick` (presliding, and sliding without a force drop) while the bristles
-/// load, `sigma0 d z <= g(v)` for the motion direction `d`; gross slip
-/// ([`StickSlip::SlipPositive`]/`SlipNegative`) while they relax, `sigma0 d z > g(v)`:
-/// it starts at the bristle force's maximum (breakaway, reached when the velocity grows
-/// enough that `g(v)` falls below the bristle force: Stribeck weakening, `Fc < Fs`) and
-/// ends at its minimum (the bristles load again). Event function: stuck,
-/// `g(v) - sigma0 d z` (N); slipping, `sigma0 d z - g(v)` (N); `z` at the input's slip.
+/// load, `sigma0 d z <= g(v)` for the motion direction `d`. Gross slip
+/// ([`StickSlip::SlipPositive`]/`SlipNegative`) starts at the bristle force's maximum,
+/// `sigma0 d z > g(v)` (breakaway, reached when the velocity grows enough that `g(v)`
+/// falls below the bristle force: Stribeck weakening, `Fc < Fs`), and lasts, in the same
+/// direction, until the bristles load again *and* the slip is slower than `vs`: steady
+/// sliding, where the bristle force sits on `g(v)`, stays a slip. A reversal or an
+/// arrest ends it. Event function (N), `z` and `v` at the input: stuck,
+/// `g(v) - sigma0 d z`; slipping, `max(sigma0 d z - g(v), Fs (|v| - vs) / vs)`.
 /// Reversal function: `branch * velocity`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LuGre {
@@ -103,6 +107,24 @@ impl LuGre {
         self.g(v) * s + self.sigma2 * v
     }
 
+    /// Positive where a trial ends in gross slip (N): from stick, the bristle force
+    /// beyond `g(v)` (breakaway); while slipping on in the same direction, the larger of
+    /// that and `Fs (|v| - vs) / vs`, so the slip lasts until the bristles load again
+    /// *and* the slip has slowed below the Stribeck velocity (steady sliding, where
+    /// the bristle force sits on `g(v)`, stays a slip).
+    fn slip_margin(&self, st: &Step) -> f64 {
+        let c = self.mem.committed.track;
+        let bristle = self.sigma0 * st.dir * st.z - st.g;
+        if st.dir == 0.0 {
+            return -st.g;
+        }
+        if c.regime.is_slipping() && st.dir == c.branch {
+            bristle.max(self.fs * (st.v.abs() - self.vs) / self.vs)
+        } else {
+            bristle
+        }
+    }
+
     fn step(&self, input: &FrictionInput) -> Step {
         let c = self.mem.committed;
         let (dx, v) = (input.slip - c.track.slip, input.step_velocity(c.track.slip));
@@ -141,6 +163,7 @@ impl LuGre {
             force,
             g,
             dir: motion,
+            v,
             stiffness: s0 * dz + s1 * dzdot + self.sigma2 * dv,
             damping,
         }
@@ -160,7 +183,7 @@ impl CompliantLaw for LuGre {
 
     fn respond(&self, input: &FrictionInput) -> (State, FrictionOutput) {
         let st = self.step(input);
-        let slipping = st.dir != 0.0 && self.sigma0 * st.dir * st.z > st.g;
+        let slipping = self.slip_margin(&st) > 0.0;
         let branch = if st.dir != 0.0 {
             st.dir
         } else {
@@ -208,11 +231,10 @@ impl CompliantLaw for LuGre {
 
     fn regime_event(&self, input: &FrictionInput) -> f64 {
         let st = self.step(input);
-        let c = self.mem.committed.track;
-        if c.regime.is_slipping() {
-            self.sigma0 * c.branch * st.z - st.g
+        if self.mem.committed.track.regime.is_slipping() {
+            self.slip_margin(&st)
         } else {
-            st.g - self.sigma0 * st.dir * st.z
+            -self.slip_margin(&st)
         }
     }
 

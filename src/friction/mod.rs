@@ -16,6 +16,7 @@ mod iwan;
 mod jenkins;
 mod law;
 mod lugre;
+mod solve;
 mod stretch;
 
 pub use compliant::{CompliantLaw, Memory};
@@ -28,6 +29,7 @@ pub use iwan::Iwan;
 pub use jenkins::Jenkins;
 pub use law::{FrictionInput, FrictionLaw, FrictionOutput, Presliding, StickSlip};
 pub use lugre::LuGre;
+pub(crate) use solve::increasing_root;
 
 /// Errors building a friction law.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -33,6 +33,7 @@ mod run;
 mod segment;
 mod signal;
 mod simulator;
+mod stepped;
 mod structure;
 mod system;
 mod transmissibility;

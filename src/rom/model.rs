@@ -72,7 +72,8 @@ impl CreakModelBuilder {
         self
     }
 
-    /// Any friction law whose slip force is constant between events (Coulomb-type).
+    /// Any friction law: a rigid one (Coulomb-type, slip force constant between events)
+    /// runs exactly, a compliant one (presliding) by the stepped integrator.
     #[must_use]
     pub fn friction(mut self, law: Box<dyn FrictionLaw>) -> Self {
         self.law = Some(law);

@@ -39,6 +39,10 @@ pub struct RunOptions {
     pub max_slips: Option<usize>,
     /// Root-finder iteration budget per analytic piece.
     pub max_iterations: usize,
+    /// Time step of the stepped integrator that runs compliant friction laws (default:
+    /// `t_end / 20000`, with masses at most a 64th of the shortest period with the joint
+    /// at its presliding stiffness). Unused by the exact integrator.
+    pub step: Option<f64>,
 }
 
 impl Default for RunOptions {
@@ -49,6 +53,7 @@ impl Default for RunOptions {
             initial: Initial::Steady,
             max_slips: None,
             max_iterations: 10_000_000,
+            step: None,
         }
     }
 }
@@ -79,6 +84,13 @@ impl RunOptions {
     #[must_use]
     pub fn max_slips(mut self, n: usize) -> Self {
         self.max_slips = Some(n);
+        self
+    }
+
+    /// Time step of the stepped integrator (compliant laws).
+    #[must_use]
+    pub fn step(mut self, h: f64) -> Self {
+        self.step = Some(h);
         self
     }
 }
@@ -139,6 +151,15 @@ impl<'m> RomSimulator<'m> {
             positive("sample_dt", dt)?;
         }
         let mut law = model.law_clone();
+        if law.presliding().is_compliant() {
+            return Err(RomError::Invalid {
+                message: format!(
+                    "the exact integrator drives rigid friction laws; the `{}` law has \
+                     presliding: run it with CreakModel::run (stepped integration)",
+                    law.name()
+                ),
+            });
+        }
         law.set_committed_state(StickSlip::Stick);
         let fs = law.static_limit();
         let mut breaks: Vec<f64> = model.x1t().breakpoints(t_end);
@@ -711,8 +732,15 @@ fn wv_for(sim: &RomSimulator<'_>, wv: &[[f64; NI]; 3]) -> [[f64; NI]; 3] {
 }
 
 impl CreakModel {
-    /// Run over `[0, t_end]`.
+    /// Run over `[0, t_end]`: exactly between located events for a rigid friction law
+    /// ([`RomSimulator`]), by the stepped integrator for a compliant one (the element's
+    /// equations with the law's force, events located where the law's event functions
+    /// change sign; see `docs/rom.md`).
     pub fn run(&self, t_end: f64, opts: RunOptions) -> Result<RomRun, RomError> {
-        RomSimulator::new(self, t_end, opts)?.run()
+        if self.friction().presliding().is_compliant() {
+            super::stepped::run(self, t_end, opts)
+        } else {
+            RomSimulator::new(self, t_end, opts)?.run()
+        }
     }
 }
