@@ -1,9 +1,10 @@
 //! Self-contained HTML reports of a run directory.
 //!
-//! [`write_report`] reads what a run left in its directory — `summary.json` (any JSON
-//! object: shown as a table of its scalar fields, nested keys dotted), `events.json` (an
-//! array of event objects: the event table, one column per key), and every PNG in the
-//! directory and its `plots/` folder (inlined as data URIs) — and writes
+//! [`write_report`] reads what a run left in its directory through [`crate::rundir`] —
+//! `summary.json` (the [`RunSummary`]: shown as a table of its scalar fields, nested keys
+//! dotted), `events.json` (the [`EventRecord`]s: the event table, one column per field),
+//! and every PNG in the directory and its `plots/` folder (inlined as data URIs) — and
+//! writes
 //! `DIR/report.html`, readable offline with no other file. When `summary.json` is there
 //! the report opens with the run's inputs (structure, load file, integrator, dt,
 //! substeps); when `catalog.json` (the [`crate::catalog`]) is there it adds the
@@ -15,48 +16,24 @@ use std::path::{Path, PathBuf};
 use base64::Engine as _;
 use serde_json::Value;
 
-/// Errors writing a report.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum ReportError {
-    /// A file could not be read or written.
-    #[error("{}: {message}", path.display())]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// What happened.
-        message: String,
-    },
-    /// A results file is not valid JSON.
-    #[error("{}:{line}:{column}: {message}", path.display())]
-    Json {
-        /// The file.
-        path: PathBuf,
-        /// 1-based line.
-        line: usize,
-        /// 1-based column.
-        column: usize,
-        /// The parser's message.
-        message: String,
-    },
+use crate::rundir::{read_events, read_json, EventRecord, RunDirError, RunSummary, EVENTS_FILE};
+
+/// Errors writing a report: the run directory's files could not be read (malformed JSON
+/// names the file, line and column) or the report could not be written.
+pub type ReportError = RunDirError;
+
+/// `catalog.json` (written by [`crate::catalog::Catalog::write`]), if the run has one.
+fn read_catalog(path: &Path) -> Result<Option<Value>, ReportError> {
+    if path.exists() {
+        read_json(path).map(Some)
+    } else {
+        Ok(None)
+    }
 }
 
-fn read_json(path: &Path) -> Result<Option<Value>, ReportError> {
-    if !path.exists() {
-        return Ok(None);
-    }
-    let text = std::fs::read_to_string(path).map_err(|e| ReportError::Io {
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    })?;
-    serde_json::from_str(&text)
-        .map(Some)
-        .map_err(|e| ReportError::Json {
-            path: path.to_path_buf(),
-            line: e.line(),
-            column: e.column(),
-            message: e.to_string(),
-        })
+/// A typed value as the JSON object the tables render.
+fn as_value<T: serde::Serialize>(v: &T) -> Value {
+    serde_json::to_value(v).unwrap_or(Value::Null)
 }
 
 /// Escape text for HTML.
@@ -152,10 +129,7 @@ fn images(dir: &Path) -> Result<Vec<(String, String)>, ReportError> {
             .collect();
         paths.sort();
         for p in paths {
-            let bytes = std::fs::read(&p).map_err(|e| ReportError::Io {
-                path: p.clone(),
-                message: e.to_string(),
-            })?;
+            let bytes = std::fs::read(&p).map_err(|e| RunDirError::io(&p, &e))?;
             let name = p.strip_prefix(dir).unwrap_or(&p).display().to_string();
             found.push((
                 name,
@@ -305,8 +279,13 @@ fn catalog_section(html: &mut String, c: &Value) {
 
 /// Write `dir/report.html` from the run's results; returns its path.
 pub fn write_report(dir: &Path, title: &str) -> Result<PathBuf, ReportError> {
-    let summary = read_json(&dir.join("summary.json"))?;
-    let events = read_json(&dir.join("events.json"))?;
+    let summary = RunSummary::read_dir(dir)?.map(|s| as_value(&s));
+    let events_path = dir.join(EVENTS_FILE);
+    let events: Option<Vec<EventRecord>> = if events_path.exists() {
+        Some(read_events(&events_path)?)
+    } else {
+        None
+    };
     let mut html = String::new();
     let t = escape(title);
     let _ = write!(
@@ -319,7 +298,7 @@ td.k{{text-align:left}}img{{max-width:100%;border:1px solid #ddd;margin:0.5em 0}
     if let Some(v) = &summary {
         inputs_section(&mut html, v);
     }
-    let catalog = read_json(&dir.join("catalog.json"))?;
+    let catalog = read_catalog(&dir.join("catalog.json"))?;
     if let Some(c) = &catalog {
         catalog_section(&mut html, c);
     }
@@ -342,11 +321,7 @@ td.k{{text-align:left}}img{{max-width:100%;border:1px solid #ddd;margin:0.5em 0}
         None => html.push_str("<p>No <code>summary.json</code> in this run directory.</p>\n"),
     }
     html.push_str("<h2>Events</h2>\n");
-    match events.as_ref().and_then(|v| {
-        v.as_array()
-            .cloned()
-            .or_else(|| v.get("events").and_then(Value::as_array).cloned())
-    }) {
+    match events.map(|list| list.iter().map(as_value).collect::<Vec<_>>()) {
         Some(list) if !list.is_empty() => {
             let mut columns: Vec<String> = Vec::new();
             for e in &list {
@@ -389,10 +364,7 @@ td.k{{text-align:left}}img{{max-width:100%;border:1px solid #ddd;margin:0.5em 0}
     }
     html.push_str("</body></html>\n");
     let out = dir.join("report.html");
-    std::fs::write(&out, html).map_err(|e| ReportError::Io {
-        path: out.clone(),
-        message: e.to_string(),
-    })?;
+    std::fs::write(&out, html).map_err(|e| RunDirError::io(&out, &e))?;
     Ok(out)
 }
 
@@ -403,14 +375,41 @@ mod tests {
     #[test]
     fn report_contains_summary_events_and_inlined_images() {
         let dir = tempfile::tempdir().unwrap();
-        std::fs::write(
-            dir.path().join("summary.json"),
-            r#"{"simulated_seconds": 60.0, "events": 2, "energy": {"work": 1.5e-3}}"#,
-        )
+        RunSummary {
+            structure: "s".into(),
+            load: "l.toml".into(),
+            integrator: "fixed".into(),
+            status: crate::rundir::RunStatus::Completed,
+            simulated_seconds: 60.0,
+            wall_seconds: 1.0,
+            steps: 1000,
+            events: 2,
+            dt: 1e-5,
+            substeps: 4,
+            energy: crate::scene::EnergyLedger {
+                thermal_work: 1.5e-3,
+                ..Default::default()
+            },
+            energy_residual_relative: 0.0,
+        }
+        .write(&dir.path().join("summary.json"))
         .unwrap();
-        std::fs::write(
-            dir.path().join("events.json"),
-            r#"[{"joint": "j<1>", "t": 1.25, "step": 2e-7}, {"joint": "j2", "t": 3.0, "step": -1e-7}]"#,
+        let event = |joint: &str, t: f64, step: f64| EventRecord {
+            joint: joint.into(),
+            t,
+            stick_time: Some(t + 1e-3),
+            duration: Some(1e-3),
+            step,
+            direction: step.signum(),
+            force_before: 10.0,
+            force_after: 8.0,
+            energy_released: 1e-6,
+            friction_work: 1e-6,
+            mean_temperature_k: 300.0,
+        };
+        crate::rundir::write_events(
+            &dir.path().join("events.json"),
+            &[event("j<1>", 1.25, 2e-7), event("j2", 3.0, -1e-7)],
         )
         .unwrap();
         std::fs::write(dir.path().join("a.png"), [0x89, b'P', b'N', b'G']).unwrap();
@@ -418,7 +417,7 @@ mod tests {
         let html = std::fs::read_to_string(out).unwrap();
         assert!(html.contains("<title>Run &amp; test</title>"));
         assert!(
-            html.contains("energy.work") && html.contains("0.0015"),
+            html.contains("energy.thermal_work") && html.contains("0.0015"),
             "{html}"
         );
         assert!(html.contains("j&lt;1&gt;"));
