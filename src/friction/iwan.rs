@@ -295,6 +295,27 @@ mod tests {
     }
 
     #[test]
+    fn repeated_cycles_keep_the_memory_bounded() {
+        let mut i = Iwan::new(100.0, 1e6, -0.5, 0.1).unwrap();
+        let p = i.phi_max();
+        for k in 0..2000 {
+            let phase = 2.0 * std::f64::consts::PI * k as f64 / 37.0;
+            i.trial(&FrictionInput::displacement(0.5 * p * phase.sin(), 0.0, 0.0));
+            i.commit();
+            assert!(i.memory() <= 4, "step {k}: {} pieces", i.memory());
+        }
+        // Nested reversals are remembered, then wiped out by a larger excursion.
+        for u in [0.6, -0.4, 0.3, -0.2, 0.1] {
+            i.trial(&FrictionInput::displacement(u * p, 0.0, 0.0));
+            i.commit();
+        }
+        let nested = i.memory();
+        i.trial(&FrictionInput::displacement(0.9 * p, 0.0, 0.0));
+        i.commit();
+        assert!(nested >= 5 && i.memory() <= 2, "{nested} then {}", i.memory());
+    }
+
+    #[test]
     fn rejects_bad_parameters() {
         assert!(Iwan::new(-1.0, 1.0, -0.5, 0.1).is_err());
         assert!(Iwan::new(1.0, 0.0, -0.5, 0.1).is_err());

@@ -1,6 +1,30 @@
 //! The state of a continuum of Jenkins elements: the stretch of each element as a
 //! piecewise-affine function of its break displacement.
 
+/// Pieces narrower than this fraction of `phi_max`, and steps between equal-slope
+/// pieces smaller than it, are round-off (a turning point repeated to the last bit, a
+/// loop closed one ulp short): they are merged into their neighbour, which moves the
+/// force by less than `K_T phi_max` times this and keeps the memory bounded.
+const SLIVER: f64 = 1e-12;
+
+/// Merge round-off slivers and round-off steps into the previous piece.
+fn prune(pieces: Vec<Piece>, tol: f64) -> Vec<Piece> {
+    let mut out: Vec<Piece> = Vec::with_capacity(pieces.len());
+    for (i, p) in pieces.iter().enumerate() {
+        let next = pieces.get(i + 1).map(|q| q.p0);
+        let sliver = next.is_some_and(|n| n - p.p0 < tol);
+        match out.last() {
+            Some(q) if sliver || (q.b == p.b && (q.a - p.a).abs() < tol) => {}
+            _ if sliver && i == 0 => out.push(Piece {
+                p0: 0.0,
+                ..pieces[1]
+            }),
+            _ => out.push(*p),
+        }
+    }
+    out
+}
+
 /// One piece `s(phi) = a + b phi` on `[p0, next p0)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Piece {
@@ -102,7 +126,7 @@ impl Stretch {
             }
         }
         Self {
-            pieces: out,
+            pieces: prune(out, SLIVER * self.end),
             end: self.end,
         }
     }
