@@ -7,6 +7,7 @@ mod check;
 mod cli_error;
 mod compare;
 mod generate;
+mod hysteresis;
 mod modes;
 mod plot;
 mod progress;
@@ -59,6 +60,8 @@ enum Command {
     /// Monte Carlo sweeps over uncertain parameters: plan, run (all cores or a Slurm
     /// array task's shard), merge into Parquet.
     Sweep(sweep::SweepArgs),
+    /// Drive one friction law through slip cycles: hysteresis loops and dissipation per cycle.
+    Hysteresis(hysteresis::HysteresisArgs),
 }
 
 fn main() {
@@ -76,6 +79,7 @@ fn main() {
         Command::Plot(a) => plot::run(a),
         Command::Report(a) => report::run(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::Hysteresis(a) => hysteresis::run(a),
     };
     if let Err(e) = result {
         eprintln!("creak: {e}");
