@@ -118,6 +118,7 @@ fn write_run(dir: &Path, drop_column: Option<&str>) {
         substeps: 4,
         energy: EnergyLedger::default(),
         energy_residual_relative: 0.0,
+        message: None,
     }
     .write(&dir.join("summary.json"))
     .unwrap();

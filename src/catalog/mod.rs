@@ -142,6 +142,10 @@ impl From<RunDirError> for CatalogError {
             RunDirError::MissingColumn { path, column } => {
                 CatalogError::MissingColumn { path, column }
             }
+            e @ RunDirError::NotEmpty { .. } => CatalogError::Io {
+                path: PathBuf::new(),
+                message: e.to_string(),
+            },
         }
     }
 }

@@ -5,12 +5,15 @@ use std::time::Instant;
 
 use nalgebra::DVector;
 
-use crate::rundir::{EventRecord, RunStatus, RunSummary, SUMMARY_FILE};
+use crate::rundir::{
+    relative_residual, EventRecord, RunStatus, RunSummary, ENERGY_RESIDUAL_BOUND, SUMMARY_FILE,
+};
 use crate::scenario::{Instrumentation, TemperatureField};
 use crate::scene::{CreakWorld, JointRow, LoweredScene, NodeId};
 use crate::structure::Structure;
 
-use super::output::{EventRecorder, HistoryRecorder};
+use super::interrupt::{signal_name, Interrupt};
+use super::output::{mean_member_temperature, EventRecorder, HistoryRecorder};
 use super::quasi_static::QuasiStatic;
 use super::recorder::{Recorder, RunEnd, StepData};
 use super::ringing::Ringing;
@@ -40,6 +43,9 @@ pub struct FixedRunOptions {
     /// The virtual instruments (sensors and triggered analyser); `None`: the structure's
     /// own sensors with the default analyser (nothing is recorded without sensors).
     pub instruments: Option<Instrumentation>,
+    /// A stop request checked between steps (a signal handler's): the run then ends as
+    /// `interrupted`, with everything recorded so far written.
+    pub interrupt: Option<Interrupt>,
 }
 
 impl Default for FixedRunOptions {
@@ -53,6 +59,7 @@ impl Default for FixedRunOptions {
             closure_bound: 1e-4,
             start_in_equilibrium: true,
             instruments: None,
+            interrupt: None,
         }
     }
 }
@@ -74,6 +81,10 @@ pub(crate) struct Runner<'a> {
     recorders: Vec<Box<dyn Recorder + 'a>>,
     out: PathBuf,
     pub started: Instant,
+    /// `fixed` or `multirate` (for the summary).
+    integrator: &'static str,
+    /// The interrupt request that stopped the run, if one did.
+    stopped: Option<usize>,
 }
 
 impl<'a> Runner<'a> {
@@ -83,6 +94,7 @@ impl<'a> Runner<'a> {
         field: &'a TemperatureField,
         opts: &'a FixedRunOptions,
         out: &Path,
+        integrator: &'static str,
     ) -> Result<Self, DriverError> {
         if !(opts.t_end.is_finite() && opts.t_end > 0.0) {
             return Err(DriverError::OutOfRange {
@@ -133,10 +145,10 @@ impl<'a> Runner<'a> {
             recorders.push(Box::new(s));
         }
         recorders.push(Box::new(history));
-        recorders.push(Box::new(EventRecorder::new(out)));
+        recorders.push(Box::new(EventRecorder::create(out, structure)?));
         let mut data = StepData::new(field);
         data.sensors = vec![0.0; sensor_columns.len()];
-        Ok(Self {
+        let runner = Self {
             structure,
             scene,
             field,
@@ -146,7 +158,43 @@ impl<'a> Runner<'a> {
             recorders,
             out: out.to_path_buf(),
             started: Instant::now(),
-        })
+            integrator,
+            stopped: None,
+        };
+        runner
+            .summary(RunStatus::Running, None, 0)
+            .write(&runner.out.join(SUMMARY_FILE))?;
+        Ok(runner)
+    }
+
+    /// The summary of the run as it stands, with `status`, `message` and `events`.
+    fn summary(&self, status: RunStatus, message: Option<String>, events: usize) -> RunSummary {
+        let energy = *self.world.energy();
+        let solver = *self.scene.model.solver();
+        RunSummary {
+            structure: self.structure.name().to_string(),
+            load: self.opts.load_name.clone(),
+            integrator: self.integrator.into(),
+            status,
+            simulated_seconds: self.world.time(),
+            wall_seconds: self.started.elapsed().as_secs_f64(),
+            steps: self.world.steps(),
+            events,
+            dt: solver.dt,
+            substeps: solver.substeps,
+            energy,
+            energy_residual_relative: relative_residual(&energy),
+            message,
+        }
+    }
+
+    /// Whether the run was asked to stop (the request is remembered: the run ends as
+    /// `interrupted`).
+    pub(crate) fn halt(&mut self) -> bool {
+        if self.stopped.is_none() {
+            self.stopped = self.opts.interrupt.as_ref().and_then(Interrupt::requested);
+        }
+        self.stopped.is_some()
     }
 
     /// Temperatures at `t` into `self.data` (members, cables, the scene's channels).
@@ -266,7 +314,11 @@ impl<'a> Runner<'a> {
 
     /// One dynamic step to `t`; returns a divergence message instead of failing.
     /// `sample`: write a history row.
+    /// An interrupt request ends the run the same way (see [`Runner::halt`]).
     pub(crate) fn step(&mut self, t: f64, sample: bool) -> Result<Option<String>, DriverError> {
+        if self.halt() {
+            return Ok(Some("interrupted".into()));
+        }
         self.temperatures_at(t);
         if let Err(e) = self.world.step(&self.data.channels) {
             return Ok(Some(e.to_string()));
@@ -350,71 +402,71 @@ impl<'a> Runner<'a> {
         self.record(|r, w, d| r.on_static(w, d))
     }
 
-    /// Finish the recorders and write summary.json; return the summary (or the
-    /// divergence).
+    /// Finish the recorders and write summary.json; return the summary (`completed` or
+    /// `suspect`), or the interruption or divergence.
     pub(crate) fn finish(
         self,
-        integrator: &str,
         divergence: Option<(f64, String)>,
     ) -> Result<RunSummary, DriverError> {
         let field = self.field;
-        let reference = field.reference();
-        let temp_at = |t: f64| {
-            let mut m = Vec::new();
-            field.member_temperatures(t, &mut m);
-            if m.is_empty() {
-                reference
-            } else {
-                m.iter().sum::<f64>() / m.len() as f64
-            }
-        };
         let events: Vec<EventRecord> = self
             .world
             .events()
             .iter()
-            .map(|e| EventRecord::from_scene(e, self.structure, temp_at(e.breakaway_time)))
+            .map(|e| {
+                let t = mean_member_temperature(field, e.breakaway_time);
+                EventRecord::from_scene(e, self.structure, t)
+            })
             .collect();
         let end = RunEnd {
             events: &events,
             end_time: self.world.time(),
         };
-        for r in self.recorders {
+        let (status, message) = self.end_status(divergence.as_ref());
+        let summary = self.summary(status, message, events.len());
+        let Self {
+            recorders, out, ..
+        } = self;
+        for r in recorders {
             r.finish(&end)?;
         }
-        let energy = *self.world.energy();
-        let scale = energy
-            .thermal_work
-            .abs()
-            .max(energy.stored + energy.kinetic)
-            .max(1e-300);
-        let solver = *self.scene.model.solver();
-        let summary = RunSummary {
-            structure: self.structure.name().to_string(),
-            load: self.opts.load_name.clone(),
-            integrator: integrator.into(),
-            status: if divergence.is_some() {
-                RunStatus::Diverged
-            } else {
-                RunStatus::Completed
-            },
-            simulated_seconds: self.world.time(),
-            wall_seconds: self.started.elapsed().as_secs_f64(),
-            steps: self.world.steps(),
-            events: events.len(),
-            dt: solver.dt,
-            substeps: solver.substeps,
-            energy,
-            energy_residual_relative: energy.residual() / scale,
-        };
-        summary.write(&self.out.join(SUMMARY_FILE))?;
-        match divergence {
-            Some((t, message)) => Err(DriverError::Diverged {
+        summary.write(&out.join(SUMMARY_FILE))?;
+        match (status, divergence) {
+            (RunStatus::Interrupted, _) => Err(DriverError::Interrupted {
+                t: summary.simulated_seconds,
+                signal: summary.message.clone().unwrap_or_default(),
+                dir: out,
+            }),
+            (RunStatus::Diverged, Some((t, message))) => Err(DriverError::Diverged {
                 t,
                 message,
-                dir: self.out,
+                dir: out,
             }),
-            None => Ok(summary),
+            _ => Ok(summary),
         }
+    }
+
+    /// How the run ended: interrupted, diverged, suspect (energy residual over its bound)
+    /// or completed, with the message for the summary.
+    fn end_status(&self, divergence: Option<&(f64, String)>) -> (RunStatus, Option<String>) {
+        if let Some(code) = self.stopped {
+            return (RunStatus::Interrupted, Some(signal_name(code)));
+        }
+        if let Some((t, message)) = divergence {
+            return (RunStatus::Diverged, Some(format!("at t = {t} s: {message}")));
+        }
+        let rel = relative_residual(self.world.energy());
+        if rel.abs() > ENERGY_RESIDUAL_BOUND {
+            let e = self.world.energy();
+            return (
+                RunStatus::Suspect,
+                Some(format!(
+                    "energy residual {rel:.3e} of the work (thermal {:.3e} J, friction {:.3e} J) is above the bound {ENERGY_RESIDUAL_BOUND:.0e}: the integration is not resolved (reduce dt or raise substeps)",
+                    e.thermal_work, e.friction
+                )),
+            );
+        }
+        (RunStatus::Completed, None)
     }
 }
 
@@ -430,7 +482,7 @@ pub fn run_fixed(
     out: &Path,
     progress: Progress<'_>,
 ) -> Result<RunSummary, DriverError> {
-    let mut r = Runner::new(structure, scene, field, opts, out)?;
+    let mut r = Runner::new(structure, scene, field, opts, out, "fixed")?;
     if opts.start_in_equilibrium {
         let qs = QuasiStatic::new(&scene.model)?;
         r.place(&qs, 0.0)?;
@@ -452,7 +504,7 @@ pub fn run_fixed(
             progress(t, opts.t_end, r.world.event_count());
         }
     }
-    let summary = r.finish("fixed", divergence);
+    let summary = r.finish(divergence);
     if let Ok(s) = &summary {
         progress(s.simulated_seconds, opts.t_end, s.events);
     }

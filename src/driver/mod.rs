@@ -22,6 +22,7 @@
 mod compare;
 mod compare_output;
 mod fixed;
+mod interrupt;
 mod multirate;
 mod output;
 mod quasi_static;
@@ -34,6 +35,7 @@ pub use compare::{
     CompareOptions, CompareSetup, Comparison, ElementSummary, RomChoice, STATIC_OMEGA_H,
 };
 pub use fixed::{run_fixed, FixedRunOptions, Progress};
+pub use interrupt::{signal_name, Interrupt};
 pub use multirate::{run_multirate, MultirateOptions};
 pub use quasi_static::QuasiStatic;
 pub use ringing::Ringing;
@@ -96,6 +98,17 @@ pub enum DriverError {
         t: f64,
         /// What was detected.
         message: String,
+        /// Where the partial results are.
+        dir: PathBuf,
+    },
+    /// The run was stopped by an [`Interrupt`] request (a signal); everything recorded
+    /// up to `t` is on disk and `summary.json` says `interrupted`.
+    #[error("the run was interrupted ({signal}) at t = {t} s (results up to that time are in {})", dir.display())]
+    Interrupted {
+        /// Simulated time reached.
+        t: f64,
+        /// What stopped it (`SIGINT`, `SIGTERM`, ...).
+        signal: String,
         /// Where the partial results are.
         dir: PathBuf,
     },

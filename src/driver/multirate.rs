@@ -210,6 +210,9 @@ impl Multirate<'_> {
         }
         let mut q0 = self.search.quasi.clone();
         while t0 < self.t_end {
+            if r.halt() {
+                return Ok(None);
+            }
             let next_break = self.breaks.iter().copied().find(|b| *b > t0 + 1e-12);
             let t1 = (t0 + self.mr.scan_dt)
                 .min(self.t_end)
@@ -453,7 +456,7 @@ pub fn run_multirate(
             range: "(0, inf) s".into(),
         });
     }
-    let mut r = Runner::new(structure, scene, field, opts, out)?;
+    let mut r = Runner::new(structure, scene, field, opts, out, "multirate")?;
     let dt = scene.model.solver().dt;
     let t_end = opts.t_end;
     let mut breaks: Vec<f64> = field.breakpoints().to_vec();
@@ -484,6 +487,9 @@ pub fn run_multirate(
     while t < t_end {
         let slips = r.slips();
         let Some(tb) = d.scan(&mut r, t, &slips, &mut progress)? else {
+            if r.halt() {
+                break;
+            }
             // No more slips: end in the quasi-static state at t_end.
             d.search.utilisation(&mut r, t_end, &slips)?;
             r.place_with(&d.search.qs, t_end, d.search.ring.as_ref())?;
@@ -508,7 +514,7 @@ pub fn run_multirate(
         // A window that ended without the predicted slip (the scene holds where the
         // quasi-static model says |F| >= Fs) simply starts the next window at `t`.
     }
-    let summary = r.finish("multirate", divergence);
+    let summary = r.finish(divergence);
     if let Ok(s) = &summary {
         progress(s.simulated_seconds, t_end, s.events);
     }

@@ -2,8 +2,9 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::rundir::{write_events, HistoryRow, HistoryWriter};
-use crate::scene::{CreakWorld, NodeId};
+use crate::rundir::{write_events, EventLog, EventRecord, HistoryRow, HistoryWriter};
+use crate::scenario::TemperatureField;
+use crate::scene::{CreakWorld, NodeId, SlipEvent};
 use crate::structure::Structure;
 
 use super::recorder::{Recorder, RunEnd, StepData};
@@ -94,21 +95,65 @@ impl Recorder for HistoryRecorder {
     }
 }
 
-/// Writes `events.json` at the end of the run.
-pub(crate) struct EventRecorder {
-    path: PathBuf,
-}
-
-impl EventRecorder {
-    /// `dir/events.json`.
-    pub(crate) fn new(dir: &Path) -> Self {
-        Self {
-            path: dir.join(crate::rundir::EVENTS_FILE),
-        }
+/// Mean member temperature of `field` at `t` (K; the reference without members).
+pub(crate) fn mean_member_temperature(field: &TemperatureField, t: f64) -> f64 {
+    let mut m = Vec::new();
+    field.member_temperatures(t, &mut m);
+    if m.is_empty() {
+        field.reference()
+    } else {
+        m.iter().sum::<f64>() / m.len() as f64
     }
 }
 
-impl Recorder for EventRecorder {
+/// Writes `events.json` as the events complete ([`EventLog`]: a valid array after each),
+/// and rewrites it in breakaway order at the end of the run.
+pub(crate) struct EventRecorder<'a> {
+    path: PathBuf,
+    structure: &'a Structure,
+    log: EventLog,
+    /// Per joint: events already in the log.
+    seen: Vec<usize>,
+}
+
+impl<'a> EventRecorder<'a> {
+    /// `dir/events.json` (created empty now) for the joints of `structure`.
+    pub(crate) fn create(dir: &Path, structure: &'a Structure) -> Result<Self, DriverError> {
+        let path = dir.join(crate::rundir::EVENTS_FILE);
+        let log = EventLog::create(&path)?;
+        Ok(Self {
+            path,
+            structure,
+            log,
+            seen: vec![0; structure.friction_joints().len()],
+        })
+    }
+}
+
+impl Recorder for EventRecorder<'_> {
+    fn on_step(&mut self, world: &CreakWorld, data: &mut StepData<'_>) -> Result<(), DriverError> {
+        if world.event_count() == self.log.len() {
+            return Ok(());
+        }
+        let mut new: Vec<&SlipEvent> = Vec::new();
+        for (k, (_, j)) in world.joints().iter().enumerate() {
+            if k >= self.seen.len() {
+                self.seen.resize(k + 1, 0);
+            }
+            new.extend(&j.events()[self.seen[k].min(j.events().len())..]);
+            self.seen[k] = j.events().len();
+        }
+        new.sort_by(|a, b| {
+            (a.breakaway_step, a.joint).cmp(&(b.breakaway_step, b.joint))
+        });
+        for e in new {
+            let t = mean_member_temperature(data.field, e.breakaway_time);
+            self.log
+                .append(&EventRecord::from_scene(e, self.structure, t))?;
+        }
+        Ok(())
+    }
+
     fn finish(self: Box<Self>, end: &RunEnd<'_>) -> Result<(), DriverError> {
         Ok(write_events(&self.path, end.events)?)
     }

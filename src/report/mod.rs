@@ -391,6 +391,7 @@ mod tests {
                 ..Default::default()
             },
             energy_residual_relative: 0.0,
+            message: None,
         }
         .write(&dir.path().join("summary.json"))
         .unwrap();

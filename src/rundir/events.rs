@@ -66,7 +66,69 @@ pub fn read_events(path: &Path) -> Result<Vec<EventRecord>, RunDirError> {
     read_json(path)
 }
 
-/// Write `events.json` (the path of the file).
+/// `events.json` written as the events happen: the file is a valid JSON array after every
+/// [`EventLog::append`] (each append overwrites the closing bracket with the next record
+/// in one write), so a run killed at any time leaves every event it had completed. The
+/// records are in completion order; [`write_events`] at the end of the run rewrites the
+/// file in breakaway order (the two differ only where slips of different joints overlap).
+#[derive(Debug)]
+pub struct EventLog {
+    path: std::path::PathBuf,
+    file: std::fs::File,
+    /// Bytes of the file before its closing `\n]\n` (or `[]\n` when empty).
+    body: u64,
+    count: usize,
+}
+
+impl EventLog {
+    /// Create (truncate) `path` holding an empty array.
+    pub fn create(path: &Path) -> Result<Self, RunDirError> {
+        let mut file = std::fs::File::create(path).map_err(|e| RunDirError::io(path, &e))?;
+        std::io::Write::write_all(&mut file, b"[]\n").map_err(|e| RunDirError::io(path, &e))?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            file,
+            body: 0,
+            count: 0,
+        })
+    }
+
+    /// Records appended so far.
+    pub fn len(&self) -> usize {
+        self.count
+    }
+
+    /// Whether nothing was appended yet.
+    pub fn is_empty(&self) -> bool {
+        self.count == 0
+    }
+
+    /// Append one record (formatted as `serde_json::to_string_pretty` formats an array).
+    pub fn append(&mut self, record: &EventRecord) -> Result<(), RunDirError> {
+        use std::io::{Seek, SeekFrom, Write};
+        let io = |e: std::io::Error| RunDirError::io(&self.path, &e);
+        let pretty = serde_json::to_string_pretty(record).map_err(|e| RunDirError::io(&self.path, &e))?;
+        let mut chunk = String::with_capacity(pretty.len() + 64);
+        chunk.push_str(if self.count == 0 { "[\n" } else { ",\n" });
+        for (i, line) in pretty.lines().enumerate() {
+            if i > 0 {
+                chunk.push('\n');
+            }
+            chunk.push_str("  ");
+            chunk.push_str(line);
+        }
+        let body = self.body + chunk.len() as u64;
+        chunk.push_str("\n]\n");
+        self.file.seek(SeekFrom::Start(self.body)).map_err(io)?;
+        self.file.write_all(chunk.as_bytes()).map_err(io)?;
+        self.body = body;
+        self.count += 1;
+        Ok(())
+    }
+}
+
+/// Write `events.json` (the path of the file), atomically (a temporary file renamed over
+/// it).
 pub fn write_events(path: &Path, events: &[EventRecord]) -> Result<(), RunDirError> {
     write_json(path, events)
 }

@@ -35,14 +35,16 @@ mod histories;
 mod records;
 mod summary;
 
-pub use events::{read_events, write_events, EventRecord};
+pub use events::{read_events, write_events, EventLog, EventRecord};
 pub use histories::{
     acceleration_column, joint_columns, sensor_column, Histories, HistoryRow, HistoryWriter,
     SensorColumns, SENSOR_UNITS,
 };
 pub(crate) use histories::{interpolate, is_uniform, median_spacing};
 pub use records::{ChannelEntry, NearestEvent, RecordEntry, RecordIndex};
-pub use summary::{RunStatus, RunSummary};
+pub use summary::{
+    relative_residual, residual_verdict, RunStatus, RunSummary, ENERGY_RESIDUAL_BOUND,
+};
 
 use std::path::{Path, PathBuf};
 
@@ -91,6 +93,15 @@ pub enum RunDirError {
         /// What is wrong.
         message: String,
     },
+    /// An output directory that already holds files (an earlier run's), given without
+    /// `--force`.
+    #[error("{}: the output directory is not empty ({entries} entries); give --force to clear it first, or another --out", path.display())]
+    NotEmpty {
+        /// The directory.
+        path: PathBuf,
+        /// How many entries it holds.
+        entries: usize,
+    },
     /// A column a reader needs is not in the file.
     #[error("{}: no column `{column}`", path.display())]
     MissingColumn {
@@ -119,13 +130,55 @@ impl RunDirError {
     }
 }
 
-/// Write `value` as pretty JSON with a final newline.
+/// Write `value` as pretty JSON with a final newline, atomically: into `PATH.tmp`, then
+/// renamed over `path` (a reader, or a run killed while writing, never sees half a file).
 pub(crate) fn write_json<T: serde::Serialize + ?Sized>(
     path: &Path,
     value: &T,
 ) -> Result<(), RunDirError> {
     let text = serde_json::to_string_pretty(value).map_err(|e| RunDirError::io(path, &e))?;
-    std::fs::write(path, text + "\n").map_err(|e| RunDirError::io(path, &e))
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp");
+    let tmp = PathBuf::from(tmp);
+    std::fs::write(&tmp, text + "\n").map_err(|e| RunDirError::io(&tmp, &e))?;
+    std::fs::rename(&tmp, path).map_err(|e| RunDirError::io(path, &e))
+}
+
+/// Make `dir` ready for a new run: created if missing; an existing directory that is not
+/// empty is refused ([`RunDirError::NotEmpty`]) unless `force`, which removes everything
+/// in it first (so no file of an earlier run is left beside the new one's).
+pub fn prepare_dir(dir: &Path, force: bool) -> Result<(), RunDirError> {
+    match std::fs::read_dir(dir) {
+        Ok(entries) => {
+            let entries: Vec<_> = entries
+                .collect::<Result<_, _>>()
+                .map_err(|e| RunDirError::io(dir, &e))?;
+            if entries.is_empty() {
+                return Ok(());
+            }
+            if !force {
+                return Err(RunDirError::NotEmpty {
+                    path: dir.to_path_buf(),
+                    entries: entries.len(),
+                });
+            }
+            for e in entries {
+                let p = e.path();
+                let kind = e.file_type().map_err(|err| RunDirError::io(&p, &err))?;
+                let removed = if kind.is_dir() {
+                    std::fs::remove_dir_all(&p)
+                } else {
+                    std::fs::remove_file(&p)
+                };
+                removed.map_err(|err| RunDirError::io(&p, &err))?;
+            }
+            Ok(())
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            std::fs::create_dir_all(dir).map_err(|e| RunDirError::io(dir, &e))
+        }
+        Err(e) => Err(RunDirError::io(dir, &e)),
+    }
 }
 
 /// Read a JSON file into `T`; malformed JSON and missing fields name the line and column.

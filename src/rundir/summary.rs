@@ -18,7 +18,22 @@ pub enum RunStatus {
     /// The run stopped at a divergence (energy blow-up, loop-closure error, solver
     /// failure); what was recorded up to then is in the directory.
     Diverged,
+    /// The run is under way (written when it starts): a directory still saying so after
+    /// its process ended was killed (SIGKILL, power loss) and holds what was recorded up
+    /// to then.
+    Running,
+    /// The run was stopped by a signal (SIGINT, SIGTERM); what was recorded up to then is
+    /// in the directory.
+    Interrupted,
+    /// The run reached its end time but its energy balance does not close within
+    /// [`ENERGY_RESIDUAL_BOUND`]: its numbers are not to be trusted (`message` says why).
+    Suspect,
 }
+
+/// The largest relative energy residual of a trusted run: `|residual|` over the larger
+/// of `|thermal_work|` and the friction work (see [`RunSummary::energy_residual_relative`]).
+/// Above it a completed run is [`RunStatus::Suspect`].
+pub const ENERGY_RESIDUAL_BOUND: f64 = 5e-2;
 
 impl RunStatus {
     /// The word written to `summary.json` (`completed`, `diverged`).
@@ -26,6 +41,9 @@ impl RunStatus {
         match self {
             RunStatus::Completed => "completed",
             RunStatus::Diverged => "diverged",
+            RunStatus::Running => "running",
+            RunStatus::Interrupted => "interrupted",
+            RunStatus::Suspect => "suspect",
         }
     }
 }
@@ -61,8 +79,33 @@ pub struct RunSummary {
     pub substeps: usize,
     /// Energy balance (J).
     pub energy: EnergyLedger,
-    /// `energy.residual / max(|thermal_work|, stored + kinetic)`.
+    /// `energy.residual() / max(|thermal_work|, friction)` (zero when both are zero).
     pub energy_residual_relative: f64,
+    /// Why the run is not `completed` (the divergence, the signal, the energy residual
+    /// over its bound); absent for a completed run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub message: Option<String>,
+}
+
+/// The relative energy residual of `energy`: `residual / max(|thermal_work|, friction)`,
+/// zero when no work was done at all.
+pub fn relative_residual(energy: &EnergyLedger) -> f64 {
+    let scale = energy.thermal_work.abs().max(energy.friction.abs());
+    if scale > 0.0 {
+        energy.residual() / scale
+    } else {
+        0.0
+    }
+}
+
+/// Whether a relative energy residual is within [`ENERGY_RESIDUAL_BOUND`], in words for
+/// the commands that print one.
+pub fn residual_verdict(relative: f64) -> String {
+    if relative.abs() <= ENERGY_RESIDUAL_BOUND {
+        format!("within the bound {ENERGY_RESIDUAL_BOUND:.0e}")
+    } else {
+        format!("ABOVE the bound {ENERGY_RESIDUAL_BOUND:.0e}: the run is suspect")
+    }
 }
 
 impl RunSummary {

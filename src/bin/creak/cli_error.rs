@@ -7,8 +7,12 @@ use std::fmt;
 pub enum CliError {
     /// Bad input: a parameter out of range, a malformed or missing file. Exit status 2.
     Usage(anyhow::Error),
-    /// The run itself failed (I/O, divergence). Exit status 1.
+    /// The run itself failed (I/O, divergence) or is not to be trusted (energy residual
+    /// over its bound). Exit status 1.
     Run(anyhow::Error),
+    /// The run was stopped by a signal: exit status `128 + signal` (130 for SIGINT, 143
+    /// for SIGTERM).
+    Interrupted(i32, anyhow::Error),
 }
 
 impl CliError {
@@ -17,6 +21,7 @@ impl CliError {
         match self {
             CliError::Usage(_) => 2,
             CliError::Run(_) => 1,
+            CliError::Interrupted(signal, _) => 128 + signal,
         }
     }
 }
@@ -24,7 +29,7 @@ impl CliError {
 impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let e = match self {
-            CliError::Usage(e) | CliError::Run(e) => e,
+            CliError::Usage(e) | CliError::Run(e) | CliError::Interrupted(_, e) => e,
         };
         write!(f, "{e}")?;
         for cause in e.chain().skip(1) {

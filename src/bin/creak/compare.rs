@@ -38,6 +38,9 @@ pub struct CompareArgs {
     /// Output directory: compare.json, compare.png and the rapier run in rapier/.
     #[arg(long)]
     out: PathBuf,
+    /// Clear a non-empty --out first (without it such a directory is refused).
+    #[arg(long)]
+    force: bool,
     /// Print the comparison as JSON on stdout.
     #[arg(long)]
     json: bool,
@@ -94,6 +97,7 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
         },
         auto_assembly: args.assembly == Assembly::Auto,
     };
+    thermal_creak::rundir::prepare_dir(&args.out, args.force).map_err(usage)?;
     let bar = Bar::new("rapier", args.quiet);
     let result = compare_with(
         &structure,

@@ -15,6 +15,7 @@ mod reduce;
 mod report;
 mod rom;
 mod run;
+mod signals;
 mod statics;
 mod stepping;
 mod sweep;

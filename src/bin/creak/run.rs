@@ -7,6 +7,7 @@ use clap::{Args, ValueEnum};
 use thermal_creak::driver::{
     run_fixed, run_multirate, DriverError, FixedRunOptions, MultirateOptions,
 };
+use thermal_creak::rundir::{prepare_dir, residual_verdict, RunStatus};
 use thermal_creak::scenario::{LoadFile, TemperatureField};
 use thermal_creak::scene::{scene_from_structure_damped, AssemblyMode};
 
@@ -37,6 +38,9 @@ pub struct RunArgs {
     /// records/record_NNNN.csv and records/index.json).
     #[arg(long)]
     out: PathBuf,
+    /// Clear a non-empty --out first (without it such a directory is refused).
+    #[arg(long)]
+    force: bool,
     /// Integrator: multirate (quasi-static between slips, dynamic windows around them) or
     /// fixed (every step at dt: the brute-force reference).
     #[arg(long, value_enum, default_value_t = Integrator::Multirate)]
@@ -85,6 +89,8 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         scene_from_structure_damped(&structure, solver, load.run.damping_beta()).map_err(usage)?;
     let field = TemperatureField::new(&structure, &load, Some(t_end)).map_err(usage)?;
     let instruments = load.instrumentation(&structure).map_err(usage)?;
+    prepare_dir(&args.out, args.force).map_err(usage)?;
+    let stop = crate::signals::install()?;
     let opts = FixedRunOptions {
         t_end,
         sample_every: args.sample_every,
@@ -94,6 +100,7 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         // not allow: that assembly starts from the reference state.
         start_in_equilibrium: args.assembly == Assembly::Impulse,
         instruments: Some(instruments),
+        interrupt: Some(stop.clone()),
         ..FixedRunOptions::default()
     };
     let bar = Bar::new("run", args.quiet);
@@ -122,18 +129,28 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         Ok(s) => {
             if !args.quiet {
                 println!(
-                    "{}: {} s simulated in {:.2} s wall ({} steps, {} events); energy residual {:.2e} of the work; results in {}",
+                    "{}: {} s simulated in {:.2} s wall ({} steps, {} events); energy residual {:.2e} of the work ({}); results in {}",
                     s.structure,
                     s.simulated_seconds,
                     s.wall_seconds,
                     s.steps,
                     s.events,
                     s.energy_residual_relative,
+                    residual_verdict(s.energy_residual_relative),
                     args.out.display()
                 );
             }
+            if s.status == RunStatus::Suspect {
+                return Err(anyhow::anyhow!(
+                    "the run is suspect: {} (results in {})",
+                    s.message.unwrap_or_default(),
+                    args.out.display()
+                )
+                .into());
+            }
             Ok(())
         }
+        Err(e @ DriverError::Interrupted { .. }) => Err(crate::signals::interrupted(&stop, e)),
         Err(e @ DriverError::OutOfRange { .. })
         | Err(e @ DriverError::UnknownNode { .. })
         | Err(e @ DriverError::Input { .. }) => Err(usage(e)),
