@@ -20,6 +20,7 @@ pub mod fe;
 pub mod friction;
 pub mod generate;
 pub mod instruments;
+pub mod limits;
 pub mod load;
 pub mod plot;
 pub mod reduce;

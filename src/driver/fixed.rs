@@ -96,20 +96,6 @@ impl<'a> Runner<'a> {
         out: &Path,
         integrator: &'static str,
     ) -> Result<Self, DriverError> {
-        if !(opts.t_end.is_finite() && opts.t_end > 0.0) {
-            return Err(DriverError::OutOfRange {
-                option: "t_end",
-                value: opts.t_end,
-                range: "(0, inf) s".into(),
-            });
-        }
-        if opts.sample_every == 0 {
-            return Err(DriverError::OutOfRange {
-                option: "sample_every",
-                value: 0.0,
-                range: "at least 1 step".into(),
-            });
-        }
         std::fs::create_dir_all(out).map_err(|e| DriverError::Io {
             path: out.to_path_buf(),
             message: e.to_string(),
@@ -470,6 +456,65 @@ impl<'a> Runner<'a> {
     }
 }
 
+/// The checks every run makes before it starts: `t_end` finite and positive, at least
+/// one step and `dt <= t_end`, the histories' breakpoints within
+/// [`crate::limits::MAX_BREAKPOINTS`].
+pub(crate) fn check_run(
+    opts: &FixedRunOptions,
+    scene: &LoweredScene,
+    field: &TemperatureField,
+) -> Result<(), DriverError> {
+    let out_of = |option: &'static str, value: f64, range: String| DriverError::OutOfRange {
+        option,
+        value,
+        range,
+    };
+    if !(opts.t_end.is_finite() && opts.t_end > 0.0) {
+        return Err(out_of("t_end", opts.t_end, "(0, inf) s".into()));
+    }
+    if opts.sample_every == 0 {
+        return Err(out_of("sample_every", 0.0, "at least 1 step".into()));
+    }
+    let dt = scene.model.solver().dt;
+    if !(dt <= opts.t_end) {
+        return Err(out_of("dt", dt, format!("(0, t_end = {} s]", opts.t_end)));
+    }
+    let breaks = field.breakpoints().iter().filter(|&&t| t < opts.t_end).count();
+    if breaks > crate::limits::MAX_BREAKPOINTS {
+        let range = "at most 1e6 inside the run (kinks and jumps of the temperature histories)";
+        return Err(out_of("breakpoints", breaks as f64, range.into()));
+    }
+    Ok(())
+}
+
+/// The fixed-step run's size within [`crate::limits`]: `t_end / dt` dynamic steps and
+/// `t_end / (dt sample_every)` history rows.
+fn check_fixed_size(opts: &FixedRunOptions, dt: f64) -> Result<(), DriverError> {
+    use crate::limits::{within, MAX_DYNAMIC_STEPS, MAX_HISTORY_ROWS};
+    let steps = opts.t_end / dt;
+    if !within(steps, MAX_DYNAMIC_STEPS) {
+        return Err(DriverError::OutOfRange {
+            option: "dt",
+            value: dt,
+            range: format!(
+                "at least t_end / 1e9 = {:e} s (a fixed-step run takes at most 1e9 steps)",
+                opts.t_end / MAX_DYNAMIC_STEPS
+            ),
+        });
+    }
+    if !within(steps / opts.sample_every as f64, MAX_HISTORY_ROWS) {
+        return Err(DriverError::OutOfRange {
+            option: "sample_every",
+            value: opts.sample_every as f64,
+            range: format!(
+                "at least {} (histories.csv gets at most 1e8 rows)",
+                (steps / MAX_HISTORY_ROWS).ceil()
+            ),
+        });
+    }
+    Ok(())
+}
+
 /// Run the scene of `structure` (lowered as `scene`) through `field` from 0 to
 /// `opts.t_end` at the scene's `dt`, writing `events.json`, `histories.csv` and
 /// `summary.json` into `out`. Histories are streamed, so a run that diverges leaves what it
@@ -482,6 +527,8 @@ pub fn run_fixed(
     out: &Path,
     progress: Progress<'_>,
 ) -> Result<RunSummary, DriverError> {
+    check_run(opts, scene, field)?;
+    check_fixed_size(opts, scene.model.solver().dt)?;
     let mut r = Runner::new(structure, scene, field, opts, out, "fixed")?;
     if opts.start_in_equilibrium {
         let qs = QuasiStatic::new(&scene.model)?;

@@ -62,7 +62,7 @@ pub fn scene_for_load(structure: &Structure, load: &LoadFile) -> Result<LoweredS
 #[non_exhaustive]
 pub enum DriverError {
     /// A run option outside its range.
-    #[error("run option `{option}` = {value} is outside its allowed range {range}")]
+    #[error("run option `{option}` = {value:?} is outside its allowed range {range}")]
     OutOfRange {
         /// The option.
         option: &'static str,

@@ -442,6 +442,7 @@ pub fn run_multirate(
     out: &Path,
     mut progress: Progress<'_>,
 ) -> Result<RunSummary, DriverError> {
+    super::fixed::check_run(opts, scene, field)?;
     if !(mr.scan_dt.is_finite() && mr.scan_dt > 0.0) {
         return Err(DriverError::OutOfRange {
             option: "scan_dt",
@@ -454,6 +455,24 @@ pub fn run_multirate(
             option: "max_window",
             value: mr.max_window,
             range: "(0, inf) s".into(),
+        });
+    }
+    let scans = opts.t_end / mr.scan_dt;
+    if !crate::limits::within(scans, crate::limits::MAX_SCAN_STEPS) {
+        return Err(DriverError::OutOfRange {
+            option: "scan_dt",
+            value: mr.scan_dt,
+            range: format!(
+                "at least t_end / 1e8 = {:e} s (a multi-rate run takes at most 1e8 scan steps)",
+                opts.t_end / crate::limits::MAX_SCAN_STEPS
+            ),
+        });
+    }
+    if !crate::limits::within(mr.max_window / scene.model.solver().dt, 1e9) {
+        return Err(DriverError::OutOfRange {
+            option: "max_window",
+            value: mr.max_window,
+            range: "at most 1e9 dynamic steps".into(),
         });
     }
     let mut r = Runner::new(structure, scene, field, opts, out, "multirate")?;

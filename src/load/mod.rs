@@ -27,7 +27,7 @@ pub enum LoadError {
         message: String,
     },
     /// A parameter outside its range.
-    #[error("load parameter `{parameter}` = {value} is outside its allowed range {range}")]
+    #[error("load parameter `{parameter}` = {value:?} is outside its allowed range {range}")]
     OutOfRange {
         /// The parameter.
         parameter: String,

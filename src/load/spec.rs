@@ -19,7 +19,7 @@ impl std::str::FromStr for LoadProfile {
 
 fn bad(spec: &str, message: impl Into<String>) -> LoadError {
     LoadError::Spec {
-        spec: spec.to_string(),
+        spec: crate::limits::echo(spec, 200),
         message: message.into(),
     }
 }

@@ -47,9 +47,17 @@ impl Table {
     /// Read a CSV file with two numeric columns `t,value` (a non-numeric first row is taken
     /// as a header; `#` starts a comment line).
     pub fn from_csv(path: &Path) -> Result<Self, LoadError> {
-        let text = std::fs::read_to_string(path).map_err(|e| LoadError::Io {
-            path: path.to_path_buf(),
-            message: e.to_string(),
+        use crate::limits::{read_text, TextError, MAX_RUN_FILE_BYTES};
+        let text = read_text(path, MAX_RUN_FILE_BYTES).map_err(|e| match e {
+            TextError::Utf8 { line, column, .. } => LoadError::Table {
+                path: path.to_path_buf(),
+                line,
+                message: format!("column {column}: {e}"),
+            },
+            e => LoadError::Io {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            },
         })?;
         Self::parse_csv(&text, path)
     }
@@ -74,7 +82,10 @@ impl Table {
             if cols.len() < 2 {
                 return Err(err(
                     line,
-                    format!("expected two columns `t,value`, found `{row}`"),
+                    format!(
+                        "expected two columns `t,value`, found `{}`",
+                        crate::limits::echo(row, 200)
+                    ),
                 ));
             }
             let parsed = (cols[0].parse::<f64>(), cols[1].parse::<f64>());
@@ -96,7 +107,10 @@ impl Table {
                 _ => {
                     return Err(err(
                         line,
-                        format!("`{row}` is not two finite numbers `t,value`"),
+                        format!(
+                        "`{}` is not two finite numbers `t,value`",
+                        crate::limits::echo(row, 200)
+                    ),
                     ))
                 }
             }

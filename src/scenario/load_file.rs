@@ -118,9 +118,18 @@ struct RawRun {
 impl LoadFile {
     /// Read a load file, or an environment file (taken as its `temperature.environment`).
     pub fn from_file(path: &Path) -> Result<Self, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io {
-            path: path.to_path_buf(),
-            message: e.to_string(),
+        use crate::limits::{read_text, TextError, MAX_RUN_FILE_BYTES};
+        let text = read_text(path, MAX_RUN_FILE_BYTES).map_err(|e| match e {
+            TextError::Utf8 { line, column, .. } => ScenarioError::Parse {
+                path: path.to_path_buf(),
+                line,
+                column,
+                message: e.to_string(),
+            },
+            e => ScenarioError::Io {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            },
         })?;
         Self::from_toml_str(&text, path)
     }

@@ -73,7 +73,7 @@ pub enum ScenarioError {
         message: String,
     },
     /// A value out of range.
-    #[error("{}: `{key}` = {value} is outside its allowed range {range}", path.display())]
+    #[error("{}: `{key}` = {value:?} is outside its allowed range {range}", path.display())]
     OutOfRange {
         /// The file.
         path: PathBuf,

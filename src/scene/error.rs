@@ -5,7 +5,7 @@
 #[non_exhaustive]
 pub enum SceneError {
     /// A scalar parameter outside its allowed range.
-    #[error("scene parameter `{parameter}` = {value} is outside its allowed range {range}")]
+    #[error("scene parameter `{parameter}` = {value:?} is outside its allowed range {range}")]
     OutOfRange {
         /// Which parameter (with the element it belongs to, e.g. `member[3].stiffness`).
         parameter: String,

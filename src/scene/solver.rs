@@ -54,14 +54,18 @@ impl SolverSettings {
         self.dt / self.substeps as f64
     }
 
-    /// Check the ranges: `dt` in `(0, inf)`, at least one substep and one PGS iteration.
+    /// Check the ranges: `dt` in `(0, 1]` s, 1 to 64 substeps, 1 to 1000 PGS iterations.
     pub fn validate(&self) -> Result<(), SceneError> {
         positive("solver.dt", self.dt)?;
-        if self.substeps == 0 {
-            return Err(range("solver.substeps", 0.0, "[1, inf)"));
+        if self.dt > 1.0 {
+            return Err(range("solver.dt", self.dt, "(0, 1] s"));
         }
-        if self.pgs_iterations == 0 {
-            return Err(range("solver.pgs_iterations", 0.0, "[1, inf)"));
+        if !(1..=64).contains(&self.substeps) {
+            return Err(range("solver.substeps", self.substeps as f64, "1 to 64"));
+        }
+        if !(1..=1000).contains(&self.pgs_iterations) {
+            let n = self.pgs_iterations as f64;
+            return Err(range("solver.pgs_iterations", n, "1 to 1000"));
         }
         Ok(())
     }

@@ -5,7 +5,7 @@
 #[non_exhaustive]
 pub enum StructureError {
     /// A physical parameter outside its allowed range.
-    #[error("{item}: `{parameter}` = {value} is non-physical (allowed: {range})")]
+    #[error("{item}: `{parameter}` = {value:?} is non-physical (allowed: {range})")]
     NonPhysical {
         /// The item's name.
         item: String,

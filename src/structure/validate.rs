@@ -24,6 +24,14 @@ pub(crate) const KINETIC_ROUNDOFF: f64 = 1e-12;
 /// resolves lengths to better than 1e-9 m).
 pub const MAX_COORDINATE: f64 = 1e6;
 
+/// Largest coefficient of thermal expansion, 1/K (a thousand times that of aluminium:
+/// beyond it a temperature change of a few kelvin strains a member past any material).
+pub const MAX_CTE: f64 = 1e-2;
+
+/// Largest tangential (presliding) stiffness of a friction joint, N/m (beyond a rigid
+/// steel bolt's by orders of magnitude; stiffer interfaces overflow the scene's energy).
+pub const MAX_TANGENTIAL_STIFFNESS: f64 = 1e12;
+
 /// The item a build error is about: its kind and insertion index.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Item {
@@ -369,7 +377,10 @@ fn check_friction(d: &FrictionJointDesc) -> Result<f64, StructureError> {
         });
     }
     if let Some(k) = d.tangential_stiffness {
-        positive(&d.name, "tangential_stiffness", k, "(0, inf) N/m")?;
+        positive(&d.name, "tangential_stiffness", k, "(0, 1e12] N/m")?;
+        if k > MAX_TANGENTIAL_STIFFNESS {
+            return Err(nonphys(&d.name, "tangential_stiffness", k, "(0, 1e12] N/m"));
+        }
     }
     if !(d.initial_offset.abs() <= MAX_COORDINATE) {
         let v = d.initial_offset;
@@ -538,8 +549,8 @@ fn check_section(item: &str, s: &Section) -> Result<(), StructureError> {
     positive(item, "youngs_modulus", s.youngs_modulus, "(0, inf) Pa")?;
     positive(item, "area", s.area, "(0, inf) m^2")?;
     positive(item, "density", s.density, "(0, inf) kg/m^3")?;
-    if !s.cte.is_finite() {
-        return Err(nonphys(item, "cte", s.cte, "finite 1/K"));
+    if !(s.cte.abs() <= MAX_CTE) {
+        return Err(nonphys(item, "cte", s.cte, "|cte| <= 1e-2 1/K"));
     }
     Ok(())
 }

@@ -287,9 +287,18 @@ pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
 impl Environment {
     /// Read an environment file.
     pub fn from_file(path: &Path) -> Result<Self, ThermalError> {
-        let text = std::fs::read_to_string(path).map_err(|e| ThermalError::Io {
-            path: path.to_path_buf(),
-            message: e.to_string(),
+        use crate::limits::{read_text, TextError, MAX_RUN_FILE_BYTES};
+        let text = read_text(path, MAX_RUN_FILE_BYTES).map_err(|e| match e {
+            TextError::Utf8 { line, column, .. } => ThermalError::Parse {
+                path: path.to_path_buf(),
+                line,
+                column,
+                message: e.to_string(),
+            },
+            e => ThermalError::Io {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            },
         })?;
         Self::from_toml_str(&text, path)
     }

@@ -66,7 +66,7 @@ pub enum ThermalError {
     },
     /// A value outside its physical range.
     #[error(
-        "{}: `{key}` = {value} is outside its allowed range {range}",
+        "{}: `{key}` = {value:?} is outside its allowed range {range}",
         display_path(path)
     )]
     OutOfRange {

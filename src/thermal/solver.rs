@@ -321,6 +321,45 @@ impl<'a> ThermalSolver<'a> {
         out
     }
 
+    /// The steps and stored values `t_end` implies within [`crate::limits`]'s bounds
+    /// (checked before anything is allocated).
+    fn check_size(&self, t_end: f64) -> Result<(), ThermalError> {
+        use crate::limits::{within, MAX_BREAKPOINTS, MAX_THERMAL_STEPS, MAX_THERMAL_VALUES};
+        let range = |key: &str, value: f64, range: &'static str| ThermalError::OutOfRange {
+            path: self.env.path.clone(),
+            key: key.into(),
+            value,
+            range,
+        };
+        if !(t_end.is_finite() && t_end > 0.0) {
+            return Err(range("t_end", t_end, "(0, inf) s"));
+        }
+        let breaks = self.env.breakpoints().iter().filter(|&&t| t < t_end).count();
+        if breaks > MAX_BREAKPOINTS {
+            return Err(range(
+                "breakpoints of the histories",
+                breaks as f64,
+                "at most 1e6 inside the run",
+            ));
+        }
+        let steps = (t_end / self.dt).ceil() + breaks as f64;
+        if !within(steps, MAX_THERMAL_STEPS) {
+            return Err(range(
+                "solver.dt",
+                self.dt,
+                "at least t_end / 1e7 (the thermal solver takes at most 1e7 steps)",
+            ));
+        }
+        if !within(steps * self.network.nodes().len() as f64, MAX_THERMAL_VALUES) {
+            return Err(range(
+                "solver.dt",
+                self.dt,
+                "large enough that steps x nodes stays within 1e8 stored temperatures",
+            ));
+        }
+        Ok(())
+    }
+
     /// Integrate from the initial state over the environment's duration.
     pub fn solve(&self) -> Result<ThermalSolution, ThermalError> {
         self.solve_until(self.env.duration)
@@ -336,6 +375,7 @@ impl<'a> ThermalSolver<'a> {
                 range: "(0, inf) s",
             });
         }
+        self.check_size(t_end)?;
         let init = DVector::from_vec(self.initial_temperatures()?);
         let mut solution = ThermalSolution::new(self.network.nodes().len());
         let rate = |t: f64, temps: &DVector<f64>| -> Vec<f64> {

@@ -72,10 +72,10 @@ pub struct BoxTrussArgs {
     #[arg(long)]
     pub bays: usize,
     /// Square frame width, m.
-    #[arg(long)]
+    #[arg(value_parser = crate::finite_f64, long)]
     pub width: f64,
     /// Bay length, m.
-    #[arg(long)]
+    #[arg(value_parser = crate::finite_f64, long)]
     pub bay_length: f64,
     /// Longeron properties.
     #[arg(long, default_value = "E=70e9,A=1e-4,cte=23e-6,rho=2700")]
@@ -96,16 +96,16 @@ pub struct BoxTrussArgs {
     #[arg(long, value_enum, default_value = "ends")]
     pub frame_diagonals: FrameDiagonalsArg,
     /// Cable pretension (installation force), N.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(value_parser = crate::finite_f64, long, default_value_t = 0.0)]
     pub pretension: f64,
     /// Scale the pretension so the largest longeron compression is this, N.
-    #[arg(long, conflicts_with = "cable_tension")]
+    #[arg(value_parser = crate::finite_f64, long, conflicts_with = "cable_tension")]
     pub longeron_preload: Option<f64>,
     /// Scale the pretension so the mean assembled cable tension is this, N.
-    #[arg(long)]
+    #[arg(value_parser = crate::finite_f64, long)]
     pub cable_tension: Option<f64>,
     /// Fitting mass per node, kg.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(value_parser = crate::finite_f64, long, default_value_t = 0.0)]
     pub fitting_mass: f64,
     /// Boundary: cantilever, free or suspended:HZ.
     #[arg(long, default_value = "cantilever")]
@@ -115,7 +115,7 @@ pub struct BoxTrussArgs {
     #[arg(long = "friction-joint", value_name = "SPEC")]
     pub friction_joints: Vec<String>,
     /// Stress-free temperature, K.
-    #[arg(long, default_value_t = 293.15)]
+    #[arg(value_parser = crate::finite_f64, long, default_value_t = 293.15)]
     pub t_ref: f64,
     /// Structure name.
     #[arg(long, default_value = "box_truss")]

@@ -65,6 +65,16 @@ enum Command {
     Hysteresis(hysteresis::HysteresisArgs),
 }
 
+/// A command-line number that must be finite (`nan`, `inf` and overflowing literals are
+/// refused with exit status 2 before anything runs).
+pub fn finite_f64(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(x) if x.is_finite() => Ok(x),
+        Ok(x) => Err(format!("{x} is not a finite number")),
+        Err(e) => Err(e.to_string()),
+    }
+}
+
 fn main() {
     let cli = Cli::parse();
     let result: Result<(), CliError> = match cli.command {

@@ -20,7 +20,7 @@ pub struct ReduceArgs {
     #[arg(long)]
     pub joint: String,
     /// Uniform temperature change defining x1t and x2t, K (default 1).
-    #[arg(long, allow_hyphen_values = true, conflicts_with = "temps")]
+    #[arg(value_parser = crate::finite_f64, long, allow_hyphen_values = true, conflicts_with = "temps")]
     pub delta_t: Option<f64>,
     /// Member temperatures (CSV, as for `creak statics`) defining x1t and x2t.
     #[arg(long)]

@@ -50,11 +50,11 @@ pub struct RunArgs {
     #[arg(long, value_enum, default_value_t = Assembly::Impulse)]
     assembly: Assembly,
     /// Multirate: quasi-static scan step (s; default: 1/2000 of the run, at most 0.5 s).
-    #[arg(long)]
+    #[arg(value_parser = crate::finite_f64, long)]
     scan_dt: Option<f64>,
     /// Multirate: longest dynamic window (s); a window lasts until a record the analyser is
     /// filling is complete.
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(value_parser = crate::finite_f64, long, default_value_t = 0.05)]
     max_window: f64,
     /// No progress bar.
     #[arg(long)]

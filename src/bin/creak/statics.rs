@@ -25,7 +25,8 @@ pub struct StaticsArgs {
         long,
         allow_hyphen_values = true,
         conflicts_with = "temps",
-        required_unless_present = "temps"
+        required_unless_present = "temps",
+        value_parser = crate::finite_f64
     )]
     pub delta_t: Option<f64>,
     /// Absolute member temperatures (K) from a CSV file.

@@ -12,10 +12,10 @@ use crate::{usage, CliError};
 #[derive(Args, Debug)]
 pub struct StepArgs {
     /// End time (s; default: the load file's `t_end` or the environment's duration).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(value_parser = crate::finite_f64, long, allow_negative_numbers = true)]
     pub t_end: Option<f64>,
     /// Dynamic time step (s; default: the load file's `run.dt`).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(value_parser = crate::finite_f64, long, allow_negative_numbers = true)]
     pub dt: Option<f64>,
     /// Solver substeps per step (default: the load file's `run.substeps`).
     #[arg(long)]

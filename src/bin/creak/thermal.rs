@@ -24,10 +24,10 @@ pub struct ThermalArgs {
     #[arg(long)]
     env: PathBuf,
     /// Report the temperatures at this time (s).
-    #[arg(long, conflicts_with = "t_end", allow_negative_numbers = true)]
+    #[arg(value_parser = crate::finite_f64, long, conflicts_with = "t_end", allow_negative_numbers = true)]
     at: Option<f64>,
     /// Solve up to this time (s; default: the environment's duration).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(value_parser = crate::finite_f64, long, allow_negative_numbers = true)]
     t_end: Option<f64>,
     /// Write every node's history (degC) as CSV.
     #[arg(long)]
@@ -60,7 +60,7 @@ pub fn run(args: ThermalArgs) -> Result<(), CliError> {
         (None, Some(t)) => t,
         (None, None) => env.duration,
     };
-    let solution = solver.solve_until(end.max(1e-9))?;
+    let solution = solver.solve_until(end.max(1e-9)).map_err(usage)?;
     if let Some(path) = &args.csv {
         solution
             .write_csv(path, &network)
