@@ -20,7 +20,7 @@ impl std::str::FromStr for LoadProfile {
 fn bad(spec: &str, message: impl Into<String>) -> LoadError {
     LoadError::Spec {
         spec: crate::limits::echo(spec, 200),
-        message: message.into(),
+        message: crate::limits::echo(&message.into(), 400),
     }
 }
 
@@ -77,6 +77,23 @@ pub fn parse_spec(spec: &str) -> Result<LoadProfile, LoadError> {
                 allowed.join(", ")
             ),
         ));
+    }
+    // Magnitudes that keep every value finite over any run (a ramp of 1e6 per second
+    // reaches 1e15 after 1e9 s): amplitudes, offsets and rates within 1e6, times within
+    // 1e12 s.
+    for (key, &value) in &args {
+        let (ok, range) = match key.as_str() {
+            "tau0" | "t_on" | "t_off" | "tc" => (value <= 1e12, "(0, 1e12]"),
+            "cycles" => (true, ""),
+            _ => (value.abs() <= 1e6, "[-1e6, 1e6]"),
+        };
+        if !ok {
+            return Err(LoadError::OutOfRange {
+                parameter: format!("{kind}.{key}"),
+                value,
+                range,
+            });
+        }
     }
     let required = |key: &str| {
         args.get(key)

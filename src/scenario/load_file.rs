@@ -100,9 +100,9 @@ struct RawLoad {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawTemperature {
-    uniform: Option<String>,
+    uniform: Option<Spanned<String>>,
     #[serde(default)]
-    groups: BTreeMap<String, String>,
+    groups: BTreeMap<String, Spanned<String>>,
     environment: Option<String>,
 }
 
@@ -162,8 +162,10 @@ impl LoadFile {
         }
         let raw: RawLoad = toml::from_str(text)
             .map_err(|e| parse_err(e.span(), e.message().trim().to_string()))?;
-        let profile = |key: &str, spec: &str| {
-            parse_spec(spec).map_err(|e| parse_err(None, format!("`{key}`: {e}")))
+        // A SPEC's error is placed at its string.
+        let profile = |key: &str, spec: &Spanned<String>| {
+            parse_spec(spec.get_ref())
+                .map_err(|e| parse_err(Some(spec.span()), format!("`{key}`: {e}")))
         };
         let temperature = match raw.temperature.environment {
             Some(env) => {
