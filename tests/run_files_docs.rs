@@ -74,3 +74,23 @@ fn every_run_files_example_parses_and_runs() {
         }
     }
 }
+
+/// Every file a `--help` example of `creak run` and `creak compare` names exists.
+#[test]
+fn help_examples_name_existing_files() {
+    for cmd in ["run", "compare"] {
+        let o = Command::new(env!("CARGO_BIN_EXE_creak"))
+            .args([cmd, "--help"])
+            .output()
+            .unwrap();
+        let help = String::from_utf8_lossy(&o.stdout);
+        let files: Vec<&str> = help
+            .split_whitespace()
+            .filter(|w| w.ends_with(".urdf") || w.ends_with(".toml"))
+            .collect();
+        assert!(!files.is_empty(), "{cmd}: no example files in --help");
+        for f in files {
+            assert!(root().join(f).exists(), "creak {cmd} --help names {f}, which does not exist");
+        }
+    }
+}

@@ -314,7 +314,7 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
         let e = &run.energy;
         outln!(
             o,
-            "energy: work {:.6e}, d(kinetic) {:.3e}, d(elastic) {:.6e}, friction {:.6e}, damping {:.3e}, jump release {:.3e}, residual {:.2e} (relative {:.1e})",
+            "energy: work {:.6e}, d(kinetic) {:.3e}, d(elastic) {:.6e}, friction {:.6e}, damping {:.3e}, jump release {:.3e}, residual {:.2e} (relative {:.1e}, {})",
             e.work_thermal,
             e.kinetic_end - e.kinetic_start,
             e.elastic_end - e.elastic_start,
@@ -322,7 +322,8 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
             e.damping,
             e.jump_release,
             e.residual,
-            e.relative_residual
+            e.relative_residual,
+            thermal_creak::rundir::residual_verdict(e.relative_residual)
         );
     }
     emit(&o)

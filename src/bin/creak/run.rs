@@ -18,7 +18,7 @@ use crate::{usage, CliError};
 /// Run the rapier stick-slip scene of a structure under a load (or environment) file.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Examples:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak run urdf/ipex.urdf --load scenarios/ipex_cooldown.toml --t-end 2 --dt 1e-5 --substeps 4 --out out/ipex --quiet"
+    after_help = "Examples:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak run urdf/ipex.urdf --load scenarios/ipex_sunrise.toml --t-end 2 --dt 1e-5 --substeps 4 --out out/ipex --quiet"
 )]
 pub struct RunArgs {
     /// The structure (URDF with the creak: extension).
