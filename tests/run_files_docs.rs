@@ -53,22 +53,53 @@ fn every_run_files_example_parses_and_runs() {
     let dir = tempfile::tempdir().unwrap();
     for (k, text) in blocks.iter().enumerate() {
         // Beside the shipped scenarios, so that a relative `environment` resolves.
-        let path = root().join("scenarios").join(format!(".doc_example_{k}.toml"));
+        let path = root()
+            .join("scenarios")
+            .join(format!(".doc_example_{k}.toml"));
         let load = LoadFile::from_toml_str(text, &path)
             .unwrap_or_else(|e| panic!("example {k} does not parse: {e}\n{text}"));
         let file = dir.path().join(format!("example_{k}.toml"));
-        std::fs::write(&file, text.replace("\"mode_convection.toml\"", &format!("{:?}", root().join("scenarios/mode_convection.toml")))).unwrap();
+        std::fs::write(
+            &file,
+            text.replace(
+                "\"mode_convection.toml\"",
+                &format!("{:?}", root().join("scenarios/mode_convection.toml")),
+            ),
+        )
+        .unwrap();
         let file = file.display().to_string();
         let out = dir.path().join(format!("run_{k}")).display().to_string();
         let environment_file = text.contains("[initial]");
         match (&load.temperature, environment_file) {
-            (_, true) => creak(&["thermal", "urdf/mode.urdf", "--env", &file, "--t-end", "600"]),
+            (_, true) => creak(&[
+                "thermal",
+                "urdf/mode.urdf",
+                "--env",
+                &file,
+                "--t-end",
+                "600",
+            ]),
             (TemperatureSpec::Environment(_), false) => creak(&[
-                "run", "urdf/mode.urdf", "--load", &file, "--t-end", "1", "--quiet", "--out", &out,
+                "run",
+                "urdf/mode.urdf",
+                "--load",
+                &file,
+                "--t-end",
+                "1",
+                "--quiet",
+                "--out",
+                &out,
             ]),
             (TemperatureSpec::Prescribed { .. }, false) => creak(&[
-                "run", "urdf/creak_element.urdf", "--load", &file, "--t-end", "0.3", "--quiet",
-                "--out", &out,
+                "run",
+                "urdf/creak_element.urdf",
+                "--load",
+                &file,
+                "--t-end",
+                "0.3",
+                "--quiet",
+                "--out",
+                &out,
             ]),
             _ => unreachable!("a new kind of temperature spec: extend this test"),
         }
@@ -90,7 +121,10 @@ fn help_examples_name_existing_files() {
             .collect();
         assert!(!files.is_empty(), "{cmd}: no example files in --help");
         for f in files {
-            assert!(root().join(f).exists(), "creak {cmd} --help names {f}, which does not exist");
+            assert!(
+                root().join(f).exists(),
+                "creak {cmd} --help names {f}, which does not exist"
+            );
         }
     }
 }

@@ -38,14 +38,50 @@ impl Rng {
 }
 
 const VALUES: &[&str] = &[
-    "0", "-1", "1e308", "-1e308", "1e-320", "1e-300", "1e300", "nan", "inf", "-inf", "1e999",
-    "18446744073709551616", "-0", "0.5", "1000000000", "\"x\"", "[]", "{}", "\"ramp:rate=1\"",
-    "\"cycle:amp=1,t_on=1e-300,tc=1e-300,cycles=1000000\"", "true",
+    "0",
+    "-1",
+    "1e308",
+    "-1e308",
+    "1e-320",
+    "1e-300",
+    "1e300",
+    "nan",
+    "inf",
+    "-inf",
+    "1e999",
+    "18446744073709551616",
+    "-0",
+    "0.5",
+    "1000000000",
+    "\"x\"",
+    "[]",
+    "{}",
+    "\"ramp:rate=1\"",
+    "\"cycle:amp=1,t_on=1e-300,tc=1e-300,cycles=1000000\"",
+    "true",
 ];
 
 const JUNK: &[&str] = &[
-    "[", "]", "{", "}", "=", "\"", "'", ",", ":", "\n", "#", "[[sensors]]", "[run]", "\u{feff}",
-    "\u{0}", "é", "[temperature]", "environment = \"mode_convection.toml\"", "=,=", "points",
+    "[",
+    "]",
+    "{",
+    "}",
+    "=",
+    "\"",
+    "'",
+    ",",
+    ":",
+    "\n",
+    "#",
+    "[[sensors]]",
+    "[run]",
+    "\u{feff}",
+    "\u{0}",
+    "é",
+    "[temperature]",
+    "environment = \"mode_convection.toml\"",
+    "=,=",
+    "points",
 ];
 
 fn char_floor(s: &str, mut i: usize) -> usize {
@@ -154,9 +190,14 @@ fn placed_inside(text: &str, line: usize, column: usize) -> Result<(), String> {
     if line > lines {
         return Err(format!("error at line {line} of {lines}"));
     }
-    let width = text.split('\n').nth(line - 1).map_or(0, |l| l.chars().count());
+    let width = text
+        .split('\n')
+        .nth(line - 1)
+        .map_or(0, |l| l.chars().count());
     if column == 0 || column > width + 1 {
-        return Err(format!("error at {line}:{column}, the line has {width} characters"));
+        return Err(format!(
+            "error at {line}:{column}, the line has {width} characters"
+        ));
     }
     Ok(())
 }

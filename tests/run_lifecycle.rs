@@ -142,11 +142,20 @@ fn a_non_empty_out_is_refused_unless_forced_which_clears_it() {
     let o = run_element(&out, &[]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("not empty") && err.contains("--force"), "{err}");
-    assert!(out.join("records/record_0001.csv").exists(), "refused, yet touched");
+    assert!(
+        err.contains("not empty") && err.contains("--force"),
+        "{err}"
+    );
+    assert!(
+        out.join("records/record_0001.csv").exists(),
+        "refused, yet touched"
+    );
     let o = run_element(&out, &["--force"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(!out.join("records/record_0001.csv").exists(), "stale record kept");
+    assert!(
+        !out.join("records/record_0001.csv").exists(),
+        "stale record kept"
+    );
     let s = RunSummary::read(&out.join("summary.json")).unwrap();
     assert_eq!(s.status, RunStatus::Completed);
     // An empty existing directory is fine.

@@ -30,7 +30,10 @@ fn creak(args: &[&str]) -> (Option<i32>, String) {
         std::thread::sleep(Duration::from_millis(10));
     }
     let o = child.wait_with_output().unwrap();
-    (o.status.code(), String::from_utf8_lossy(&o.stderr).into_owned())
+    (
+        o.status.code(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
 }
 
 /// `creak ARGS` exits 2 with every needle in its message (and no panic).
@@ -72,9 +75,15 @@ fn step_counts_and_output_sizes_are_bounded() {
     let mut fixed = huge_fixed.to_vec();
     fixed.extend(["--integrator", "fixed"]);
     refused(&fixed, &["`dt`", "1e9 steps"]);
-    run(&["--integrator", "fixed", "--dt", "1e-300"], &["`dt`", "1e-300"]);
+    run(
+        &["--integrator", "fixed", "--dt", "1e-300"],
+        &["`dt`", "1e-300"],
+    );
     run(&["--scan-dt", "1e-300"], &["scan_dt", "1e-300"]);
-    run(&["--substeps", "1000000000"], &["solver.substeps", "1 to 64"]);
+    run(
+        &["--substeps", "1000000000"],
+        &["solver.substeps", "1 to 64"],
+    );
     run(&["--pgs-iterations", "1000000000"], &["pgs_iterations"]);
     run(&["--dt", "1e300"], &["solver.dt", "1e300"]);
     run(&["--dt", "0.9", "--t-end", "0.5"], &["`dt`", "t_end = 0.5"]);
@@ -82,7 +91,14 @@ fn step_counts_and_output_sizes_are_bounded() {
     run(&["--t-end", "nan"], &["not a finite number"]);
     run(&["--t-end", "inf"], &["inf is not a finite number"]);
     run(
-        &["--integrator", "fixed", "--sample-every", "1", "--t-end", "2000"],
+        &[
+            "--integrator",
+            "fixed",
+            "--sample-every",
+            "1",
+            "--t-end",
+            "2000",
+        ],
         &["sample_every"],
     );
     // Nothing was written into --out by a refused run... beyond what check-before-work
@@ -95,7 +111,11 @@ fn thermal_solver_and_breakpoints_are_bounded() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out").display().to_string();
     let env = std::fs::read_to_string(root().join("scenarios/mode_convection.toml")).unwrap();
-    let fine = write(dir.path(), "fine.toml", &env.replace("dt = 2.0 ", "dt = 1e-9 "));
+    let fine = write(
+        dir.path(),
+        "fine.toml",
+        &env.replace("dt = 2.0 ", "dt = 1e-9 "),
+    );
     let mode = "urdf/mode.urdf";
     refused(
         &["run", mode, "--load", &fine, "--quiet", "--out", &out],
@@ -132,14 +152,25 @@ fn dev_zero_and_binary_inputs_are_refused_with_a_place() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out").display().to_string();
     refused(
-        &["run", ELEMENT, "--load", "/dev/zero", "--quiet", "--out", &out],
+        &[
+            "run",
+            ELEMENT,
+            "--load",
+            "/dev/zero",
+            "--quiet",
+            "--out",
+            &out,
+        ],
         &["/dev/zero", "limit"],
     );
     refused(
         &["run", "/dev/zero", "--load", RAMP, "--quiet", "--out", &out],
         &["/dev/zero"],
     );
-    refused(&["thermal", "urdf/mode.urdf", "--env", "/dev/zero"], &["/dev/zero"]);
+    refused(
+        &["thermal", "urdf/mode.urdf", "--env", "/dev/zero"],
+        &["/dev/zero"],
+    );
     // Invalid UTF-8 on line 3, column 11.
     let p = dir.path().join("latin1.toml");
     std::fs::write(&p, b"t_end = 1\n[temperature]\nuniform = \"\xe9\"\n").unwrap();
@@ -202,10 +233,19 @@ fn non_finite_and_overflowing_parameters_are_refused() {
             "youngs_modulus=\"1e300\" area=\"1e300\"",
             "E A` = inf",
         ),
-        ("far", "<origin xyz=\"1 0 0\"/>", "<origin xyz=\"1e200 0 0\"/>", "position"),
+        (
+            "far",
+            "<origin xyz=\"1 0 0\"/>",
+            "<origin xyz=\"1e200 0 0\"/>",
+            "position",
+        ),
     ] {
         assert!(text.contains(from), "{name}");
-        let urdf = write(dir.path(), &format!("{name}.urdf"), &text.replacen(from, to, 1));
+        let urdf = write(
+            dir.path(),
+            &format!("{name}.urdf"),
+            &text.replacen(from, to, 1),
+        );
         refused(
             &["run", &urdf, "--load", RAMP, "--quiet", "--out", &out],
             &[needle, &format!("{name}.urdf:")],

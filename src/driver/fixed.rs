@@ -410,9 +410,7 @@ impl<'a> Runner<'a> {
         };
         let (status, message) = self.end_status(divergence.as_ref());
         let summary = self.summary(status, message, events.len());
-        let Self {
-            recorders, out, ..
-        } = self;
+        let Self { recorders, out, .. } = self;
         for r in recorders {
             r.finish(&end)?;
         }
@@ -439,7 +437,10 @@ impl<'a> Runner<'a> {
             return (RunStatus::Interrupted, Some(signal_name(code)));
         }
         if let Some((t, message)) = divergence {
-            return (RunStatus::Diverged, Some(format!("at t = {t} s: {message}")));
+            return (
+                RunStatus::Diverged,
+                Some(format!("at t = {t} s: {message}")),
+            );
         }
         let rel = relative_residual(self.world.energy());
         if rel.abs() > ENERGY_RESIDUAL_BOUND {
@@ -479,7 +480,11 @@ pub(crate) fn check_run(
     if !(dt <= opts.t_end) {
         return Err(out_of("dt", dt, format!("(0, t_end = {} s]", opts.t_end)));
     }
-    let breaks = field.breakpoints().iter().filter(|&&t| t < opts.t_end).count();
+    let breaks = field
+        .breakpoints()
+        .iter()
+        .filter(|&&t| t < opts.t_end)
+        .count();
     if breaks > crate::limits::MAX_BREAKPOINTS {
         let range = "at most 1e6 inside the run (kinks and jumps of the temperature histories)";
         return Err(out_of("breakpoints", breaks as f64, range.into()));

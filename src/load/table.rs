@@ -108,9 +108,9 @@ impl Table {
                     return Err(err(
                         line,
                         format!(
-                        "`{}` is not two finite numbers `t,value`",
-                        crate::limits::echo(row, 200)
-                    ),
+                            "`{}` is not two finite numbers `t,value`",
+                            crate::limits::echo(row, 200)
+                        ),
                     ))
                 }
             }

@@ -107,7 +107,8 @@ impl EventLog {
     pub fn append(&mut self, record: &EventRecord) -> Result<(), RunDirError> {
         use std::io::{Seek, SeekFrom, Write};
         let io = |e: std::io::Error| RunDirError::io(&self.path, &e);
-        let pretty = serde_json::to_string_pretty(record).map_err(|e| RunDirError::io(&self.path, &e))?;
+        let pretty =
+            serde_json::to_string_pretty(record).map_err(|e| RunDirError::io(&self.path, &e))?;
         let mut chunk = String::with_capacity(pretty.len() + 64);
         chunk.push_str(if self.count == 0 { "[\n" } else { ",\n" });
         for (i, line) in pretty.lines().enumerate() {

@@ -334,7 +334,12 @@ impl<'a> ThermalSolver<'a> {
         if !(t_end.is_finite() && t_end > 0.0) {
             return Err(range("t_end", t_end, "(0, inf) s"));
         }
-        let breaks = self.env.breakpoints().iter().filter(|&&t| t < t_end).count();
+        let breaks = self
+            .env
+            .breakpoints()
+            .iter()
+            .filter(|&&t| t < t_end)
+            .count();
         if breaks > MAX_BREAKPOINTS {
             return Err(range(
                 "breakpoints of the histories",
@@ -350,7 +355,10 @@ impl<'a> ThermalSolver<'a> {
                 "at least t_end / 1e7 (the thermal solver takes at most 1e7 steps)",
             ));
         }
-        if !within(steps * self.network.nodes().len() as f64, MAX_THERMAL_VALUES) {
+        if !within(
+            steps * self.network.nodes().len() as f64,
+            MAX_THERMAL_VALUES,
+        ) {
             return Err(range(
                 "solver.dt",
                 self.dt,
