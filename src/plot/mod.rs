@@ -15,10 +15,12 @@
 //! ```
 
 mod heatmap;
+mod histogram;
 mod time_series;
 mod xy;
 
 pub use heatmap::Heatmap;
+pub use histogram::{Binned, Histogram};
 
 pub use time_series::{Panel, Series, TimeSeriesFigure};
 pub use xy::XyPlot;

@@ -87,8 +87,26 @@ fn scalar(v: &Value) -> String {
     }
 }
 
+/// The opening of a self-contained HTML page: head, style sheet, `<h1>` title.
+pub(crate) fn html_head(title: &str) -> String {
+    let t = escape(title);
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{t}</title>\n<style>\
+body{{font-family:sans-serif;margin:2em;max-width:1200px}}table{{border-collapse:collapse;margin:1em 0}}\
+td,th{{border:1px solid #bbb;padding:3px 8px;text-align:right;font-size:13px}}th{{background:#eee}}\
+td.k{{text-align:left}}img{{max-width:100%;border:1px solid #ddd;margin:0.5em 0}}</style></head>\n<body>\n<h1>{t}</h1>\n"
+    )
+}
+
+/// A PNG inlined as a data URI in a `<figure>` captioned with `name`.
+pub(crate) fn inline_png(name: &str, png: &[u8]) -> String {
+    let n = escape(name);
+    let data = base64::engine::general_purpose::STANDARD.encode(png);
+    format!("<figure><img alt=\"{n}\" src=\"data:image/png;base64,{data}\"><figcaption>{n}</figcaption></figure>\n")
+}
+
 /// Numbers with 6 significant digits (engineering readability, no false precision).
-fn format_number(x: f64) -> String {
+pub(crate) fn format_number(x: f64) -> String {
     if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
         let s = format!("{x:.6}");
         let s = s.trim_end_matches('0').trim_end_matches('.');
@@ -117,7 +135,7 @@ fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
     }
 }
 
-fn images(dir: &Path) -> Result<Vec<(String, String)>, ReportError> {
+fn images(dir: &Path) -> Result<Vec<(String, Vec<u8>)>, ReportError> {
     let mut found = Vec::new();
     for d in [dir.to_path_buf(), dir.join("plots")] {
         let Ok(entries) = std::fs::read_dir(&d) else {
@@ -131,10 +149,7 @@ fn images(dir: &Path) -> Result<Vec<(String, String)>, ReportError> {
         for p in paths {
             let bytes = std::fs::read(&p).map_err(|e| RunDirError::io(&p, &e))?;
             let name = p.strip_prefix(dir).unwrap_or(&p).display().to_string();
-            found.push((
-                name,
-                base64::engine::general_purpose::STANDARD.encode(bytes),
-            ));
+            found.push((name, bytes));
         }
     }
     Ok(found)
@@ -286,15 +301,7 @@ pub fn write_report(dir: &Path, title: &str) -> Result<PathBuf, ReportError> {
     } else {
         None
     };
-    let mut html = String::new();
-    let t = escape(title);
-    let _ = write!(
-        html,
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{t}</title>\n<style>\
-body{{font-family:sans-serif;margin:2em;max-width:1200px}}table{{border-collapse:collapse;margin:1em 0}}\
-td,th{{border:1px solid #bbb;padding:3px 8px;text-align:right;font-size:13px}}th{{background:#eee}}\
-td.k{{text-align:left}}img{{max-width:100%;border:1px solid #ddd;margin:0.5em 0}}</style></head>\n<body>\n<h1>{t}</h1>\n"
-    );
+    let mut html = html_head(title);
     if let Some(v) = &summary {
         inputs_section(&mut html, v);
     }
@@ -357,9 +364,8 @@ td.k{{text-align:left}}img{{max-width:100%;border:1px solid #ddd;margin:0.5em 0}
     let imgs = images(dir)?;
     if !imgs.is_empty() {
         html.push_str("<h2>Plots</h2>\n");
-        for (name, data) in imgs {
-            let n = escape(&name);
-            let _ = writeln!(html, "<figure><img alt=\"{n}\" src=\"data:image/png;base64,{data}\"><figcaption>{n}</figcaption></figure>");
+        for (name, png) in imgs {
+            html.push_str(&inline_png(&name, &png));
         }
     }
     html.push_str("</body></html>\n");

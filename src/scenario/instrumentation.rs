@@ -14,6 +14,11 @@ pub struct Instrumentation {
     /// only (the threshold is in m/s²), or on every channel when there is no
     /// accelerometer; [`TriggerSource::Channel`] on that channel.
     pub analyser: AnalyserConfig,
+    /// Mixed into every channel's noise seed (each channel's own seed comes from its
+    /// name). `0`, the default, keeps the names' seeds, so a file's runs are
+    /// reproducible; a sweep gives each case its own (from the case seed), so the noise
+    /// is independent from case to case.
+    pub noise_seed: u64,
 }
 
 impl Instrumentation {
@@ -23,7 +28,15 @@ impl Instrumentation {
         Self {
             sensors: structure.sensors().to_vec(),
             analyser: AnalyserConfig::default(),
+            noise_seed: 0,
         }
+    }
+
+    /// The same channels with another noise seed.
+    #[must_use]
+    pub fn with_noise_seed(mut self, seed: u64) -> Self {
+        self.noise_seed = seed;
+        self
     }
 
     /// `true` without sensors (nothing is sampled or written).

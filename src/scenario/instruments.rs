@@ -370,5 +370,6 @@ pub(super) fn instrumentation(
     Ok(Instrumentation {
         sensors: all,
         analyser: config,
+        noise_seed: 0,
     })
 }

@@ -31,7 +31,13 @@ pub(crate) fn run_case_files(
         .ok_or_else(|| fail(&"the load file gives no end time"))?;
     let scene = scene_for_load(&structure, &load).map_err(|e| fail(&e))?;
     let field = TemperatureField::new(&structure, &load, Some(t_end)).map_err(|e| fail(&e))?;
-    let instruments = load.instrumentation(&structure).map_err(|e| fail(&e))?;
+    // Each case draws its own sensor noise, from its seed (`0x` and 16 hex digits).
+    let noise_seed = u64::from_str_radix(record.seed.trim_start_matches("0x"), 16)
+        .map_err(|e| fail(&format!("case seed `{}`: {e}", record.seed)))?;
+    let instruments = load
+        .instrumentation(&structure)
+        .map_err(|e| fail(&e))?
+        .with_noise_seed(noise_seed);
     let with_sensors = !instruments.is_empty();
     let fixed = FixedRunOptions {
         t_end,

@@ -61,10 +61,8 @@ pub fn read_records(dir: &Path, plan: &SweepPlan) -> Result<Vec<Option<CaseRecor
     Ok(out)
 }
 
-/// Merge the cases of the sweep in `dir`.
-pub fn merge(dir: &Path) -> Result<MergeReport, SweepError> {
-    let plan = SweepPlan::read(dir)?;
-    let records = read_records(dir, &plan)?;
+/// The temperature groups and sensor channels of the records, in first-seen order.
+pub(crate) fn channels(records: &[Option<CaseRecord>]) -> (Vec<String>, Vec<SensorChannel>) {
     let mut groups: Vec<String> = Vec::new();
     let mut sensors: Vec<SensorChannel> = Vec::new();
     for r in records.iter().flatten() {
@@ -79,6 +77,14 @@ pub fn merge(dir: &Path) -> Result<MergeReport, SweepError> {
             }
         }
     }
+    (groups, sensors)
+}
+
+/// Merge the cases of the sweep in `dir`.
+pub fn merge(dir: &Path) -> Result<MergeReport, SweepError> {
+    let plan = SweepPlan::read(dir)?;
+    let records = read_records(dir, &plan)?;
+    let (groups, sensors) = channels(&records);
     let meta = vec![(
         "thermal_creak.sweep",
         serde_json::json!({
@@ -323,17 +329,13 @@ fn events_table(
     t.f64(
         "dT",
         "K",
-        col(&|r, k| {
-            Some(r.events[k].event.mean_temperature_k - r.reference_temperature_k)
-        }),
+        col(&|r, k| Some(r.events[k].event.mean_temperature_k - r.reference_temperature_k)),
         &[],
     );
     t.f64(
         "abs_dT",
         "K",
-        col(&|r, k| {
-            Some((r.events[k].event.mean_temperature_k - r.reference_temperature_k).abs())
-        }),
+        col(&|r, k| Some((r.events[k].event.mean_temperature_k - r.reference_temperature_k).abs())),
         &[],
     );
     t.f64(

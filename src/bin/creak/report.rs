@@ -11,13 +11,15 @@ use crate::{usage, CliError};
 
 /// Write DIR/report.html (self-contained: images inlined) from a run directory. Builds
 /// the event catalogue (catalog.json, events.csv) and the plots first when they are
-/// missing (or with --rebuild); that needs --structure.
+/// missing (or with --rebuild); that needs --structure. On a sweep folder (written by
+/// `creak sweep plan`), the sweep's distributions: events per thermal cycle, critical
+/// |dT|, heating/cooling split, steps, energies, peaks and which joints slip.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak report out/element --structure urdf/creak_element.urdf --title \"Creak element, 10 K ramp\""
+    after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak report out/element --structure urdf/creak_element.urdf --title \"Creak element, 10 K ramp\"\n  creak report out/sweep   (a sweep folder: its distributions)"
 )]
 pub struct ReportArgs {
-    /// The run directory (written by `creak run`).
+    /// The run directory (written by `creak run`) or a sweep folder (`creak sweep plan`).
     pub dir: PathBuf,
     /// The structure the run was made with (needed to build a missing catalogue or plots).
     #[arg(long)]
@@ -45,8 +47,28 @@ fn has_plots(dir: &std::path::Path) -> bool {
     })
 }
 
+/// `creak report SWEEP`: the distributions of a sweep (its folder has a `plan.toml`).
+fn sweep_report(args: &ReportArgs) -> Result<(), CliError> {
+    let r = thermal_creak::sweep::write_sweep_report(&args.dir, args.title.as_deref())
+        .map_err(crate::sweep::sweep_error)?;
+    if !args.quiet {
+        println!(
+            "{} of {} cases completed; {} figures in {}",
+            r.stats.completed,
+            r.stats.cases,
+            r.plots.len(),
+            args.dir.join("plots").display()
+        );
+        println!("report: {}", r.html.display());
+    }
+    Ok(())
+}
+
 /// Run `creak report`.
 pub fn run(args: ReportArgs) -> Result<(), CliError> {
+    if args.dir.join("plan.toml").is_file() {
+        return sweep_report(&args);
+    }
     check_dir(&args.dir)?;
     let need_catalog = args.rebuild || !args.dir.join("catalog.json").is_file();
     let need_plots = args.rebuild || !has_plots(&args.dir);

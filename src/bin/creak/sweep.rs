@@ -106,7 +106,7 @@ struct MergeArgs {
     sweep: PathBuf,
 }
 
-fn sweep_error(e: SweepError) -> CliError {
+pub(crate) fn sweep_error(e: SweepError) -> CliError {
     if e.is_bad_input() {
         usage(e)
     } else {

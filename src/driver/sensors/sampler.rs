@@ -50,6 +50,18 @@ fn seed(name: &str) -> u64 {
     })
 }
 
+/// A run-level noise seed spread over all bits (SplitMix64's finaliser); `0` stays `0`,
+/// so the default leaves every channel's seed as its name gives it.
+fn mix(seed: u64) -> u64 {
+    if seed == 0 {
+        return 0;
+    }
+    let mut z = seed.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
 fn input(message: String) -> DriverError {
     DriverError::Input { message }
 }
@@ -332,9 +344,13 @@ fn channels(
         }
         // The filter runs at the step rate, the noise is drawn at the analyser's
         // samples (see the `sensors` module documentation).
-        let chain =
-            ChannelProcessor::new(&s.spec.name, &s.spec.chain(), step_rate, seed(&s.spec.name))
-                .map_err(|e| input(e.to_string()))?;
+        let chain = ChannelProcessor::new(
+            &s.spec.name,
+            &s.spec.chain(),
+            step_rate,
+            seed(&s.spec.name) ^ mix(instruments.noise_seed),
+        )
+        .map_err(|e| input(e.to_string()))?;
         channels.push(Channel {
             probe: Probe::new(structure, s)?,
             chain,
