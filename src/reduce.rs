@@ -143,6 +143,17 @@ pub fn reduce(
             parameter: "joint",
             message: format!("joint index {} does not exist", joint.0),
         })?;
+    if j.kind.is_rotation() || j.normal_load.is_some() {
+        return Err(FeError::BadInput {
+            parameter: "joint",
+            message: format!(
+                "joint `{}` is a {} joint{}: its reduction to a rotational creak element needs the bending stiffness of frame members at the seat (not in this truss model yet)",
+                j.name,
+                j.kind.name(),
+                if j.normal_load.is_some() { " with load-dependent limits" } else { "" }
+            ),
+        });
+    }
     let path = s.slider_path(joint);
     if path.is_empty() {
         return Err(FeError::BadInput {

@@ -284,15 +284,17 @@ impl<'s> Model<'s> {
     }
 
     /// The slip-offset displacement of every node relative to its master, for the given
-    /// slip of every friction joint.
+    /// slip of every friction joint (a seat's slip is a rotation: it moves no node).
     pub fn offsets(&self, slips: &[f64]) -> Vec<Vector3<f64>> {
         let js = self.s.friction_joints();
         self.chain
             .iter()
             .map(|ch| {
-                ch.iter().fold(Vector3::zeros(), |acc, &j| {
-                    acc + js[j].axis.into_inner() * slips[j]
-                })
+                ch.iter()
+                    .filter(|&&j| !js[j].kind.is_rotation())
+                    .fold(Vector3::zeros(), |acc, &j| {
+                        acc + js[j].axis.into_inner() * slips[j]
+                    })
             })
             .collect()
     }

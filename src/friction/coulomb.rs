@@ -1,17 +1,26 @@
 //! Coulomb friction with distinct static and kinetic limits.
 
 use super::law::{FrictionInput, FrictionLaw, FrictionOutput, StickSlip};
+use super::normal_load::NormalLoad;
 use super::FrictionError;
 
 /// Coulomb stick-slip: stuck while `|F_hold| < Fs`; slipping at `F = Fk sign(dx')`;
 /// re-sticks when the slip velocity returns to zero (or reverses) and the holding force
 /// is below `Fs`, otherwise keeps slipping in the direction of the holding force.
+///
+/// The limits are fixed ([`Coulomb::new`]) or follow the normal load
+/// ([`Coulomb::load_dependent`]: `Fs = mu_s N_eff r`, `Fk = mu_k N_eff r`, updated by
+/// [`FrictionLaw::set_normal_load`]). A load-dependent law whose normal load is gone
+/// (`N_eff <= 0`, a ball lifted from its socket) has zero limits: it carries nothing and
+/// slips under any holding force.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Coulomb {
     fs: f64,
     fk: f64,
     committed: StickSlip,
     trial: StickSlip,
+    /// Load dependence and the current normal load.
+    normal: Option<(NormalLoad, f64)>,
 }
 
 impl Coulomb {
@@ -36,7 +45,25 @@ impl Coulomb {
             fk,
             committed: StickSlip::Stick,
             trial: StickSlip::Stick,
+            normal: None,
         })
+    }
+
+    /// A Coulomb law whose limits follow the normal load (`dependence`), starting at normal
+    /// load `normal` (N, compressive positive; the limits may start at zero when lifted).
+    pub fn load_dependent(dependence: NormalLoad, normal: f64) -> Self {
+        Self {
+            fs: dependence.static_limit(normal),
+            fk: dependence.kinetic_limit(normal),
+            committed: StickSlip::Stick,
+            trial: StickSlip::Stick,
+            normal: Some((dependence, normal)),
+        }
+    }
+
+    /// `true` when the law is load-dependent and nothing presses the interface together.
+    pub fn lifted(&self) -> bool {
+        self.normal.is_some_and(|(d, n)| d.lifted(n))
     }
 
     /// A Coulomb law from the static limit and the ratio `fk = Fk / Fs` in `(0, 1]`.
@@ -121,6 +148,22 @@ impl FrictionLaw for Coulomb {
     fn name(&self) -> &'static str {
         "coulomb"
     }
+
+    fn set_normal_load(&mut self, normal: f64) {
+        if let Some((d, n)) = self.normal.as_mut() {
+            *n = normal;
+            self.fs = d.static_limit(normal);
+            self.fk = d.kinetic_limit(normal);
+        }
+    }
+
+    fn normal_dependence(&self) -> Option<NormalLoad> {
+        self.normal.map(|(d, _)| d)
+    }
+
+    fn normal_load(&self) -> Option<f64> {
+        self.normal.map(|(_, n)| n)
+    }
 }
 
 #[cfg(test)]
@@ -176,6 +219,33 @@ mod tests {
         law.set_committed_state(StickSlip::SlipNegative);
         assert!(law.event_function(&input(-1.0, 0.0)) > 0.0);
         assert!(law.event_function(&input(1.0, 0.0)) < 0.0);
+    }
+
+    #[test]
+    fn load_dependent_limits_follow_the_normal_load() {
+        let dep = NormalLoad::new(0.2, 0.18, 0.005, 0.0).unwrap();
+        let mut law = Coulomb::load_dependent(dep, 1000.0);
+        assert_eq!(law.static_limit(), 0.2 * 1000.0 * 0.005);
+        // Stuck at 0.9 N m under N = 1000 N ...
+        assert_eq!(law.trial(&input(0.0, 0.9)).state, StickSlip::Stick);
+        assert!(law.event_function(&input(0.0, 0.9)) > 0.0);
+        // ... breaks away at the same moment once N falls to 800 N (limit 0.8 N m).
+        law.set_normal_load(800.0);
+        assert_eq!(law.kinetic_limit(), 0.18 * 800.0 * 0.005);
+        assert!(law.event_function(&input(0.0, 0.9)) < 0.0);
+        let out = law.trial(&input(0.0, 0.9));
+        assert_eq!(out.state, StickSlip::SlipPositive);
+        assert_eq!(out.force, 0.18 * 800.0 * 0.005);
+        // Lifted: carries nothing.
+        law.set_normal_load(-1.0);
+        assert!(law.lifted());
+        assert_eq!(law.trial(&input(0.0, 1e-6)).force, 0.0);
+        // A fixed-limit law ignores the normal load.
+        let mut fixed = Coulomb::new(10.0, 8.0).unwrap();
+        let before = fixed.clone();
+        fixed.set_normal_load(-5.0);
+        assert_eq!(fixed, before);
+        assert_eq!(fixed.normal_load(), None);
     }
 
     #[test]

@@ -16,6 +16,8 @@
 
 use std::fmt::Debug;
 
+use super::normal_load::NormalLoad;
+
 /// Whether the interface is stuck or slipping, and in which direction.
 ///
 /// For a rigid law `Stick` means no relative motion. For a compliant law it means "not in
@@ -261,6 +263,26 @@ pub trait FrictionLaw: Debug + Send + Sync {
     /// The law's short name (`coulomb`, `jenkins`, `dahl`, `lugre`, `iwan`).
     fn name(&self) -> &'static str {
         "custom"
+    }
+
+    /// The current normal load `N` through the interface (N, compressive positive) for a
+    /// law whose limits depend on it ([`FrictionLaw::normal_dependence`]): its static and
+    /// kinetic limits become `mu N_eff r` ([`NormalLoad`]) for the following trials and
+    /// event functions. Like the holding force, `N` is an input, not committed state: an
+    /// integrator sets it wherever it evaluates the law (a stuck interface breaks away
+    /// when its demand grows or when its normal load falls). Laws with fixed limits
+    /// ignore it (the default), so they answer bit-identically with or without it.
+    fn set_normal_load(&mut self, _normal: f64) {}
+
+    /// How the limits depend on the normal load; `None` (the default) for fixed limits.
+    fn normal_dependence(&self) -> Option<NormalLoad> {
+        None
+    }
+
+    /// The normal load last given by [`FrictionLaw::set_normal_load`] (`None` for fixed
+    /// limits).
+    fn normal_load(&self) -> Option<f64> {
+        None
     }
 }
 

@@ -3,7 +3,9 @@
 //! Every integrator of the crate (reduced-order models, the rapier backend) drives its
 //! joints through [`FrictionLaw`]. [`Coulomb`] is the baseline rigid law; [`Jenkins`]
 //! (Coulomb behind a spring), [`Dahl`], [`LuGre`] and [`Iwan`] (Segalman's
-//! four-parameter model) are compliant laws with presliding, driven by the slip.
+//! four-parameter model) are compliant laws with presliding, driven by the slip. A
+//! Coulomb law's limits may follow the normal load through the interface
+//! ([`NormalLoad`], [`Coulomb::load_dependent`]: seats and clamped sliders).
 //! [`hysteresis`] runs one law through displacement-controlled cycles, the standard
 //! joint-mechanics test; [`force_controlled`] through a force history. The equations,
 //! ranges and closed forms are in `docs/friction-laws.md`.
@@ -16,6 +18,7 @@ mod iwan;
 mod jenkins;
 mod law;
 mod lugre;
+mod normal_load;
 mod solve;
 mod stretch;
 
@@ -29,6 +32,7 @@ pub use iwan::Iwan;
 pub use jenkins::Jenkins;
 pub use law::{FrictionInput, FrictionLaw, FrictionOutput, Presliding, StickSlip};
 pub use lugre::LuGre;
+pub use normal_load::NormalLoad;
 pub(crate) use solve::increasing_root;
 
 /// Errors building a friction law.

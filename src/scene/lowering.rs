@@ -291,8 +291,21 @@ impl<'a> Lowering<'a> {
     }
 
     /// Friction joints: a Coulomb law with the structure's limits, laterally locked.
+    /// Seats (rotational slip) and load-dependent limits are not lowered yet: in a
+    /// pin-jointed truss nothing loads a seat in rotation (that needs frame members), so
+    /// they are refused rather than run as axial sliders.
     fn friction_joints(&mut self) -> Result<(), SceneError> {
         for j in self.structure.friction_joints() {
+            if j.kind.is_rotation() || j.normal_load.is_some() {
+                return Err(SceneError::BadTopology {
+                    element: format!("friction joint `{}`", j.name),
+                    message: format!(
+                        "a {} joint{} is not lowered into the truss scene yet (it needs frame members to carry moments); build it with scene::SeatJointBuilder in a CreakPipeline",
+                        j.kind.name(),
+                        if j.normal_load.is_some() { " with load-dependent limits" } else { "" }
+                    ),
+                });
+            }
             let law = Coulomb::new(j.static_force, j.kinetic_force).map_err(|e| {
                 let crate::friction::FrictionError::OutOfRange {
                     parameter,

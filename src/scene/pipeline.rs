@@ -9,6 +9,8 @@ use rapier3d_f64::prelude::{
 use super::creak_joint::{CreakJointBuilder, StepClock};
 use super::creak_joint_set::{CreakJointHandle, CreakJointSet};
 use super::energy::EnergyLedger;
+use super::seat_joint::SeatJointBuilder;
+use super::seat_joint_set::{SeatJointHandle, SeatJointSet};
 use super::thermal_member::{JointRef, ThermalMemberBuilder};
 use super::thermal_member_set::{ThermalMemberHandle, ThermalMemberSet};
 use super::SceneError;
@@ -38,6 +40,7 @@ use super::SceneError;
 pub struct CreakPipeline {
     members: ThermalMemberSet,
     joints: CreakJointSet,
+    seats: SeatJointSet,
     energy: EnergyLedger,
     started: bool,
     time: f64,
@@ -69,6 +72,25 @@ impl CreakPipeline {
     /// Mutable access to the friction joints.
     pub fn joints_mut(&mut self) -> &mut CreakJointSet {
         &mut self.joints
+    }
+
+    /// The seats (friction joints that slip in rotation).
+    pub fn seats(&self) -> &SeatJointSet {
+        &self.seats
+    }
+
+    /// Create the rapier impulse joint of a seat, insert it, and register the seat. The
+    /// bodies must be at their reference poses; the slider's rotations must be free.
+    pub fn insert_seat(
+        &mut self,
+        builder: SeatJointBuilder,
+        bodies: &RigidBodySet,
+        impulse_joints: &mut ImpulseJointSet,
+    ) -> Result<SeatJointHandle, SceneError> {
+        let (generic, mut seat) = builder.build(bodies)?;
+        let handle = impulse_joints.insert(seat.slider(), seat.pin(), generic, true);
+        seat.bind(handle);
+        Ok(self.seats.insert(seat))
     }
 
     /// The energy ledger after the last step.
@@ -210,6 +232,9 @@ impl CreakPipeline {
         for j in self.joints.as_mut_slice() {
             j.apply(impulse_joints)?;
         }
+        for j in self.seats.as_mut_slice() {
+            j.apply(impulse_joints)?;
+        }
         Ok(work)
     }
 
@@ -286,6 +311,10 @@ impl CreakPipeline {
         }
         for (_, j) in self.joints.iter() {
             stored += j.stored_energy();
+        }
+        let members = self.members.as_mut_slice();
+        for j in self.seats.as_mut_slice() {
+            friction += j.update(bodies, impulse_joints, members, &clock, (stored, last))?;
         }
         self.energy.stored = stored;
         self.energy.kinetic = Self::kinetic_energy(bodies);

@@ -3,6 +3,8 @@
 use nalgebra::Vector3;
 
 use super::SensorSpec;
+use super::SlipKind;
+use crate::friction::NormalLoad;
 
 use super::{
     Boundary, Buckling, CableId, Closure, FixedDofs, FrictionJointId, MemberId, NodeId, Pretension,
@@ -178,6 +180,8 @@ pub struct FrictionJointDesc {
     pub(super) axis: Vector3<f64>,
     pub(super) static_force: f64,
     pub(super) kinetic_force: f64,
+    pub(super) kind: SlipKind,
+    pub(super) normal_load: Option<NormalLoad>,
     pub(super) tangential_stiffness: Option<f64>,
     pub(super) initial_offset: f64,
     pub(super) slipping_members: Vec<MemberId>,
@@ -201,10 +205,30 @@ impl FrictionJointDesc {
             axis: Vector3::from(axis),
             static_force,
             kinetic_force,
+            kind: SlipKind::Axial,
+            normal_load: None,
             tangential_stiffness: None,
             initial_offset: 0.0,
             slipping_members: Vec::new(),
         }
+    }
+
+    /// What slips (default [`SlipKind::Axial`]); a seat's `axis` is its pin axis (a ball's
+    /// is kept but not used) and its limits are moments (N m).
+    #[must_use]
+    pub fn kind(mut self, kind: SlipKind) -> Self {
+        self.kind = kind;
+        self
+    }
+
+    /// Limits proportional to the normal load through the joint; the joint's
+    /// `static_force` / `kinetic_force` are then replaced by the limits at zero load
+    /// (the preload's). The slider must have a compressive path (a member, not only
+    /// cables).
+    #[must_use]
+    pub fn normal_load(mut self, normal: NormalLoad) -> Self {
+        self.normal_load = Some(normal);
+        self
     }
     /// Tangential (pre-slip) stiffness, N/m.
     #[must_use]

@@ -102,6 +102,25 @@ pub enum StructureError {
         /// The node.
         node: String,
     },
+    /// A load-dependent friction joint (or seat) whose slider carries no member: nothing
+    /// could press it together.
+    #[error("friction joint `{joint}`: load-dependent limits need a compressive path, but node `{node}` carries no member (its slipping members, or every member at it)")]
+    NoCompressivePath {
+        /// The joint.
+        joint: String,
+        /// The slider node.
+        node: String,
+    },
+    /// A seat (rotational slip) given a slip offset, which is a translation.
+    #[error("friction joint `{joint}`: a {kind} seat slips in rotation; `initial_offset` (a translation) must be 0, got {value}")]
+    SeatOffset {
+        /// The joint.
+        joint: String,
+        /// `pin` or `ball`.
+        kind: &'static str,
+        /// The rejected offset, m.
+        value: f64,
+    },
     /// A fixed-boundary structure needs supports; a free one must have none fixed.
     #[error("boundary `{boundary}` is inconsistent with the supports: {reason}")]
     Boundary {

@@ -3,6 +3,39 @@
 use nalgebra::{Unit, Vector3};
 
 use super::{MemberId, NodeId};
+use crate::friction::NormalLoad;
+
+/// What slips at a friction joint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum SlipKind {
+    /// A translation along the joint axis (a slider, a bolted lap joint); limits in N.
+    #[default]
+    Axial,
+    /// A rotation about the joint axis (a pin in a clevis); translations locked, the other
+    /// two rotations held by the clevis; limits in N m.
+    Pin,
+    /// Three rotations (a ball in a spherical socket); translations locked; the limit is on
+    /// the magnitude of the moment vector (isotropic); limits in N m.
+    Ball,
+}
+
+impl SlipKind {
+    /// `true` for a seat (the slip is a rotation: [`SlipKind::Pin`], [`SlipKind::Ball`]).
+    pub fn is_rotation(self) -> bool {
+        !matches!(self, SlipKind::Axial)
+    }
+
+    /// The kind's name as written in files (`axial`, `pin`, `ball`).
+    pub fn name(self) -> &'static str {
+        match self {
+            SlipKind::Axial => "axial",
+            SlipKind::Pin => "pin",
+            SlipKind::Ball => "ball",
+        }
+    }
+}
 
 /// A friction joint between a *pin* node (the creak element's x1, parent side) and a
 /// *slider* node (x2, child side). The relative displacement
@@ -21,11 +54,22 @@ pub struct FrictionJoint {
     pub slider: NodeId,
     /// Slip axis, unit vector in the structure frame.
     pub axis: Unit<Vector3<f64>>,
-    /// Static friction limit Fs, N (> 0).
+    /// What slips: a translation along `axis` (axial) or a rotation (a seat: a pin about
+    /// `axis`, a ball about any axis).
+    pub kind: SlipKind,
+    /// Static friction limit Fs, N (a seat: moment Ms, N m; > 0). For a load-dependent
+    /// joint (`normal_load`), the limit with no load through the joint (the preload's,
+    /// possibly 0): the current limit is [`FrictionJoint::static_limit_at`].
     pub static_force: f64,
-    /// Kinetic friction limit Fk, N (0 < Fk <= Fs).
+    /// Kinetic friction limit Fk, N (a seat: N m; 0 < Fk <= Fs). Load-dependent: as
+    /// `static_force`.
     pub kinetic_force: f64,
-    /// Optional tangential (pre-slip) stiffness of the interface, N/m.
+    /// Limits proportional to the normal load through the joint (`mu N_eff r`), `None` for
+    /// fixed limits. The normal load of a ball seat is the compression of its slipping
+    /// members (tension lifts the ball); that of a pin the magnitude of the force they
+    /// carry through it.
+    pub normal_load: Option<NormalLoad>,
+    /// Optional tangential (pre-slip) stiffness of the interface, N/m (a seat: N m/rad).
     pub tangential_stiffness: Option<f64>,
     /// Slip offset at the reference state, m (slider minus pin, along the axis).
     pub initial_offset: f64,
@@ -35,8 +79,38 @@ pub struct FrictionJoint {
 }
 
 impl FrictionJoint {
-    /// The friction ratio fk = Fk / Fs.
+    /// The friction ratio fk = Fk / Fs (`mu_k / mu_s` for a load-dependent joint).
     pub fn friction_ratio(&self) -> f64 {
-        self.kinetic_force / self.static_force
+        match self.normal_load {
+            Some(n) => n.mu_kinetic / n.mu_static,
+            None => self.kinetic_force / self.static_force,
+        }
+    }
+
+    /// The static limit at normal load `normal` (N, compressive positive); the fixed limit
+    /// when the joint is not load-dependent.
+    pub fn static_limit_at(&self, normal: f64) -> f64 {
+        self.normal_load
+            .map_or(self.static_force, |n| n.static_limit(normal))
+    }
+
+    /// The kinetic limit at normal load `normal`.
+    pub fn kinetic_limit_at(&self, normal: f64) -> f64 {
+        self.normal_load
+            .map_or(self.kinetic_force, |n| n.kinetic_limit(normal))
+    }
+
+    /// The normal load through the joint from the axial forces (tension positive, N) of
+    /// its slipping members and their unit vectors pointing away from the slider: a ball's
+    /// is the members' compression `-sum N_i`; a pin's (and a slider's) the magnitude of
+    /// the resultant `|sum N_i e_i|` they carry through it.
+    pub fn normal_from_members(&self, forces: &[(f64, Vector3<f64>)]) -> f64 {
+        match self.kind {
+            SlipKind::Ball => -forces.iter().map(|(n, _)| n).sum::<f64>(),
+            _ => forces
+                .iter()
+                .fold(Vector3::zeros(), |acc, (n, e)| acc + e * *n)
+                .norm(),
+        }
     }
 }

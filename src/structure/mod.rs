@@ -41,7 +41,7 @@ pub use builder::{
 };
 pub use cable::{Cable, Pretension};
 pub use error::StructureError;
-pub use friction_joint::FrictionJoint;
+pub use friction_joint::{FrictionJoint, SlipKind};
 pub use handles::{CableId, FrictionJointId, MemberId, NodeId, SupportId};
 pub use member::{Buckling, Member, Section};
 pub use node::Node;

@@ -124,7 +124,7 @@ impl StructureBuilder {
         let cable_repeats = link_repeats.split_off(self.members.len());
         let members = build_members(self.members, &nodes, &link_repeats)?;
         let cables = build_cables(self.cables, &nodes, &cable_repeats)?;
-        let (friction_joints, slider_of) = build_joints(self.joints, &nodes, members.len())?;
+        let (friction_joints, slider_of) = build_joints(self.joints, &nodes, &members)?;
         check_joint_loops(&friction_joints, &slider_of, &nodes)?;
         let supports = build_supports(self.supports, &nodes, &slider_of, &friction_joints)?;
         check_boundary(self.boundary, &supports).map_err(given(Item::Structure))?;
@@ -359,6 +359,27 @@ fn build_cables(descs: Vec<CableDesc>, nodes: &[Node], repeated: &[bool]) -> V<V
 fn check_friction(d: &FrictionJointDesc) -> Result<f64, StructureError> {
     let norm = d.axis.norm();
     positive(&d.name, "axis", norm, "a non-zero finite vector")?;
+    if d.kind.is_rotation() && d.initial_offset != 0.0 {
+        return Err(StructureError::SeatOffset {
+            joint: d.name.clone(),
+            kind: d.kind.name(),
+            value: d.initial_offset,
+        });
+    }
+    if let Some(n) = d.normal_load {
+        // Re-checked here for joints built in code (the URDF reader checks each attribute).
+        crate::friction::NormalLoad::new(n.mu_static, n.mu_kinetic, n.arm, n.preload).map_err(
+            |crate::friction::FrictionError::OutOfRange {
+                 parameter,
+                 value,
+                 range,
+             }| nonphys(&d.name, parameter, value, range),
+        )?;
+        if let Some(k) = d.tangential_stiffness {
+            positive(&d.name, "tangential_stiffness", k, "(0, inf)")?;
+        }
+        return Ok(n.kinetic_limit(0.0));
+    }
     positive(&d.name, "static_force", d.static_force, "(0, inf) N")?;
     positive(&d.name, "kinetic_force", d.kinetic_force, "(0, Fs] N")?;
     if d.kinetic_force > d.static_force * (1.0 + KINETIC_ROUNDOFF) {
@@ -383,11 +404,38 @@ fn check_friction(d: &FrictionJointDesc) -> Result<f64, StructureError> {
     Ok(d.kinetic_force.min(d.static_force))
 }
 
+/// A load-dependent joint needs a member at its slider (among its slipping members when
+/// they are given).
+fn check_compressive_path(
+    d: &FrictionJointDesc,
+    nodes: &[Node],
+    members: &[Member],
+) -> Result<(), StructureError> {
+    if d.normal_load.is_none() {
+        return Ok(());
+    }
+    let at_slider = |m: &Member| m.a == d.slider || m.b == d.slider;
+    let ok = if d.slipping_members.is_empty() {
+        members.iter().any(at_slider)
+    } else {
+        d.slipping_members.iter().any(|m| at_slider(&members[m.0]))
+    };
+    if ok {
+        Ok(())
+    } else {
+        Err(StructureError::NoCompressivePath {
+            joint: d.name.clone(),
+            node: nodes[d.slider.0].name.clone(),
+        })
+    }
+}
+
 fn build_joints(
     descs: Vec<FrictionJointDesc>,
     nodes: &[Node],
-    member_count: usize,
+    members: &[Member],
 ) -> V<(Vec<FrictionJoint>, Vec<Option<usize>>)> {
+    let member_count = members.len();
     let repeated = repeats(descs.iter().map(|d| d.name.as_str()));
     let mut slider_of: Vec<Option<usize>> = vec![None; nodes.len()];
     let mut joints = Vec::with_capacity(descs.len());
@@ -415,6 +463,7 @@ fn build_joints(
                 index: m.0,
             }));
         }
+        check_compressive_path(&d, nodes, members).map_err(&e)?;
         if slider_of[d.slider.0].is_some() {
             return Err(e(StructureError::JointTopology {
                 joint: d.name,
@@ -427,8 +476,10 @@ fn build_joints(
             pin: d.pin,
             slider: d.slider,
             axis: Unit::new_normalize(d.axis),
-            static_force: d.static_force,
+            kind: d.kind,
+            static_force: d.normal_load.map_or(d.static_force, |n| n.static_limit(0.0)),
             kinetic_force,
+            normal_load: d.normal_load,
             tangential_stiffness: d.tangential_stiffness,
             initial_offset: d.initial_offset,
             slipping_members: d.slipping_members,

@@ -197,7 +197,11 @@ impl<'a, 'input> Compiler<'_, 'a, 'input> {
         for &ji in &tree.friction_joints {
             let j = &tree.joints[ji];
             let fx = j.friction.unwrap_or(j.x);
-            let f = elements::friction(self.src, fx, j.name)?;
+            let f = if j.kind == urdf_rs::JointType::Prismatic {
+                elements::friction(self.src, fx, j.name)?
+            } else {
+                elements::seat(self.src, fx, j.name)?
+            };
             // A zero axis is passed on as is, for the builder to reject.
             let local = j.axis.try_normalize(0.0).unwrap_or(j.axis);
             let axis = tree.links[j.child].world.rotation * local;
@@ -220,6 +224,10 @@ impl<'a, 'input> Compiler<'_, 'a, 'input> {
                 f.static_force,
                 f.kinetic_force,
             );
+            d = d.kind(f.kind);
+            if let Some(n) = f.normal_load {
+                d = d.normal_load(n);
+            }
             if let Some(k) = f.tangential_stiffness {
                 d = d.tangential_stiffness(k);
             }

@@ -322,10 +322,11 @@ impl<'a, 'input> Tree<'a, 'input> {
                     "floating and planar joints do not connect a truss".into()
                 ));
             }
+            let seat_joint = matches!(j.kind, JointType::Revolute | JointType::Continuous);
             if j.friction.is_some() || j.kind == JointType::Prismatic {
-                if j.kind != JointType::Prismatic {
+                if j.kind != JointType::Prismatic && !seat_joint {
                     return Err(bad(
-                        "<creak:friction> requires a prismatic joint (its axis is the slip axis)"
+                        "<creak:friction> requires a prismatic joint (a slider: its axis is the slip axis) or a revolute / continuous joint (a seat)"
                             .into(),
                     ));
                 }
@@ -344,7 +345,7 @@ impl<'a, 'input> Tree<'a, 'input> {
             match (kp == LinkKind::Node, kc == LinkKind::Node) {
                 (true, true) => {
                     return Err(bad(format!(
-                        "joins node links `{}` and `{}`: put a member between them, or make it a prismatic friction joint",
+                        "joins node links `{}` and `{}`: put a member between them, or make it a friction joint (prismatic: a slider; revolute / continuous: a seat)",
                         self.links[parent].name, self.links[child].name
                     )))
                 }

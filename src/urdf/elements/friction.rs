@@ -2,6 +2,8 @@
 
 use roxmltree::Node as XNode;
 
+use crate::friction::NormalLoad;
+use crate::structure::SlipKind;
 use crate::urdf::source::{Source, R};
 
 const FRICTION_ATTRS: &[&str] = &[
@@ -33,6 +35,10 @@ pub(in crate::urdf) struct Friction<'a> {
     pub initial_offset: Option<f64>,
     /// The slider's load path (member link names), when given.
     pub slipping_members: Option<&'a str>,
+    /// What slips (axial on a prismatic joint, a seat on a revolute or continuous one).
+    pub kind: SlipKind,
+    /// Load-dependent limits (seats only, so far).
+    pub normal_load: Option<NormalLoad>,
 }
 
 /// Read a `<creak:friction>` of joint `item`. Coefficients, the normal load, the number of
@@ -101,5 +107,7 @@ pub(in crate::urdf) fn friction<'a>(
         tangential_stiffness: src.opt_f64(f, "tangential_stiffness")?,
         initial_offset: src.opt_f64(f, "initial_offset")?,
         slipping_members: f.attribute("slipping_members"),
+        kind: SlipKind::Axial,
+        normal_load: None,
     })
 }
