@@ -111,7 +111,9 @@ fn negative_radius_is_located() {
         matches!(&e.kind, LoadErrorKind::NonPhysical { attribute, .. } if attribute == "radius"),
         "{e}"
     );
-    assert_eq!((e.line, e.column), pos(&t, "radius=\"-0.005\""));
+    // Errors point at the attribute's value.
+    let (l, c) = pos(&t, "radius=\"-0.005\"");
+    assert_eq!((e.line, e.column), (l, c + 8));
 }
 
 #[test]
@@ -122,14 +124,18 @@ fn kinetic_above_static_is_located() {
         matches!(&e.kind, LoadErrorKind::NonPhysical { attribute, .. } if attribute == "mu_kinetic"),
         "{e}"
     );
-    assert_eq!((e.line, e.column), pos(&t, "mu_kinetic=\"0.3\""));
+    let (l, c) = pos(&t, "mu_kinetic=\"0.3\"");
+    assert_eq!((e.line, e.column), (l, c + 12));
     assert!(e.to_string().contains("mu_static"), "{e}");
 }
 
 #[test]
 fn seat_with_no_compressive_path_is_located() {
     // Its only slipping member is not at the ball.
-    let t = edit(r#"preload="50"/>"#, r#"preload="50" slipping_members="bar1"/>"#);
+    let t = edit(
+        r#"preload="50"/>"#,
+        r#"preload="50" slipping_members="bar1"/>"#,
+    );
     let e = err(&t);
     assert!(
         matches!(
@@ -160,7 +166,10 @@ fn seat_attribute_mistakes_are_located() {
     let t = edit(r#"mu_static="0.2""#, r#"static_force="10""#);
     let e = err(&t);
     assert!(e.to_string().contains("static_moment"), "{e}");
-    let t = edit(r#" radius="0.005" contact_half_angle="0.7853981633974483""#, "");
+    let t = edit(
+        r#" radius="0.005" contact_half_angle="0.7853981633974483""#,
+        "",
+    );
     let e = err(&t);
     assert!(e.to_string().contains("radius"), "{e}");
     // A seat on a fixed joint is not a seat: friction needs a moving joint type.
@@ -180,13 +189,24 @@ fn check_exits_2_on_a_bad_seat() {
         .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
-    let (line, col) = pos(&edit(r#"radius="0.005""#, r#"radius="-1""#), "radius=\"-1\"");
-    assert!(stderr.contains(&format!("bad_seat.urdf:{line}:{col}")), "{stderr}");
+    let (line, col) = pos(
+        &edit(r#"radius="0.005""#, r#"radius="-1""#),
+        "radius=\"-1\"",
+    );
+    assert!(
+        stderr.contains(&format!("bad_seat.urdf:{line}:{}", col + 8)),
+        "{stderr}"
+    );
     let ok = dir.path().join("seat.urdf");
     std::fs::write(&ok, BASE).unwrap();
     let out = Command::new(env!("CARGO_BIN_EXE_creak"))
         .args(["check", ok.to_str().unwrap()])
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }

@@ -183,7 +183,10 @@ impl SeatJointBuilder {
         // The joint frames coincide at the pin's centre in the reference state, with the
         // same world orientation: every joint angle starts at zero.
         let offset = p.translation() - s.translation();
-        let f1 = Pose::from_parts(s.rotation().inverse() * offset, s.rotation().inverse() * j.frame);
+        let f1 = Pose::from_parts(
+            s.rotation().inverse() * offset,
+            s.rotation().inverse() * j.frame,
+        );
         let f2 = Pose::from_parts(Vector::ZERO, p.rotation().inverse() * j.frame);
         let locked = match j.kind {
             SeatKind::Pin { .. } => JointAxesMask::LOCKED_REVOLUTE_AXES,
@@ -429,7 +432,8 @@ impl SeatJoint {
         let n = self.kind.axes();
         let sat = |i: usize| r.moment[i].abs() >= r.caps[i] * (1.0 - SATURATION);
         let mag = norm3(r.moment);
-        let along = |d: [f64; 3]| d[0] * r.velocity[0] + d[1] * r.velocity[1] + d[2] * r.velocity[2];
+        let along =
+            |d: [f64; 3]| d[0] * r.velocity[0] + d[1] * r.velocity[1] + d[2] * r.velocity[2];
         let moment_dir = if mag > 0.0 {
             [r.moment[0] / mag, r.moment[1] / mag, r.moment[2] / mag]
         } else {
@@ -438,7 +442,11 @@ impl SeatJoint {
         match (self.kind, self.row) {
             (SeatKind::Pin { .. }, SeatRow::Anchor { .. }) if sat(0) => {
                 let m = r.moment[0];
-                ([1.0, 0.0, 0.0], m.signum() * m.abs().max(r.caps[0]), r.velocity[0])
+                (
+                    [1.0, 0.0, 0.0],
+                    m.signum() * m.abs().max(r.caps[0]),
+                    r.velocity[0],
+                )
             }
             (SeatKind::Pin { .. }, _) if matches!(self.row, SeatRow::Slip { .. }) && sat(0) => {
                 ([1.0, 0.0, 0.0], r.moment[0], r.velocity[0])
@@ -499,7 +507,9 @@ impl SeatJoint {
         });
         self.law.commit();
         let now = out.state;
-        let work: f64 = (0..3).map(|i| r.moment[i] * (r.angles[i] - self.angles[i])).sum();
+        let work: f64 = (0..3)
+            .map(|i| r.moment[i] * (r.angles[i] - self.angles[i]))
+            .sum();
         self.friction_work += work;
         if let Some(p) = self.pending.as_mut() {
             p.friction_work += work;

@@ -477,7 +477,9 @@ fn build_joints(
             slider: d.slider,
             axis: Unit::new_normalize(d.axis),
             kind: d.kind,
-            static_force: d.normal_load.map_or(d.static_force, |n| n.static_limit(0.0)),
+            static_force: d
+                .normal_load
+                .map_or(d.static_force, |n| n.static_limit(0.0)),
             kinetic_force,
             normal_load: d.normal_load,
             tangential_stiffness: d.tangential_stiffness,

@@ -81,7 +81,12 @@ pub(in crate::urdf) fn seat<'a>(
     f: XNode<'a, '_>,
     item: &str,
 ) -> R<Friction<'a>> {
-    for force in ["static_force", "kinetic_force", "interfaces", "initial_offset"] {
+    for force in [
+        "static_force",
+        "kinetic_force",
+        "interfaces",
+        "initial_offset",
+    ] {
         if f.attribute(force).is_some() {
             return Err(src.conflict(
                 f,
@@ -101,8 +106,7 @@ pub(in crate::urdf) fn seat<'a>(
     let k_attr = kinetic_attr(src, f)?;
     let kinetic_value = src.req_f64(f, k_attr)?;
     let need_radius = || radius.ok_or_else(|| src.conflict(f, "`mu_static` needs `radius`"));
-    let (static_moment, static_attr, normal_load) = match (src.opt_f64(f, "static_moment")?, mu_s)
-    {
+    let (static_moment, static_attr, normal_load) = match (src.opt_f64(f, "static_moment")?, mu_s) {
         (Some(_), Some(_)) => {
             return Err(src.conflict(f, "give `static_moment` or `mu_static`, not both"))
         }
