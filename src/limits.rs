@@ -17,8 +17,9 @@ pub const MAX_DYNAMIC_STEPS: f64 = 1e9;
 pub const MAX_SCAN_STEPS: f64 = 1e8;
 
 /// Most rows a run's `histories.csv` may get (`t_end / (dt * sample_every)` for the
-/// fixed-step driver, plus the scan rows of the multi-rate one).
-pub const MAX_HISTORY_ROWS: f64 = 1e8;
+/// fixed-step driver): about 1 GB of CSV for a small structure. A longer record takes a
+/// larger `--sample-every`.
+pub const MAX_HISTORY_ROWS: f64 = 1e7;
 
 /// Most steps of the lumped thermal solver (`t_end / solver.dt`).
 pub const MAX_THERMAL_STEPS: f64 = 1e7;

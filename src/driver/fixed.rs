@@ -512,7 +512,7 @@ fn check_fixed_size(opts: &FixedRunOptions, dt: f64) -> Result<(), DriverError> 
             option: "sample_every",
             value: opts.sample_every as f64,
             range: format!(
-                "at least {} (histories.csv gets at most 1e8 rows)",
+                "at least {} (histories.csv gets at most {MAX_HISTORY_ROWS:e} rows)",
                 (steps / MAX_HISTORY_ROWS).ceil()
             ),
         });

@@ -84,7 +84,7 @@ pub enum LoadErrorKind {
         expected: &'static str,
     },
     /// A physical value out of range.
-    #[error("`{attribute}` = {value} of `{item}` is non-physical (allowed: {range})")]
+    #[error("`{attribute}` = {value:?} of `{item}` is non-physical (allowed: {range})")]
     NonPhysical {
         /// The link or joint.
         item: String,
