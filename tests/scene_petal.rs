@@ -22,6 +22,7 @@ fn x1t(s: &Structure, dt: impl Fn(&thermal_creak::structure::Member) -> f64) -> 
         members: s.members().iter().map(dt).collect(),
         cables: vec![0.0; s.cables().len()],
         uniform: None,
+        gradients: Vec::new(),
     };
     let j = s.friction_joint_by_name("tip_latch").unwrap();
     let opts = ReduceOptions {
@@ -86,6 +87,7 @@ fn the_scenario_comments_hold() {
             .collect(),
         cables: vec![],
         uniform: None,
+        gradients: Vec::new(),
     };
     let r = statics(&s, &load, &StaticsOptions::default()).unwrap();
     let f = r.joints[0].interface_force;

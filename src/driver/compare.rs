@@ -502,6 +502,7 @@ fn thermal_displacements(
             members: vec![0.0; nm],
             cables: vec![0.0; nc],
             uniform: None,
+            gradients: Vec::new(),
         };
         if c < nm {
             load.members[c] = 1.0;

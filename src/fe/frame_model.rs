@@ -458,33 +458,45 @@ fn node_bases(
                     cols.push(c);
                 }
             }
-            let free: Vec<usize> = (0..3).filter(|&a| !fixed[node][3 + a]).collect();
-            let s = DMatrix::from_fn(free.len(), free.len(), |i, j| rot[node][(free[i], free[j])]);
-            let scale = s.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            let full = (0..free.len()).all(|i| s[(i, i)] > UNHELD * scale) && {
-                free.len() < 2 || s.clone().cholesky().is_some()
-            };
-            if scale > 0.0 && full {
-                for &a in &free {
-                    let mut c = [0.0; 6];
-                    c[3 + a] = 1.0;
-                    cols.push(c);
-                }
-            } else if scale > 0.0 {
-                let eig = SymmetricEigen::new(s);
-                for k in 0..free.len() {
-                    if eig.eigenvalues[k] > UNHELD * scale {
-                        let mut c = [0.0; 6];
-                        for (i, &a) in free.iter().enumerate() {
-                            c[3 + a] = eig.eigenvectors[(i, k)];
-                        }
-                        cols.push(c);
-                    }
-                }
+            let fixed_rot = [fixed[node][3], fixed[node][4], fixed[node][5]];
+            for r in held_rotations(fixed_rot, &rot[node]) {
+                cols.push([0.0, 0.0, 0.0, r[0], r[1], r[2]]);
             }
             DMatrix::from_fn(6, cols.len(), |i, j| cols[j][i])
         })
         .collect()
+}
+
+/// The rotation directions (global, unit) a node keeps as equations: the unsupported
+/// global axes when the summed rotational stiffness `rot` holds all of them, else the
+/// eigenvectors of `rot` on the free axes that it holds (above [`UNHELD`] of its largest
+/// entry). A rotation nothing holds is dropped.
+pub(crate) fn held_rotations(fixed: [bool; 3], rot: &Matrix3<f64>) -> Vec<[f64; 3]> {
+    let free: Vec<usize> = (0..3).filter(|&a| !fixed[a]).collect();
+    let s = DMatrix::from_fn(free.len(), free.len(), |i, j| rot[(free[i], free[j])]);
+    let scale = s.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let full = (0..free.len()).all(|i| s[(i, i)] > UNHELD * scale)
+        && (free.len() < 2 || s.clone().cholesky().is_some());
+    let mut out = Vec::new();
+    if scale > 0.0 && full {
+        for &a in &free {
+            let mut c = [0.0; 3];
+            c[a] = 1.0;
+            out.push(c);
+        }
+    } else if scale > 0.0 {
+        let eig = SymmetricEigen::new(s);
+        for k in 0..free.len() {
+            if eig.eigenvalues[k] > UNHELD * scale {
+                let mut c = [0.0; 3];
+                for (i, &a) in free.iter().enumerate() {
+                    c[a] = eig.eigenvectors[(i, k)];
+                }
+                out.push(c);
+            }
+        }
+    }
+    out
 }
 
 /// Skyline envelope: every equation's first coupled equation.

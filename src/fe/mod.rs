@@ -20,6 +20,7 @@ mod frame;
 mod frame_analysis;
 mod frame_error;
 mod frame_model;
+mod frame_parts;
 mod frame_section;
 mod model;
 pub(crate) mod modes;

@@ -2,6 +2,7 @@
 
 use nalgebra::Vector3;
 
+use super::frame_parts::{EndAt, FrameParts};
 use super::skyline::SkylineMatrix;
 use super::FeError;
 use crate::structure::{Boundary, NodeId, Structure, StructureError};
@@ -67,6 +68,8 @@ pub struct Model<'s> {
     pub(crate) chain: Vec<Vec<usize>>,
     /// DOFs fixed by the automatic 3-2-1 restraint of a free structure, as (node, axis).
     pub(crate) auto_fixed: Vec<(usize, usize)>,
+    /// The frame members' elements and equations (`None`: a truss-only model).
+    pub(crate) frames: Option<FrameParts>,
 }
 
 impl<'s> Model<'s> {
@@ -132,37 +135,15 @@ impl<'s> Model<'s> {
                 fixed[node][axis] = true;
             }
         }
-        // Node order: reverse Cuthill-McKee over master nodes.
-        let order = rcm(n, &master, &elements);
-        let mut eq_master = vec![[None; 3]; n];
-        let mut n_eq = 0;
-        for &p in &order {
-            for k in 0..3 {
-                if !fixed[p][k] {
-                    eq_master[p][k] = Some(n_eq);
-                    n_eq += 1;
-                }
-            }
-        }
-        let eq: Vec<[Option<usize>; 3]> = (0..n).map(|i| eq_master[master[i]]).collect();
-        // Envelope.
-        let mut first: Vec<usize> = (0..n_eq).collect();
-        let mut couple = |p: usize, q: usize| {
-            let ep = eq[p].iter().flatten().copied().collect::<Vec<_>>();
-            let eqq = eq[q].iter().flatten().copied().collect::<Vec<_>>();
-            let lo = ep.iter().chain(&eqq).copied().min();
-            if let Some(lo) = lo {
-                for &e in ep.iter().chain(&eqq) {
-                    first[e] = first[e].min(lo);
-                }
-            }
+        let mut frames = if s.has_frames() {
+            Some(FrameParts::new(s)?)
+        } else {
+            None
         };
-        for i in 0..n {
-            couple(i, i);
-        }
-        for e in &elements {
-            couple(e.a, e.b);
-        }
+        let (eq, n_eq, first) = match frames.as_mut() {
+            None => number_truss(n, &master, &fixed, &elements),
+            Some(fp) => number_mixed(s, &master, &fixed, &elements, fp),
+        };
         Ok(Self {
             s,
             master,
@@ -172,6 +153,7 @@ impl<'s> Model<'s> {
             first,
             chain,
             auto_fixed,
+            frames,
         })
     }
 
@@ -211,7 +193,7 @@ impl<'s> Model<'s> {
     pub fn stiffness(&self, mask: &ElementMask) -> SkylineMatrix {
         let mut k = SkylineMatrix::new(self.first.clone());
         for (ei, e) in self.elements.iter().enumerate() {
-            if !self.is_active(mask, ei) {
+            if !self.is_active(mask, ei) || self.is_frame(ei) {
                 continue;
             }
             let nn = e.n * e.n.transpose() * e.k;
@@ -236,7 +218,48 @@ impl<'s> Model<'s> {
                 }
             }
         }
+        if let Some(fp) = &self.frames {
+            for (e, el) in fp.elements.iter().enumerate() {
+                if mask.members[fp.element_member[e]] {
+                    fp.assemble(e, &self.eq, &el.stiffness(), &mut k);
+                }
+            }
+        }
         k
+    }
+
+    /// Whether element `ei` (member or cable) is a frame member (assembled as beams).
+    pub(crate) fn is_frame(&self, ei: usize) -> bool {
+        self.s.members().get(ei).is_some_and(|m| m.frame.is_some())
+    }
+
+    /// Rotation of every structure node (zero without rotation equations).
+    pub fn node_rotations(&self, x: &[f64]) -> Vec<Vector3<f64>> {
+        match &self.frames {
+            Some(fp) => fp.node_rotations(x),
+            None => vec![Vector3::zeros(); self.s.nodes().len()],
+        }
+    }
+
+    /// Translation of every interior station of the frame members (member by member, from
+    /// end a to end b) from an equation vector.
+    pub fn interior_displacements(&self, x: &[f64]) -> Vec<Vector3<f64>> {
+        match &self.frames {
+            Some(fp) => fp
+                .interior_eq
+                .iter()
+                .map(|&q| Vector3::new(x[q], x[q + 1], x[q + 2]))
+                .collect(),
+            None => Vec::new(),
+        }
+    }
+
+    /// Positions of the interior stations of the frame members.
+    pub fn interior_positions(&self) -> Vec<Vector3<f64>> {
+        self.frames
+            .as_ref()
+            .map(|fp| fp.interior.clone())
+            .unwrap_or_default()
     }
 
     /// Assemble the mass matrix: fitting masses plus member and cable masses.
@@ -255,7 +278,7 @@ impl<'s> Model<'s> {
         for (ei, e) in self.elements.iter().enumerate() {
             // Removed members keep no mass either; slack cables keep theirs.
             let nm = self.s.members().len();
-            if ei < nm && !mask.members[ei] {
+            if ei < nm && (!mask.members[ei] || self.is_frame(ei)) {
                 continue;
             }
             let (diag, off) = match model {
@@ -280,7 +303,19 @@ impl<'s> Model<'s> {
                 }
             }
         }
+        self.frame_mass(mask, model, &mut m);
         m
+    }
+
+    /// The frame members' element masses (consistent or lumped, no rotary inertia).
+    fn frame_mass(&self, mask: &ElementMask, model: MassModel, m: &mut SkylineMatrix) {
+        if let Some(fp) = &self.frames {
+            for (e, el) in fp.elements.iter().enumerate() {
+                if mask.members[fp.element_member[e]] {
+                    fp.assemble(e, &self.eq, &el.mass(model, false), m);
+                }
+            }
+        }
     }
 
     /// The slip-offset displacement of every node relative to its master, for the given
@@ -320,6 +355,143 @@ impl<'s> Model<'s> {
             }
         }
     }
+}
+
+/// Equation numbers of a truss-only model: translations of the master nodes in reverse
+/// Cuthill-McKee order; the skyline envelope.
+fn number_truss(
+    n: usize,
+    master: &[usize],
+    fixed: &[[bool; 3]],
+    elements: &[Element],
+) -> (Vec<[Option<usize>; 3]>, usize, Vec<usize>) {
+    let order = rcm(n, master, elements);
+    let mut eq_master = vec![[None; 3]; n];
+    let mut n_eq = 0;
+    for &p in &order {
+        for k in 0..3 {
+            if !fixed[p][k] {
+                eq_master[p][k] = Some(n_eq);
+                n_eq += 1;
+            }
+        }
+    }
+    let eq: Vec<[Option<usize>; 3]> = (0..n).map(|i| eq_master[master[i]]).collect();
+    let mut first: Vec<usize> = (0..n_eq).collect();
+    for i in 0..n {
+        couple(&mut first, &translations(&eq, i, i));
+    }
+    for e in elements {
+        couple(&mut first, &translations(&eq, e.a, e.b));
+    }
+    (eq, n_eq, first)
+}
+
+/// The translation equations of nodes `p` and `q`.
+fn translations(eq: &[[Option<usize>; 3]], p: usize, q: usize) -> Vec<usize> {
+    let mut v: Vec<usize> = eq[p].iter().flatten().copied().collect();
+    if q != p {
+        v.extend(eq[q].iter().flatten());
+    }
+    v
+}
+
+/// Widen the envelope so that the equations `eqs` are coupled to each other.
+fn couple(first: &mut [usize], eqs: &[usize]) {
+    if let Some(lo) = eqs.iter().copied().min() {
+        for &e in eqs {
+            first[e] = first[e].min(lo);
+        }
+    }
+}
+
+/// Equation numbers of a mixed truss/frame model: structure nodes and interior stations in
+/// reverse Cuthill-McKee order over the axial and frame elements; per structure node its
+/// translations (masters), rotations and the own equations of the pinned and ball ends at
+/// it; six per interior station.
+fn number_mixed(
+    s: &Structure,
+    master: &[usize],
+    fixed: &[[bool; 3]],
+    elements: &[Element],
+    fp: &mut FrameParts,
+) -> (Vec<[Option<usize>; 3]>, usize, Vec<usize>) {
+    let n = s.nodes().len();
+    let groups = n + fp.interior.len();
+    let group = |e: EndAt| match e {
+        EndAt::Node(i) => i,
+        EndAt::Interior(i) => n + i,
+    };
+    let mut adj: Vec<Vec<usize>> = vec![Vec::new(); groups];
+    let mut link = |p: usize, q: usize| {
+        if p != q {
+            adj[p].push(q);
+            adj[q].push(p);
+        }
+    };
+    for (ei, e) in elements.iter().enumerate() {
+        if !s.members().get(ei).is_some_and(|m| m.frame.is_some()) {
+            link(master[e.a], master[e.b]);
+        }
+    }
+    for ends in &fp.ends {
+        let [a, b] = ends.map(group);
+        link(a, b);
+        for g in [a, b] {
+            if g < n {
+                link(g, master[g]);
+            }
+        }
+    }
+    let candidates: Vec<usize> = (0..groups)
+        .filter(|&g| g >= n || master[g] == g || !fp.node_rotations[g].is_empty())
+        .collect();
+    let order = rcm_order(adj, &candidates);
+    let mut eq_master = vec![[None; 3]; n];
+    fp.node_rot_eq = vec![Vec::new(); n];
+    fp.interior_eq = vec![0; fp.interior.len()];
+    fp.own_eq = vec![Vec::new(); fp.own.len()];
+    let mut n_eq = 0;
+    let mut next = |count: usize| {
+        let r = (n_eq..n_eq + count).collect::<Vec<_>>();
+        n_eq += count;
+        r
+    };
+    for &g in &order {
+        if g >= n {
+            fp.interior_eq[g - n] = next(6)[0];
+            continue;
+        }
+        if master[g] == g {
+            for k in 0..3 {
+                if !fixed[g][k] {
+                    eq_master[g][k] = Some(next(1)[0]);
+                }
+            }
+        }
+        fp.node_rot_eq[g] = next(fp.node_rotations[g].len());
+        for (o, own) in fp.own.iter().enumerate() {
+            if own.node == g {
+                fp.own_eq[o] = next(own.dirs.len());
+            }
+        }
+    }
+    let eq: Vec<[Option<usize>; 3]> = (0..n).map(|i| eq_master[master[i]]).collect();
+    let mut first: Vec<usize> = (0..n_eq).collect();
+    for i in 0..n {
+        let mut v = translations(&eq, i, i);
+        v.extend(&fp.node_rot_eq[i]);
+        couple(&mut first, &v);
+    }
+    for (ei, e) in elements.iter().enumerate() {
+        if !s.members().get(ei).is_some_and(|m| m.frame.is_some()) {
+            couple(&mut first, &translations(&eq, e.a, e.b));
+        }
+    }
+    for e in 0..fp.elements.len() {
+        couple(&mut first, &fp.element_map(e, &eq).0);
+    }
+    (eq, n_eq, first)
 }
 
 /// A 3-2-1 restraint on master nodes: node p fully, two DOFs of the farthest node q, one
@@ -372,6 +544,13 @@ fn rcm(n: usize, master: &[usize], elements: &[Element]) -> Vec<usize> {
             adj[q].push(p);
         }
     }
+    let masters: Vec<usize> = (0..n).filter(|&i| master[i] == i).collect();
+    rcm_order(adj, &masters)
+}
+
+/// Reverse Cuthill-McKee ordering of the `candidates` of a graph (adjacency lists).
+fn rcm_order(mut adj: Vec<Vec<usize>>, masters: &[usize]) -> Vec<usize> {
+    let n = adj.len();
     for a in adj.iter_mut() {
         a.sort_unstable();
         a.dedup();
@@ -379,7 +558,6 @@ fn rcm(n: usize, master: &[usize], elements: &[Element]) -> Vec<usize> {
     let deg: Vec<usize> = adj.iter().map(|a| a.len()).collect();
     let mut seen = vec![false; n];
     let mut order = Vec::with_capacity(n);
-    let masters: Vec<usize> = (0..n).filter(|&i| master[i] == i).collect();
     // Start each component at a pseudo-peripheral node: lowest degree, then BFS twice.
     while let Some(start) = masters
         .iter()

@@ -2,6 +2,7 @@
 
 use nalgebra::Vector3;
 
+use super::frame_parts::{EndAt, FrameParts};
 use super::model::{ElementMask, Model, SINGULAR_PIVOT};
 use super::{describe_mechanism, FeError};
 use crate::structure::{CableId, FrictionJointId, MemberId, NodeId, Structure};
@@ -15,6 +16,10 @@ pub struct ThermalLoad {
     pub cables: Vec<f64>,
     /// The uniform value when the load is uniform (used to express slip in kelvin).
     pub uniform: Option<f64>,
+    /// Through-section gradient of every member (K, structure frame, pointing to the hot
+    /// face: its component along a section axis is `T(+face) - T(-face)` across that
+    /// axis); used by frame members only. Empty: no gradients.
+    pub gradients: Vec<Vector3<f64>>,
 }
 
 impl ThermalLoad {
@@ -24,6 +29,7 @@ impl ThermalLoad {
             members: vec![dt; s.members().len()],
             cables: vec![dt; s.cables().len()],
             uniform: Some(dt),
+            gradients: Vec::new(),
         }
     }
     /// No temperature change.
@@ -53,6 +59,7 @@ impl ThermalLoad {
             members: members.iter().map(|t| t - t0).collect(),
             cables: cables.iter().map(|t| t - t0).collect(),
             uniform: None,
+            gradients: Vec::new(),
         })
     }
 }
@@ -81,6 +88,10 @@ pub struct MemberResult {
     pub force: f64,
     /// The part of `force` due to the thermal load alone.
     pub thermal_force: f64,
+    /// A frame member's element end forces (local axes, the forces the nodes exert on
+    /// each segment: see [`super::FrameElement::end_forces`]), from end a to end b;
+    /// empty for an axial member.
+    pub end_forces: Vec<super::Vector12>,
 }
 
 /// Tension of one cable.
@@ -160,6 +171,12 @@ pub struct StaticsResult {
     pub displacements: Vec<Vector3<f64>>,
     /// The thermal part of the displacements, m.
     pub thermal_displacements: Vec<Vector3<f64>>,
+    /// Rotation of every node, rad (zero at nodes without rotational DOFs: every node of
+    /// a truss-only structure).
+    pub rotations: Vec<Vector3<f64>>,
+    /// Translation of the interior stations of the frame members, m (member by member,
+    /// from end a to end b; empty without frame members).
+    pub interior_displacements: Vec<Vector3<f64>>,
     /// Active-set iterations used for the cables.
     pub cable_iterations: usize,
 }
@@ -168,6 +185,10 @@ struct Solution {
     member_force: Vec<f64>,
     cable_force: Vec<f64>,
     u: Vec<Vector3<f64>>,
+    /// Equation-space solution.
+    x: Vec<f64>,
+    /// End forces of every frame element (local).
+    frame_forces: Vec<super::Vector12>,
 }
 
 /// Linear statics: thermal load plus pretension and slip offsets, with tension-only
@@ -181,6 +202,16 @@ pub fn statics(
         return Err(FeError::BadInput {
             parameter: "thermal load",
             message: "one temperature change per member and per cable is required".into(),
+        });
+    }
+    if !load.gradients.is_empty() && load.gradients.len() != s.members().len() {
+        return Err(FeError::BadInput {
+            parameter: "thermal load gradients",
+            message: format!(
+                "expected none or one per member ({}), got {}",
+                s.members().len(),
+                load.gradients.len()
+            ),
         });
     }
     let nj = s.friction_joints().len();
@@ -294,6 +325,7 @@ pub fn statics(
             } else {
                 0.0
             },
+            end_forces: frame_end_forces(&model, &mask, i, &pre, &th),
         })
         .collect();
     let cables = (0..s.cables().len())
@@ -322,9 +354,13 @@ pub fn statics(
             } else {
                 sol.cable_force[ei - nm]
             };
+            if model.is_frame(ei) {
+                continue;
+            }
             f[e.a] += e.n * force;
             f[e.b] -= e.n * force;
         }
+        frame_node_forces(&model, &mask, sol, &mut f);
         f
     };
     let f_pre = node_forces(&pre);
@@ -391,6 +427,9 @@ pub fn statics(
         }
     }
     let displacements = pre.u.iter().zip(&th.u).map(|(a, b)| a + b).collect();
+    let x: Vec<f64> = pre.x.iter().zip(&th.x).map(|(a, b)| a + b).collect();
+    let rotations = model.node_rotations(&x);
+    let interior_displacements = model.interior_displacements(&x);
     Ok(StaticsResult {
         members,
         cables,
@@ -399,8 +438,61 @@ pub fn statics(
         buckling,
         displacements,
         thermal_displacements: th.u,
+        rotations,
+        interior_displacements,
         cable_iterations: iterations,
     })
+}
+
+/// The end forces of frame member `i` (pretension/offset case plus thermal case).
+fn frame_end_forces(
+    model: &Model<'_>,
+    mask: &ElementMask,
+    i: usize,
+    pre: &Solution,
+    th: &Solution,
+) -> Vec<super::Vector12> {
+    match &model.frames {
+        Some(fp) if mask.members[i] => fp.member_elements[i]
+            .clone()
+            .map(|e| pre.frame_forces[e] + th.frame_forces[e])
+            .collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// Add the forces the frame elements exert on the structure nodes.
+fn frame_node_forces(
+    model: &Model<'_>,
+    mask: &ElementMask,
+    sol: &Solution,
+    f: &mut [Vector3<f64>],
+) {
+    let Some(fp) = &model.frames else { return };
+    for (e, el) in fp.elements.iter().enumerate() {
+        if !mask.members[fp.element_member[e]] {
+            continue;
+        }
+        let rt = el.rotation().transpose();
+        let fe = &sol.frame_forces[e];
+        for (k, at) in fp.ends[e].iter().enumerate() {
+            if let EndAt::Node(node) = at {
+                let local = Vector3::new(fe[6 * k], fe[6 * k + 1], fe[6 * k + 2]);
+                f[*node] -= rt * local;
+            }
+        }
+    }
+}
+
+/// The thermal state of frame element `e` under `load`.
+fn element_thermal(fp: &FrameParts, load: &ThermalLoad, e: usize) -> super::FrameThermal {
+    let m = fp.element_member[e];
+    let g = load
+        .gradients
+        .get(m)
+        .copied()
+        .unwrap_or_else(Vector3::zeros);
+    fp.thermal(e, load.members[m], &g)
 }
 
 /// Load factors at which F0 + lambda F1 reaches +-Fs: (smallest lambda >= 0, largest
@@ -452,15 +544,35 @@ fn solve(
         .collect();
     let mut rhs = vec![0.0; model.equations()];
     for (ei, e) in model.elements.iter().enumerate() {
-        if !model.is_active(mask, ei) || c[ei] == 0.0 {
+        if !model.is_active(mask, ei) || c[ei] == 0.0 || model.is_frame(ei) {
             continue;
         }
         let f = e.n * (e.k * c[ei]);
         model.scatter(&mut rhs, e.a, &f);
         model.scatter(&mut rhs, e.b, &(-f));
     }
+    let zero = vec![0.0; model.equations()];
+    if let Some(fp) = &model.frames {
+        for (e, el) in fp.elements.iter().enumerate() {
+            if !mask.members[fp.element_member[e]] {
+                continue;
+            }
+            let t = element_thermal(fp, load, e);
+            let u_off = fp.element_displacements(e, &model.eq, &zero, offsets);
+            let f = el.thermal_load(&t) - el.stiffness() * u_off;
+            fp.scatter(e, &model.eq, &f, &mut rhs);
+        }
+    }
     chol.solve_in_place(&mut rhs);
     let u = model.node_displacements(&rhs, offsets);
+    let mut frame_forces = Vec::new();
+    if let Some(fp) = &model.frames {
+        for (e, el) in fp.elements.iter().enumerate() {
+            let t = element_thermal(fp, load, e);
+            let ue = fp.element_displacements(e, &model.eq, &rhs, offsets);
+            frame_forces.push(el.end_forces(&ue, &t));
+        }
+    }
     let mut member_force = vec![0.0; nm];
     let mut cable_force = vec![0.0; s.cables().len()];
     for (ei, e) in model.elements.iter().enumerate() {
@@ -469,7 +581,11 @@ fn solve(
         let elong = e.n.dot(&(u[e.b] - u[e.a]));
         let f = e.k * (elong + free);
         if ei < nm {
-            member_force[ei] = f;
+            member_force[ei] = match &model.frames {
+                // A frame member's axial force (tension +) from its first segment.
+                Some(fp) if model.is_frame(ei) => frame_forces[fp.member_elements[ei].start][6],
+                _ => f,
+            };
         } else {
             cable_force[ei - nm] = f;
         }
@@ -478,5 +594,7 @@ fn solve(
         member_force,
         cable_force,
         u,
+        x: rhs,
+        frame_forces,
     }
 }

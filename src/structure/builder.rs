@@ -5,8 +5,8 @@ use nalgebra::Vector3;
 use super::SensorSpec;
 
 use super::{
-    Boundary, Buckling, CableId, Closure, FixedDofs, FrictionJointId, MemberId, NodeId, Pretension,
-    Section, Structure, StructureError, SupportId, ThermalProps,
+    Boundary, Buckling, CableId, Closure, FixedDofs, FrameDesc, FrictionJointId, MemberId, NodeId,
+    Pretension, Section, Structure, StructureError, SupportId, ThermalProps,
 };
 
 /// Relative tolerance of a declared member length against the node distance.
@@ -64,6 +64,7 @@ pub struct MemberDesc {
     pub(super) length: Option<f64>,
     pub(super) buckling: Option<Buckling>,
     pub(super) thermal: ThermalProps,
+    pub(super) frame: Option<FrameDesc>,
 }
 
 impl MemberDesc {
@@ -78,7 +79,15 @@ impl MemberDesc {
             length: None,
             buckling: None,
             thermal: ThermalProps::default(),
+            frame: None,
         }
+    }
+    /// Make it a frame (bending) member. For a solid or tube section the member's area
+    /// must be the section's (relative 1e-9).
+    #[must_use]
+    pub fn frame(mut self, frame: FrameDesc) -> Self {
+        self.frame = Some(frame);
+        self
     }
     /// Group label.
     #[must_use]
@@ -231,6 +240,7 @@ impl FrictionJointDesc {
 pub struct SupportDesc {
     pub(super) node: NodeId,
     pub(super) fixed: FixedDofs,
+    pub(super) rotations: FixedDofs,
     pub(super) springs: Vector3<f64>,
 }
 
@@ -240,6 +250,7 @@ impl SupportDesc {
         Self {
             node,
             fixed,
+            rotations: FixedDofs::NONE,
             springs: Vector3::zeros(),
         }
     }
@@ -248,8 +259,16 @@ impl SupportDesc {
         Self {
             node,
             fixed: FixedDofs::NONE,
+            rotations: FixedDofs::NONE,
             springs: Vector3::from(springs),
         }
+    }
+    /// Fix rotations about the global axes (they act where a frame member gives the node
+    /// rotational DOFs; a clamp is `fixed(n, ALL).fix_rotations(ALL)`).
+    #[must_use]
+    pub fn fix_rotations(mut self, rotations: FixedDofs) -> Self {
+        self.rotations = rotations;
+        self
     }
     /// Add grounded springs to a support.
     #[must_use]

@@ -140,4 +140,22 @@ pub enum StructureError {
         /// What is wrong.
         message: String,
     },
+    /// A frame member's segment count outside `1..=max`.
+    #[error("frame member `{member}`: `segments` = {segments} is outside 1..={max}")]
+    Segments {
+        /// The member.
+        member: String,
+        /// The rejected count.
+        segments: usize,
+        /// The largest allowed count.
+        max: usize,
+    },
+    /// End connections that leave a frame member a mechanism.
+    #[error("frame member `{member}`: {message}")]
+    FrameEnds {
+        /// The member.
+        member: String,
+        /// What is wrong.
+        message: String,
+    },
 }

@@ -1,6 +1,6 @@
-//! Axial members (struts) and their sections.
+//! Members (struts: axial, or frame members that bend) and their sections.
 
-use super::{NodeId, ThermalProps};
+use super::{Frame, NodeId, ThermalProps};
 
 /// Material and cross-section of an axial member or cable.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -60,9 +60,16 @@ pub struct Member {
     pub buckling: Option<Buckling>,
     /// Thermal slots.
     pub thermal: ThermalProps,
+    /// Bending data of a frame member (`None`: an axial, pin-jointed member).
+    pub frame: Option<Frame>,
 }
 
 impl Member {
+    /// Whether this is a frame (bending) member.
+    pub fn is_frame(&self) -> bool {
+        self.frame.is_some()
+    }
+
     /// Axial stiffness E A / L, N/m.
     pub fn axial_stiffness(&self) -> f64 {
         self.section.axial_rigidity() / self.length

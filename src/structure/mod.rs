@@ -27,6 +27,7 @@
 mod builder;
 mod cable;
 mod error;
+mod frame;
 mod friction_joint;
 mod handles;
 mod member;
@@ -41,6 +42,9 @@ pub use builder::{
 };
 pub use cable::{Cable, Pretension};
 pub use error::StructureError;
+pub use frame::{
+    section_area, BendingSection, EndConnection, Frame, FrameDesc, MAX_FRAME_SEGMENTS,
+};
 pub use friction_joint::FrictionJoint;
 pub use handles::{CableId, FrictionJointId, MemberId, NodeId, SupportId};
 pub use member::{Buckling, Member, Section};
@@ -117,7 +121,7 @@ impl Structure {
     pub fn nodes(&self) -> &[Node] {
         &self.nodes
     }
-    /// All axial members, indexed by [`MemberId`].
+    /// All members (axial and frame), indexed by [`MemberId`].
     pub fn members(&self) -> &[Member] {
         &self.members
     }
@@ -208,6 +212,10 @@ impl Structure {
         } else {
             j.slipping_members.clone()
         }
+    }
+    /// Whether any member is a frame (bending) member.
+    pub fn has_frames(&self) -> bool {
+        self.members.iter().any(|m| m.frame.is_some())
     }
     /// Sorted distinct group labels of members and cables.
     pub fn groups(&self) -> Vec<String> {

@@ -61,6 +61,9 @@ pub struct Support {
     pub node: NodeId,
     /// Fixed DOFs.
     pub fixed: FixedDofs,
+    /// Fixed rotations about the global x, y, z axes (effective only at nodes that a frame
+    /// member gives rotational DOFs).
+    pub rotations: FixedDofs,
     /// Spring stiffness to ground along x, y, z, N/m (>= 0; zero = none).
     pub springs: Vector3<f64>,
 }

@@ -7,13 +7,16 @@ use std::collections::{HashMap, HashSet};
 
 use nalgebra::Unit;
 
+use crate::fe::FrameSection;
+
 use super::builder::LENGTH_TOLERANCE;
 use super::builder::{CableDesc, FrictionJointDesc, MemberDesc, NodeDesc, SupportDesc};
 use super::SensorSpec;
 
 use super::{
-    Boundary, Cable, CableId, FrictionJoint, Member, MemberId, Node, NodeId, Pretension, Section,
-    Sensor, Structure, StructureBuilder, StructureError, Support, ThermalProps,
+    section_area, Boundary, Cable, CableId, EndConnection, Frame, FrameDesc, FrictionJoint, Member,
+    MemberId, Node, NodeId, Pretension, Section, Sensor, Structure, StructureBuilder,
+    StructureError, Support, ThermalProps, MAX_FRAME_SEGMENTS,
 };
 
 /// Relative round-off allowed when kinetic friction exceeds static friction (Fk computed
@@ -305,6 +308,10 @@ fn build_members(descs: Vec<MemberDesc>, nodes: &[Node], repeated: &[bool]) -> V
                 .map_err(tag(at, Part::Derived))?;
         }
         check_thermal(&d.name, &d.thermal).map_err(tag(at, Part::Thermal))?;
+        let frame = match &d.frame {
+            Some(f) => Some(build_frame(&d.name, &d.section, f, nodes, ends).map_err(&e)?),
+            None => None,
+        };
         members.push(Member {
             name: d.name,
             a: d.a,
@@ -314,9 +321,110 @@ fn build_members(descs: Vec<MemberDesc>, nodes: &[Node], repeated: &[bool]) -> V
             length,
             buckling: d.buckling,
             thermal: d.thermal,
+            frame,
         });
     }
     Ok(members)
+}
+
+/// A frame member's section, segments and end connections.
+fn build_frame(
+    name: &str,
+    section: &Section,
+    f: &FrameDesc,
+    nodes: &[Node],
+    ends: [NodeId; 2],
+) -> Result<Frame, StructureError> {
+    if !(1..=MAX_FRAME_SEGMENTS).contains(&f.segments) {
+        return Err(StructureError::Segments {
+            member: name.to_string(),
+            segments: f.segments,
+            max: MAX_FRAME_SEGMENTS,
+        });
+    }
+    if let Some(a) = section_area(&f.bending) {
+        if !(a.is_finite() && (a - section.area).abs() <= 1e-9 * a) {
+            let range = "the area of the frame section (pi d^2 / 4, or the tube's)";
+            return Err(nonphys(name, "area", section.area, range));
+        }
+    }
+    let mut b = FrameSection::builder(
+        section.youngs_modulus,
+        section.density,
+        section.cte,
+        f.bending.shape(section.area),
+    );
+    if let Some(g) = f.shear_modulus {
+        b = b.shear_modulus(g);
+    }
+    if let Some(nu) = f.poisson_ratio {
+        b = b.poisson_ratio(nu);
+    }
+    if let Some(j) = f.torsion_constant {
+        b = b.torsion_constant(j);
+    }
+    let fs = b.build().map_err(|e| frame_error(name, e))?;
+    let axis = (nodes[ends[1].0].position - nodes[ends[0].0].position).normalize();
+    let mut torsion_free = 0;
+    for end in &f.ends {
+        if let EndConnection::Pinned { axis: pin } = end {
+            if !pin.iter().all(|x| x.is_finite()) {
+                return Err(nonphys(name, "axis", f64::NAN, "a non-zero finite vector"));
+            }
+            if pin.dot(&axis).abs() > 1.0 - 1e-9 {
+                torsion_free += 1;
+            }
+        }
+        if matches!(end, EndConnection::Ball) {
+            torsion_free += 1;
+        }
+    }
+    if torsion_free == 2 {
+        return Err(StructureError::FrameEnds {
+            member: name.to_string(),
+            message: "both ends are free to rotate about the member axis (torsion mechanism): moment-connect one end or pin it about another axis".into(),
+        });
+    }
+    let gj = fs.torsional_rigidity();
+    positive(name, "torsional rigidity G J", gj, OVERFLOW)?;
+    let ei = fs.bending_rigidity();
+    positive(name, "bending rigidity E I", ei[0].min(ei[1]), OVERFLOW)?;
+    Ok(Frame {
+        bending: f.bending,
+        section: fs,
+        segments: f.segments,
+        ends: f.ends,
+    })
+}
+
+/// A frame-section error as a non-physical value of the attribute it names.
+fn frame_error(name: &str, e: crate::fe::FrameError) -> StructureError {
+    match e {
+        crate::fe::FrameError::OutOfRange {
+            parameter,
+            value,
+            range,
+        } => {
+            let p = match parameter.as_str() {
+                "section.diameter" => "diameter",
+                "section.outer_diameter" => "outer_diameter",
+                "section.wall" => "wall",
+                "section.area" => "area",
+                "section.second_moment_y" | "section.second_moment_z" => "second_moment",
+                "section.shear_modulus" => "shear_modulus",
+                "section.poisson_ratio" => "poisson_ratio",
+                "section.torsion_constant" => "torsion_constant",
+                "section.youngs_modulus" => "youngs_modulus",
+                "section.density" => "density",
+                _ => "cte",
+            };
+            nonphys(name, p, value, range)
+        }
+        other => StructureError::FrameEnds {
+            member: name.to_string(),
+            message: other.to_string(),
+        },
+    }
 }
 
 fn build_cables(descs: Vec<CableDesc>, nodes: &[Node], repeated: &[bool]) -> V<Vec<Cable>> {
@@ -514,6 +622,7 @@ fn build_supports(
         supports.push(Support {
             node: d.node,
             fixed: d.fixed,
+            rotations: d.rotations,
             springs: d.springs,
         });
     }
@@ -522,10 +631,12 @@ fn build_supports(
 
 fn check_boundary(boundary: Boundary, supports: &[Support]) -> Result<(), StructureError> {
     match boundary {
-        Boundary::Free if supports.iter().any(|s| s.fixed.any()) => Err(StructureError::Boundary {
-            boundary: "free",
-            reason: "a free-free structure has no fixed DOFs (use springs for a suspension)",
-        }),
+        Boundary::Free if supports.iter().any(|s| s.fixed.any() || s.rotations.any()) => {
+            Err(StructureError::Boundary {
+                boundary: "free",
+                reason: "a free-free structure has no fixed DOFs (use springs for a suspension)",
+            })
+        }
         Boundary::Supported if supports.is_empty() => Err(StructureError::Boundary {
             boundary: "supported",
             reason: "no supports given (declare the boundary free for a free-free structure)",

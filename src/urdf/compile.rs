@@ -12,8 +12,8 @@ use super::tree::{LinkKind, Tree};
 use super::{LoadError, LoadErrorKind};
 use crate::fe::FeError;
 use crate::structure::{
-    BuildFailure, CableDesc, Closure, FrictionJointDesc, Item, MemberDesc, MemberId, NodeDesc,
-    NodeId, Part, Pretension, Structure, StructureBuilder, StructureError, SupportDesc,
+    BuildFailure, CableDesc, Closure, EndConnection, FrictionJointDesc, Item, MemberDesc, MemberId,
+    NodeDesc, NodeId, Part, Pretension, Structure, StructureBuilder, StructureError, SupportDesc,
     ThermalProps,
 };
 
@@ -143,10 +143,14 @@ impl<'a, 'input> Compiler<'_, 'a, 'input> {
                     self.b.add_cable(d);
                     self.map.cables.push(li);
                 }
-                BodyKind::Member { buckling } => {
+                BodyKind::Member { buckling, frame } => {
                     let mut d = MemberDesc::new(l.name, na, nb, body.section)
                         .group(body.group)
                         .thermal(th);
+                    if let Some(f) = frame {
+                        let ends = [self.connection(tree, li, na), self.connection(tree, li, nb)];
+                        d = d.frame(f.ends(ends[0], ends[1]));
+                    }
                     if let Some(len) = body.length {
                         d = d.length(len);
                     }
@@ -159,6 +163,31 @@ impl<'a, 'input> Compiler<'_, 'a, 'input> {
             }
         }
         Ok(())
+    }
+
+    /// How member link `li` joins node `node`: `fixed` joints and closures are moment
+    /// connections, `revolute` / `continuous` joints pins about the joint axis.
+    fn connection(&self, tree: &Tree<'a, 'input>, li: usize, node: NodeId) -> EndConnection {
+        let l = &tree.links[li];
+        let joint = l
+            .ends
+            .iter()
+            .zip(&l.end_joints)
+            .find(|(&e, _)| self.node_of_link[e] == Some(node))
+            .and_then(|(_, j)| *j);
+        let Some(j) = joint.map(|j| &tree.joints[j]) else {
+            return EndConnection::Moment;
+        };
+        match j.kind {
+            urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+                let local = j.axis.try_normalize(0.0).unwrap_or(j.axis);
+                let axis = tree.links[j.child].world.rotation * local;
+                EndConnection::Pinned {
+                    axis: nalgebra::Unit::new_unchecked(axis),
+                }
+            }
+            _ => EndConnection::Moment,
+        }
     }
 
     /// A member's two end nodes, in node (file) order so that its direction does not
@@ -249,9 +278,14 @@ impl<'a, 'input> Compiler<'_, 'a, 'input> {
             let Some(node) = self.node_of_link[s.link] else {
                 continue; // a node link always has a node
             };
-            self.b
-                .add_support(SupportDesc::fixed(node, s.fixed).with_springs(s.springs));
-            self.map.supports.push((sp, s.fixed.any()));
+            self.b.add_support(
+                SupportDesc::fixed(node, s.fixed)
+                    .with_springs(s.springs)
+                    .fix_rotations(s.rotations),
+            );
+            self.map
+                .supports
+                .push((sp, s.fixed.any() || s.rotations.any()));
         }
         Ok(())
     }
@@ -295,6 +329,21 @@ fn at_attr(
     match n.filter(|n| n.has_attribute(attr)) {
         Some(n) if parameter(&e).is_some() => src.attr_err(n, attr, as_attribute(e, attr)),
         _ => src.node_err(fallback, LoadErrorKind::Structure(e)),
+    }
+}
+
+/// Any structure error `e` at attribute `attr` of `n` when `n` has it, else at `fallback`.
+fn at_attr_any(
+    src: &Source<'_, '_>,
+    n: XNode<'_, '_>,
+    attr: &str,
+    fallback: XNode<'_, '_>,
+    e: StructureError,
+) -> LoadError {
+    if n.has_attribute(attr) {
+        src.attr_err(n, attr, LoadErrorKind::Structure(e))
+    } else {
+        src.node_err(fallback, LoadErrorKind::Structure(e))
     }
 }
 
@@ -393,11 +442,15 @@ impl SourceMap<'_, '_> {
     ) -> LoadError {
         let l = &tree.links[li];
         match (part, parameter(&e), l.body) {
+            (_, _, Some(body)) if matches!(e, StructureError::Segments { .. }) => {
+                at_attr_any(src, body, "segments", l.x, e)
+            }
             (Part::Thermal, Some(p), _) => at_attr(src, l.thermal, p, l.x, e),
             (Part::Given, Some(p), Some(body)) => {
                 // The area and the second moment of a solid round section come from
                 // `diameter`.
                 let attr = match p {
+                    "area" | "second_moment" if body.has_attribute("outer_diameter") => "wall",
                     "area" | "second_moment" if !body.has_attribute(p) => "diameter",
                     p => p,
                 };

@@ -49,6 +49,8 @@ pub(super) struct Link<'a, 'input> {
     pub parent_joint: Option<usize>,
     /// For members: the node links joined to it (by joints, then closures).
     pub ends: Vec<usize>,
+    /// For members: the joint of each entry of `ends` (`None` for a closure).
+    pub end_joints: Vec<Option<usize>>,
 }
 
 /// A `<joint>`.
@@ -354,8 +356,14 @@ impl<'a, 'input> Tree<'a, 'input> {
                         self.links[parent].name, self.links[child].name
                     )))
                 }
-                (true, false) => self.links[child].ends.push(parent),
-                (false, true) => self.links[parent].ends.push(child),
+                (true, false) => {
+                    self.links[child].ends.push(parent);
+                    self.links[child].end_joints.push(Some(ji));
+                }
+                (false, true) => {
+                    self.links[parent].ends.push(child);
+                    self.links[parent].end_joints.push(Some(ji));
+                }
             }
         }
         Ok(())
@@ -382,6 +390,7 @@ fn read_link<'a, 'input>(
         world: Isometry3::identity(),
         parent_joint: None,
         ends: Vec::new(),
+        end_joints: Vec::new(),
     };
     for c in n.children().filter(is_creak) {
         if SENSOR_KINDS.contains(&c.tag_name().name()) {

@@ -39,6 +39,7 @@ pub(in crate::urdf) fn closures<'a>(
         first.insert(id, c);
         let closure = closure(src, tree, c, id)?;
         tree.links[closure.member].ends.push(closure.node);
+        tree.links[closure.member].end_joints.push(None);
         out.push(closure);
     }
     Ok(out)

@@ -7,7 +7,7 @@ use crate::urdf::source::{Source, R};
 use crate::urdf::tree::{LinkKind, Tree};
 use crate::urdf::LoadErrorKind;
 
-const SUPPORT_ATTRS: &[&str] = &["ref", "fix", "springs"];
+const SUPPORT_ATTRS: &[&str] = &["ref", "fix", "fix_rotation", "springs"];
 
 /// A support at node link `link`.
 pub(in crate::urdf) struct SupportEl {
@@ -15,6 +15,8 @@ pub(in crate::urdf) struct SupportEl {
     pub link: usize,
     /// Fixed translations.
     pub fixed: FixedDofs,
+    /// Fixed rotations (about the structure axes).
+    pub rotations: FixedDofs,
     /// Grounded springs, N/m along x, y, z.
     pub springs: [f64; 3],
 }
@@ -45,16 +47,22 @@ pub(in crate::urdf) fn support(
         Some(t) => FixedDofs::parse(t)
             .ok_or_else(|| src.invalid(sp, "fix", "a list of the letters x, y, z"))?,
     };
+    let rotations = match sp.attribute("fix_rotation") {
+        None => FixedDofs::NONE,
+        Some(t) => FixedDofs::parse(t)
+            .ok_or_else(|| src.invalid(sp, "fix_rotation", "a list of the letters x, y, z"))?,
+    };
     let springs = src
         .opt_array::<3>(sp, "springs", "three finite numbers")?
         .unwrap_or_default();
     // Negative springs are the builder's to reject; a support holding nothing is not.
-    if !fixed.any() && springs.iter().all(|k| *k == 0.0) {
-        return Err(src.conflict(sp, "give `fix` and/or non-zero `springs`"));
+    if !fixed.any() && !rotations.any() && springs.iter().all(|k| *k == 0.0) {
+        return Err(src.conflict(sp, "give `fix`, `fix_rotation` and/or non-zero `springs`"));
     }
     Ok(SupportEl {
         link,
         fixed,
+        rotations,
         springs,
     })
 }
