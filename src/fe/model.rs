@@ -224,8 +224,27 @@ impl<'s> Model<'s> {
                     fp.assemble(e, &self.eq, &el.stiffness(), &mut k);
                 }
             }
+            self.ground_unheld(&mut k, 1.0);
         }
         k
+    }
+
+    /// Give the frame equations that nothing holds (those of removed frame members: their
+    /// interior stations, own end rotations, node rotations only they held) the diagonal
+    /// `value`, decoupled: they stay at zero and carry nothing.
+    fn ground_unheld(&self, k: &mut SkylineMatrix, value: f64) {
+        let Some(fp) = &self.frames else { return };
+        let eqs = fp
+            .interior_eq
+            .iter()
+            .flat_map(|&q| q..q + 6)
+            .chain(fp.own_eq.iter().flatten().copied())
+            .chain(fp.node_rot_eq.iter().flatten().copied());
+        for q in eqs {
+            if k.get(q, q) == 0.0 {
+                k.add(q, q, value);
+            }
+        }
     }
 
     /// Whether element `ei` (member or cable) is a frame member (assembled as beams).
@@ -315,6 +334,8 @@ impl<'s> Model<'s> {
                     fp.assemble(e, &self.eq, &el.mass(model, false), m);
                 }
             }
+            // Far above any mode with the unit stiffness of `ground_unheld`.
+            self.ground_unheld(m, 1e-30);
         }
     }
 

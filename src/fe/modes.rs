@@ -41,6 +41,10 @@ pub struct Mode {
     /// Mode shape: displacement of every node, scaled so the largest nodal displacement
     /// has magnitude 1.
     pub shape: Vec<Vector3<f64>>,
+    /// Displacement of the interior stations of the frame members with the same scaling
+    /// (member by member, end a to end b; empty without frame members). The largest
+    /// displacement over nodes and stations is 1.
+    pub interior: Vec<Vector3<f64>>,
     /// Modal mass phi^T M phi with that scaling, kg.
     pub modal_mass: f64,
     /// Effective masses along x, y, z, kg: (phi^T M r)^2 / (phi^T M phi).
@@ -58,6 +62,26 @@ pub struct Modes {
     pub equations: usize,
     /// Whether the Lanczos (sparse) path was used.
     pub lanczos: bool,
+}
+
+impl Mode {
+    /// The share of the mode's translations along x, y and z (sums of squares over nodes
+    /// and interior stations, normalised to sum 1; zeros for a mode without translation,
+    /// e.g. pure torsion of a frame member).
+    pub fn direction_shares(&self) -> [f64; 3] {
+        let mut d = [0.0; 3];
+        for v in self.shape.iter().chain(&self.interior) {
+            for k in 0..3 {
+                d[k] += v[k] * v[k];
+            }
+        }
+        let sum: f64 = d.iter().sum();
+        if sum > 0.0 {
+            d.map(|x| x / sum)
+        } else {
+            d
+        }
+    }
 }
 
 impl Modes {
@@ -113,12 +137,22 @@ pub fn modes(s: &Structure, opts: &ModeOptions) -> Result<Modes, FeError> {
                     }
                 }
             }
+            if let Some(fp) = &model.frames {
+                for &q in &fp.interior_eq {
+                    r[q + axis] = 1.0;
+                }
+            }
             r
         })
         .collect();
     for (lambda, q) in pairs.into_iter().take(count) {
         let shape = model.node_displacements(&q, &zero);
-        let umax = shape.iter().map(|v| v.norm()).fold(0.0, f64::max);
+        let interior = model.interior_displacements(&q);
+        let umax = shape
+            .iter()
+            .chain(&interior)
+            .map(|v| v.norm())
+            .fold(0.0, f64::max);
         let scale = if umax > 0.0 { 1.0 / umax } else { 1.0 };
         let mq = m.mul_vec(&q);
         let qmq: f64 = q.iter().zip(&mq).map(|(a, b)| a * b).sum();
@@ -131,6 +165,7 @@ pub fn modes(s: &Structure, opts: &ModeOptions) -> Result<Modes, FeError> {
             frequency_hz: lambda.max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
             eigenvalue: lambda,
             shape: shape.iter().map(|v| v * scale).collect(),
+            interior: interior.iter().map(|v| v * scale).collect(),
             modal_mass: qmq * scale * scale,
             effective_mass: eff,
             q,

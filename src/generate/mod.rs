@@ -5,6 +5,7 @@
 mod box_truss;
 mod layout;
 mod reference;
+mod strut;
 
 pub use box_truss::{
     box_truss, BoxBoundary, BoxTrussParams, Diagonals, FrameDiagonals, FrictionJointSpec,
@@ -15,6 +16,7 @@ pub use layout::{
     MemberProps, TrussLayout,
 };
 pub use reference::{reference_layout, REFERENCE_NAMES};
+pub use strut::{strut_urdf, StrutEnds, StrutParams};
 
 use crate::fe::FeError;
 use crate::structure::StructureError;

@@ -342,12 +342,6 @@ fn build_frame(
             max: MAX_FRAME_SEGMENTS,
         });
     }
-    if let Some(a) = section_area(&f.bending) {
-        if !(a.is_finite() && (a - section.area).abs() <= 1e-9 * a) {
-            let range = "the area of the frame section (pi d^2 / 4, or the tube's)";
-            return Err(nonphys(name, "area", section.area, range));
-        }
-    }
     let mut b = FrameSection::builder(
         section.youngs_modulus,
         section.density,
@@ -364,6 +358,12 @@ fn build_frame(
         b = b.torsion_constant(j);
     }
     let fs = b.build().map_err(|e| frame_error(name, e))?;
+    if let Some(a) = section_area(&f.bending) {
+        if !(a.is_finite() && (a - section.area).abs() <= 1e-9 * a) {
+            let range = "the area of the frame section (pi d^2 / 4, or the tube's)";
+            return Err(nonphys(name, "area", section.area, range));
+        }
+    }
     let axis = (nodes[ends[1].0].position - nodes[ends[0].0].position).normalize();
     let mut torsion_free = 0;
     for end in &f.ends {

@@ -7,8 +7,9 @@ use clap::{Args, Subcommand, ValueEnum};
 
 use crate::{usage, CliError};
 use thermal_creak::generate::{
-    box_truss, parse_member_props, reference_layout, BoxBoundary, BoxTrussParams, Diagonals,
-    FrameDiagonals, FrictionJointSpec, PreloadTarget, REFERENCE_NAMES,
+    box_truss, parse_member_props, reference_layout, strut_urdf, BoxBoundary, BoxTrussParams,
+    Diagonals, FrameDiagonals, FrictionJointSpec, PreloadTarget, StrutEnds, StrutParams,
+    REFERENCE_NAMES,
 };
 
 /// Arguments of `creak generate`.
@@ -34,6 +35,18 @@ pub enum GenerateWhat {
         Member properties: E (Pa), A (m^2) or d (m), cte (1/K), rho (kg/m^3), optional I, K, cp, k, as, eps."
     )]
     BoxTruss(Box<BoxTrussArgs>),
+    /// One round strut as a frame member (urdf/strut_pinned.urdf, urdf/strut_cantilever.urdf).
+    #[command(after_help = "Example: creak generate strut pinned -o urdf/strut_pinned.urdf")]
+    Strut {
+        /// pinned or cantilever.
+        ends: String,
+        /// Frame segments.
+        #[arg(long, default_value_t = 16)]
+        segments: usize,
+        /// Output file (default: stdout).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
     /// One of the shipped reference structures (mode, ipex, petal).
     #[command(after_help = "Example: creak generate reference ipex -o urdf/ipex.urdf")]
     Reference {
@@ -140,6 +153,24 @@ fn write(out: &Option<PathBuf>, text: &str) -> Result<(), CliError> {
 /// Run `creak generate`.
 pub fn run(args: GenerateArgs) -> Result<(), CliError> {
     match args.what {
+        GenerateWhat::Strut {
+            ends,
+            segments,
+            output,
+        } => {
+            let ends = match ends.as_str() {
+                "pinned" => StrutEnds::Pinned,
+                "cantilever" => StrutEnds::Cantilever,
+                other => {
+                    return Err(usage(anyhow!(
+                        "unknown strut `{other}` (known: pinned, cantilever)"
+                    )))
+                }
+            };
+            let mut p = StrutParams::aluminium(ends);
+            p.segments = segments;
+            write(&output, &strut_urdf(&p).map_err(usage)?)
+        }
         GenerateWhat::Reference { name, output } => {
             if !REFERENCE_NAMES.contains(&name.as_str()) {
                 return Err(usage(anyhow!(

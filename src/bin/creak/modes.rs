@@ -50,6 +50,7 @@ pub fn run(args: ModesArgs) -> Result<(), CliError> {
             "modal_masses": m.modes.iter().map(|x| x.modal_mass).collect::<Vec<_>>(),
             "effective_masses": m.modes.iter().map(|x| x.effective_mass.to_vec()).collect::<Vec<_>>(),
             "modal_mass_normalisation": "largest nodal displacement = 1",
+            "translation_shares_xyz": m.modes.iter().map(|x| x.direction_shares().to_vec()).collect::<Vec<_>>(),
             "equations": m.equations,
             "solver": if m.lanczos { "lanczos" } else { "dense" },
         });
