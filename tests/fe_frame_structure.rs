@@ -99,15 +99,25 @@ fn cantilever_strut_modes_match_euler_bernoulli() {
     for (a, b) in m.modes.iter().zip(&lanczos.modes) {
         assert!((a.frequency_hz - b.frequency_hz).abs() < 1e-6 * a.frequency_hz);
     }
-    for axis in [1, 2] {
-        let f = along(&m, axis);
-        for (n, bl) in [1.87510f64, 4.69409, 7.85476].iter().enumerate() {
-            let want = bl * bl * bending_scale() / (L * L);
+    // The two bending planes of the round section are degenerate: the solver may return
+    // any pair of shapes in each plane pair, so take the lateral (y + z) modes in pairs.
+    let lateral: Vec<f64> = m
+        .modes
+        .iter()
+        .filter(|x| {
+            let d = x.direction_shares();
+            d[1] + d[2] > 0.9
+        })
+        .map(|x| x.frequency_hz)
+        .collect();
+    for (n, bl) in [1.87510f64, 4.69409, 7.85476].iter().enumerate() {
+        let want = bl * bl * bending_scale() / (L * L);
+        for k in [2 * n, 2 * n + 1] {
             within(
-                f[n],
+                lateral[k],
                 want,
                 5e-3,
-                &format!("cantilever bending {} axis {axis}", n + 1),
+                &format!("cantilever bending {}", n + 1),
             );
         }
     }
