@@ -208,9 +208,10 @@ const STRUT: &str = r#"<?xml version="1.0"?>
 </robot>
 "#;
 
-/// 1-based line and column of `needle` in `text`.
+/// 1-based line and column of `needle` in `text`; for an attribute (`name="value"`) the
+/// column of its value, where the loader places attribute errors.
 fn pos(text: &str, needle: &str) -> (u32, u32) {
-    let at = text.find(needle).unwrap();
+    let at = text.find(needle).unwrap() + needle.find("=\"").map_or(0, |q| q + 2);
     let line = text[..at].matches('\n').count() as u32 + 1;
     let col = (at - text[..at].rfind('\n').map_or(0, |p| p + 1)) as u32 + 1;
     (line, col)
@@ -317,4 +318,24 @@ fn the_generator_writes_the_shipped_struts() {
     let mut p = StrutParams::aluminium(StrutEnds::Pinned);
     p.segments = 0;
     assert!(strut_urdf(&p).is_err());
+}
+
+#[test]
+fn a_rotation_only_support_of_a_free_structure_is_located_on_fix_rotation() {
+    let text = STRUT
+        .replace("t_ref=\"293.15\"", "t_ref=\"293.15\" boundary=\"free\"")
+        .replace("fix=\"xyz\" fix_rotation=\"xyz\"", "fix_rotation=\"xyz\"");
+    let e = load_str(&text, "free.urdf").unwrap_err();
+    assert!(
+        matches!(
+            e.kind,
+            LoadErrorKind::Structure(StructureError::Boundary { .. })
+        ),
+        "{e}"
+    );
+    assert_eq!(
+        (e.line, e.column),
+        pos(&text, "fix_rotation=\"xyz\""),
+        "{e}"
+    );
 }

@@ -28,8 +28,8 @@ pub(super) struct SourceMap<'a, 'input> {
     cables: Vec<usize>,
     /// Joint index and the attributes of Fs and Fk, per friction joint.
     joints: Vec<(usize, &'static str, &'static str)>,
-    /// Each support and whether it fixes a DOF.
-    supports: Vec<(XNode<'a, 'input>, bool)>,
+    /// Each support and the attribute that fixes a DOF (`fix`, else `fix_rotation`).
+    supports: Vec<(XNode<'a, 'input>, Option<&'static str>)>,
     sensors: Vec<XNode<'a, 'input>>,
 }
 
@@ -283,9 +283,14 @@ impl<'a, 'input> Compiler<'_, 'a, 'input> {
                     .with_springs(s.springs)
                     .fix_rotations(s.rotations),
             );
-            self.map
-                .supports
-                .push((sp, s.fixed.any() || s.rotations.any()));
+            let fixing = if s.fixed.any() {
+                Some("fix")
+            } else if s.rotations.any() {
+                Some("fix_rotation")
+            } else {
+                None
+            };
+            self.map.supports.push((sp, fixing));
         }
         Ok(())
     }
@@ -415,14 +420,14 @@ impl SourceMap<'_, '_> {
         tree: &Tree<'_, '_>,
         e: StructureError,
     ) -> LoadError {
-        let fixed = self.supports.iter().find(|s| s.1).map(|s| s.0);
+        let fixed = self.supports.iter().find_map(|s| s.1.map(|a| (s.0, a)));
         match (&e, fixed) {
             (
                 StructureError::Boundary {
                     boundary: "free", ..
                 },
-                Some(s),
-            ) => src.attr_err(s, "fix", LoadErrorKind::Structure(e)),
+                Some((s, attr)),
+            ) => src.attr_err(s, attr, LoadErrorKind::Structure(e)),
             (StructureError::Boundary { .. }, _) => {
                 src.attr_err(self.structure, "boundary", LoadErrorKind::Structure(e))
             }
