@@ -128,6 +128,22 @@ fn cantilever_strut_modes_match_euler_bernoulli() {
         5e-3,
         "axial fixed-free 1",
     );
+    // Torsion fixed-free, G from nu = 0.33: a mode without translation (shares zero,
+    // mass-normalised), not read as bending.
+    let torsion: Vec<_> = m
+        .modes
+        .iter()
+        .filter(|x| x.direction_shares() == [0.0; 3])
+        .collect();
+    assert!(!torsion.is_empty());
+    let g = E / (2.0 * 1.33);
+    within(
+        torsion[0].frequency_hz,
+        (g / RHO).sqrt() / (4.0 * L),
+        5e-3,
+        "torsion fixed-free 1",
+    );
+    assert!((torsion[0].modal_mass - 1.0).abs() < 1e-9);
 }
 
 #[test]

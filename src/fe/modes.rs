@@ -45,7 +45,10 @@ pub struct Mode {
     /// (member by member, end a to end b; empty without frame members). The largest
     /// displacement over nodes and stations is 1.
     pub interior: Vec<Vector3<f64>>,
-    /// Modal mass phi^T M phi with that scaling, kg.
+    /// Modal mass phi^T M phi with that scaling, kg. A frame model's mode without
+    /// translation (pure torsion: translations at round-off, below 1e-12 of the modal
+    /// mass) has a zero `shape` and `interior` and keeps the mass-normalised vector:
+    /// modal mass 1.
     pub modal_mass: f64,
     /// Effective masses along x, y, z, kg: (phi^T M r)^2 / (phi^T M phi).
     pub effective_mass: [f64; 3],
@@ -153,9 +156,16 @@ pub fn modes(s: &Structure, opts: &ModeOptions) -> Result<Modes, FeError> {
             .chain(&interior)
             .map(|v| v.norm())
             .fold(0.0, f64::max);
-        let scale = if umax > 0.0 { 1.0 / umax } else { 1.0 };
         let mq = m.mul_vec(&q);
         let qmq: f64 = q.iter().zip(&mq).map(|(a, b)| a * b).sum();
+        // A frame model's pure torsion mode has only round-off translations: it keeps
+        // its mass-normalised scaling and a zero translation shape.
+        let translating = model.frames.is_none() || translation_share(&rigid, &q, &mq, qmq) > 1e-12;
+        let scale = match (translating, umax > 0.0) {
+            (true, true) => 1.0 / umax,
+            (true, false) => 1.0,
+            (false, _) => 0.0,
+        };
         let mut eff = [0.0; 3];
         for (axis, r) in rigid.iter().enumerate() {
             let p: f64 = r.iter().zip(&mq).map(|(a, b)| a * b).sum();
@@ -166,7 +176,11 @@ pub fn modes(s: &Structure, opts: &ModeOptions) -> Result<Modes, FeError> {
             eigenvalue: lambda,
             shape: shape.iter().map(|v| v * scale).collect(),
             interior: interior.iter().map(|v| v * scale).collect(),
-            modal_mass: qmq * scale * scale,
+            modal_mass: if translating {
+                qmq * scale * scale
+            } else {
+                qmq
+            },
             effective_mass: eff,
             q,
         });
@@ -176,6 +190,18 @@ pub fn modes(s: &Structure, opts: &ModeOptions) -> Result<Modes, FeError> {
         equations: n,
         lanczos,
     })
+}
+
+/// The share of `q^T M q` in the translation equations (`rigid`: the unit translation
+/// vectors along x, y, z).
+fn translation_share(rigid: &[Vec<f64>], q: &[f64], mq: &[f64], qmq: f64) -> f64 {
+    let mut t = 0.0;
+    for (i, (a, b)) in q.iter().zip(mq).enumerate() {
+        if rigid.iter().any(|r| r[i] != 0.0) {
+            t += a * b;
+        }
+    }
+    (t / qmq).abs()
 }
 
 /// An eigenvalue and its mass-normalised vector in equation space.
