@@ -159,6 +159,10 @@ fn cantilever_under_gradient_rotates_freely_without_stress() {
         let kappa = Vector3::from(g).cross(&Vector3::x()) * (ALPHA / D);
         let rot = r.rotations[tip.0];
         let want = kappa * L;
+        eprintln!(
+            "gradient {g:?} K, mean {dt_mean} K: tip rotation {rot:?} rad vs alpha dT L / d {want:?}, relative error {:.3e}",
+            (rot - want).norm() / want.norm()
+        );
         assert!(
             (rot - want).norm() <= 1e-6 * want.norm(),
             "tip rotation {rot:?} vs {want:?}"

@@ -193,7 +193,7 @@ impl FrameParts {
                     None
                 };
                 let own = member_end.and_then(|me| self.own_of(member, me));
-                let shares_node = own.map_or(true, |o| self.own[o].dirs.len() == 1);
+                let shares_node = own.is_none_or(|o| self.own[o].dirs.len() == 1);
                 if shares_node {
                     for (r, eq) in self.node_rotations[node]
                         .iter()

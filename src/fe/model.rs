@@ -451,7 +451,7 @@ fn number_mixed(
         }
     };
     for (ei, e) in elements.iter().enumerate() {
-        if !s.members().get(ei).is_some_and(|m| m.frame.is_some()) {
+        if s.members().get(ei).is_none_or(|m| m.frame.is_none()) {
             link(master[e.a], master[e.b]);
         }
     }
@@ -505,7 +505,7 @@ fn number_mixed(
         couple(&mut first, &v);
     }
     for (ei, e) in elements.iter().enumerate() {
-        if !s.members().get(ei).is_some_and(|m| m.frame.is_some()) {
+        if s.members().get(ei).is_none_or(|m| m.frame.is_none()) {
             couple(&mut first, &translations(&eq, e.a, e.b));
         }
     }
