@@ -275,9 +275,18 @@ fn rom_for_joint_with(
         message: e.to_string(),
     })?;
     let (x1t, x2t) = loads(&p);
-    let builder = CreakModel::builder(element)
-        .coulomb(p.fs, p.fk_force)
-        .x1t(x1t);
+    // The joint's own law: a compliant one runs the ROM's stepped integrator.
+    let joint = structure.friction_joint(id);
+    let builder = CreakModel::builder(element);
+    let builder = if joint.law.is_compliant() {
+        let law = joint.friction_law().map_err(|e| DriverError::Input {
+            message: format!("friction joint `{}`: {e}", joint.name),
+        })?;
+        builder.friction(law)
+    } else {
+        builder.coulomb(p.fs, p.fk_force)
+    }
+    .x1t(x1t);
     let builder = match x2t {
         Some(x2t) => builder.x2t(x2t),
         None => builder.alpha_r(p.alpha_r),

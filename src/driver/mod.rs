@@ -20,6 +20,7 @@
 //! chain and how the multi-rate driver's gaps between windows are handled).
 
 mod compare;
+mod compliant;
 mod compare_output;
 mod fixed;
 mod multirate;

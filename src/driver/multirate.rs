@@ -18,6 +18,9 @@ use nalgebra::DVector;
 use crate::scene::{LoweredScene, NodeId};
 use crate::structure::Structure;
 
+use crate::friction::{FrictionInput, FrictionLaw};
+
+use super::compliant::CompliantJoints;
 use super::fixed::{FixedRunOptions, Progress, Runner};
 use super::quasi_static::QuasiStatic;
 use super::ringing::Ringing;
@@ -61,6 +64,10 @@ impl Default for MultirateOptions {
 struct Search {
     qs: QuasiStatic,
     limits: Vec<f64>,
+    /// Each joint's law as the scene was built (rigid laws decide on the holding force).
+    laws: Vec<Box<dyn FrictionLaw>>,
+    /// The compliant laws carried through the quasi-static phase.
+    compliant: CompliantJoints,
     /// Quasi-static holding forces plus bias at the last evaluation (N).
     quasi: Vec<f64>,
     /// `quasi` plus the carried ringing (N).
@@ -75,18 +82,20 @@ struct Search {
 }
 
 impl Search {
-    /// Largest `|F| / Fs` over the joints at time `t` (with the cables' slack/taut set
-    /// settled for that time), the carried ringing included.
-    fn utilisation(
-        &mut self,
-        r: &mut Runner<'_>,
-        t: f64,
-        slips: &[f64],
-    ) -> Result<f64, DriverError> {
+    /// Whether a joint's law breaks away at time `t` (with the cables' slack/taut set
+    /// settled for that time), the carried ringing included: a rigid law decides on its
+    /// holding force (Coulomb's event function `Fs - |F|`), a compliant one at its
+    /// equilibrium slip ([`CompliantJoints`]).
+    fn crossed(&mut self, r: &mut Runner<'_>, t: f64, slips: &[f64]) -> Result<bool, DriverError> {
         r.temperatures_at(t);
         self.qs.settle_cables(&r.data.channels, slips)?;
-        let u = self.qs.solve(&r.data.channels, slips);
-        self.qs.joint_forces(&u, slips, &mut self.quasi);
+        let mut held = std::borrow::Cow::Borrowed(slips);
+        if !self.compliant.is_empty() {
+            let s = held.to_mut();
+            self.compliant.equilibrium(&self.qs, &r.data.channels, s, t)?;
+        }
+        let u = self.qs.solve(&r.data.channels, &held);
+        self.qs.joint_forces(&u, &held, &mut self.quasi);
         self.quasi
             .iter_mut()
             .zip(&self.bias)
@@ -95,12 +104,37 @@ impl Search {
         if let Some(ring) = &self.ring {
             ring.add_forces(t, &mut self.forces);
         }
-        Ok(self
-            .forces
-            .iter()
-            .zip(&self.limits)
-            .map(|(f, fs)| f.abs() / fs)
-            .fold(0.0, f64::max))
+        let rigid = self.forces.iter().zip(&self.laws).any(|(f, law)| {
+            let hold = FrictionInput {
+                hold_force: *f,
+                ..FrictionInput::default()
+            };
+            !law.presliding().is_compliant() && law.event_function(&hold) <= 0.0
+        });
+        Ok(rigid || self.compliant.breaks_away())
+    }
+
+    /// Commit the compliant laws at `t` (an accepted quasi-static step), unless they break
+    /// away there; `push`: give the scene's joints their state (a window or the final
+    /// placement follows).
+    fn commit(
+        &mut self,
+        r: &mut Runner<'_>,
+        t: f64,
+        slips: &[f64],
+        push: bool,
+    ) -> Result<(), DriverError> {
+        if self.compliant.is_empty() {
+            return Ok(());
+        }
+        self.crossed(r, t, slips)?;
+        if !self.compliant.breaks_away() {
+            self.compliant.commit(t);
+        }
+        if push {
+            self.compliant.push(&mut r.world);
+        }
+        Ok(())
     }
 
     /// Whether the ringing cannot lift any joint to `Fs` on `[t, t1]`, given the
@@ -205,7 +239,7 @@ impl Multirate<'_> {
         progress: &mut Progress<'_>,
     ) -> Result<Option<f64>, DriverError> {
         let mut t0 = t;
-        if self.search.utilisation(r, t0, slips)? >= 1.0 {
+        if self.search.crossed(r, t0, slips)? {
             return Ok(Some(t0));
         }
         let mut q0 = self.search.quasi.clone();
@@ -214,21 +248,22 @@ impl Multirate<'_> {
             let t1 = (t0 + self.mr.scan_dt)
                 .min(self.t_end)
                 .min(next_break.unwrap_or(f64::INFINITY));
-            let u1 = self.search.utilisation(r, t1, slips)?;
+            let u1 = self.search.crossed(r, t1, slips)?;
             self.scan_count += 1;
             let q1 = self.search.quasi.clone();
             // Without ringing the quasi-static force is taken as monotonic between scan
             // points; with it the interval is searched from its start (the ringing may
             // reach Fs before t1 even when the force at t1 is beyond it).
-            let bracket = match (u1 >= 1.0 && self.search.ring.is_none()).then_some((t0, t1)) {
+            let bracket = match (u1 && self.search.ring.is_none()).then_some((t0, t1)) {
                 Some(b) => Some(b),
                 None => self.ringing_bracket(r, (t0, &q0), (t1, &q1), slips)?,
             };
             if let Some((lo, hi)) = bracket {
                 return Ok(Some(self.bisect(r, lo, hi, slips)?));
             }
+            self.search.commit(r, t1, slips, false)?;
             if self.scan_count % self.mr.static_sample_every == 0 {
-                self.search.utilisation(r, t1, slips)?;
+                self.search.crossed(r, t1, slips)?;
                 let forces = self.search.forces.clone();
                 r.write_static_row(t1, &forces)?;
             }
@@ -263,7 +298,7 @@ impl Multirate<'_> {
         let mut fresh = false;
         while !search.ringing_clear(a, &qa, q1) {
             if !fresh {
-                search.utilisation(r, a, slips)?;
+                search.crossed(r, a, slips)?;
             }
             let period = search
                 .ring
@@ -272,7 +307,7 @@ impl Multirate<'_> {
             let floor = (period / RING_SAMPLES_PER_PERIOD).max(0.25 * self.dt);
             let step = search.safe_step(a, &qa, q1, span).max(floor);
             let b = (a + step).min(t1);
-            if search.utilisation(r, b, slips)? >= 1.0 {
+            if search.crossed(r, b, slips)? {
                 return Ok(Some((a, b)));
             }
             if b >= t1 {
@@ -294,7 +329,7 @@ impl Multirate<'_> {
         let dt = self.dt;
         while hi - lo > 1e-9 * self.t_end.max(1.0) && hi - lo > 0.25 * dt.min(hi - lo) {
             let mid = 0.5 * (lo + hi);
-            if self.search.utilisation(r, mid, slips)? >= 1.0 {
+            if self.search.crossed(r, mid, slips)? {
                 hi = mid;
             } else {
                 lo = mid;
@@ -317,7 +352,8 @@ impl Multirate<'_> {
     ) -> Result<Window, DriverError> {
         let (dt, mr) = (self.dt, self.mr);
         let start = (tb - mr.lead_steps as f64 * dt).max(t);
-        self.search.utilisation(r, start, slips)?;
+        self.search.commit(r, start, slips, true)?;
+        self.search.crossed(r, start, slips)?;
         r.place_with(&self.search.qs, start, self.search.ring.as_ref())?;
         let events_before = r.world.event_count();
         let mut peak_ke: f64 = 0.0;
@@ -377,7 +413,8 @@ impl Multirate<'_> {
     ) -> Result<(), DriverError> {
         let slips = r.slips();
         let search = &mut self.search;
-        search.utilisation(r, t, &slips)?;
+        search.compliant = CompliantJoints::from_world(&r.world, t);
+        search.crossed(r, t, &slips)?;
         search.ring = None;
         let (resid, resid_v) = residual(r, &search.qs, t);
         let ring = Ringing::new(
@@ -419,7 +456,7 @@ impl Multirate<'_> {
         }
         let ring = search.ring.take();
         search.bias.iter_mut().for_each(|b| *b = 0.0);
-        let _ = search.utilisation(r, tm, &slips)?;
+        let _ = search.crossed(r, tm, &slips)?;
         search.ring = ring;
         for (b, (m, f)) in search.bias.iter_mut().zip(mean.iter().zip(&search.quasi)) {
             *b = m - f;
@@ -462,6 +499,8 @@ pub fn run_multirate(
         search: Search {
             qs: QuasiStatic::new(&scene.model)?,
             limits: scene.model.static_limits(),
+            laws: scene.model.joints().iter().map(|j| j.law.clone()).collect(),
+            compliant: CompliantJoints::default(),
             quasi: Vec::new(),
             forces: Vec::new(),
             bias: vec![0.0; scene.model.joints().len()],
@@ -477,7 +516,9 @@ pub fn run_multirate(
         scan_count: 0,
     };
     let initial = r.slips();
-    d.search.utilisation(&mut r, 0.0, &initial)?;
+    d.search.compliant = CompliantJoints::from_world(&r.world, 0.0);
+    d.search.commit(&mut r, 0.0, &initial, true)?;
+    d.search.crossed(&mut r, 0.0, &initial)?;
     r.place(&d.search.qs, 0.0)?;
     let mut t = 0.0;
     let mut divergence = None;
@@ -485,7 +526,8 @@ pub fn run_multirate(
         let slips = r.slips();
         let Some(tb) = d.scan(&mut r, t, &slips, &mut progress)? else {
             // No more slips: end in the quasi-static state at t_end.
-            d.search.utilisation(&mut r, t_end, &slips)?;
+            d.search.commit(&mut r, t_end, &slips, true)?;
+            d.search.crossed(&mut r, t_end, &slips)?;
             r.place_with(&d.search.qs, t_end, d.search.ring.as_ref())?;
             break;
         };

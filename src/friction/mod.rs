@@ -17,6 +17,7 @@ mod jenkins;
 mod law;
 mod lugre;
 mod solve;
+mod spec;
 mod stretch;
 
 pub use compliant::{CompliantLaw, Memory};
@@ -30,6 +31,7 @@ pub use jenkins::Jenkins;
 pub use law::{FrictionInput, FrictionLaw, FrictionOutput, Presliding, StickSlip};
 pub use lugre::LuGre;
 pub(crate) use solve::increasing_root;
+pub use spec::LawSpec;
 
 /// Errors building a friction law.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

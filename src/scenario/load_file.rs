@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 use toml::Spanned;
 
+use crate::friction::LawSpec;
 use crate::load::{parse_spec, LoadProfile};
 use crate::structure::Structure;
 use crate::thermal::Environment;
@@ -82,6 +83,8 @@ pub struct LoadFile {
     pub sensors: Vec<SensorEntry>,
     /// `[analyser]`: the triggered analyser (defaults when absent).
     pub analyser: Option<AnalyserEntry>,
+    /// `[[friction]]`: friction laws replacing the structure's for this run.
+    pub friction: Vec<FrictionOverride>,
 }
 
 #[derive(Deserialize)]
@@ -95,6 +98,108 @@ struct RawLoad {
     #[serde(default)]
     sensors: Vec<Spanned<RawSensor>>,
     analyser: Option<Spanned<RawAnalyser>>,
+    #[serde(default)]
+    friction: Vec<Spanned<RawFriction>>,
+}
+
+/// `[[friction]]`: a study's law for one joint.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawFriction {
+    joint: String,
+    law: String,
+    static_force: Option<f64>,
+    kinetic_force: Option<f64>,
+    k: Option<f64>,
+    sigma0: Option<f64>,
+    sigma1: Option<f64>,
+    sigma2: Option<f64>,
+    vs: Option<f64>,
+    alpha: Option<f64>,
+    kt: Option<f64>,
+    chi: Option<f64>,
+    beta: Option<f64>,
+}
+
+impl RawFriction {
+    fn get(&self, p: &str) -> Option<f64> {
+        match p {
+            "k" => self.k,
+            "sigma0" => self.sigma0,
+            "sigma1" => self.sigma1,
+            "sigma2" => self.sigma2,
+            "vs" => self.vs,
+            "alpha" => self.alpha,
+            "kt" => self.kt,
+            "chi" => self.chi,
+            "beta" => self.beta,
+            _ => None,
+        }
+    }
+}
+
+/// A run file's `[[friction]]` entry: joint `joint` gets law `law` (and the limits where
+/// given) for this run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrictionOverride {
+    /// The friction joint's name.
+    pub joint: String,
+    /// Its law for this run.
+    pub law: LawSpec,
+    /// Static limit Fs (N), when given.
+    pub static_force: Option<f64>,
+    /// Kinetic limit Fk (N), when given.
+    pub kinetic_force: Option<f64>,
+    /// Where the entry starts (1-based line and column).
+    pub line: usize,
+    /// Column of the entry.
+    pub column: usize,
+}
+
+/// The `[[friction]]` entries: each law known, each parameter one the law takes.
+fn parse_friction(
+    raw: Vec<Spanned<RawFriction>>,
+    text: &str,
+    path: &Path,
+) -> Result<Vec<FrictionOverride>, ScenarioError> {
+    let mut out = Vec::with_capacity(raw.len());
+    for (i, entry) in raw.into_iter().enumerate() {
+        let (line, column) = crate::thermal::line_col(text, entry.span().start);
+        let err = |message: String| ScenarioError::Parse {
+            path: path.to_path_buf(),
+            line,
+            column,
+            message: format!("friction[{i}]: {message}"),
+        };
+        let r = entry.into_inner();
+        let Some((required, optional)) = LawSpec::parameters(&r.law) else {
+            return Err(err(format!(
+                "law `{}` is not one of {}",
+                r.law,
+                LawSpec::NAMES.join(", ")
+            )));
+        };
+        let all = ["k", "sigma0", "sigma1", "sigma2", "vs", "alpha", "kt", "chi", "beta"];
+        if let Some(p) = all.iter().find(|p| {
+            r.get(p).is_some() && !required.contains(p) && !optional.iter().any(|(o, _)| o == *p)
+        }) {
+            return Err(err(format!("`{p}` is not a parameter of law `{}`", r.law)));
+        }
+        let law = match LawSpec::from_parameters(&r.law, |p| r.get(p)) {
+            Some(Ok(l)) => l,
+            Some(Err(p)) => return Err(err(format!("law `{}` needs `{p}`", r.law))),
+            None => return Err(err(format!("unknown law `{}`", r.law))),
+        };
+        out.push(FrictionOverride {
+            joint: r.joint,
+            law,
+            static_force: r.static_force,
+            kinetic_force: r.kinetic_force,
+            line,
+            column,
+        });
+    }
+    Ok(out)
 }
 
 #[derive(Deserialize)]
@@ -149,6 +254,7 @@ impl LoadFile {
                 run: RunSettings::default(),
                 sensors: Vec::new(),
                 analyser: None,
+                friction: Vec::new(),
             });
         }
         let raw: RawLoad = toml::from_str(text)
@@ -229,6 +335,7 @@ impl LoadFile {
             TemperatureSpec::Prescribed { .. } => None,
         });
         let sensors = parse_sensors(raw.sensors, text, path)?;
+        let friction = parse_friction(raw.friction, text, path)?;
         let analyser = match raw.analyser {
             Some(a) => Some(parse_analyser(a, text, path)?),
             None => None,
@@ -241,7 +348,32 @@ impl LoadFile {
             run,
             sensors,
             analyser,
+            friction,
         })
+    }
+
+    /// `structure` with this file's `[[friction]]` laws: an unknown joint or a parameter
+    /// out of range names this file, the entry's line and column.
+    pub fn apply_friction(&self, structure: &Structure) -> Result<Structure, ScenarioError> {
+        let mut out = structure.clone();
+        for f in &self.friction {
+            let err = |message: String| ScenarioError::Parse {
+                path: self.path.clone(),
+                line: f.line,
+                column: f.column,
+                message,
+            };
+            if !out.friction_joints().iter().any(|j| j.name == f.joint) {
+                return Err(err(format!(
+                    "friction: the structure has no friction joint `{}`",
+                    f.joint
+                )));
+            }
+            out = out
+                .with_friction_law(&f.joint, f.law, f.static_force, f.kinetic_force)
+                .map_err(|e| err(format!("friction (joint `{}`): {e}", f.joint)))?;
+        }
+        Ok(out)
     }
 
     /// The run's instruments on `structure`: its own sensors, with this file's

@@ -44,7 +44,7 @@ mod load_file;
 pub use field::TemperatureField;
 pub use instrumentation::Instrumentation;
 pub use instruments::{AnalyserEntry, SensorEntry};
-pub use load_file::{LoadFile, RunSettings, TemperatureSpec};
+pub use load_file::{FrictionOverride, LoadFile, RunSettings, TemperatureSpec};
 
 use std::path::PathBuf;
 

@@ -8,7 +8,7 @@ use rapier3d_f64::prelude::{
 use super::events::SlipEvent;
 use super::friction_joint::Lateral;
 use super::SceneError;
-use crate::friction::{FrictionInput, FrictionLaw, StickSlip};
+use crate::friction::{FrictionInput, FrictionLaw, FrictionOutput, Presliding, StickSlip};
 
 /// Stiffness of the rigid position anchor (an `AccelerationBased` motor this stiff is a
 /// hard position constraint with a force cap: error gain `1/h`, compliance `1/(h^2 S)`).
@@ -44,7 +44,24 @@ pub enum JointRow {
         /// `+1` or `-1`.
         direction: f64,
     },
+    /// A compliant law (presliding): a spring row of the law's consistent tangent
+    /// `stiffness` about `slip`, chosen so that it gives the law's force `force` at the
+    /// slip where the law was last committed (`F ~ force + stiffness (dx - dx_c)`),
+    /// re-linearised every step. A zero tangent (the law yields at a constant force) is a
+    /// zero-relative-velocity row capped at `|force|`.
+    Compliant {
+        /// The slip at which the spring row gives no force (m).
+        slip: f64,
+        /// The law's tangent `dF/d(slip)` (N/m); zero for a yield at constant force.
+        stiffness: f64,
+        /// The law's committed force (N).
+        force: f64,
+    },
 }
+
+/// A compliant law's tangent below this fraction of its presliding stiffness is a yield
+/// at constant force (a capped velocity row instead of a spring about a far anchor).
+const ZERO_TANGENT: f64 = 1e-9;
 
 /// A stick-slip friction joint between a slider body (rapier body 1) and a pin body
 /// (body 2) along a fixed world slip axis `s` (the bodies' rotations must be locked).
@@ -198,6 +215,9 @@ impl CreakJointBuilder {
                 direction: j.law.committed_state().direction(),
             };
         }
+        if j.law.presliding().is_compliant() {
+            j.relinearise();
+        }
         Ok((generic, j))
     }
 }
@@ -333,6 +353,21 @@ impl CreakJoint {
                 j.data.set_motor_model(ax, MotorModel::ForceBased);
                 j.data.set_motor_max_force(ax, self.law.kinetic_limit());
             }
+            JointRow::Compliant {
+                slip,
+                stiffness,
+                force,
+            } => {
+                j.data.set_motor_model(ax, MotorModel::ForceBased);
+                if stiffness > 0.0 {
+                    j.data
+                        .set_motor(ax, slip - self.initial_slip, 0.0, stiffness, 0.0);
+                    j.data.set_motor_max_force(ax, f64::MAX);
+                } else {
+                    j.data.set_motor(ax, 0.0, 0.0, 0.0, HARD_DAMPING);
+                    j.data.set_motor_max_force(ax, force.abs());
+                }
+            }
         }
         self.applied = Some(self.row);
         Ok(())
@@ -365,28 +400,23 @@ impl CreakJoint {
         let prev_force = self.force;
         let was = self.law.committed_state();
 
-        // What the solver tells the law: a saturated anchor means the force needed to stay
-        // stuck is at least Fs; an unsaturated slip row means the solver arrested the slip.
-        let (velocity, hold) = match self.row {
-            JointRow::Anchor { .. } if saturated => {
-                (v, force.signum() * force.abs().max(self.law.static_limit()))
-            }
-            JointRow::Anchor { .. } => (0.0, force),
-            JointRow::Slip { .. } if saturated => (v, force),
-            JointRow::Slip { .. } => (0.0, force),
+        let compliant = self.law.presliding().is_compliant();
+        let out = if compliant {
+            // The law carries the interface: it answers the force at the measured slip.
+            let x = dx - self.initial_slip;
+            self.law
+                .trial(&FrictionInput::displacement(x, v, clock.dt))
+        } else {
+            self.law.trial(&Self::rigid_input(self.row, saturated, force, v, dx, clock.dt, self.law.static_limit()))
         };
-        let out = self.law.trial(&FrictionInput {
-            slip: dx,
-            velocity,
-            hold_force: hold,
-            dt: clock.dt,
-        });
         self.law.commit();
         let now = out.state;
+        let force = if compliant { out.force } else { force };
 
         // Interface work of this step (the tangential spring of a stuck interface is
         // conservative and counted as stored energy instead).
         let work = match (self.row, self.tangential_stiffness) {
+            _ if compliant => 0.5 * (prev_force + force) * (dx - prev_slip),
             (JointRow::Anchor { .. }, Some(_)) => 0.0,
             _ => force * (dx - prev_slip),
         };
@@ -415,10 +445,86 @@ impl CreakJoint {
             }
             _ => {}
         }
+        if compliant {
+            self.row = Self::compliant_row(&out, dx, self.law.presliding());
+        }
         self.slip = dx;
         self.velocity = v;
         self.force = force;
         Ok(work + released_spring)
+    }
+
+    /// What the solver tells a rigid law: a saturated anchor means the force needed to
+    /// stay stuck is at least `fs`; an unsaturated slip row means the solver arrested the
+    /// slip.
+    fn rigid_input(
+        row: JointRow,
+        saturated: bool,
+        force: f64,
+        v: f64,
+        dx: f64,
+        dt: f64,
+        fs: f64,
+    ) -> FrictionInput {
+        let (velocity, hold_force) = match row {
+            JointRow::Anchor { .. } if saturated => (v, force.signum() * force.abs().max(fs)),
+            JointRow::Anchor { .. } => (0.0, force),
+            JointRow::Slip { .. } if saturated => (v, force),
+            _ => (0.0, force),
+        };
+        FrictionInput {
+            slip: dx,
+            velocity,
+            hold_force,
+            dt,
+        }
+    }
+
+    /// The row of a compliant law whose trial `out` was committed at slip `dx`.
+    fn compliant_row(out: &FrictionOutput, dx: f64, presliding: Presliding) -> JointRow {
+        let k0 = match presliding {
+            Presliding::Compliant { stiffness } => stiffness,
+            Presliding::Rigid => f64::INFINITY,
+        };
+        let k = out.stiffness;
+        if k.is_finite() && k > ZERO_TANGENT * k0 {
+            JointRow::Compliant {
+                slip: dx - out.force / k,
+                stiffness: k,
+                force: out.force,
+            }
+        } else {
+            JointRow::Compliant {
+                slip: dx,
+                stiffness: 0.0,
+                force: out.force,
+            }
+        }
+    }
+
+    /// Re-linearise a compliant law at its committed state (an instantaneous trial at
+    /// rest, reverted): the row, slip and force of the joint. A placement or a new law
+    /// state calls it.
+    fn relinearise(&mut self) {
+        let x = self.law.committed_slip().unwrap_or(0.0);
+        let out = self
+            .law
+            .trial(&FrictionInput::displacement(x, 0.0, 0.0));
+        self.law.revert_to_last_commit();
+        let dx = x + self.initial_slip;
+        self.row = Self::compliant_row(&out, dx, self.law.presliding());
+        self.slip = dx;
+        self.force = self.law.committed_force().unwrap_or(out.force);
+        self.applied = None;
+    }
+
+    /// Replace a stuck joint's law state (a compliant law carried through a quasi-static
+    /// phase): the joint takes the law's committed slip and force.
+    pub(crate) fn set_law(&mut self, law: Box<dyn FrictionLaw>) {
+        self.law = law;
+        if self.law.presliding().is_compliant() {
+            self.relinearise();
+        }
     }
 
     /// Start a slip event in direction `direction` at the end of step `step` (time `time`)

@@ -16,10 +16,9 @@
 //! * Members are struts of stiffness `E A / L`, cables tension-only with the structure's
 //!   pretension; each member and cable reads its own temperature channel: channel `i` for
 //!   member `i`, `members + j` for cable `j`, in kelvin of change from `T_ref`.
-//! * Friction joints: a [`Coulomb`] law with the structure's limits, its slip axis,
+//! * Friction joints: the joint's law (default Coulomb) with the structure's limits, its slip axis,
 //!   tangential stiffness and initial offset, laterally locked.
 
-use crate::friction::Coulomb;
 use crate::structure::{Pretension, Structure};
 
 use super::{
@@ -290,10 +289,11 @@ impl<'a> Lowering<'a> {
         }
     }
 
-    /// Friction joints: a Coulomb law with the structure's limits, laterally locked.
+    /// Friction joints: each joint's law (Coulomb unless the structure says otherwise)
+    /// with the structure's limits, laterally locked.
     fn friction_joints(&mut self) -> Result<(), SceneError> {
         for j in self.structure.friction_joints() {
-            let law = Coulomb::new(j.static_force, j.kinetic_force).map_err(|e| {
+            let law = j.friction_law().map_err(|e| {
                 let crate::friction::FrictionError::OutOfRange {
                     parameter,
                     value,
@@ -306,7 +306,7 @@ impl<'a> Lowering<'a> {
                 }
             })?;
             let a = j.axis.into_inner();
-            let mut fj = FrictionJointModel::new(j.pin, j.slider, [a.x, a.y, a.z], Box::new(law))
+            let mut fj = FrictionJointModel::new(j.pin, j.slider, [a.x, a.y, a.z], law)
                 .initial_slip(j.initial_offset);
             if let Some(k) = j.tangential_stiffness {
                 fj = fj.tangential_stiffness(k);

@@ -1,5 +1,6 @@
 //! [`StructureBuilder`]: construct and validate a [`Structure`] in code.
 
+use crate::friction::LawSpec;
 use nalgebra::Vector3;
 
 use super::SensorSpec;
@@ -181,6 +182,7 @@ pub struct FrictionJointDesc {
     pub(super) tangential_stiffness: Option<f64>,
     pub(super) initial_offset: f64,
     pub(super) slipping_members: Vec<MemberId>,
+    pub(super) law: LawSpec,
 }
 
 impl FrictionJointDesc {
@@ -204,7 +206,14 @@ impl FrictionJointDesc {
             tangential_stiffness: None,
             initial_offset: 0.0,
             slipping_members: Vec::new(),
+            law: LawSpec::Coulomb,
         }
+    }
+    /// The friction law (default Coulomb); its force levels are the joint's limits.
+    #[must_use]
+    pub fn law(mut self, law: LawSpec) -> Self {
+        self.law = law;
+        self
     }
     /// Tangential (pre-slip) stiffness, N/m.
     #[must_use]

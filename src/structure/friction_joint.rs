@@ -3,6 +3,7 @@
 use nalgebra::{Unit, Vector3};
 
 use super::{MemberId, NodeId};
+use crate::friction::{FrictionError, FrictionLaw, LawSpec};
 
 /// A friction joint between a *pin* node (the creak element's x1, parent side) and a
 /// *slider* node (x2, child side). The relative displacement
@@ -32,11 +33,19 @@ pub struct FrictionJoint {
     /// The members forming the slider's load path (the "slipping member"); empty means
     /// every member attached to the slider node.
     pub slipping_members: Vec<MemberId>,
+    /// The friction law (Coulomb by default); its force levels are `static_force` and
+    /// `kinetic_force` ([`LawSpec`]).
+    pub law: LawSpec,
 }
 
 impl FrictionJoint {
     /// The friction ratio fk = Fk / Fs.
     pub fn friction_ratio(&self) -> f64 {
         self.kinetic_force / self.static_force
+    }
+
+    /// The joint's friction law, in its virgin state.
+    pub fn friction_law(&self) -> Result<Box<dyn FrictionLaw>, FrictionError> {
+        self.law.build(self.static_force, self.kinetic_force)
     }
 }

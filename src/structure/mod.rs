@@ -101,6 +101,45 @@ pub struct Structure {
 }
 
 impl Structure {
+    /// A copy with friction joint `joint`'s law replaced by `law`, and its limits by
+    /// `static_force` / `kinetic_force` where given (a run file's study override). A
+    /// compliant law carries its own presliding stiffness: the joint's
+    /// `tangential_stiffness` is dropped with one. Checked as the builder checks a joint.
+    pub fn with_friction_law(
+        &self,
+        joint: &str,
+        law: crate::friction::LawSpec,
+        static_force: Option<f64>,
+        kinetic_force: Option<f64>,
+    ) -> Result<Structure, StructureError> {
+        let mut out = self.clone();
+        let Some(j) = out.friction_joints.iter_mut().find(|j| j.name == joint) else {
+            return Err(StructureError::InvalidHandle {
+                item: joint.to_string(),
+                what: "friction joint",
+                index: self.friction_joints.len(),
+            });
+        };
+        let mut d = FrictionJointDesc::new(
+            j.name.clone(),
+            j.pin,
+            j.slider,
+            j.axis.into_inner().into(),
+            static_force.unwrap_or(j.static_force),
+            kinetic_force.unwrap_or(j.kinetic_force),
+        )
+        .law(law);
+        if !law.is_compliant() {
+            d.tangential_stiffness = j.tangential_stiffness;
+        }
+        let fk = validate::check_joint_law(&d)?;
+        j.static_force = d.static_force;
+        j.kinetic_force = fk;
+        j.tangential_stiffness = d.tangential_stiffness;
+        j.law = law;
+        Ok(out)
+    }
+
     /// The structure's name.
     pub fn name(&self) -> &str {
         &self.name

@@ -354,6 +354,41 @@ fn build_cables(descs: Vec<CableDesc>, nodes: &[Node], repeated: &[bool]) -> V<V
     Ok(cables)
 }
 
+/// A joint's limits and law alone (a run file's override); returns Fk.
+pub(super) fn check_joint_law(d: &FrictionJointDesc) -> Result<f64, StructureError> {
+    check_friction(d)
+}
+
+/// The joint's friction law with its limits: a parameter out of range is named as the
+/// joint's (`static_force`, `kinetic_force` for the levels). A compliant law carries its
+/// own presliding stiffness, so `tangential_stiffness` is refused with one.
+fn check_law(d: &FrictionJointDesc) -> Result<(), StructureError> {
+    if d.law.is_compliant() && d.tangential_stiffness.is_some() {
+        return Err(nonphys(
+            &d.name,
+            "tangential_stiffness",
+            d.tangential_stiffness.unwrap_or(f64::NAN),
+            "not allowed with a compliant law (the law carries its presliding stiffness)",
+        ));
+    }
+    let fk = d.kinetic_force.min(d.static_force);
+    match d.law.build(d.static_force, fk) {
+        Ok(_) => Ok(()),
+        Err(crate::friction::FrictionError::OutOfRange {
+            parameter,
+            value,
+            range,
+        }) => {
+            let parameter = match parameter {
+                "fs" => "static_force",
+                "fk" | "fc" => "kinetic_force",
+                p => p,
+            };
+            Err(nonphys(&d.name, parameter, value, range))
+        }
+    }
+}
+
 /// One friction joint's limits, stiffness and offset; returns Fk (clamped to Fs within
 /// [`KINETIC_ROUNDOFF`]).
 fn check_friction(d: &FrictionJointDesc) -> Result<f64, StructureError> {
@@ -371,6 +406,7 @@ fn check_friction(d: &FrictionJointDesc) -> Result<f64, StructureError> {
     if let Some(k) = d.tangential_stiffness {
         positive(&d.name, "tangential_stiffness", k, "(0, inf) N/m")?;
     }
+    check_law(d)?;
     if !(d.initial_offset.abs() <= MAX_COORDINATE) {
         let v = d.initial_offset;
         return Err(nonphys(
@@ -432,6 +468,7 @@ fn build_joints(
             tangential_stiffness: d.tangential_stiffness,
             initial_offset: d.initial_offset,
             slipping_members: d.slipping_members,
+            law: d.law,
         });
     }
     Ok((joints, slider_of))

@@ -219,7 +219,8 @@ impl<'a, 'input> Compiler<'_, 'a, 'input> {
                 [axis.x, axis.y, axis.z],
                 f.static_force,
                 f.kinetic_force,
-            );
+            )
+            .law(f.law);
             if let Some(k) = f.tangential_stiffness {
                 d = d.tangential_stiffness(k);
             }

@@ -64,6 +64,7 @@ enum Assembly {
 pub fn run(args: CompareArgs) -> Result<(), CliError> {
     let structure = thermal_creak::urdf::load_file(&args.file).map_err(usage)?;
     let load = LoadFile::from_file(&args.load).map_err(usage)?;
+    let structure = load.apply_friction(&structure).map_err(usage)?;
     let joint = match &args.joint {
         Some(j) => j.clone(),
         None => structure

@@ -8,7 +8,7 @@ use serde_json::{json, Map, Value};
 
 use thermal_creak::friction::{
     hysteresis, Coulomb, Dahl, FrictionError, FrictionLaw, HysteresisLoop, HysteresisOptions, Iwan,
-    Jenkins, LuGre,
+    Jenkins, LawSpec, LuGre,
 };
 use thermal_creak::plot::XyPlot;
 
@@ -33,7 +33,7 @@ enum LawArg {
     after_help = "Examples:\n  creak hysteresis --law coulomb --fs 10 --k 1e4 --amplitudes 2e-3,5e-3 --json\n  creak hysteresis --law dahl --fc 10 --sigma0 1e4 --alpha 1 --amplitudes 1e-3 --cycles 10\n  creak hysteresis --law lugre --fs 12 --fc 10 --sigma0 1e5 --sigma1 300 --sigma2 0.4 --vs 1e-3 --frequency 1 --amplitudes 1e-3\n  creak hysteresis --law iwan --fs 100 --kt 1e6 --chi -0.5 --beta 0.1 --amplitudes 1e-5,2e-5,5e-5 --plot loops.png"
 )]
 pub struct HysteresisArgs {
-    /// A URDF structure whose joint to drive (with --joint): not available yet.
+    /// A URDF structure whose friction joint (--joint) to drive with its own law.
     file: Option<PathBuf>,
     /// The friction joint of FILE.
     #[arg(long)]
@@ -222,29 +222,101 @@ fn flag_of(parameter: &str) -> &str {
     }
 }
 
-/// Run `creak hysteresis`.
-pub fn run(a: HysteresisArgs) -> Result<(), CliError> {
-    if let Some(file) = &a.file {
-        return Err(usage(anyhow::anyhow!(
-            "`creak hysteresis {} --joint {}` is not available yet: URDF friction joints carry \
-             Coulomb friction only until `<creak:friction law=...>` exists; drive a law alone \
-             with --law coulomb|dahl|lugre|iwan and its parameters",
-            file.display(),
-            a.joint.as_deref().unwrap_or("NAME")
-        )));
-    }
+/// The law of `--law` and its parameters from the flags.
+fn from_flags(a: &HysteresisArgs) -> Result<(LawArg, String, Map<String, Value>), CliError> {
     if a.joint.is_some() {
         return Err(usage(anyhow::anyhow!("--joint needs a FILE")));
     }
     let Some(law) = a.law else {
         return Err(usage(anyhow::anyhow!(
-            "give --law coulomb|dahl|lugre|iwan with its parameters (see --help)"
+            "give --law coulomb|dahl|lugre|iwan with its parameters (see --help), or FILE --joint NAME"
         )));
     };
     let name = law
         .to_possible_value()
         .map_or("law".to_string(), |v| v.get_name().to_string());
-    let params = collect(&a, law, &name)?;
+    let params = collect(a, law, &name)?;
+    Ok((law, name, params))
+}
+
+/// The law of friction joint `--joint` of the URDF `file` with its parameters (a Coulomb
+/// joint with a tangential stiffness is the Jenkins element it is; a rigid one has no
+/// loop to drive).
+fn from_file(
+    a: &HysteresisArgs,
+    file: &std::path::Path,
+) -> Result<(LawArg, String, Map<String, Value>), CliError> {
+    if a.law.is_some() || a.given().iter().any(|(_, v)| v.is_some()) {
+        return Err(usage(anyhow::anyhow!(
+            "FILE --joint takes the law from the file: no --law or law parameters"
+        )));
+    }
+    let Some(joint) = &a.joint else {
+        return Err(usage(anyhow::anyhow!("FILE needs --joint NAME")));
+    };
+    let structure = thermal_creak::urdf::load_file(file).map_err(usage)?;
+    let Some(j) = structure.friction_joints().iter().find(|j| &j.name == joint) else {
+        let names: Vec<&str> = structure
+            .friction_joints()
+            .iter()
+            .map(|j| j.name.as_str())
+            .collect();
+        return Err(usage(anyhow::anyhow!(
+            "{}: no friction joint `{joint}` (its friction joints: {})",
+            file.display(),
+            names.join(", ")
+        )));
+    };
+    let (fs, fk) = (j.static_force, j.kinetic_force);
+    let mut p = Map::new();
+    let mut put = |k: &str, v: f64| {
+        p.insert(k.into(), json!(v));
+    };
+    let law = match (j.law, j.tangential_stiffness) {
+        (LawSpec::Coulomb, None) => {
+            return Err(usage(anyhow::anyhow!(
+                "{}: joint `{joint}` is rigid Coulomb friction (no tangential_stiffness, no \
+                 compliant law): it has no hysteresis loop to drive",
+                file.display()
+            )))
+        }
+        (LawSpec::Coulomb, Some(k)) | (LawSpec::Jenkins { k }, _) => {
+            (put("fs", fs), put("k", k), put("fk", fk / fs));
+            LawArg::Coulomb
+        }
+        (LawSpec::Dahl { sigma0, alpha }, _) => {
+            (put("fc", fs), put("sigma0", sigma0), put("alpha", alpha));
+            LawArg::Dahl
+        }
+        (LawSpec::Lugre { sigma0, sigma1, sigma2, vs }, _) => {
+            (put("fs", fs), put("fc", fk), put("sigma0", sigma0), put("vs", vs));
+            (put("sigma1", sigma1), put("sigma2", sigma2));
+            LawArg::Lugre
+        }
+        (LawSpec::Iwan { kt, chi, beta }, _) => {
+            (put("fs", fs), put("kt", kt), put("chi", chi), put("beta", beta));
+            put("fk", (fk / fs).min(1.0));
+            LawArg::Iwan
+        }
+        (other, _) => {
+            return Err(usage(anyhow::anyhow!(
+                "joint `{joint}`: law `{}` is not supported here",
+                other.name()
+            )))
+        }
+    };
+    let name = law
+        .to_possible_value()
+        .map_or("law".to_string(), |v| v.get_name().to_string());
+    Ok((law, name, p))
+}
+
+/// Run `creak hysteresis`.
+pub fn run(a: HysteresisArgs) -> Result<(), CliError> {
+    let (law, name, params) = match &a.file {
+        Some(file) => from_file(&a, file)?,
+        None => from_flags(&a)?,
+    };
     let built = build(law, &params).map_err(|e| {
         let FrictionError::OutOfRange { parameter, .. } = &e else {
             return usage(e);

@@ -73,6 +73,7 @@ enum Integrator {
 pub fn run(args: RunArgs) -> Result<(), CliError> {
     let structure = thermal_creak::urdf::load_file(&args.file).map_err(usage)?;
     let load = LoadFile::from_file(&args.load).map_err(usage)?;
+    let structure = load.apply_friction(&structure).map_err(usage)?;
     let t_end = args.step.t_end(&load, &args.load)?;
     let solver = args.step.solver(
         &load,

@@ -2,6 +2,7 @@
 
 use roxmltree::Node as XNode;
 
+use crate::friction::LawSpec;
 use crate::urdf::source::{Source, R};
 
 const FRICTION_ATTRS: &[&str] = &[
@@ -15,6 +16,21 @@ const FRICTION_ATTRS: &[&str] = &[
     "tangential_stiffness",
     "initial_offset",
     "slipping_members",
+    "law",
+    "k",
+    "sigma0",
+    "sigma1",
+    "sigma2",
+    "vs",
+    "alpha",
+    "kt",
+    "chi",
+    "beta",
+];
+
+/// Every law parameter attribute (a law takes its own, `LawSpec::parameters`).
+const LAW_ATTRS: &[&str] = &[
+    "k", "sigma0", "sigma1", "sigma2", "vs", "alpha", "kt", "chi", "beta",
 ];
 
 /// A friction element's limits (N) and the attributes they came from.
@@ -33,6 +49,37 @@ pub(in crate::urdf) struct Friction<'a> {
     pub initial_offset: Option<f64>,
     /// The slider's load path (member link names), when given.
     pub slipping_members: Option<&'a str>,
+    /// The friction law (`law`, default Coulomb) with its parameters.
+    pub law: LawSpec,
+}
+
+/// The `law` attribute and the law's parameters: an unknown law, a parameter the law does
+/// not take or a missing one is a located error; ranges are checked by the builder (and
+/// placed on the attribute).
+fn law(src: &Source<'_, '_>, f: XNode<'_, '_>) -> R<LawSpec> {
+    let name = f.attribute("law").unwrap_or("coulomb");
+    let Some((required, optional)) = LawSpec::parameters(name) else {
+        return Err(src.invalid(f, "law", "one of coulomb, jenkins, dahl, lugre, iwan"));
+    };
+    for a in LAW_ATTRS {
+        let known = required.contains(a) || optional.iter().any(|(o, _)| o == a);
+        if !known && f.attribute(*a).is_some() {
+            return Err(src.conflict(
+                f,
+                format!("`{a}` is not a parameter of law=\"{name}\""),
+            ));
+        }
+    }
+    let mut values = Vec::new();
+    for a in LAW_ATTRS {
+        values.push((*a, src.opt_f64(f, a)?));
+    }
+    let get = |p: &str| values.iter().find(|(a, _)| *a == p).and_then(|(_, v)| *v);
+    match LawSpec::from_parameters(name, get) {
+        Some(Ok(spec)) => Ok(spec),
+        Some(Err(missing)) => Err(src.missing(f, missing)),
+        None => Err(src.invalid(f, "law", "one of coulomb, jenkins, dahl, lugre, iwan")),
+    }
 }
 
 /// Read a `<creak:friction>` of joint `item`. Coefficients, the normal load, the number of
@@ -44,6 +91,7 @@ pub(in crate::urdf) fn friction<'a>(
     item: &str,
 ) -> R<Friction<'a>> {
     src.check_attrs(f, FRICTION_ATTRS)?;
+    let law = law(src, f)?;
     let interfaces = match src.opt_parse::<u32>(f, "interfaces", "a positive integer")? {
         None => 1.0,
         Some(n) if n >= 1 => f64::from(n),
@@ -77,20 +125,28 @@ pub(in crate::urdf) fn friction<'a>(
             ),
         ));
     }
-    let kinetic_attr = *given
-        .first()
-        .ok_or_else(|| src.missing(f, "kinetic_force"))?;
-    let kinetic_force = match kinetic_attr {
-        "kinetic_force" => src.req_f64(f, "kinetic_force")?,
-        "kinetic_ratio" => {
-            let r = src.req_f64(f, "kinetic_ratio")?;
-            src.check_range(f, item, "kinetic_ratio", r, r > 0.0 && r <= 1.0, "(0, 1]")?
-                * static_force
+    if !law.uses_kinetic() {
+        if let Some(a) = given.first() {
+            return Err(src.conflict(
+                f,
+                format!("`{a}`: law=\"dahl\" has no kinetic level (Fc is the static force)"),
+            ));
         }
-        _ => {
+    }
+    let (kinetic_force, kinetic_attr) = match given.first() {
+        None if law.uses_kinetic() => return Err(src.missing(f, "kinetic_force")),
+        // Dahl: the one level is the static force.
+        None => (static_force, static_attr),
+        Some(&"kinetic_force") => (src.req_f64(f, "kinetic_force")?, "kinetic_force"),
+        Some(&"kinetic_ratio") => {
+            let r = src.req_f64(f, "kinetic_ratio")?;
+            let r = src.check_range(f, item, "kinetic_ratio", r, r > 0.0 && r <= 1.0, "(0, 1]")?;
+            (r * static_force, "kinetic_ratio")
+        }
+        Some(_) => {
             let mu = src.req_f64(f, "mu_kinetic")?;
             let mu = src.check_range(f, item, "mu_kinetic", mu, mu > 0.0, "(0, mu_static]")?;
-            mu * need_normal("mu_kinetic")? * interfaces
+            (mu * need_normal("mu_kinetic")? * interfaces, "mu_kinetic")
         }
     };
     Ok(Friction {
@@ -101,5 +157,6 @@ pub(in crate::urdf) fn friction<'a>(
         tangential_stiffness: src.opt_f64(f, "tangential_stiffness")?,
         initial_offset: src.opt_f64(f, "initial_offset")?,
         slipping_members: f.attribute("slipping_members"),
+        law,
     })
 }
