@@ -10,7 +10,7 @@ use crate::reduce::{reduce, CreakElementParams, ReduceOptions};
 use crate::rom::{CreakElement, CreakModel, ElementKind, Initial, RomRun, RunOptions, SlipEvent};
 use crate::rundir::{read_events, EventRecord, EVENTS_FILE};
 use crate::scenario::{LoadFile, TemperatureField, TemperatureSpec};
-use crate::scene::{scene_from_structure, AssemblyMode, SolverSettings};
+use crate::scene::{scene_from_structure, scene_from_structure_damped, AssemblyMode, SolverSettings};
 use crate::structure::Structure;
 
 use super::fixed::{run_fixed, FixedRunOptions, Progress};
@@ -76,6 +76,10 @@ pub struct CompareOptions {
     /// element (`omega h >> 1`, where PGS on impulse joints does not converge), impulse
     /// joints only for a dynamic one.
     pub auto_assembly: bool,
+    /// Stiffness-proportional damping `beta` (s) of the scene's members (the load file's
+    /// `damping_ratio`), matched in the dynamic element as `c1 = beta k1`, `c2 = beta k2`;
+    /// zero: both undamped (rapier keeps its numerical damping).
+    pub damping_beta: f64,
 }
 
 impl Default for CompareOptions {
@@ -85,6 +89,7 @@ impl Default for CompareOptions {
             solver: SolverSettings::default(),
             rom: RomChoice::Auto,
             auto_assembly: true,
+            damping_beta: 0.0,
         }
     }
 }
@@ -241,6 +246,7 @@ pub fn rom_for_joint(
         joint,
         |_| ElementKind::Dynamic,
         |p| (delta_t.scaled(p.x1t), None),
+        0.0,
     )
 }
 
@@ -251,6 +257,7 @@ fn rom_for_joint_with(
     joint: &str,
     kind: impl FnOnce(&CreakElementParams) -> ElementKind,
     loads: impl FnOnce(&CreakElementParams) -> (LoadProfile, Option<LoadProfile>),
+    beta: f64,
 ) -> Result<(CreakModel, CreakElementParams), DriverError> {
     let id = structure
         .friction_joint_by_name(joint)
@@ -269,6 +276,8 @@ fn rom_for_joint_with(
     let p = reduce(structure, id, &ReduceOptions::default()).map_err(fe)?;
     let element = match kind(&p) {
         ElementKind::Static => CreakElement::static_element(p.k1, p.k2),
+        ElementKind::Dynamic if beta > 0.0 => CreakElement::dynamic(p.k1, p.k2, p.m1, p.m2)
+            .and_then(|e| e.with_damping(beta * p.k1, beta * p.k2)),
         ElementKind::Dynamic => CreakElement::dynamic(p.k1, p.k2, p.m1, p.m2),
     }
     .map_err(|e| DriverError::Input {
@@ -380,6 +389,7 @@ pub fn compare_with(
     progress: Progress<'_>,
 ) -> Result<Comparison, DriverError> {
     let h = options.solver.substep_dt();
+    let beta = options.damping_beta;
     let mut chosen = None;
     let choose = |p: &CreakElementParams| {
         let c = choose_element(options.rom, p, h);
@@ -397,7 +407,7 @@ pub fn compare_with(
             groups,
         } if groups.is_empty() => {
             let (model, p) =
-                rom_for_joint_with(structure, joint, choose, |p| (u.scaled(p.x1t), None))?;
+                rom_for_joint_with(structure, joint, choose, |p| (u.scaled(p.x1t), None), beta)?;
             let x1t = u.scaled(p.x1t);
             (model, p, x1t)
         }
@@ -408,7 +418,7 @@ pub fn compare_with(
             let (x1t, x2t) = thermal_displacements(structure, joint, &field, t_end)?;
             let x1 = x1t.clone();
             let (model, p) =
-                rom_for_joint_with(structure, joint, choose, move |_| (x1t, Some(x2t)))?;
+                rom_for_joint_with(structure, joint, choose, move |_| (x1t, Some(x2t)), beta)?;
             (model, p, x1)
         }
     };
@@ -440,7 +450,11 @@ pub fn compare_with(
         omega_h_slider: (p.k2 / p.m2).sqrt() * h,
         reason,
     };
-    let scene = scene_from_structure(structure, solver)?;
+    let scene = if beta > 0.0 {
+        scene_from_structure_damped(structure, solver, beta)?
+    } else {
+        scene_from_structure(structure, solver)?
+    };
     let opts = FixedRunOptions {
         t_end,
         load_name: load.path.display().to_string(),

@@ -401,11 +401,21 @@ impl CreakJoint {
         let was = self.law.committed_state();
 
         let compliant = self.law.presliding().is_compliant();
+        let mut law_dx = dx;
         let out = if compliant {
             // The law carries the interface: it answers the force at the measured slip.
-            let x = dx - self.initial_slip;
+            // An unsaturated yield row means the solver arrested the slip: no motion
+            // (the row's residual drift is not a slip increment).
+            let arrested = matches!(self.row, JointRow::Compliant { stiffness, .. } if stiffness == 0.0)
+                && !saturated;
+            let x = match self.law.committed_slip() {
+                Some(c) if arrested => c,
+                _ => dx - self.initial_slip,
+            };
+            law_dx = x + self.initial_slip;
+            let vel = if arrested { 0.0 } else { v };
             self.law
-                .trial(&FrictionInput::displacement(x, v, clock.dt))
+                .trial(&FrictionInput::displacement(x, vel, clock.dt))
         } else {
             self.law.trial(&Self::rigid_input(self.row, saturated, force, v, dx, clock.dt, self.law.static_limit()))
         };
@@ -446,7 +456,7 @@ impl CreakJoint {
             _ => {}
         }
         if compliant {
-            self.row = Self::compliant_row(&out, dx, self.law.presliding());
+            self.row = Self::compliant_row(&out, law_dx, self.law.presliding());
         }
         self.slip = dx;
         self.velocity = v;

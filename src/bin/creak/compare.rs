@@ -94,6 +94,7 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
             Rom::Dynamic => RomChoice::Dynamic,
         },
         auto_assembly: args.assembly == Assembly::Auto,
+        damping_beta: load.run.damping_beta(),
     };
     let bar = Bar::new("rapier", args.quiet);
     let result = compare_with(
