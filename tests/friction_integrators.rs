@@ -49,7 +49,10 @@ fn law_attribute_builds_each_law_and_coulomb_is_the_default() {
     let cases = [
         (r#"law="jenkins" k="1e7""#, "jenkins"),
         (r#"law="iwan" kt="1e7" chi="-0.5" beta="0.1""#, "iwan"),
-        (r#"law="lugre" sigma0="1e7" sigma1="1e3" vs="1e-3""#, "lugre"),
+        (
+            r#"law="lugre" sigma0="1e7" sigma1="1e3" vs="1e-3""#,
+            "lugre",
+        ),
     ];
     for (attrs, name) in cases {
         let t = with_friction(&format!(
@@ -75,7 +78,11 @@ fn law_attribute_builds_each_law_and_coulomb_is_the_default() {
     let t = with_friction(
         r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="dahl" sigma0="1e7"/>"#,
     );
-    assert!(err(&t).to_string().contains("no kinetic level"), "{}", err(&t));
+    assert!(
+        err(&t).to_string().contains("no kinetic level"),
+        "{}",
+        err(&t)
+    );
 }
 
 #[test]
@@ -107,15 +114,23 @@ fn bad_law_parameters_are_located_on_their_attribute() {
     assert_eq!((e.line, e.column), pos(&t, "kinetic_force=\"12\""), "{e}");
     // Unknown law, a parameter of another law, a missing one, a compliant law with a
     // tangential stiffness.
-    let t = with_friction(r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="stribeck"/>"#);
+    let t =
+        with_friction(r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="stribeck"/>"#);
     let e = err(&t);
     assert_eq!((e.line, e.column), pos(&t, "law=\"stribeck\""), "{e}");
     let t = with_friction(
         r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="jenkins" k="1e7" chi="-0.5"/>"#,
     );
-    assert!(err(&t).to_string().contains("`chi` is not a parameter of law=\"jenkins\""));
-    let t = with_friction(r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="iwan" kt="1e7" beta="0.1"/>"#);
-    assert!(matches!(err(&t).kind, LoadErrorKind::MissingAttribute { .. }));
+    assert!(err(&t)
+        .to_string()
+        .contains("`chi` is not a parameter of law=\"jenkins\""));
+    let t = with_friction(
+        r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="iwan" kt="1e7" beta="0.1"/>"#,
+    );
+    assert!(matches!(
+        err(&t).kind,
+        LoadErrorKind::MissingAttribute { .. }
+    ));
     let t = with_friction(
         r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="jenkins" k="1e7" tangential_stiffness="1e7"/>"#,
     );
@@ -169,15 +184,27 @@ fn run_file_overrides_a_joints_law_with_located_errors() {
     assert_eq!(s.friction_joints()[0].law, LawSpec::Coulomb);
     // An unknown joint, a bad value, a foreign parameter, an unknown law: file:line:col.
     let extra = "\n[[friction]]\njoint = \"nope\"\nlaw = \"jenkins\"\nk = 1e7\n";
-    let e = load(extra).unwrap().apply_friction(&s).unwrap_err().to_string();
+    let e = load(extra)
+        .unwrap()
+        .apply_friction(&s)
+        .unwrap_err()
+        .to_string();
     assert!(e.starts_with("study.toml:6:"), "{e}");
     assert!(e.contains("no friction joint `nope`"), "{e}");
-    let extra = "\n[[friction]]\njoint = \"element\"\nlaw = \"iwan\"\nkt = 1e7\nchi = 0.2\nbeta = 0.1\n";
-    let e = load(extra).unwrap().apply_friction(&s).unwrap_err().to_string();
+    let extra =
+        "\n[[friction]]\njoint = \"element\"\nlaw = \"iwan\"\nkt = 1e7\nchi = 0.2\nbeta = 0.1\n";
+    let e = load(extra)
+        .unwrap()
+        .apply_friction(&s)
+        .unwrap_err()
+        .to_string();
     assert!(e.starts_with("study.toml:6:") && e.contains("chi"), "{e}");
     let extra = "\n[[friction]]\njoint = \"element\"\nlaw = \"jenkins\"\nk = 1e7\nvs = 1\n";
     let e = load(extra).unwrap_err().to_string();
-    assert!(e.contains("`vs` is not a parameter of law `jenkins`"), "{e}");
+    assert!(
+        e.contains("`vs` is not a parameter of law `jenkins`"),
+        "{e}"
+    );
     let extra = "\n[[friction]]\njoint = \"element\"\nlaw = \"stribeck\"\n";
     assert!(load(extra).unwrap_err().to_string().contains("stribeck"));
 }
@@ -199,14 +226,38 @@ fn hysteresis_drives_a_files_joint_with_its_law() {
     let file = dir.path().join("iwan.urdf");
     std::fs::write(&file, &t).unwrap();
     let f = file.to_str().unwrap();
-    let out = creak(&["hysteresis", f, "--joint", "element", "--amplitudes", "2e-6,4e-6", "--json"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = creak(&[
+        "hysteresis",
+        f,
+        "--joint",
+        "element",
+        "--amplitudes",
+        "2e-6,4e-6",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["law"]["name"], "iwan");
     // The same law given on the command line gives the same loops.
     let alone = creak(&[
-        "hysteresis", "--law", "iwan", "--fs", "10", "--kt", "1e6", "--chi", "-0.5", "--beta",
-        "0.1", "--amplitudes", "2e-6,4e-6", "--json",
+        "hysteresis",
+        "--law",
+        "iwan",
+        "--fs",
+        "10",
+        "--kt",
+        "1e6",
+        "--chi",
+        "-0.5",
+        "--beta",
+        "0.1",
+        "--amplitudes",
+        "2e-6,4e-6",
+        "--json",
     ]);
     let w: serde_json::Value = serde_json::from_slice(&alone.stdout).unwrap();
     assert_eq!(v["dissipation_per_cycle"], w["dissipation_per_cycle"]);
@@ -214,10 +265,24 @@ fn hysteresis_drives_a_files_joint_with_its_law() {
     let c = v["closed_form_dissipation"][0].as_f64().unwrap();
     assert!(((d - c) / c).abs() < 1e-9, "{d} {c}");
     // A rigid Coulomb joint has no loop; an unknown joint is named.
-    let out = creak(&["hysteresis", "urdf/creak_element.urdf", "--joint", "element", "--amplitudes", "1e-6"]);
+    let out = creak(&[
+        "hysteresis",
+        "urdf/creak_element.urdf",
+        "--joint",
+        "element",
+        "--amplitudes",
+        "1e-6",
+    ]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("rigid Coulomb"));
-    let out = creak(&["hysteresis", "urdf/creak_element.urdf", "--joint", "nope", "--amplitudes", "1e-6"]);
+    let out = creak(&[
+        "hysteresis",
+        "urdf/creak_element.urdf",
+        "--joint",
+        "nope",
+        "--amplitudes",
+        "1e-6",
+    ]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no friction joint `nope`"));
 }
@@ -244,7 +309,11 @@ fn iwan_creak_element_rapier_matches_the_rom() {
         .arg(dir.path().join("cmp"))
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let e = &v["errors"];
     println!("{e}");
@@ -272,14 +341,24 @@ fn iwan_creak_element_multirate_matches_fixed() {
         let out_dir = dir.path().join(integrator);
         let out = Command::new(env!("CARGO_BIN_EXE_creak"))
             .current_dir(root())
-            .args(["run", "urdf/creak_element.urdf", "--quiet", "--integrator", integrator])
+            .args([
+                "run",
+                "urdf/creak_element.urdf",
+                "--quiet",
+                "--integrator",
+                integrator,
+            ])
             .arg("--load")
             .arg(&load)
             .arg("--out")
             .arg(&out_dir)
             .output()
             .unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         runs.push(events(&out_dir));
     }
     let (fixed, multi) = (&runs[0], &runs[1]);

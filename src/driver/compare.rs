@@ -10,7 +10,9 @@ use crate::reduce::{reduce, CreakElementParams, ReduceOptions};
 use crate::rom::{CreakElement, CreakModel, ElementKind, Initial, RomRun, RunOptions, SlipEvent};
 use crate::rundir::{read_events, EventRecord, EVENTS_FILE};
 use crate::scenario::{LoadFile, TemperatureField, TemperatureSpec};
-use crate::scene::{scene_from_structure, scene_from_structure_damped, AssemblyMode, SolverSettings};
+use crate::scene::{
+    scene_from_structure, scene_from_structure_damped, AssemblyMode, SolverSettings,
+};
 use crate::structure::Structure;
 
 use super::fixed::{run_fixed, FixedRunOptions, Progress};

@@ -65,6 +65,11 @@ impl CompliantJoints {
         }
     }
 
+    /// Time of the laws' committed state (s): a window must not start before it.
+    pub(crate) fn committed_at(&self) -> f64 {
+        self.t_commit
+    }
+
     /// `true` when every law is rigid.
     pub(crate) fn is_empty(&self) -> bool {
         self.carried.is_empty()

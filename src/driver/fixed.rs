@@ -74,6 +74,10 @@ pub(crate) struct Runner<'a> {
     recorders: Vec<Box<dyn Recorder + 'a>>,
     out: PathBuf,
     pub started: Instant,
+    /// The joints' slips one step ahead of a placement (compliant joints slip during
+    /// quasi-static loading): the placement's velocities include their slip rate. `None`:
+    /// the slips stay (every rigid joint is stuck).
+    pub slips_ahead: Option<Vec<f64>>,
 }
 
 impl<'a> Runner<'a> {
@@ -146,6 +150,7 @@ impl<'a> Runner<'a> {
             recorders,
             out: out.to_path_buf(),
             started: Instant::now(),
+            slips_ahead: None,
         })
     }
 
@@ -205,7 +210,10 @@ impl<'a> Runner<'a> {
         let slips = self.slips();
         let h = self.world.model().solver().dt;
         self.temperatures_at(t + h);
-        let ahead = qs.placement(&self.data.channels, &slips);
+        let ahead = qs.placement(
+            &self.data.channels,
+            self.slips_ahead.as_deref().unwrap_or(&slips),
+        );
         self.temperatures_at(t);
         let (u, forces) = qs.placement_and_forces(&self.data.channels, &slips);
         let v = (ahead - &u) / h;

@@ -20,8 +20,8 @@
 //! chain and how the multi-rate driver's gaps between windows are handled).
 
 mod compare;
-mod compliant;
 mod compare_output;
+mod compliant;
 mod fixed;
 mod multirate;
 mod output;

@@ -68,6 +68,8 @@ struct Search {
     laws: Vec<Box<dyn FrictionLaw>>,
     /// The compliant laws carried through the quasi-static phase.
     compliant: CompliantJoints,
+    /// The slips of the last evaluation (compliant joints at their equilibrium).
+    held: Vec<f64>,
     /// Quasi-static holding forces plus bias at the last evaluation (N).
     quasi: Vec<f64>,
     /// `quasi` plus the carried ringing (N).
@@ -92,7 +94,12 @@ impl Search {
         let mut held = std::borrow::Cow::Borrowed(slips);
         if !self.compliant.is_empty() {
             let s = held.to_mut();
-            self.compliant.equilibrium(&self.qs, &r.data.channels, s, t)?;
+            self.compliant
+                .equilibrium(&self.qs, &r.data.channels, s, t)?;
+        }
+        if !self.compliant.is_empty() {
+            self.held.clear();
+            self.held.extend_from_slice(&held);
         }
         let u = self.qs.solve(&r.data.channels, &held);
         self.qs.joint_forces(&u, &held, &mut self.quasi);
@@ -112,6 +119,23 @@ impl Search {
             !law.presliding().is_compliant() && law.event_function(&hold) <= 0.0
         });
         Ok(rigid || self.compliant.breaks_away())
+    }
+
+    /// The compliant joints' equilibrium slips at `t` (trials from the committed state,
+    /// not committed): with those one step after a placement, the placed velocities carry
+    /// their slip rate. `None` without compliant joints.
+    fn slips_ahead(
+        &mut self,
+        r: &mut Runner<'_>,
+        t: f64,
+        slips: &[f64],
+    ) -> Result<Option<Vec<f64>>, DriverError> {
+        if self.compliant.is_empty() {
+            return Ok(None);
+        }
+        // Past a breakaway the equilibrium is the slipped one: no rate to take from it.
+        self.crossed(r, t, slips)?;
+        Ok((!self.compliant.breaks_away()).then(|| self.held.clone()))
     }
 
     /// Commit the compliant laws at `t` (an accepted quasi-static step), unless they break
@@ -261,7 +285,7 @@ impl Multirate<'_> {
             if let Some((lo, hi)) = bracket {
                 return Ok(Some(self.bisect(r, lo, hi, slips)?));
             }
-            self.search.commit(r, t1, slips, false)?;
+            self.search.commit(r, t1, slips, true)?;
             if self.scan_count % self.mr.static_sample_every == 0 {
                 self.search.crossed(r, t1, slips)?;
                 let forces = self.search.forces.clone();
@@ -351,10 +375,16 @@ impl Multirate<'_> {
         slips: &[f64],
     ) -> Result<Window, DriverError> {
         let (dt, mr) = (self.dt, self.mr);
-        let start = (tb - mr.lead_steps as f64 * dt).max(t);
+        // Not before the compliant laws' committed state (a scan point may lie past
+        // `tb - lead`): their state cannot be taken back.
+        let start = (tb - mr.lead_steps as f64 * dt)
+            .max(t)
+            .max(self.search.compliant.committed_at());
         self.search.commit(r, start, slips, true)?;
+        r.slips_ahead = self.search.slips_ahead(r, start + dt, slips)?;
         self.search.crossed(r, start, slips)?;
         r.place_with(&self.search.qs, start, self.search.ring.as_ref())?;
+        r.slips_ahead = None;
         let events_before = r.world.event_count();
         let mut peak_ke: f64 = 0.0;
         // Holding forces of the joints (with their times) while nothing has slipped: the
@@ -501,6 +531,7 @@ pub fn run_multirate(
             limits: scene.model.static_limits(),
             laws: scene.model.joints().iter().map(|j| j.law.clone()).collect(),
             compliant: CompliantJoints::default(),
+            held: Vec::new(),
             quasi: Vec::new(),
             forces: Vec::new(),
             bias: vec![0.0; scene.model.joints().len()],

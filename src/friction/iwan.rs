@@ -300,7 +300,11 @@ mod tests {
         let p = i.phi_max();
         for k in 0..2000 {
             let phase = 2.0 * std::f64::consts::PI * k as f64 / 37.0;
-            i.trial(&FrictionInput::displacement(0.5 * p * phase.sin(), 0.0, 0.0));
+            i.trial(&FrictionInput::displacement(
+                0.5 * p * phase.sin(),
+                0.0,
+                0.0,
+            ));
             i.commit();
             assert!(i.memory() <= 4, "step {k}: {} pieces", i.memory());
         }
@@ -312,7 +316,11 @@ mod tests {
         let nested = i.memory();
         i.trial(&FrictionInput::displacement(0.9 * p, 0.0, 0.0));
         i.commit();
-        assert!(nested >= 5 && i.memory() <= 2, "{nested} then {}", i.memory());
+        assert!(
+            nested >= 5 && i.memory() <= 2,
+            "{nested} then {}",
+            i.memory()
+        );
     }
 
     #[test]

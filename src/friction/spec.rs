@@ -77,7 +77,9 @@ impl LawSpec {
 
     /// The parameters of law `name` beyond the force levels: the required ones and the
     /// optional ones with their defaults (`None` for an unknown name).
-    pub fn parameters(name: &str) -> Option<(&'static [&'static str], &'static [(&'static str, f64)])> {
+    pub fn parameters(
+        name: &str,
+    ) -> Option<(&'static [&'static str], &'static [(&'static str, f64)])> {
         Some(match name {
             "coulomb" => (&[], &[]),
             "jenkins" => (&["k"], &[]),

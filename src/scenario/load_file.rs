@@ -179,7 +179,9 @@ fn parse_friction(
                 LawSpec::NAMES.join(", ")
             )));
         };
-        let all = ["k", "sigma0", "sigma1", "sigma2", "vs", "alpha", "kt", "chi", "beta"];
+        let all = [
+            "k", "sigma0", "sigma1", "sigma2", "vs", "alpha", "kt", "chi", "beta",
+        ];
         if let Some(p) = all.iter().find(|p| {
             r.get(p).is_some() && !required.contains(p) && !optional.iter().any(|(o, _)| o == *p)
         }) {

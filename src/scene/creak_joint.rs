@@ -417,7 +417,15 @@ impl CreakJoint {
             self.law
                 .trial(&FrictionInput::displacement(x, vel, clock.dt))
         } else {
-            self.law.trial(&Self::rigid_input(self.row, saturated, force, v, dx, clock.dt, self.law.static_limit()))
+            self.law.trial(&Self::rigid_input(
+                self.row,
+                saturated,
+                force,
+                v,
+                dx,
+                clock.dt,
+                self.law.static_limit(),
+            ))
         };
         self.law.commit();
         let now = out.state;
@@ -517,9 +525,15 @@ impl CreakJoint {
     /// state calls it.
     fn relinearise(&mut self) {
         let x = self.law.committed_slip().unwrap_or(0.0);
-        let out = self
-            .law
-            .trial(&FrictionInput::displacement(x, 0.0, 0.0));
+        // The tangent along the committed branch (an instantaneous query moving in the
+        // branch's direction), not the one of a reversal.
+        let probe = FrictionInput::displacement(x, 1.0, 0.0);
+        let branch = self.law.reversal_function(&probe).map_or(0.0, f64::signum);
+        let out = self.law.trial(&FrictionInput::displacement(
+            x,
+            branch * f64::MIN_POSITIVE,
+            0.0,
+        ));
         self.law.revert_to_last_commit();
         let dx = x + self.initial_slip;
         self.row = Self::compliant_row(&out, dx, self.law.presliding());

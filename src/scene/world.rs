@@ -279,7 +279,11 @@ impl CreakWorld {
 
     /// Give stuck joint `index` the law state `law` (a compliant law carried through a
     /// quasi-static phase by a driver): the joint takes its committed slip and force.
-    pub(crate) fn set_joint_law(&mut self, index: usize, law: Box<dyn crate::friction::FrictionLaw>) {
+    pub(crate) fn set_joint_law(
+        &mut self,
+        index: usize,
+        law: Box<dyn crate::friction::FrictionLaw>,
+    ) {
         if let Some(j) = self.creak.joints_mut().as_mut_slice().get_mut(index) {
             j.set_law(law);
         }

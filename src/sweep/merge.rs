@@ -323,17 +323,13 @@ fn events_table(
     t.f64(
         "dT",
         "K",
-        col(&|r, k| {
-            Some(r.events[k].event.mean_temperature_k - r.reference_temperature_k)
-        }),
+        col(&|r, k| Some(r.events[k].event.mean_temperature_k - r.reference_temperature_k)),
         &[],
     );
     t.f64(
         "abs_dT",
         "K",
-        col(&|r, k| {
-            Some((r.events[k].event.mean_temperature_k - r.reference_temperature_k).abs())
-        }),
+        col(&|r, k| Some((r.events[k].event.mean_temperature_k - r.reference_temperature_k).abs())),
         &[],
     );
     t.f64(

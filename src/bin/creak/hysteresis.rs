@@ -255,7 +255,11 @@ fn from_file(
         return Err(usage(anyhow::anyhow!("FILE needs --joint NAME")));
     };
     let structure = thermal_creak::urdf::load_file(file).map_err(usage)?;
-    let Some(j) = structure.friction_joints().iter().find(|j| &j.name == joint) else {
+    let Some(j) = structure
+        .friction_joints()
+        .iter()
+        .find(|j| &j.name == joint)
+    else {
         let names: Vec<&str> = structure
             .friction_joints()
             .iter()
@@ -288,13 +292,31 @@ fn from_file(
             (put("fc", fs), put("sigma0", sigma0), put("alpha", alpha));
             LawArg::Dahl
         }
-        (LawSpec::Lugre { sigma0, sigma1, sigma2, vs }, _) => {
-            (put("fs", fs), put("fc", fk), put("sigma0", sigma0), put("vs", vs));
+        (
+            LawSpec::Lugre {
+                sigma0,
+                sigma1,
+                sigma2,
+                vs,
+            },
+            _,
+        ) => {
+            (
+                put("fs", fs),
+                put("fc", fk),
+                put("sigma0", sigma0),
+                put("vs", vs),
+            );
             (put("sigma1", sigma1), put("sigma2", sigma2));
             LawArg::Lugre
         }
         (LawSpec::Iwan { kt, chi, beta }, _) => {
-            (put("fs", fs), put("kt", kt), put("chi", chi), put("beta", beta));
+            (
+                put("fs", fs),
+                put("kt", kt),
+                put("chi", chi),
+                put("beta", beta),
+            );
             put("fk", (fk / fs).min(1.0));
             LawArg::Iwan
         }

@@ -64,10 +64,7 @@ fn law(src: &Source<'_, '_>, f: XNode<'_, '_>) -> R<LawSpec> {
     for a in LAW_ATTRS {
         let known = required.contains(a) || optional.iter().any(|(o, _)| o == a);
         if !known && f.attribute(*a).is_some() {
-            return Err(src.conflict(
-                f,
-                format!("`{a}` is not a parameter of law=\"{name}\""),
-            ));
+            return Err(src.conflict(f, format!("`{a}` is not a parameter of law=\"{name}\"")));
         }
     }
     let mut values = Vec::new();
