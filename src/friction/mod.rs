@@ -31,7 +31,7 @@ pub use jenkins::Jenkins;
 pub use law::{FrictionInput, FrictionLaw, FrictionOutput, Presliding, StickSlip};
 pub use lugre::LuGre;
 pub(crate) use solve::increasing_root;
-pub use spec::LawSpec;
+pub use spec::{LawParameters, LawSpec};
 
 /// Errors building a friction law.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -56,6 +56,10 @@ pub enum LawSpec {
     },
 }
 
+/// A law's parameter names beyond the force levels: the required ones, and the optional
+/// ones with their defaults.
+pub type LawParameters = (&'static [&'static str], &'static [(&'static str, f64)]);
+
 fn one() -> f64 {
     1.0
 }
@@ -77,9 +81,7 @@ impl LawSpec {
 
     /// The parameters of law `name` beyond the force levels: the required ones and the
     /// optional ones with their defaults (`None` for an unknown name).
-    pub fn parameters(
-        name: &str,
-    ) -> Option<(&'static [&'static str], &'static [(&'static str, f64)])> {
+    pub fn parameters(name: &str) -> Option<LawParameters> {
         Some(match name {
             "coulomb" => (&[], &[]),
             "jenkins" => (&["k"], &[]),

@@ -272,11 +272,8 @@ fn from_file(
         )));
     };
     let (fs, fk) = (j.static_force, j.kinetic_force);
-    let mut p = Map::new();
-    let mut put = |k: &str, v: f64| {
-        p.insert(k.into(), json!(v));
-    };
-    let law = match (j.law, j.tangential_stiffness) {
+    let ratio = (fk / fs).min(1.0);
+    let (law, values): (LawArg, Vec<(&str, f64)>) = match (j.law, j.tangential_stiffness) {
         (LawSpec::Coulomb, None) => {
             return Err(usage(anyhow::anyhow!(
                 "{}: joint `{joint}` is rigid Coulomb friction (no tangential_stiffness, no \
@@ -285,40 +282,21 @@ fn from_file(
             )))
         }
         (LawSpec::Coulomb, Some(k)) | (LawSpec::Jenkins { k }, _) => {
-            (put("fs", fs), put("k", k), put("fk", fk / fs));
-            LawArg::Coulomb
+            (LawArg::Coulomb, vec![("fs", fs), ("k", k), ("fk", fk / fs)])
         }
-        (LawSpec::Dahl { sigma0, alpha }, _) => {
-            (put("fc", fs), put("sigma0", sigma0), put("alpha", alpha));
-            LawArg::Dahl
+        (LawSpec::Dahl { sigma0, alpha }, _) => (
+            LawArg::Dahl,
+            vec![("fc", fs), ("sigma0", sigma0), ("alpha", alpha)],
+        ),
+        (l @ LawSpec::Lugre { .. }, _) => {
+            let mut v = vec![("fs", fs), ("fc", fk)];
+            v.extend(l.values());
+            (LawArg::Lugre, v)
         }
-        (
-            LawSpec::Lugre {
-                sigma0,
-                sigma1,
-                sigma2,
-                vs,
-            },
-            _,
-        ) => {
-            (
-                put("fs", fs),
-                put("fc", fk),
-                put("sigma0", sigma0),
-                put("vs", vs),
-            );
-            (put("sigma1", sigma1), put("sigma2", sigma2));
-            LawArg::Lugre
-        }
-        (LawSpec::Iwan { kt, chi, beta }, _) => {
-            (
-                put("fs", fs),
-                put("kt", kt),
-                put("chi", chi),
-                put("beta", beta),
-            );
-            put("fk", (fk / fs).min(1.0));
-            LawArg::Iwan
+        (l @ LawSpec::Iwan { .. }, _) => {
+            let mut v = vec![("fs", fs), ("fk", ratio)];
+            v.extend(l.values());
+            (LawArg::Iwan, v)
         }
         (other, _) => {
             return Err(usage(anyhow::anyhow!(
@@ -327,6 +305,10 @@ fn from_file(
             )))
         }
     };
+    let p: Map<String, Value> = values
+        .into_iter()
+        .map(|(k, v)| (k.to_string(), json!(v)))
+        .collect();
     let name = law
         .to_possible_value()
         .map_or("law".to_string(), |v| v.get_name().to_string());
