@@ -34,9 +34,14 @@ fn err(text: &str) -> LoadError {
     }
 }
 
-/// 1-based (line, column) of `needle` in `text`.
-fn pos(text: &str, needle: &str) -> (u32, u32) {
-    let at = text.find(needle).unwrap();
+/// 1-based (line, column) of the value of the attribute `attr="` in `text` (where the
+/// loader places a bad value).
+fn value_pos(text: &str, attr: &str) -> (u32, u32) {
+    let at = text.find(attr).unwrap() + attr.len();
+    line_col(text, at)
+}
+
+fn line_col(text: &str, at: usize) -> (u32, u32) {
     let line = text[..at].matches('\n').count() as u32 + 1;
     let col = (at - text[..at].rfind('\n').map_or(0, |i| i + 1)) as u32 + 1;
     (line, col)
@@ -92,7 +97,7 @@ fn bad_law_parameters_are_located_on_their_attribute() {
         r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="iwan" kt="1e7" chi="0.5" beta="0.1"/>"#,
     );
     let e = err(&t);
-    assert_eq!((e.line, e.column), pos(&t, "chi=\"0.5\""), "{e}");
+    assert_eq!((e.line, e.column), value_pos(&t, "chi=\""), "{e}");
     match &e.kind {
         LoadErrorKind::NonPhysical {
             attribute, value, ..
@@ -105,19 +110,19 @@ fn bad_law_parameters_are_located_on_their_attribute() {
         r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="jenkins" k="-5"/>"#,
     );
     let e = err(&t);
-    assert_eq!((e.line, e.column), pos(&t, "k=\"-5\""), "{e}");
+    assert_eq!((e.line, e.column), value_pos(&t, " k=\""), "{e}");
     // LuGre with Fc > Fs: the kinetic level is the Coulomb level.
     let t = with_friction(
         r#"<creak:friction static_force="10" kinetic_force="12" law="lugre" sigma0="1e7" vs="1e-3"/>"#,
     );
     let e = err(&t);
-    assert_eq!((e.line, e.column), pos(&t, "kinetic_force=\"12\""), "{e}");
+    assert_eq!((e.line, e.column), value_pos(&t, "kinetic_force=\""), "{e}");
     // Unknown law, a parameter of another law, a missing one, a compliant law with a
     // tangential stiffness.
     let t =
         with_friction(r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="stribeck"/>"#);
     let e = err(&t);
-    assert_eq!((e.line, e.column), pos(&t, "law=\"stribeck\""), "{e}");
+    assert_eq!((e.line, e.column), value_pos(&t, "law=\""), "{e}");
     let t = with_friction(
         r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="jenkins" k="1e7" chi="-0.5"/>"#,
     );
@@ -135,7 +140,11 @@ fn bad_law_parameters_are_located_on_their_attribute() {
         r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="jenkins" k="1e7" tangential_stiffness="1e7"/>"#,
     );
     let e = err(&t);
-    assert_eq!((e.line, e.column), pos(&t, "tangential_stiffness"), "{e}");
+    assert_eq!(
+        (e.line, e.column),
+        value_pos(&t, "tangential_stiffness=\""),
+        "{e}"
+    );
 }
 
 #[test]
@@ -153,7 +162,7 @@ fn bad_law_in_a_file_exits_2_with_file_line_and_column() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     let msg = String::from_utf8_lossy(&out.stderr);
-    let (l, c) = pos(&t, "chi=");
+    let (l, c) = value_pos(&t, "chi=\"");
     assert!(msg.contains(&format!("bad.urdf:{l}:{c}")), "{msg}");
     assert!(msg.contains("chi"), "{msg}");
 }
@@ -189,7 +198,7 @@ fn run_file_overrides_a_joints_law_with_located_errors() {
         .apply_friction(&s)
         .unwrap_err()
         .to_string();
-    assert!(e.starts_with("study.toml:6:"), "{e}");
+    assert!(e.starts_with("study.toml:5:"), "{e}");
     assert!(e.contains("no friction joint `nope`"), "{e}");
     let extra =
         "\n[[friction]]\njoint = \"element\"\nlaw = \"iwan\"\nkt = 1e7\nchi = 0.2\nbeta = 0.1\n";
@@ -198,7 +207,7 @@ fn run_file_overrides_a_joints_law_with_located_errors() {
         .apply_friction(&s)
         .unwrap_err()
         .to_string();
-    assert!(e.starts_with("study.toml:6:") && e.contains("chi"), "{e}");
+    assert!(e.starts_with("study.toml:5:") && e.contains("chi"), "{e}");
     let extra = "\n[[friction]]\njoint = \"element\"\nlaw = \"jenkins\"\nk = 1e7\nvs = 1\n";
     let e = load(extra).unwrap_err().to_string();
     assert!(
