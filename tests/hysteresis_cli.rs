@@ -182,19 +182,30 @@ fn bad_input_exits_2_naming_the_parameter() {
 }
 
 #[test]
-fn a_joint_of_a_file_is_not_available_yet_and_says_so() {
+fn a_files_rigid_coulomb_joint_has_no_loop_and_says_so() {
+    // `creak hysteresis FILE --joint` drives a joint's own law (tests/friction_integrators.rs);
+    // the shipped element's joint is rigid Coulomb, which has no loop.
     let out = creak(&[
         "hysteresis",
         "urdf/creak_element.urdf",
         "--joint",
-        "slip",
+        "element",
         "--amplitudes",
         "1e-3",
     ]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        err.contains("not available yet") && err.contains("--law"),
-        "{err}"
-    );
+    assert!(err.contains("rigid Coulomb"), "{err}");
+    // A law flag with FILE is refused.
+    let out = creak(&[
+        "hysteresis",
+        "urdf/creak_element.urdf",
+        "--joint",
+        "element",
+        "--law",
+        "iwan",
+        "--amplitudes",
+        "1e-3",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
 }
