@@ -21,6 +21,7 @@
 
 mod compare;
 mod compare_output;
+mod compliant;
 mod fixed;
 mod interrupt;
 mod multirate;

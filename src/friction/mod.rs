@@ -20,6 +20,7 @@ mod law;
 mod lugre;
 mod normal_load;
 mod solve;
+mod spec;
 mod stretch;
 
 pub use compliant::{CompliantLaw, Memory};
@@ -34,6 +35,7 @@ pub use law::{FrictionInput, FrictionLaw, FrictionOutput, Presliding, StickSlip}
 pub use lugre::LuGre;
 pub use normal_load::NormalLoad;
 pub(crate) use solve::increasing_root;
+pub use spec::{LawParameters, LawSpec};
 
 /// Errors building a friction law.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -3,7 +3,7 @@
 use nalgebra::{Unit, Vector3};
 
 use super::{MemberId, NodeId};
-use crate::friction::NormalLoad;
+use crate::friction::{FrictionError, FrictionLaw, LawSpec, NormalLoad};
 
 /// What slips at a friction joint.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
@@ -76,6 +76,9 @@ pub struct FrictionJoint {
     /// The members forming the slider's load path (the "slipping member"); empty means
     /// every member attached to the slider node.
     pub slipping_members: Vec<MemberId>,
+    /// The friction law (Coulomb by default); its force levels are `static_force` and
+    /// `kinetic_force` ([`LawSpec`]).
+    pub law: LawSpec,
 }
 
 impl FrictionJoint {
@@ -112,5 +115,10 @@ impl FrictionJoint {
                 .fold(Vector3::zeros(), |acc, (n, e)| acc + e * *n)
                 .norm(),
         }
+    }
+
+    /// The joint's friction law, in its virgin state.
+    pub fn friction_law(&self) -> Result<Box<dyn FrictionLaw>, FrictionError> {
+        self.law.build(self.static_force, self.kinetic_force)
     }
 }

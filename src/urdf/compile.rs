@@ -252,7 +252,8 @@ impl<'a, 'input> Compiler<'_, 'a, 'input> {
                 [axis.x, axis.y, axis.z],
                 f.static_force,
                 f.kinetic_force,
-            );
+            )
+            .law(f.law);
             d = d.kind(f.kind);
             if let Some(n) = f.normal_load {
                 d = d.normal_load(n);

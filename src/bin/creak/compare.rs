@@ -67,6 +67,7 @@ enum Assembly {
 pub fn run(args: CompareArgs) -> Result<(), CliError> {
     let structure = thermal_creak::urdf::load_file(&args.file).map_err(usage)?;
     let load = LoadFile::from_file(&args.load).map_err(usage)?;
+    let structure = load.apply_friction(&structure).map_err(usage)?;
     let joint = match &args.joint {
         Some(j) => j.clone(),
         None => structure
@@ -96,6 +97,7 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
             Rom::Dynamic => RomChoice::Dynamic,
         },
         auto_assembly: args.assembly == Assembly::Auto,
+        damping_beta: load.run.damping_beta(),
     };
     thermal_creak::rundir::prepare_dir(&args.out, args.force).map_err(usage)?;
     let bar = Bar::new("rapier", args.quiet);

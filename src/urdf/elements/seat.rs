@@ -179,5 +179,7 @@ pub(in crate::urdf) fn seat<'a>(
         slipping_members: f.attribute("slipping_members"),
         kind,
         normal_load,
+        // Seats are Coulomb (rigid) with fixed or load-dependent limits.
+        law: crate::friction::LawSpec::Coulomb,
     })
 }
