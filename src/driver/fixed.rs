@@ -116,46 +116,58 @@ impl<'a> Runner<'a> {
             opts.accel_nodes.clone()
         };
         let world = CreakWorld::new(&scene.model)?;
-        let own;
-        let instruments = match &opts.instruments {
-            Some(i) => i,
-            None => {
-                own = Instrumentation::of_structure(structure);
-                &own
-            }
-        };
-        let dt = scene.model.solver().dt;
-        let sampler = SensorSampler::new(structure, scene, instruments, dt, out)?;
-        let sensor_columns = sampler
-            .as_ref()
-            .map_or_else(Vec::new, SensorSampler::column_names);
-        let history = HistoryRecorder::create(out, structure, &names, &sensor_columns)?;
-        let mut recorders: Vec<Box<dyn Recorder + 'a>> = Vec::new();
-        if let Some(s) = sampler {
-            recorders.push(Box::new(s));
-        }
-        recorders.push(Box::new(history));
-        recorders.push(Box::new(EventRecorder::create(out, structure)?));
-        let mut data = StepData::new(field);
-        data.sensors = vec![0.0; sensor_columns.len()];
-        let runner = Self {
+        let mut runner = Self {
             structure,
             scene,
             field,
             opts,
             world,
-            data,
-            recorders,
+            data: StepData::new(field),
+            recorders: Vec::new(),
             out: out.to_path_buf(),
             started: Instant::now(),
             integrator,
             stopped: None,
             slips_ahead: None,
         };
+        // The `running` summary comes first: a directory killed at any later point says
+        // what it is.
         runner
             .summary(RunStatus::Running, None, 0)
             .write(&runner.out.join(SUMMARY_FILE))?;
+        if let Err(e) = runner.attach_recorders(&names) {
+            // Bad input found while setting up the recorders: no run took place.
+            let _ = std::fs::remove_file(runner.out.join(SUMMARY_FILE));
+            return Err(e);
+        }
         Ok(runner)
+    }
+
+    /// The sensor sampler, the history and the event recorders, created in the run
+    /// directory.
+    fn attach_recorders(&mut self, names: &[String]) -> Result<(), DriverError> {
+        let own;
+        let instruments = match &self.opts.instruments {
+            Some(i) => i,
+            None => {
+                own = Instrumentation::of_structure(self.structure);
+                &own
+            }
+        };
+        let dt = self.scene.model.solver().dt;
+        let sampler = SensorSampler::new(self.structure, self.scene, instruments, dt, &self.out)?;
+        let sensor_columns = sampler
+            .as_ref()
+            .map_or_else(Vec::new, SensorSampler::column_names);
+        let history = HistoryRecorder::create(&self.out, self.structure, names, &sensor_columns)?;
+        if let Some(s) = sampler {
+            self.recorders.push(Box::new(s));
+        }
+        self.recorders.push(Box::new(history));
+        self.recorders
+            .push(Box::new(EventRecorder::create(&self.out, self.structure)?));
+        self.data.sensors = vec![0.0; sensor_columns.len()];
+        Ok(())
     }
 
     /// The summary of the run as it stands, with `status`, `message` and `events`.
