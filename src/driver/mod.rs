@@ -36,7 +36,7 @@ pub use compare::{
 pub use fixed::{run_fixed, FixedRunOptions, Progress};
 pub use multirate::{run_multirate, MultirateOptions};
 pub use quasi_static::QuasiStatic;
-pub use ringing::Ringing;
+pub use ringing::{ModalBasis, Ringing};
 
 use std::path::PathBuf;
 

@@ -20,7 +20,7 @@ use crate::structure::Structure;
 
 use super::fixed::{FixedRunOptions, Progress, Runner};
 use super::quasi_static::QuasiStatic;
-use super::ringing::Ringing;
+use super::ringing::{ModalBasis, Ringing};
 use super::DriverError;
 use crate::rundir::RunSummary;
 
@@ -43,6 +43,10 @@ pub struct MultirateOptions {
     pub miss_steps: u64,
     /// Write a quasi-static history row every this many scan steps.
     pub static_sample_every: u64,
+    /// With `Some(n)`, a window in which something slipped ends `n` dynamic steps after
+    /// every joint has stuck again, unless the analyser is filling a record: the residual
+    /// ringing is carried from there (`None`: the settle test and `max_window`).
+    pub carry_after_steps: Option<u64>,
 }
 
 impl Default for MultirateOptions {
@@ -54,6 +58,7 @@ impl Default for MultirateOptions {
             max_window: 0.05,
             miss_steps: 200,
             static_sample_every: 1,
+            carry_after_steps: None,
         }
     }
 }
@@ -72,9 +77,26 @@ struct Search {
     /// Residual vibration carried from the last window.
     ring: Option<Ringing>,
     bound: Vec<f64>,
+    /// The ringing modes of each taut set met so far (the decomposition depends only on
+    /// the structure and the taut set, not on the residual).
+    bases: Vec<(Vec<bool>, ModalBasis)>,
 }
 
 impl Search {
+    /// The ringing modes of the current taut set (computed at its first use).
+    fn basis(&mut self, substep: f64) -> &ModalBasis {
+        let taut = self.qs.taut_set();
+        let i = match self.bases.iter().position(|(t, _)| t.as_slice() == taut) {
+            Some(i) => i,
+            None => {
+                let basis = ModalBasis::new(&self.qs, substep);
+                self.bases.push((taut.to_vec(), basis));
+                self.bases.len() - 1
+            }
+        };
+        &self.bases[i].1
+    }
+
     /// Largest `|F| / Fs` over the joints at time `t` (with the cables' slack/taut set
     /// settled for that time), the carried ringing included.
     fn utilisation(
@@ -85,8 +107,7 @@ impl Search {
     ) -> Result<f64, DriverError> {
         r.temperatures_at(t);
         self.qs.settle_cables(&r.data.channels, slips)?;
-        let u = self.qs.solve(&r.data.channels, slips);
-        self.qs.joint_forces(&u, slips, &mut self.quasi);
+        self.qs.holding_forces(&r.data.channels, slips, &mut self.quasi);
         self.quasi
             .iter_mut()
             .zip(&self.bias)
@@ -325,6 +346,8 @@ impl Multirate<'_> {
         // calibration averages them if the window ends without a slip.
         let mut samples: Vec<(f64, Vec<f64>)> = Vec::new();
         let mut k: u64 = 0;
+        // Dynamic steps since every joint last stuck again after a slip.
+        let mut stuck_steps: u64 = 0;
         loop {
             let tk = start + (k + 1) as f64 * dt;
             if tk > self.t_end + 0.5 * dt {
@@ -340,7 +363,10 @@ impl Multirate<'_> {
             let joints = r.world.joints();
             let all_stuck = joints.iter().all(|(_, j)| !j.state().is_slipping());
             let slipped = r.world.event_count() > events_before;
-            let settled = ke <= mr.settle_fraction * peak_ke || peak_ke == 0.0;
+            stuck_steps = if slipped && all_stuck { stuck_steps + 1 } else { 0 };
+            let settled = ke <= mr.settle_fraction * peak_ke
+                || peak_ke == 0.0
+                || mr.carry_after_steps.is_some_and(|n| stuck_steps >= n);
             let pending = joints.iter().any(|(_, j)| j.pending_event().is_some());
             if !slipped && all_stuck && !pending {
                 samples.push((tk, joints.iter().map(|(_, j)| j.force()).collect()));
@@ -380,15 +406,9 @@ impl Multirate<'_> {
         search.utilisation(r, t, &slips)?;
         search.ring = None;
         let (resid, resid_v) = residual(r, &search.qs, t);
-        let ring = Ringing::new(
-            &search.qs,
-            &resid,
-            &resid_v,
-            t,
-            self.substep,
-            &search.limits,
-            RING_TOLERANCE,
-        );
+        let limits = search.limits.clone();
+        let basis = search.basis(self.substep);
+        let ring = Ringing::from_basis(basis, &resid, &resid_v, t, &limits, RING_TOLERANCE);
         search.ring = (!ring.is_empty()).then_some(ring);
         // A window in which nothing slipped although the quasi-static model predicted a
         // breakaway (a joint approaching Fs tangentially, where a mismatch of 1e-6 Fs
@@ -467,6 +487,7 @@ pub fn run_multirate(
             bias: vec![0.0; scene.model.joints().len()],
             ring: None,
             bound: Vec::new(),
+            bases: Vec::new(),
         },
         mr,
         sample_every: opts.sample_every,

@@ -16,6 +16,12 @@ use crate::scene::SceneModel;
 
 use super::DriverError;
 
+mod influence;
+use influence::Influence;
+
+/// Taut sets whose influence coefficients are kept.
+const INFLUENCE_CACHE: usize = 16;
+
 /// Penalty stiffness of a rigid anchor and of locked lateral directions, relative to the
 /// stiffest member (the rapier anchor is a hard constraint): the interface-force error is
 /// about the structure's stiffness over this, ~1e-6 relative, while the regularisation
@@ -73,6 +79,9 @@ pub struct QuasiStatic {
     c_base: DMatrix<f64>,
     /// Grounded stiffness added to every DOF when the stiffness is otherwise singular.
     regularisation: f64,
+    /// Influence coefficients of the current taut set, and of the last sets met.
+    influence: Influence,
+    influences: Vec<Influence>,
 }
 
 impl QuasiStatic {
@@ -133,6 +142,8 @@ impl QuasiStatic {
             penalty: PENALTY * kmax,
             c_base,
             regularisation,
+            influence: Influence::empty(),
+            influences: Vec::new(),
         };
         qs.refactor()?;
         Ok(qs)
@@ -179,6 +190,11 @@ impl QuasiStatic {
         k
     }
 
+    /// Which cables are taut in the current set (structure order of the cables).
+    pub fn taut_set(&self) -> &[bool] {
+        &self.taut
+    }
+
     /// Number of DOFs (three per free node).
     pub fn ndof(&self) -> usize {
         self.assembly.ndof()
@@ -208,6 +224,7 @@ impl QuasiStatic {
         if ndof == 0 {
             self.k_now = DMatrix::zeros(0, 0);
             self.chol = None;
+            self.update_influence();
             return Ok(());
         }
         let chol = match k.clone().cholesky() {
@@ -223,7 +240,42 @@ impl QuasiStatic {
             message: "the quasi-static stiffness is singular (a mechanism: a node held by no member, support or suspension in some direction, e.g. after cables went slack); use --integrator fixed".into(),
         })?);
         self.k_now = k;
+        self.update_influence();
         Ok(())
+    }
+
+    /// Make the current taut set's influence coefficients current (from the cache, or
+    /// computed).
+    fn update_influence(&mut self) {
+        let inf = match self.influences.iter().find(|i| i.taut == self.taut) {
+            Some(i) => i.clone(),
+            None => {
+                if self.influences.len() >= INFLUENCE_CACHE {
+                    self.influences.remove(0);
+                }
+                let inf = Influence::new(self);
+                self.influences.push(inf.clone());
+                inf
+            }
+        };
+        self.influence = inf;
+    }
+
+    /// Holding force of each joint (N, the friction sign convention) at channel
+    /// temperature changes `delta_t` with slips `slips`, from the influence coefficients
+    /// of the current taut set (the forces of [`QuasiStatic::solve`]'s state to
+    /// round-off).
+    pub fn holding_forces(&self, delta_t: &[f64], slips: &[f64], out: &mut Vec<f64>) {
+        let s = self.slips_past_initial(slips);
+        self.influence.joint_forces(delta_t, &s, out);
+    }
+
+    fn slips_past_initial(&self, slips: &[f64]) -> Vec<f64> {
+        self.joints
+            .iter()
+            .zip(slips)
+            .map(|(j, s)| s - j.dofs.initial_slip)
+            .collect()
     }
 
     /// Find the set of taut cables consistent with `delta_t` and `slips` (active-set
@@ -231,15 +283,19 @@ impl QuasiStatic {
     /// rest length becomes taut). Returns whether the set changed.
     pub fn settle_cables(&mut self, delta_t: &[f64], slips: &[f64]) -> Result<bool, DriverError> {
         let mut changed = false;
-        for _ in 0..4 * self.cables.len().max(1) {
-            let u = self.solve(delta_t, slips);
+        if self.cables.is_empty() {
+            return Ok(false);
+        }
+        let s = self.slips_past_initial(slips);
+        for _ in 0..4 * self.cables.len() {
+
             // Flip the worst violation first; a small tolerance keeps a cable at zero
             // tension from chattering between the two sets.
             let mut flip: Option<(usize, f64)> = None;
             for c in 0..self.cables.len() {
                 let cable = self.cable(c);
                 // Tension of the cable in state `u` if it were taut (N).
-                let n = cable.force(&u, delta_t[cable.channel]);
+                let n = self.influence.cable_tension(c, delta_t, &s);
                 let violation = if self.taut[c] { -n } else { n };
                 let tol = 1e-3 * cable.pretension.abs() + 1e-9;
                 if violation > tol && flip.is_none_or(|(_, v)| violation > v) {

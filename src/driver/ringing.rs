@@ -69,6 +69,85 @@ impl Mode {
     }
 }
 
+/// One mode of a [`ModalBasis`].
+#[derive(Clone, Debug)]
+struct BasisMode {
+    /// Mass-normalised shape (per DOF).
+    shape: DVector<f64>,
+    /// Projection weights: the modal coordinate of a residual `r` is `weights . r`.
+    weights: Vec<f64>,
+    sigma: f64,
+    omega: f64,
+    gains: Vec<f64>,
+}
+
+/// The ringing modes of the stuck structure for one set of taut cables and one substep:
+/// what [`Ringing::new`] decomposes a residual into. It depends only on the structure, so
+/// the multi-rate driver computes it once per taut set and reuses it at every window end.
+#[derive(Clone, Debug)]
+pub struct ModalBasis {
+    modes: Vec<BasisMode>,
+}
+
+impl ModalBasis {
+    /// The modes of `qs`'s stuck structure (its current taut set) that ring under a
+    /// backward-Euler substep `h`: penalty modes the substep kills (`|z| < 0.5`) and
+    /// overdamped modes are left out.
+    pub fn new(qs: &QuasiStatic, h: f64) -> Self {
+        let mut basis = Self { modes: Vec::new() };
+        let n = qs.ndof();
+        if n == 0 || !(h > 0.0) {
+            return basis;
+        }
+        let (k, c, mass) = qs.dynamics();
+        if mass.iter().any(|m| !(*m > 0.0)) {
+            return basis; // massless DOFs: no vibration to carry
+        }
+        let (eig, sq) = mass_scaled_eigen(&k, mass);
+        let mut gains = Vec::new();
+        for (m, &lambda) in eig.eigenvalues.iter().enumerate() {
+            let y = eig.eigenvectors.column(m);
+            let shape = DVector::from_fn(n, |i, _| y[i] / sq[i]);
+            let cm = (&c * &shape).dot(&shape);
+            let w2 = lambda.max(0.0);
+            // Continuous root s of s^2 + c s + w^2 = 0 (upper half plane), then the
+            // backward-Euler substep's z = 1 / (1 - h s) and s_eff = ln z / h.
+            let disc = w2 - 0.25 * cm * cm;
+            if !(disc > 0.0) {
+                continue; // overdamped: decays without ringing
+            }
+            let s = Complex::new(-0.5 * cm, disc.sqrt());
+            let z = Complex::new(1.0, 0.0) / (Complex::new(1.0, 0.0) - s * h);
+            if z.norm() < 0.5 {
+                continue; // a constraint-like mode the substep kills at once
+            }
+            let s_eff = z.ln() / h;
+            if !(s_eff.im > 0.0) {
+                continue;
+            }
+            qs.shape_forces(&shape, &mut gains);
+            basis.modes.push(BasisMode {
+                weights: (0..n).map(|i| y[i] * sq[i]).collect(),
+                shape,
+                sigma: -s_eff.re,
+                omega: s_eff.im,
+                gains: gains.clone(),
+            });
+        }
+        basis
+    }
+
+    /// Number of ringing modes.
+    pub fn len(&self) -> usize {
+        self.modes.len()
+    }
+
+    /// Whether no mode rings.
+    pub fn is_empty(&self) -> bool {
+        self.modes.is_empty()
+    }
+}
+
 /// The residual vibration of a stuck structure (see the module documentation): what the
 /// multi-rate driver carries across a quasi-static phase. Public so that it can be checked
 /// against the rapier scene (`tests/ringing.rs`).
@@ -93,52 +172,35 @@ impl Ringing {
         limits: &[f64],
         tolerance: f64,
     ) -> Self {
+        Self::from_basis(&ModalBasis::new(qs, h), r, rv, t0, limits, tolerance)
+    }
+
+    /// [`Ringing::new`] from the modes of the stuck structure computed once
+    /// ([`ModalBasis::new`]): the same ringing, without the eigen-decomposition.
+    pub fn from_basis(
+        basis: &ModalBasis,
+        r: &DVector<f64>,
+        rv: &DVector<f64>,
+        t0: f64,
+        limits: &[f64],
+        tolerance: f64,
+    ) -> Self {
         let mut ringing = Self {
             t0,
             modes: Vec::new(),
             limits: limits.to_vec(),
             tolerance,
         };
-        let n = qs.ndof();
-        if n == 0 || !(h > 0.0) {
-            return ringing;
-        }
-        let (k, c, mass) = qs.dynamics();
-        if mass.iter().any(|m| !(*m > 0.0)) {
-            return ringing; // massless DOFs: no vibration to carry
-        }
-        let (eig, sq) = mass_scaled_eigen(&k, mass);
-        let mut gains = Vec::new();
-        for (m, &lambda) in eig.eigenvalues.iter().enumerate() {
-            let y = eig.eigenvectors.column(m);
-            let shape = DVector::from_fn(n, |i, _| y[i] / sq[i]);
-            let q0: f64 = (0..n).map(|i| y[i] * sq[i] * r[i]).sum();
-            let v0: f64 = (0..n).map(|i| y[i] * sq[i] * rv[i]).sum();
-            let cm = (&c * &shape).dot(&shape);
-            let w2 = lambda.max(0.0);
-            // Continuous root s of s^2 + c s + w^2 = 0 (upper half plane), then the
-            // backward-Euler substep's z = 1 / (1 - h s) and s_eff = ln z / h.
-            let disc = w2 - 0.25 * cm * cm;
-            if !(disc > 0.0) {
-                continue; // overdamped: decays without ringing
-            }
-            let s = Complex::new(-0.5 * cm, disc.sqrt());
-            let z = Complex::new(1.0, 0.0) / (Complex::new(1.0, 0.0) - s * h);
-            if z.norm() < 0.5 {
-                continue; // a constraint-like mode the substep kills at once
-            }
-            let s_eff = z.ln() / h;
-            if !(s_eff.im > 0.0) {
-                continue;
-            }
-            qs.shape_forces(&shape, &mut gains);
+        for b in &basis.modes {
+            let q0: f64 = b.weights.iter().zip(r.iter()).map(|(w, x)| w * x).sum();
+            let v0: f64 = b.weights.iter().zip(rv.iter()).map(|(w, x)| w * x).sum();
             let mode = Mode {
-                shape,
-                sigma: -s_eff.re,
-                omega: s_eff.im,
+                shape: b.shape.clone(),
+                sigma: b.sigma,
+                omega: b.omega,
                 q0,
                 v0,
-                gains: gains.clone(),
+                gains: b.gains.clone(),
             };
             if mode.significance(0.0, limits) > tolerance {
                 ringing.modes.push(mode);

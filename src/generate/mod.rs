@@ -3,6 +3,7 @@
 //! automatically) or built directly as a [`Structure`](crate::structure::Structure).
 
 mod box_truss;
+mod joint_class;
 mod layout;
 mod reference;
 
@@ -10,11 +11,12 @@ pub use box_truss::{
     box_truss, BoxBoundary, BoxTrussParams, Diagonals, FrameDiagonals, FrictionJointSpec,
     PreloadTarget,
 };
+pub use joint_class::{ClassJoints, JointClass};
 pub use layout::{
     ElementKind, FrictionLimits, LayoutElement, LayoutJoint, LayoutNode, LayoutSupport,
     MemberProps, TrussLayout,
 };
-pub use reference::{reference_layout, REFERENCE_NAMES};
+pub use reference::{reference_layout, reference_layout_with, REFERENCE_NAMES};
 
 use crate::fe::FeError;
 use crate::structure::StructureError;

@@ -11,6 +11,7 @@ use super::box_truss::{
 use super::layout::{
     ElementKind, FrictionLimits, LayoutElement, LayoutNode, LayoutSupport, MemberProps, TrussLayout,
 };
+use super::joint_class::{ClassJoints, JointClass};
 use super::GenerateError;
 
 /// Names accepted by [`reference_layout`].
@@ -18,9 +19,27 @@ pub const REFERENCE_NAMES: &[&str] = &["mode", "ipex", "petal"];
 
 /// The layout of a shipped reference structure (`mode`, `ipex`, `petal`).
 pub fn reference_layout(name: &str) -> Result<TrussLayout, GenerateError> {
+    reference_layout_with(name, None)
+}
+
+/// [`reference_layout`] with friction joints of a member class added (`mode` and `ipex`;
+/// the reference's own joint is kept). `class.limits` are the class joints' median limits.
+pub fn reference_layout_with(
+    name: &str,
+    class: Option<&ClassJoints>,
+) -> Result<TrussLayout, GenerateError> {
+    if let (Some(c), "petal") = (class, name) {
+        if c.class != JointClass::None {
+            return Err(GenerateError::BadSpec {
+                spec: name.to_string(),
+                message: "the petal takes no class friction joints (its tip latch is its one joint)"
+                    .into(),
+            });
+        }
+    }
     match name {
-        "mode" => mode(),
-        "ipex" => ipex(),
+        "mode" => mode(class),
+        "ipex" => ipex(class),
         "petal" => petal(),
         other => Err(GenerateError::BadSpec {
             spec: other.to_string(),
@@ -32,11 +51,22 @@ pub fn reference_layout(name: &str) -> Result<TrussLayout, GenerateError> {
     }
 }
 
+/// Add the class joints to a reference's parameters; the note for the file.
+fn add_class(
+    p: &mut BoxTrussParams,
+    class: Option<&ClassJoints>,
+) -> Result<Option<String>, GenerateError> {
+    match class {
+        Some(c) => c.add_to(p),
+        None => Ok(None),
+    }
+}
+
 fn note(l: &mut TrussLayout, group: &str, text: &str) {
     l.group_notes.push((group.to_string(), text.to_string()));
 }
 
-fn mode() -> Result<TrussLayout, GenerateError> {
+fn mode(class: Option<&ClassJoints>) -> Result<TrussLayout, GenerateError> {
     let lexan_e = 2.4e9;
     let bay = 0.81 / 4.0;
     // Longeron diameter for an Euler load of about 250 N over one bay, pinned-pinned.
@@ -107,7 +137,9 @@ fn mode() -> Result<TrussLayout, GenerateError> {
         },
         tangential_stiffness: None,
     });
+    let class_note = add_class(&mut p, class)?;
     let mut l = box_truss(&p)?;
+    l.notes.extend(class_note);
     l.notes.splice(
         0..0,
         [
@@ -137,7 +169,7 @@ fn mode() -> Result<TrussLayout, GenerateError> {
     Ok(l)
 }
 
-fn ipex() -> Result<TrussLayout, GenerateError> {
+fn ipex(class: Option<&ClassJoints>) -> Result<TrussLayout, GenerateError> {
     let graphite = |cte: f64| MemberProps {
         youngs_modulus: 2.34e11,
         diameter: Some(0.0116),
@@ -200,7 +232,9 @@ fn ipex() -> Result<TrussLayout, GenerateError> {
         },
         tangential_stiffness: None,
     });
+    let class_note = add_class(&mut p, class)?;
     let mut l = box_truss(&p)?;
+    l.notes.extend(class_note);
     l.notes.splice(
         0..0,
         [

@@ -80,7 +80,7 @@ mod stats;
 mod table;
 mod toml_sites;
 mod urdf_sites;
-mod variates;
+pub(crate) mod variates;
 mod vary;
 
 pub use distribution::Distribution;

@@ -7,8 +7,9 @@ use clap::{Args, Subcommand, ValueEnum};
 
 use crate::{usage, CliError};
 use thermal_creak::generate::{
-    box_truss, parse_member_props, reference_layout, BoxBoundary, BoxTrussParams, Diagonals,
-    FrameDiagonals, FrictionJointSpec, PreloadTarget, REFERENCE_NAMES,
+    box_truss, parse_member_props, reference_layout, reference_layout_with, BoxBoundary,
+    BoxTrussParams, ClassJoints, Diagonals, FrameDiagonals, FrictionJointSpec, FrictionLimits,
+    JointClass, PreloadTarget, REFERENCE_NAMES,
 };
 
 /// Arguments of `creak generate`.
@@ -35,14 +36,77 @@ pub enum GenerateWhat {
     )]
     BoxTruss(Box<BoxTrussArgs>),
     /// One of the shipped reference structures (mode, ipex, petal).
-    #[command(after_help = "Example: creak generate reference ipex -o urdf/ipex.urdf")]
+    #[command(
+        after_help = "Examples:\n  creak generate reference ipex -o urdf/ipex.urdf\n  \
+        creak generate reference mode --friction-joints longerons --friction-scatter 0.2 --seed 7 -o urdf/mode_all_joints.urdf"
+    )]
     Reference {
         /// mode, ipex or petal.
         name: String,
+        /// Class friction joints (the reference's own joint is kept; their median limits
+        /// default to its limits).
+        #[command(flatten)]
+        class: ClassJointArgs,
         /// Output file (default: stdout).
         #[arg(short, long)]
         output: Option<PathBuf>,
     },
+}
+
+/// Friction joints by member class.
+#[derive(Args, Debug)]
+pub struct ClassJointArgs {
+    /// Make both ends of every member of a class an axial friction joint: longerons,
+    /// battens, all (both) or none.
+    #[arg(long, default_value = "none")]
+    pub friction_joints: String,
+    /// Median limits of the class joints: fs=N,fk=RATIO or mu_s=..,mu_k=..,normal=N
+    /// [,interfaces=n], optional kt=N/m.
+    #[arg(long, value_name = "SPEC")]
+    pub joint_limits: Option<String>,
+    /// Log-normal scatter (sigma of ln Fs, or of ln mu) of the class joints, in [0, 2].
+    #[arg(long, default_value_t = 0.0)]
+    pub friction_scatter: f64,
+    /// Seed of the scatter draws.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+}
+
+impl ClassJointArgs {
+    /// The class joints, with `default` limits (and tangential stiffness) where
+    /// `--joint-limits` is not given.
+    fn to_class(
+        &self,
+        default: Option<(FrictionLimits, Option<f64>)>,
+    ) -> Result<ClassJoints, CliError> {
+        let class = JointClass::parse(&self.friction_joints).map_err(|e| {
+            usage(anyhow!("--friction-joints: {e}"))
+        })?;
+        let (limits, kt) = match (&self.joint_limits, default) {
+            (Some(spec), _) => {
+                let j = FrictionJointSpec::parse(&format!("member=-,{spec}"))
+                    .map_err(|e| usage(anyhow!("--joint-limits: {e}")))?;
+                (j.limits, j.tangential_stiffness)
+            }
+            (None, Some(d)) => d,
+            (None, None) if class == JointClass::None => {
+                (FrictionLimits::Forces { fs: 1.0, fk: 1.0 }, None)
+            }
+            (None, None) => {
+                return Err(usage(anyhow!(
+                    "--friction-joints {} needs --joint-limits fs=N,fk=RATIO",
+                    self.friction_joints
+                )))
+            }
+        };
+        Ok(ClassJoints {
+            class,
+            limits,
+            tangential_stiffness: kt,
+            scatter: self.friction_scatter,
+            seed: self.seed,
+        })
+    }
 }
 
 /// Diagonal pattern.
@@ -114,6 +178,9 @@ pub struct BoxTrussArgs {
     /// or mu_s=..,mu_k=..,normal=N[,interfaces=n] instead of fs, fk. Repeatable.
     #[arg(long = "friction-joint", value_name = "SPEC")]
     pub friction_joints: Vec<String>,
+    /// Class friction joints.
+    #[command(flatten)]
+    pub class: ClassJointArgs,
     /// Stress-free temperature, K.
     #[arg(long, default_value_t = 293.15)]
     pub t_ref: f64,
@@ -140,14 +207,24 @@ fn write(out: &Option<PathBuf>, text: &str) -> Result<(), CliError> {
 /// Run `creak generate`.
 pub fn run(args: GenerateArgs) -> Result<(), CliError> {
     match args.what {
-        GenerateWhat::Reference { name, output } => {
+        GenerateWhat::Reference {
+            name,
+            class,
+            output,
+        } => {
             if !REFERENCE_NAMES.contains(&name.as_str()) {
                 return Err(usage(anyhow!(
                     "unknown reference `{name}` (known: {})",
                     REFERENCE_NAMES.join(", ")
                 )));
             }
-            let l = reference_layout(&name).map_err(usage)?;
+            let plain = reference_layout(&name).map_err(usage)?;
+            let own = plain
+                .joints
+                .first()
+                .map(|j| (j.limits, j.tangential_stiffness));
+            let class = class.to_class(own)?;
+            let l = reference_layout_with(&name, Some(&class)).map_err(usage)?;
             write(&output, &l.to_urdf().map_err(usage)?)
         }
         GenerateWhat::BoxTruss(a) => {
@@ -196,7 +273,10 @@ pub fn run(args: GenerateArgs) -> Result<(), CliError> {
                 p.friction_joints
                     .push(FrictionJointSpec::parse(spec).map_err(usage)?);
             }
-            let layout = box_truss(&p).map_err(usage)?;
+            let class = a.class.to_class(None)?;
+            let class_note = class.add_to(&mut p).map_err(usage)?;
+            let mut layout = box_truss(&p).map_err(usage)?;
+            layout.notes.extend(class_note);
             let text = layout.to_urdf().map_err(usage)?;
             // Round-trip check: what we write must load.
             thermal_creak::urdf::load_str(&text, "<generated>").map_err(usage)?;

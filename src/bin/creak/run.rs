@@ -52,6 +52,11 @@ pub struct RunArgs {
     /// filling is complete.
     #[arg(long, default_value_t = 0.05)]
     max_window: f64,
+    /// Multirate: end a window N dynamic steps after every joint has stuck again (the
+    /// residual ringing is carried from there), unless a record is being filled; default:
+    /// when the kinetic energy has settled or at --max-window.
+    #[arg(long, value_name = "N")]
+    carry_after: Option<u64>,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
@@ -104,6 +109,7 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
             let mr = MultirateOptions {
                 scan_dt: args.scan_dt.unwrap_or((t_end / 2000.0).min(0.5)),
                 max_window: args.max_window,
+                carry_after_steps: args.carry_after,
                 ..MultirateOptions::default()
             };
             run_multirate(
