@@ -136,6 +136,13 @@ pub struct JointCount {
     pub total: usize,
     /// Released energy summed over the joint's slips (J).
     pub energy_released: f64,
+    /// Slips while the mean group temperature was rising.
+    pub heating: usize,
+    /// Slips while it was falling.
+    pub cooling: usize,
+    /// The critical |dT|: the smallest `|T_mean(event) - T_mean(start)|` over the joint's
+    /// slips (K; `None` without slips or temperatures). Spec C: no events below it.
+    pub critical_delta_t_k: Option<f64>,
 }
 
 /// Per-run figures of the catalogue.
@@ -303,6 +310,9 @@ impl Catalog {
                     negative: mine.iter().filter(|e| e.direction < 0.0).count(),
                     total: mine.len(),
                     energy_released: mine.iter().map(|e| e.energy_released).sum(),
+                    heating: count_trend(time, &mean_t, &mine, 1.0),
+                    cooling: count_trend(time, &mean_t, &mine, -1.0),
+                    critical_delta_t_k: critical_delta_t(time, &mean_t, &mine),
                 }
             })
             .collect();
@@ -559,4 +569,30 @@ fn sensor_response(
         dominant_frequencies: dominant,
         spectrum_rate_hz: spectrum_rate,
     }
+}
+
+/// Slips of `events` while the mean temperature `mean_t` (at `time`) moved in the
+/// direction of `sign` (the slope over the history interval that holds the event).
+fn count_trend(time: &[f64], mean_t: &[f64], events: &[&EventRecord], sign: f64) -> usize {
+    events
+        .iter()
+        .filter(|e| {
+            // The history interval [b - 1, b] holding the event (clamped to the ends).
+            let b = time.partition_point(|&t| t <= e.t).clamp(1, time.len().max(1));
+            match (mean_t.get(b - 1), mean_t.get(b)) {
+                (Some(x), Some(y)) if x.is_finite() && y.is_finite() => (y - x) * sign > 0.0,
+                _ => false,
+            }
+        })
+        .count()
+}
+
+/// The smallest `|T_mean(event) - T_mean(start)|` over `events` (K).
+fn critical_delta_t(time: &[f64], mean_t: &[f64], events: &[&EventRecord]) -> Option<f64> {
+    let start = mean_t.iter().copied().find(|v| v.is_finite())?;
+    events
+        .iter()
+        .map(|e| (interpolate(time, mean_t, e.t) - start).abs())
+        .filter(|v| v.is_finite())
+        .reduce(f64::min)
 }

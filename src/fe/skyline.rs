@@ -89,6 +89,11 @@ impl SkylineMatrix {
         y
     }
 
+    /// Multiply every entry by `alpha`.
+    pub fn scale(&mut self, alpha: f64) {
+        self.data.iter_mut().for_each(|v| *v *= alpha);
+    }
+
     /// A copy with `alpha * other` added (same envelope required).
     pub fn add_scaled(&self, alpha: f64, other: &SkylineMatrix) -> SkylineMatrix {
         assert_eq!(self.first, other.first, "envelopes differ");

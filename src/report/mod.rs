@@ -217,19 +217,22 @@ fn catalog_section(html: &mut String, c: &Value) {
     html.push_str("</table>\n");
     if let Some(joints) = get("per_joint").and_then(Value::as_array) {
         html.push_str(
-            "<h3>Events per joint</h3>\n<table id=\"joint-counts\">\n<tr><th>joint</th><th>Fs (N)</th><th>positive</th><th>negative</th><th>total</th><th>energy released (J)</th></tr>\n",
+            "<h3>Events per joint</h3>\n<table id=\"joint-counts\">\n<tr><th>joint</th><th>Fs (N)</th><th>positive</th><th>negative</th><th>total</th><th>energy released (J)</th><th>heating</th><th>cooling</th><th>critical |dT| (K)</th></tr>\n",
         );
         for j in joints {
             let cell = |k: &str| escape(&opt_number(j.get(k)));
             let _ = writeln!(
                 html,
-                "<tr><td class=\"k\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                "<tr><td class=\"k\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
                 cell("joint"),
                 cell("static_force"),
                 cell("positive"),
                 cell("negative"),
                 cell("total"),
-                cell("energy_released")
+                cell("energy_released"),
+                cell("heating"),
+                cell("cooling"),
+                cell("critical_delta_t_k")
             );
         }
         html.push_str("</table>\n");

@@ -12,6 +12,7 @@
 //! * [`Environment`]: the loads, read from a TOML environment file;
 //! * [`ThermalSolver`]: the integrator, producing a [`ThermalSolution`].
 
+mod conduction;
 mod environment;
 mod from_structure;
 mod geometry;

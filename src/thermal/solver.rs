@@ -1,7 +1,9 @@
 //! Implicit integration of the lumped network (backward Euler or variable-step BDF2, with
 //! Newton iterations on the radiation terms).
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
+
+use super::conduction::Conduction;
 
 use super::environment::{Environment, InitialState, Target};
 use super::history::History;
@@ -49,8 +51,8 @@ pub struct ThermalSolver<'a> {
     sink_height: Vec<f64>,
     /// Heaters resolved to node lists.
     heaters: Vec<(Vec<usize>, &'a History)>,
-    /// Conduction Laplacian (W/K), symmetric positive semi-definite.
-    laplacian: DMatrix<f64>,
+    /// Conduction Laplacian (W/K), symmetric positive semi-definite, in skyline storage.
+    laplacian: Conduction,
     dt: f64,
     scheme: Scheme,
 }
@@ -106,13 +108,7 @@ impl<'a> ThermalSolver<'a> {
             }
             heaters.push((idx, &h.power_w));
         }
-        let mut laplacian = DMatrix::zeros(n, n);
-        for c in network.conductances() {
-            laplacian[(c.a, c.a)] += c.g;
-            laplacian[(c.b, c.b)] += c.g;
-            laplacian[(c.a, c.b)] -= c.g;
-            laplacian[(c.b, c.a)] -= c.g;
-        }
+        let laplacian = Conduction::new(n, network.conductances().iter().map(|c| (c.a, c.b, c.g)));
         Ok(Self {
             network,
             env,
@@ -204,7 +200,7 @@ impl<'a> ThermalSolver<'a> {
         let mut q = DVector::zeros(n);
         let mut d = DVector::zeros(n);
         self.environment_flow(t, &temps, &mut q, &mut d);
-        (q - &self.laplacian * temps).iter().copied().collect()
+        (q - self.laplacian.apply(&temps)).iter().copied().collect()
     }
 
     /// Solve `a C T - h Q(T, t) = rhs` for `T` by Newton from `guess`.
@@ -222,18 +218,18 @@ impl<'a> ThermalSolver<'a> {
         let mut d = DVector::zeros(n);
         for _ in 0..NEWTON_MAX {
             self.environment_flow(t, &temps, &mut q, &mut d);
-            let cond = &self.laplacian * &temps;
+            let cond = self.laplacian.apply(&temps);
             // residual r = a C T - h (Q_env - L T) - rhs
             let r = self.capacity.component_mul(&temps) * a - (&q - cond) * h - rhs;
-            let mut jac = &self.laplacian * h;
-            for i in 0..n {
-                jac[(i, i)] += a * self.capacity[i] + h * d[i];
-            }
-            let chol = jac.cholesky().ok_or_else(|| ThermalError::Solve {
-                t,
-                message: "the implicit system is not positive definite".into(),
-            })?;
-            let delta = chol.solve(&r);
+            let diag = DVector::from_fn(n, |i, _| a * self.capacity[i] + h * d[i]);
+            let chol = self
+                .laplacian
+                .factor(h, &diag)
+                .ok_or_else(|| ThermalError::Solve {
+                    t,
+                    message: "the implicit system is not positive definite".into(),
+                })?;
+            let delta = self.laplacian.solve(&chol, &r);
             // Guard the radiation terms against a Newton step through 0 K.
             let mut scale: f64 = 1.0;
             for i in 0..n {
