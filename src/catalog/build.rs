@@ -578,7 +578,9 @@ fn count_trend(time: &[f64], mean_t: &[f64], events: &[&EventRecord], sign: f64)
         .iter()
         .filter(|e| {
             // The history interval [b - 1, b] holding the event (clamped to the ends).
-            let b = time.partition_point(|&t| t <= e.t).clamp(1, time.len().max(1));
+            let b = time
+                .partition_point(|&t| t <= e.t)
+                .clamp(1, time.len().max(1));
             match (mean_t.get(b - 1), mean_t.get(b)) {
                 (Some(x), Some(y)) if x.is_finite() && y.is_finite() => (y - x) * sign > 0.0,
                 _ => false,

@@ -107,7 +107,8 @@ impl Search {
     ) -> Result<f64, DriverError> {
         r.temperatures_at(t);
         self.qs.settle_cables(&r.data.channels, slips)?;
-        self.qs.holding_forces(&r.data.channels, slips, &mut self.quasi);
+        self.qs
+            .holding_forces(&r.data.channels, slips, &mut self.quasi);
         self.quasi
             .iter_mut()
             .zip(&self.bias)
@@ -363,7 +364,11 @@ impl Multirate<'_> {
             let joints = r.world.joints();
             let all_stuck = joints.iter().all(|(_, j)| !j.state().is_slipping());
             let slipped = r.world.event_count() > events_before;
-            stuck_steps = if slipped && all_stuck { stuck_steps + 1 } else { 0 };
+            stuck_steps = if slipped && all_stuck {
+                stuck_steps + 1
+            } else {
+                0
+            };
             let settled = ke <= mr.settle_fraction * peak_ke
                 || peak_ke == 0.0
                 || mr.carry_after_steps.is_some_and(|n| stuck_steps >= n);

@@ -288,7 +288,6 @@ impl QuasiStatic {
         }
         let s = self.slips_past_initial(slips);
         for _ in 0..4 * self.cables.len() {
-
             // Flip the worst violation first; a small tolerance keeps a cable at zero
             // tension from chattering between the two sets.
             let mut flip: Option<(usize, f64)> = None;

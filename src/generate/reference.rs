@@ -8,10 +8,10 @@ use super::box_truss::{
     box_truss, BoxBoundary, BoxTrussParams, Diagonals, FrameDiagonals, FrictionJointSpec,
     PreloadTarget,
 };
+use super::joint_class::{ClassJoints, JointClass};
 use super::layout::{
     ElementKind, FrictionLimits, LayoutElement, LayoutNode, LayoutSupport, MemberProps, TrussLayout,
 };
-use super::joint_class::{ClassJoints, JointClass};
 use super::GenerateError;
 
 /// Names accepted by [`reference_layout`].
@@ -32,8 +32,9 @@ pub fn reference_layout_with(
         if c.class != JointClass::None {
             return Err(GenerateError::BadSpec {
                 spec: name.to_string(),
-                message: "the petal takes no class friction joints (its tip latch is its one joint)"
-                    .into(),
+                message:
+                    "the petal takes no class friction joints (its tip latch is its one joint)"
+                        .into(),
             });
         }
     }

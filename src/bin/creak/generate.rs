@@ -79,9 +79,8 @@ impl ClassJointArgs {
         &self,
         default: Option<(FrictionLimits, Option<f64>)>,
     ) -> Result<ClassJoints, CliError> {
-        let class = JointClass::parse(&self.friction_joints).map_err(|e| {
-            usage(anyhow!("--friction-joints: {e}"))
-        })?;
+        let class = JointClass::parse(&self.friction_joints)
+            .map_err(|e| usage(anyhow!("--friction-joints: {e}")))?;
         let (limits, kt) = match (&self.joint_limits, default) {
             (Some(spec), _) => {
                 let j = FrictionJointSpec::parse(&format!("member=-,{spec}"))
