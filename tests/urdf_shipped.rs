@@ -114,6 +114,30 @@ fn generated_reference_files_are_up_to_date() {
 }
 
 #[test]
+fn generated_all_joints_files_are_up_to_date() {
+    use thermal_creak::generate::{reference_layout_with, ClassJoints, JointClass};
+    for name in ["mode", "ipex"] {
+        let own = thermal_creak::generate::reference_layout(name).unwrap().joints[0].limits;
+        let class = ClassJoints {
+            class: JointClass::Longerons,
+            limits: own,
+            tangential_stiffness: None,
+            scatter: 0.2,
+            seed: 7,
+        };
+        let layout = reference_layout_with(name, Some(&class)).unwrap();
+        // Every longeron end live: two per longeron (16 on MODE, 36 on IPEX).
+        assert_eq!(layout.joints.len(), if name == "mode" { 32 } else { 72 });
+        let text = layout.to_urdf().unwrap();
+        let shipped = std::fs::read_to_string(path(&format!("{name}_all_joints.urdf"))).unwrap();
+        assert!(
+            text == shipped,
+            "urdf/{name}_all_joints.urdf differs from `creak generate reference {name} --friction-joints longerons --friction-scatter 0.2 --seed 7`"
+        );
+    }
+}
+
+#[test]
 fn mode_truss_counts_preload_and_suspension() {
     let s = load("mode.urdf");
     // 5 frames x 4 fittings + 1 slider node.
