@@ -184,6 +184,10 @@ fn dominant_frequency_arrival_order_and_run_figures_are_computed() {
     assert_eq!((j.positive, j.negative, j.total), (1, 1, 2));
     assert_eq!(j.static_force, 10.0);
     assert!((j.energy_released - 4e-4).abs() < 1e-15);
+    // Both slips while the mean temperature rises at 100 K/s; the first is 100 T1 kelvin
+    // above the start.
+    assert_eq!((j.heating, j.cooling), (2, 0));
+    assert!((j.critical_delta_t_k.unwrap() - 100.0 * T1).abs() < 1e-9);
     assert_eq!(run.largest_event, Some(1));
     assert!((run.duration_s - t_last).abs() < 1e-12);
     let variation = 100.0 * t_last;
