@@ -58,8 +58,8 @@ pub enum GenerateWhat {
 pub struct ClassJointArgs {
     /// Make both ends of every member of a class an axial friction joint: longerons,
     /// battens, all (both) or none.
-    #[arg(long, default_value = "none")]
-    pub friction_joints: String,
+    #[arg(long = "friction-joints", id = "joint_class", default_value = "none")]
+    pub joint_class: String,
     /// Median limits of the class joints: fs=N,fk=RATIO or mu_s=..,mu_k=..,normal=N
     /// [,interfaces=n], optional kt=N/m.
     #[arg(long, value_name = "SPEC")]
@@ -79,7 +79,7 @@ impl ClassJointArgs {
         &self,
         default: Option<(FrictionLimits, Option<f64>)>,
     ) -> Result<ClassJoints, CliError> {
-        let class = JointClass::parse(&self.friction_joints)
+        let class = JointClass::parse(&self.joint_class)
             .map_err(|e| usage(anyhow!("--friction-joints: {e}")))?;
         let (limits, kt) = match (&self.joint_limits, default) {
             (Some(spec), _) => {
@@ -94,7 +94,7 @@ impl ClassJointArgs {
             (None, None) => {
                 return Err(usage(anyhow!(
                     "--friction-joints {} needs --joint-limits fs=N,fk=RATIO",
-                    self.friction_joints
+                    self.joint_class
                 )))
             }
         };
