@@ -212,3 +212,63 @@ fn reduce_with_a_rigid_pin_side_is_a_clear_error() {
         "{err}"
     );
 }
+
+#[test]
+fn generate_friction_joint_classes_with_seeded_scatter() {
+    let dir = tempfile::tempdir().unwrap();
+    let gen = |name: &str, extra: &[&str]| {
+        let p = dir.path().join(name);
+        let mut args = vec![
+            "generate",
+            "box-truss",
+            "--bays",
+            "2",
+            "--width",
+            "0.3",
+            "--bay-length",
+            "0.3",
+            "--friction-joint",
+            "member=longeron_b0_c0,end=b,fs=900,fk=0.9,name=fj",
+        ];
+        args.extend_from_slice(extra);
+        args.extend_from_slice(&["-o", p.to_str().unwrap()]);
+        let (code, _, err) = creak(&args);
+        (code, err, p)
+    };
+    let scatter = [
+        "--friction-joints",
+        "longerons",
+        "--joint-limits",
+        "fs=50,fk=0.9",
+        "--friction-scatter",
+        "0.2",
+        "--seed",
+        "7",
+    ];
+    let (code, err, a) = gen("a.urdf", &scatter);
+    assert_eq!(code, 0, "{err}");
+    let v = json(&["check", a.to_str().unwrap(), "--json"]);
+    // 8 longerons x 2 ends; the given joint keeps its end (and its name).
+    let joints = v["friction_joints"].as_array().unwrap();
+    assert_eq!(joints.len(), 16);
+    assert!(joints.contains(&serde_json::json!("fj")));
+    assert!(joints.contains(&serde_json::json!("longeron_b1_c3_a")));
+    // The same seed writes the same file; another seed other values.
+    let (_, _, b) = gen("b.urdf", &scatter);
+    let text = |p: &PathBuf| std::fs::read_to_string(p).unwrap();
+    assert_eq!(text(&a), text(&b));
+    assert!(text(&a).contains("sigma 0.2 on Fs (seed 7)"));
+    let mut other = scatter;
+    other[7] = "8";
+    let (_, _, c) = gen("c.urdf", &other);
+    assert_ne!(text(&a), text(&c));
+    // Bad input: exit 2 naming the parameter.
+    let mut bad = scatter;
+    bad[5] = "3";
+    let (code, err, _) = gen("d.urdf", &bad);
+    assert_eq!(code, 2);
+    assert!(err.contains("friction-scatter"), "{err}");
+    let (code, err, _) = gen("e.urdf", &["--friction-joints", "longerons"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--joint-limits"), "{err}");
+}

@@ -107,8 +107,12 @@ impl Search {
     ) -> Result<f64, DriverError> {
         r.temperatures_at(t);
         self.qs.settle_cables(&r.data.channels, slips)?;
-        self.qs
-            .holding_forces(&r.data.channels, slips, &mut self.quasi);
+        // The holding forces from the refined solve, not the influence coefficients: on
+        // the petal (a 0.125 N latch beside 1 N/m of structure) the coefficients put the
+        // breakaway 1 ms late and the step 5.4 % off the reduced element's (the solve:
+        // 0.1 %); the coefficients decide the cables' taut set.
+        let u = self.qs.solve(&r.data.channels, slips);
+        self.qs.joint_forces(&u, slips, &mut self.quasi);
         self.quasi
             .iter_mut()
             .zip(&self.bias)
