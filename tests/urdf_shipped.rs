@@ -117,7 +117,10 @@ fn generated_reference_files_are_up_to_date() {
 fn generated_all_joints_files_are_up_to_date() {
     use thermal_creak::generate::{reference_layout_with, ClassJoints, JointClass};
     for name in ["mode", "ipex"] {
-        let own = thermal_creak::generate::reference_layout(name).unwrap().joints[0].limits;
+        let own = thermal_creak::generate::reference_layout(name)
+            .unwrap()
+            .joints[0]
+            .limits;
         let class = ClassJoints {
             class: JointClass::Longerons,
             limits: own,
