@@ -39,7 +39,7 @@ pub use fixed::{run_fixed, FixedRunOptions, Progress};
 pub use interrupt::{signal_name, Interrupt};
 pub use multirate::{run_multirate, MultirateOptions};
 pub use quasi_static::QuasiStatic;
-pub use ringing::Ringing;
+pub use ringing::{ModalBasis, Ringing};
 
 use std::path::PathBuf;
 
