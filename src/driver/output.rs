@@ -143,7 +143,7 @@ impl Recorder for EventRecorder<'_> {
             new.extend(&j.events()[self.seen[k].min(j.events().len())..]);
             self.seen[k] = j.events().len();
         }
-        new.sort_by(|a, b| (a.breakaway_step, a.joint).cmp(&(b.breakaway_step, b.joint)));
+        new.sort_by_key(|a| (a.breakaway_step, a.joint));
         for e in new {
             let t = mean_member_temperature(data.field, e.breakaway_time);
             self.log
