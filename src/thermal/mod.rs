@@ -1,4 +1,5 @@
-//! Lumped thermal networks for chambers and orbit (`shared/spec/thermal-and-sensing.md`).
+//! Lumped thermal networks for chambers and orbit (`docs/run-files.md` describes the
+//! environment files that drive them).
 //!
 //! One node per member, cable and fitting with capacity `C = rho V cp`; conductances
 //! `G = k A / L` between connected parts; environment terms: convection to a prescribed
