@@ -29,10 +29,11 @@
 
 use nalgebra::Vector3;
 
+use crate::fe::SkylineMatrix;
 use crate::fe::{
     self, ElementMask, FeError, MassModel, Model, StaticsOptions, ThermalLoad, SINGULAR_PIVOT,
 };
-use crate::structure::{FrictionJointId, Structure};
+use crate::structure::{FrictionJoint, FrictionJointId, MemberId, Structure};
 
 /// Relative eigenvalue spread within which modes are grouped as (near-)degenerate: the
 /// slip shape is projected on the group's subspace (symmetric trusses have pairs whose
@@ -130,12 +131,86 @@ pub struct CreakElementParams {
     pub attached: Vec<AttachedMode>,
 }
 
-/// Reduce joint `joint` of `s` to creak-element parameters.
-pub fn reduce(
+/// One member of the slipping path: its far node, its unit vector towards the slider,
+/// axial stiffness, direction cosine with the slip axis, free thermal elongation and mass.
+struct PathMember {
+    far: usize,
+    g: Vector3<f64>,
+    k: f64,
+    c: f64,
+    delta: f64,
+    mass: f64,
+}
+
+/// The slipping path of joint `j`: its members seen from the slider, and their axial
+/// stiffness along the slip axis `k2`.
+fn slip_path(
+    s: &Structure,
+    j: &FrictionJoint,
+    path: &[MemberId],
+    slider_group: &[bool],
+    load: &ThermalLoad,
+) -> Result<(Vec<PathMember>, f64), FeError> {
+    let e = j.axis.into_inner();
+    let mut ps = Vec::with_capacity(path.len());
+    for &m in path {
+        let mm = s.member(m);
+        let (far, near) = if slider_group[mm.b.0] {
+            (mm.a, mm.b)
+        } else {
+            (mm.b, mm.a)
+        };
+        if !slider_group[near.0] {
+            return Err(FeError::BadInput {
+                parameter: "slipping_members",
+                message: format!(
+                    "member `{}` does not end at the slider of `{}`",
+                    mm.name, j.name
+                ),
+            });
+        }
+        let d = s.node(near).position - s.node(far).position;
+        let g = d / d.norm();
+        ps.push(PathMember {
+            far: far.0,
+            g,
+            k: mm.axial_stiffness(),
+            c: g.dot(&e),
+            delta: mm.section.cte * load.members[m.0] * mm.length,
+            mass: mm.mass(),
+        });
+    }
+    let k2: f64 = ps.iter().map(|p| p.k * p.c * p.c).sum();
+    if k2.is_nan() || k2 <= 0.0 {
+        return Err(FeError::BadInput {
+            parameter: "joint",
+            message: format!(
+                "the slipping members of `{}` have no axial stiffness along the slip axis (a pin-jointed truss cannot resist transverse slip)",
+                j.name
+            ),
+        });
+    }
+    Ok((ps, k2))
+}
+
+/// The unit slip load on the pin side: each path member's share `k c / k2` of a unit
+/// interface force, at the pin and (opposite) at its far node.
+fn slip_load(model: &Model<'_>, ps: &[PathMember], pin: usize, k2: f64) -> Vec<f64> {
+    let mut l = vec![0.0; model.equations()];
+    for p in ps {
+        let a = p.k * p.c / k2;
+        model.scatter(&mut l, pin, &(p.g * a));
+        model.scatter(&mut l, p.far, &(-p.g * a));
+    }
+    l
+}
+
+/// The joint a reduction starts from: an axial slider with fixed limits and a
+/// slipping path.
+fn reducible(
     s: &Structure,
     joint: FrictionJointId,
-    opts: &ReduceOptions,
-) -> Result<CreakElementParams, FeError> {
+) -> Result<(&FrictionJoint, Vec<MemberId>), FeError> {
     let j = s
         .friction_joints()
         .get(joint.0)
@@ -165,69 +240,22 @@ pub fn reduce(
             ),
         });
     }
-    let e = j.axis.into_inner();
-    let load = opts
-        .load
-        .clone()
-        .unwrap_or_else(|| ThermalLoad::uniform(s, 1.0));
-    // Slipping path: far nodes, directions, stiffness.
-    struct P {
-        far: usize,
-        g: Vector3<f64>,
-        k: f64,
-        c: f64,
-        delta: f64,
-        mass: f64,
-    }
-    let model = Model::new(s, true)?;
-    let slider_group: Vec<bool> = (0..s.nodes().len())
-        .map(|x| model.chain[x].contains(&joint.0))
-        .collect();
-    let mut ps = Vec::new();
-    for &m in &path {
-        let mm = s.member(m);
-        let (far, near) = if slider_group[mm.b.0] {
-            (mm.a, mm.b)
-        } else {
-            (mm.b, mm.a)
-        };
-        if !slider_group[near.0] {
-            return Err(FeError::BadInput {
-                parameter: "slipping_members",
-                message: format!(
-                    "member `{}` does not end at the slider of `{}`",
-                    mm.name, j.name
-                ),
-            });
-        }
-        let d = s.node(near).position - s.node(far).position;
-        let g = d / d.norm();
-        ps.push(P {
-            far: far.0,
-            g,
-            k: mm.axial_stiffness(),
-            c: g.dot(&e),
-            delta: mm.section.cte * load.members[m.0] * mm.length,
-            mass: mm.mass(),
-        });
-    }
-    let k2: f64 = ps.iter().map(|p| p.k * p.c * p.c).sum();
-    if k2.is_nan() || k2 <= 0.0 {
-        return Err(FeError::BadInput {
-            parameter: "joint",
-            message: format!(
-                "the slipping members of `{}` have no axial stiffness along the slip axis (a pin-jointed truss cannot resist transverse slip)",
-                j.name
-            ),
-        });
-    }
-    // Pin side: the slipping path removed; cables as at the reference state.
+    Ok((j, path))
+}
+
+/// The pin side's element mask: the slipping path and the slider group removed, cables
+/// taut or slack as at the reference state.
+fn pin_side_mask(
+    s: &Structure,
+    path: &[MemberId],
+    slider_group: &[bool],
+) -> Result<ElementMask, FeError> {
     let reference = fe::statics(s, &ThermalLoad::zero(s), &StaticsOptions::default())?;
     let mut mask = ElementMask::all(s);
     for c in &reference.cables {
         mask.cables[c.id.0] = !c.slack;
     }
-    for &m in &path {
+    for &m in path {
         mask.members[m.0] = false;
     }
     for (x, in_group) in slider_group.iter().enumerate() {
@@ -235,92 +263,60 @@ pub fn reduce(
             mask.node_masses[x] = false;
         }
     }
-    let n = model.equations();
-    let mut l = vec![0.0; n];
-    for p in &ps {
-        let a = p.k * p.c / k2;
-        model.scatter(&mut l, j.pin.0, &(p.g * a));
-        model.scatter(&mut l, p.far, &(-p.g * a));
-    }
-    let kmat = model.stiffness(&mask);
-    let chol = kmat
-        .cholesky(SINGULAR_PIVOT)
-        .map_err(|err| FeError::Structure(fe::describe_mechanism(&model, &kmat, err.equation)))?;
-    let phi_s = chol.solve(&l);
-    let flex: f64 = l.iter().zip(&phi_s).map(|(a, b)| a * b).sum();
-    if !(flex > 0.0 && flex.is_finite()) {
-        return Err(FeError::BadInput {
-            parameter: "joint",
-            message: format!(
-                "the pin side of `{}` does not move along the slip axis (pin `{}` and the structure it holds are fully restrained: k1 is infinite); free a DOF of the pin side along the axis",
-                j.name,
-                s.node(j.pin).name
-            ),
-        });
-    }
-    let k1 = 1.0 / flex;
-    // Thermal displacement of the pin side.
-    let pin_side = StaticsOptions {
-        no_pretension: true,
-        removed_members: path.clone(),
-        slip_offsets: Some(vec![0.0; s.friction_joints().len()]),
-        taut_cables: Some(mask.cables.clone()),
-    };
-    let th = fe::statics(s, &load, &pin_side)?;
-    let mut x1t = 0.0;
-    for p in &ps {
-        let a = p.k * p.c / k2;
-        x1t += a * p
-            .g
-            .dot(&(th.thermal_displacements[j.pin.0] - th.thermal_displacements[p.far]));
-    }
-    let x2t: f64 = ps.iter().map(|p| p.k * p.c / k2 * p.delta).sum();
-    let alpha_r = if x1t != 0.0 { x2t / x1t } else { f64::NAN };
-    // Pin-side modes.
-    let mmat = model.mass(&mask, opts.mass_model);
-    let count = opts.attached_modes.max(6);
-    let free = s.boundary() == crate::structure::Boundary::Free;
-    let model_modes = Model::new(s, false)?;
-    let (k_m, m_m, l_m) = if free {
-        // Free structures: modes without the automatic restraint.
-        let km = model_modes.stiffness(&mask);
-        let mm = model_modes.mass(&mask, opts.mass_model);
-        let mut lm = vec![0.0; model_modes.equations()];
-        for p in &ps {
-            let a = p.k * p.c / k2;
-            model_modes.scatter(&mut lm, j.pin.0, &(p.g * a));
-            model_modes.scatter(&mut lm, p.far, &(-p.g * a));
-        }
-        (km, mm, lm)
-    } else {
-        (kmat.clone(), mmat.clone(), l.clone())
-    };
-    let phi_s_m = if free {
-        // Slip shape of the free structure: use the restrained one mapped node-wise.
-        let zero = vec![Vector3::zeros(); s.nodes().len()];
-        let u = model.node_displacements(&phi_s, &zero);
-        let mut q = vec![0.0; model_modes.equations()];
-        for (x, ux) in u.iter().enumerate() {
-            if model_modes.master[x] == x {
-                for ax in 0..3 {
-                    if let Some(eq) = model_modes.eq[x][ax] {
-                        q[eq] = ux[ax];
-                    }
+    Ok(mask)
+}
+
+/// The pin side's modes against the slip shape.
+struct PinModes {
+    attached: Vec<AttachedMode>,
+    mac: f64,
+    interface_mass: f64,
+    hz: f64,
+}
+
+/// The slip shape `phi_s` (restrained model) in the equations of `model_modes` (the
+/// free structure's model without the automatic restraint), node by node.
+fn free_slip_shape(
+    s: &Structure,
+    model: &Model<'_>,
+    model_modes: &Model<'_>,
+    phi_s: &[f64],
+) -> Vec<f64> {
+    let zero = vec![Vector3::zeros(); s.nodes().len()];
+    let u = model.node_displacements(phi_s, &zero);
+    let mut q = vec![0.0; model_modes.equations()];
+    for (x, ux) in u.iter().enumerate() {
+        if model_modes.master[x] == x {
+            for ax in 0..3 {
+                if let Some(eq) = model_modes.eq[x][ax] {
+                    q[eq] = ux[ax];
                 }
             }
         }
-        q
-    } else {
-        phi_s.clone()
-    };
-    let (pairs, _) = fe::modes::eigenpairs(&model_modes, &k_m, &m_m, count, free, 600)?;
-    let m_phi_s = m_m.mul_vec(&phi_s_m);
+    }
+    q
+}
+
+/// The pin-side modes, each with its participation in the slip load `l_m`, its
+/// interface mass and its MAC against the slip shape `phi_s_m`; the best-matching one.
+/// (Near-)degenerate modes (symmetric trusses) are taken together: the slip shape is
+/// projected on their subspace, so the choice does not depend on the eigensolver's basis.
+fn pin_modes(
+    model_modes: &Model<'_>,
+    k_m: &SkylineMatrix,
+    m_m: &SkylineMatrix,
+    l_m: &[f64],
+    phi_s_m: &[f64],
+    free: bool,
+    opts: &ReduceOptions,
+) -> Result<PinModes, FeError> {
+    let count = opts.attached_modes.max(6);
+    let (pairs, _) = fe::modes::eigenpairs(model_modes, k_m, m_m, count, free, 600)?;
+    let m_phi_s = m_m.mul_vec(phi_s_m);
     let s_norm: f64 = phi_s_m.iter().zip(&m_phi_s).map(|(a, b)| a * b).sum();
     let fmax = pairs.iter().map(|p| p.0.max(0.0)).fold(0.0, f64::max);
     let mut attached = Vec::new();
     let mut best: Option<(f64, f64, f64)> = None; // (mac, interface mass, hz)
-                                                  // (Near-)degenerate modes (symmetric trusses) are taken together: the slip shape is projected
-                                                  // on their subspace, so the choice does not depend on the eigensolver's basis.
     let mut i = 0;
     while i < pairs.len() {
         let mut jn = i + 1;
@@ -358,22 +354,101 @@ pub fn reduce(
         i = jn;
     }
     attached.truncate(opts.attached_modes);
-    let (pin_mode_mac, m1_mode, pin_mode_hz) =
+    let (mac, interface_mass, hz) =
         best.ok_or_else(|| FeError::Eigen("no pin-side mode found".into()))?;
-    // Rayleigh-Ritz on the static slip shape psi = k1 K1^-1 l (l^T psi = 1, psi^T K psi = k1).
-    let m_phi = mmat.mul_vec(&phi_s);
-    let m1: f64 = k1 * k1 * phi_s.iter().zip(&m_phi).map(|(a, b)| a * b).sum::<f64>();
-    // Slider mass from the slipping path's first axial mode.
+    Ok(PinModes {
+        attached,
+        mac,
+        interface_mass,
+        hz,
+    })
+}
+
+/// The slider's mass from the slipping path's first axial mode (the path's mass
+/// `m_path` with the slider group's tip mass).
+fn slider_mass(s: &Structure, ps: &[PathMember], slider_group: &[bool]) -> f64 {
     let m_path: f64 = ps.iter().map(|p| p.mass).sum();
     let tip: f64 = (0..s.nodes().len())
         .filter(|&x| slider_group[x])
         .map(|x| s.nodes()[x].mass)
         .sum();
-    let m2 = if tip > 0.0 {
+    if tip > 0.0 {
         m_path / first_root(m_path / tip).powi(2) + 0.0
     } else {
         4.0 * m_path / std::f64::consts::PI.powi(2)
+    }
+}
+
+/// Reduce joint `joint` of `s` to creak-element parameters.
+pub fn reduce(
+    s: &Structure,
+    joint: FrictionJointId,
+    opts: &ReduceOptions,
+) -> Result<CreakElementParams, FeError> {
+    let (j, path) = reducible(s, joint)?;
+    let load = opts
+        .load
+        .clone()
+        .unwrap_or_else(|| ThermalLoad::uniform(s, 1.0));
+    let model = Model::new(s, true)?;
+    let slider_group: Vec<bool> = (0..s.nodes().len())
+        .map(|x| model.chain[x].contains(&joint.0))
+        .collect();
+    let (ps, k2) = slip_path(s, j, &path, &slider_group, &load)?;
+    // Pin side: the slipping path removed; cables as at the reference state.
+    let mask = pin_side_mask(s, &path, &slider_group)?;
+    let l = slip_load(&model, &ps, j.pin.0, k2);
+    let kmat = model.stiffness(&mask);
+    let chol = kmat
+        .cholesky(SINGULAR_PIVOT)
+        .map_err(|err| FeError::Structure(fe::describe_mechanism(&model, &kmat, err.equation)))?;
+    let phi_s = chol.solve(&l);
+    let flex: f64 = l.iter().zip(&phi_s).map(|(a, b)| a * b).sum();
+    if !(flex > 0.0 && flex.is_finite()) {
+        return Err(FeError::BadInput {
+            parameter: "joint",
+            message: format!(
+                "the pin side of `{}` does not move along the slip axis (pin `{}` and the structure it holds are fully restrained: k1 is infinite); free a DOF of the pin side along the axis",
+                j.name,
+                s.node(j.pin).name
+            ),
+        });
+    }
+    let k1 = 1.0 / flex;
+    // Thermal displacement of the pin side.
+    let pin_side = StaticsOptions {
+        no_pretension: true,
+        removed_members: path.clone(),
+        slip_offsets: Some(vec![0.0; s.friction_joints().len()]),
+        taut_cables: Some(mask.cables.clone()),
     };
+    let th = fe::statics(s, &load, &pin_side)?;
+    let mut x1t = 0.0;
+    for p in &ps {
+        let a = p.k * p.c / k2;
+        x1t += a * p
+            .g
+            .dot(&(th.thermal_displacements[j.pin.0] - th.thermal_displacements[p.far]));
+    }
+    let x2t: f64 = ps.iter().map(|p| p.k * p.c / k2 * p.delta).sum();
+    let alpha_r = if x1t != 0.0 { x2t / x1t } else { f64::NAN };
+    // Pin-side modes (free structures: without the automatic restraint).
+    let mmat = model.mass(&mask, opts.mass_model);
+    let free = s.boundary() == crate::structure::Boundary::Free;
+    let model_modes = Model::new(s, false)?;
+    let modes = if free {
+        let km = model_modes.stiffness(&mask);
+        let mm = model_modes.mass(&mask, opts.mass_model);
+        let lm = slip_load(&model_modes, &ps, j.pin.0, k2);
+        let q = free_slip_shape(s, &model, &model_modes, &phi_s);
+        pin_modes(&model_modes, &km, &mm, &lm, &q, free, opts)?
+    } else {
+        pin_modes(&model_modes, &kmat, &mmat, &l, &phi_s, free, opts)?
+    };
+    // Rayleigh-Ritz on the static slip shape psi = k1 K1^-1 l (l^T psi = 1, psi^T K psi = k1).
+    let m_phi = mmat.mul_vec(&phi_s);
+    let m1: f64 = k1 * k1 * phi_s.iter().zip(&m_phi).map(|(a, b)| a * b).sum::<f64>();
+    let m2 = slider_mass(s, &ps, &slider_group);
     let fs = j.static_force;
     let x_star = fs / k1;
     let kappa = k2 / k1;
@@ -402,7 +477,7 @@ pub fn reduce(
         fk_force: j.kinetic_force,
         fk: j.friction_ratio(),
         m1,
-        m1_mode,
+        m1_mode: modes.interface_mass,
         m2,
         mu: m2 / m1,
         omega: (k1 / m1).sqrt(),
@@ -410,11 +485,11 @@ pub fn reduce(
         xi1t,
         xi1t_cr,
         critical_load_factor: xi1t_cr / xi1t.abs(),
-        pin_mode_hz,
-        pin_mode_mac,
+        pin_mode_hz: modes.hz,
+        pin_mode_mac: modes.mac,
         element_force: k1 * k2 / (k1 + k2) * (x1t - x2t),
         fe_force: full.joints[joint.0].thermal_interface_force,
-        attached,
+        attached: modes.attached,
     })
 }
 

@@ -79,6 +79,100 @@ fn prop_err(phase: &'static str, message: impl Into<String>) -> RomError {
     }
 }
 
+/// The eigenvalues of the (balanced) state matrix `a` that represent its modes: the real
+/// ones and those with a positive imaginary part, (near-)repeated ones clustered with
+/// their multiplicity.
+fn clustered_eigenvalues(
+    a: &DMatrix<f64>,
+    norm: f64,
+    phase: &'static str,
+) -> Result<Vec<(C64, usize)>, RomError> {
+    let schur = nalgebra::linalg::Schur::try_new(a.clone(), 1e-15 * norm, 100_000)
+        .ok_or_else(|| prop_err(phase, "eigenvalue iteration did not converge"))?;
+    let eig = schur.complex_eigenvalues();
+    // Representatives: real eigenvalues and those with positive imaginary part.
+    let tol_im = 1e-10 * norm;
+    let mut reps: Vec<C64> = eig
+        .iter()
+        .copied()
+        .filter(|l| l.im >= -tol_im)
+        .map(|l| {
+            if l.im.abs() <= tol_im {
+                C64::new(l.re, 0.0)
+            } else {
+                l
+            }
+        })
+        .collect();
+    reps.sort_by(|x, y| {
+        (x.im, x.re)
+            .partial_cmp(&(y.im, y.re))
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    // Cluster (near-)repeated eigenvalues.
+    let tol_cl = 1e-9 * norm;
+    let mut clusters: Vec<(C64, usize)> = Vec::new();
+    for l in reps {
+        match clusters.iter_mut().find(|(c, _)| (*c - l).norm() <= tol_cl) {
+            Some((c, m)) => {
+                *c = (*c * (*m as f64) + l) / ((*m + 1) as f64);
+                *m += 1;
+            }
+            None => clusters.push((l, 1)),
+        }
+    }
+    Ok(clusters)
+}
+
+/// For each eigenvalue cluster, its eigenvectors (the null space of `A - lambda I`, from
+/// the SVD), with the modes' weights (2 for a complex pair, 1 for a real mode); a zero,
+/// unstable or defective eigenvalue is an error.
+#[allow(clippy::type_complexity)]
+fn eigenvectors(
+    ac: &DMatrix<C64>,
+    clusters: &[(C64, usize)],
+    norm: f64,
+    phase: &'static str,
+) -> Result<(Vec<C64>, Vec<f64>, Vec<DVector<C64>>), RomError> {
+    let n = ac.nrows();
+    let mut lambda = Vec::new();
+    let mut weight = Vec::new();
+    let mut cols: Vec<DVector<C64>> = Vec::new();
+    for &(l, m) in clusters {
+        if l.norm() <= 1e-11 * norm {
+            return Err(prop_err(
+                phase,
+                "zero eigenvalue (a free rigid-body motion or a singular stiffness)",
+            ));
+        }
+        if l.re > 1e-9 * l.norm().max(norm * 1e-6) {
+            return Err(prop_err(phase, format!("unstable eigenvalue {l}")));
+        }
+        let shifted = ac - DMatrix::<C64>::identity(n, n) * l;
+        let svd = nalgebra::linalg::SVD::try_new(shifted, false, true, 1e-15 * norm, 100_000)
+            .ok_or_else(|| prop_err(phase, "SVD of an eigenvalue shift did not converge"))?;
+        let v_t = svd
+            .v_t
+            .as_ref()
+            .ok_or_else(|| prop_err(phase, "SVD without right singular vectors"))?;
+        let sv = &svd.singular_values;
+        if sv[n - m] > 1e-6 * norm {
+            return Err(prop_err(
+                phase,
+                format!("defective eigenvalue {l} (multiplicity {m}, not diagonalisable)"),
+            ));
+        }
+        for k in 0..m {
+            let row = v_t.row(n - 1 - k);
+            let col: DVector<C64> = row.transpose().map(|x| x.conj());
+            cols.push(col.normalize());
+            lambda.push(l);
+            weight.push(if l.im == 0.0 { 1.0 } else { 2.0 });
+        }
+    }
+    Ok((lambda, weight, cols))
+}
+
 impl Modal {
     /// Decompose `A` (`n x n`) with input matrix `B` (`n x NI`).
     pub fn new(a: &DMatrix<f64>, b: &DMatrix<f64>, phase: &'static str) -> Result<Self, RomError> {
@@ -107,78 +201,9 @@ impl Modal {
         let a = &DMatrix::from_fn(n, n, |i, j| a[(i, j)] * d[j] / d[i]);
         let b = &DMatrix::from_fn(b_in.nrows(), b_in.ncols(), |i, j| b_in[(i, j)] / d[i]);
         let norm = a.norm().max(f64::MIN_POSITIVE);
-        let schur = nalgebra::linalg::Schur::try_new(a.clone(), 1e-15 * norm, 100_000)
-            .ok_or_else(|| prop_err(phase, "eigenvalue iteration did not converge"))?;
-        let eig = schur.complex_eigenvalues();
-        // Representatives: real eigenvalues and those with positive imaginary part.
-        let tol_im = 1e-10 * norm;
-        let mut reps: Vec<C64> = eig
-            .iter()
-            .copied()
-            .filter(|l| l.im >= -tol_im)
-            .map(|l| {
-                if l.im.abs() <= tol_im {
-                    C64::new(l.re, 0.0)
-                } else {
-                    l
-                }
-            })
-            .collect();
-        reps.sort_by(|x, y| {
-            (x.im, x.re)
-                .partial_cmp(&(y.im, y.re))
-                .unwrap_or(std::cmp::Ordering::Equal)
-        });
-        // Cluster (near-)repeated eigenvalues.
-        let tol_cl = 1e-9 * norm;
-        let mut clusters: Vec<(C64, usize)> = Vec::new();
-        for l in reps {
-            match clusters.iter_mut().find(|(c, _)| (*c - l).norm() <= tol_cl) {
-                Some((c, m)) => {
-                    *c = (*c * (*m as f64) + l) / ((*m + 1) as f64);
-                    *m += 1;
-                }
-                None => clusters.push((l, 1)),
-            }
-        }
+        let clusters = clustered_eigenvalues(a, norm, phase)?;
         let ac: DMatrix<C64> = a.map(|x| C64::new(x, 0.0));
-        let mut lambda = Vec::new();
-        let mut weight = Vec::new();
-        let mut cols: Vec<DVector<C64>> = Vec::new();
-        for &(l, m) in &clusters {
-            if l.norm() <= 1e-11 * norm {
-                return Err(prop_err(
-                    phase,
-                    "zero eigenvalue (a free rigid-body motion or a singular stiffness)",
-                ));
-            }
-            if l.re > 1e-9 * l.norm().max(norm * 1e-6) {
-                return Err(prop_err(phase, format!("unstable eigenvalue {l}")));
-            }
-            let shifted = &ac - DMatrix::<C64>::identity(n, n) * l;
-            let svd = nalgebra::linalg::SVD::try_new(shifted, false, true, 1e-15 * norm, 100_000)
-                .ok_or_else(|| {
-                prop_err(phase, "SVD of an eigenvalue shift did not converge")
-            })?;
-            let v_t = svd
-                .v_t
-                .as_ref()
-                .ok_or_else(|| prop_err(phase, "SVD without right singular vectors"))?;
-            let sv = &svd.singular_values;
-            if sv[n - m] > 1e-6 * norm {
-                return Err(prop_err(
-                    phase,
-                    format!("defective eigenvalue {l} (multiplicity {m}, not diagonalisable)"),
-                ));
-            }
-            for k in 0..m {
-                let row = v_t.row(n - 1 - k);
-                let col: DVector<C64> = row.transpose().map(|x| x.conj());
-                cols.push(col.normalize());
-                lambda.push(l);
-                weight.push(if l.im == 0.0 { 1.0 } else { 2.0 });
-            }
-        }
+        let (lambda, weight, cols) = eigenvectors(&ac, &clusters, norm, phase)?;
         // Full basis: kept columns plus conjugates of the complex ones.
         let mut full: Vec<DVector<C64>> = cols.clone();
         for (c, l) in cols.iter().zip(&lambda) {

@@ -180,6 +180,126 @@ fn select(m: &DMatrix<f64>, rows: &[usize], cols: &[usize]) -> DMatrix<f64> {
     DMatrix::from_fn(rows.len(), cols.len(), |i, j| m[(rows[i], cols[j])])
 }
 
+/// A one-row map with `scale` on input column `col` of the inputs' values.
+fn unit_input(nz: usize, col: usize, scale: f64) -> Lin {
+    let mut l = Lin::zeros(1, nz);
+    l.w[0][(0, col)] = scale;
+    l
+}
+
+/// The constraint transform of a phase, `r = T rho + t dx`: stuck, the pin and slider
+/// move together (one coordinate fewer) and `dx` enters as an input; slipping, identity.
+fn constraint_transform(kind: PhaseKind, n: usize) -> (DMatrix<f64>, DVector<f64>) {
+    match kind {
+        PhaseKind::Stick => {
+            let mut t = DMatrix::zeros(n, n - 1);
+            t[(0, 0)] = 1.0;
+            t[(1, 0)] = 1.0;
+            for i in 2..n {
+                t[(i, i - 1)] = 1.0;
+            }
+            let mut tdx = DVector::zeros(n);
+            tdx[0] = 1.0;
+            (t, tdx)
+        }
+        PhaseKind::Slip => (DMatrix::identity(n, n), DVector::zeros(n)),
+    }
+}
+
+/// The holding force a stuck interface would carry, as a map of the phase state and
+/// inputs: the interface force while stuck; while slipping, the force that would hold the
+/// pin and slider together (from the stuck phase's force map for a massless element).
+#[allow(clippy::too_many_arguments)]
+fn hold_force(
+    kind: PhaseKind,
+    full: &FullSystem,
+    stick_force: Option<&Lin>,
+    r: &Lin,
+    r1: &Lin,
+    r2: &Lin,
+    force: &Lin,
+    nz: usize,
+) -> Result<Lin, RomError> {
+    Ok(match kind {
+        PhaseKind::Stick => force.clone(),
+        PhaseKind::Slip if full.massless => {
+            let sf = stick_force.ok_or_else(|| invalid("internal: stuck force map missing"))?;
+            let dx = r.row(0).add(&r.row(1), -1.0);
+            let coef = sf.w[0][(0, 2)];
+            let mut h = sf.clone();
+            for d in 0..3 {
+                h.w[d][(0, 2)] = 0.0;
+            }
+            if h.z.ncols() != nz {
+                return Err(invalid("internal: phase state mismatch"));
+            }
+            h.add(&dx, coef)
+        }
+        PhaseKind::Slip => {
+            let tot = full.m1 + full.m2;
+            let mut h = r1.clone();
+            h.z *= full.m2 / tot;
+            for d in 0..3 {
+                h.w[d] *= full.m2 / tot;
+            }
+            h.add(r2, -full.m1 / tot)
+        }
+    })
+}
+
+/// The outputs the energy balance needs: each spring's thermal elongation and its rate,
+/// and each damped coordinate's velocity with its damping force.
+fn power_outputs(full: &FullSystem, r: &Lin, rd: &Lin, modal: &Modal, nz: usize) -> PowerOutputs {
+    let n = full.m.nrows();
+    let mut thermal = Vec::new();
+    for (i, k) in [(0usize, full.k1), (1, full.k2)] {
+        let rel = unit_input(nz, i, 1.0).add(&r.row(i), -1.0);
+        let mut rate = Lin::zeros(1, nz);
+        rate.w[1][(0, i)] = 1.0;
+        thermal.push((rel.output(modal), rate.output(modal), k));
+    }
+    let crd = rd.left(&full.c);
+    let damping = (0..n)
+        .filter(|&i| full.c.row(i).iter().any(|&x| x != 0.0))
+        .map(|i| (rd.row(i).output(modal), crd.row(i).output(modal)))
+        .collect();
+    PowerOutputs { thermal, damping }
+}
+
+/// The maps from full positions and velocities to the phase's dynamic coordinates
+/// (stuck: the slider's position and the momentum-weighted common velocity).
+fn state_projection(
+    kind: PhaseKind,
+    full: &FullSystem,
+    nr: usize,
+    idxm: &[usize],
+) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = full.m.nrows();
+    let mut pp = DMatrix::zeros(nr, n);
+    let mut pv = DMatrix::zeros(nr, n);
+    match kind {
+        PhaseKind::Stick => {
+            pp[(0, 1)] = 1.0;
+            let tot = full.m1 + full.m2;
+            if tot > 0.0 {
+                pv[(0, 0)] = full.m1 / tot;
+                pv[(0, 1)] = full.m2 / tot;
+            }
+            for i in 1..nr {
+                pp[(i, i + 1)] = 1.0;
+                pv[(i, i + 1)] = 1.0;
+            }
+        }
+        PhaseKind::Slip => {
+            pp = DMatrix::identity(n, n);
+            pv = DMatrix::identity(n, n);
+        }
+    }
+    let from_pos = select(&pp, idxm, &(0..n).collect::<Vec<_>>());
+    let from_vel = select(&pv, idxm, &(0..n).collect::<Vec<_>>());
+    (from_pos, from_vel)
+}
+
 impl PhaseSystem {
     /// Build the phase `kind` of `full`; the slip phase of a massless element needs the
     /// stuck phase's force map (`stick_force`).
@@ -191,20 +311,7 @@ impl PhaseSystem {
         let n = full.m.nrows();
         let name = kind.name();
         // Constraint transform r = T rho + t dx.
-        let (t_mat, t_dx) = match kind {
-            PhaseKind::Stick => {
-                let mut t = DMatrix::zeros(n, n - 1);
-                t[(0, 0)] = 1.0;
-                t[(1, 0)] = 1.0;
-                for i in 2..n {
-                    t[(i, i - 1)] = 1.0;
-                }
-                let mut tdx = DVector::zeros(n);
-                tdx[0] = 1.0;
-                (t, tdx)
-            }
-            PhaseKind::Slip => (DMatrix::identity(n, n), DVector::zeros(n)),
-        };
+        let (t_mat, t_dx) = constraint_transform(kind, n);
         let tt = t_mat.transpose();
         let mr = &tt * &full.m * &t_mat;
         let cr = &tt * &full.c * &t_mat;
@@ -297,11 +404,7 @@ impl PhaseSystem {
         let rd = r.derivative(&a, &b);
         let rdd = rd.derivative(&a, &b);
         let pin = |l: &Lin| l.row(0);
-        let unit = |col: usize, scale: f64| {
-            let mut l = Lin::zeros(1, nz);
-            l.w[0][(0, col)] = scale;
-            l
-        };
+        let unit = |col: usize, scale: f64| unit_input(nz, col, scale);
         let kr0 = full.k.rows(0, 1).into_owned();
         let kr1 = full.k.rows(1, 1).into_owned();
         let cr0 = full.c.rows(0, 1).into_owned();
@@ -317,31 +420,7 @@ impl PhaseSystem {
             PhaseKind::Stick => r1.add(&pin(&rdd), -full.m1),
             PhaseKind::Slip => unit(3, 1.0),
         };
-        let hold_lin = match kind {
-            PhaseKind::Stick => force.clone(),
-            PhaseKind::Slip if full.massless => {
-                let sf = stick_force.ok_or_else(|| invalid("internal: stuck force map missing"))?;
-                let dx = r.row(0).add(&r.row(1), -1.0);
-                let coef = sf.w[0][(0, 2)];
-                let mut h = sf.clone();
-                for d in 0..3 {
-                    h.w[d][(0, 2)] = 0.0;
-                }
-                if h.z.ncols() != nz {
-                    return Err(invalid("internal: phase state mismatch"));
-                }
-                h.add(&dx, coef)
-            }
-            PhaseKind::Slip => {
-                let tot = full.m1 + full.m2;
-                let mut h = r1.clone();
-                h.z *= full.m2 / tot;
-                for d in 0..3 {
-                    h.w[d] *= full.m2 / tot;
-                }
-                h.add(&r2, -full.m1 / tot)
-            }
-        };
+        let hold_lin = hold_force(kind, full, stick_force, &r, &r1, &r2, &force, nz)?;
         let dx = r.row(0).add(&r.row(1), -1.0);
         let dxd = rd.row(0).add(&rd.row(1), -1.0);
         let obs = Observables {
@@ -349,42 +428,9 @@ impl PhaseSystem {
             dx_dot: dxd.output(&modal),
             hold: hold_lin.output(&modal),
         };
-        let mut thermal = Vec::new();
-        for (i, k) in [(0usize, full.k1), (1, full.k2)] {
-            let rel = unit(i, 1.0).add(&r.row(i), -1.0);
-            let mut rate = Lin::zeros(1, nz);
-            rate.w[1][(0, i)] = 1.0;
-            thermal.push((rel.output(&modal), rate.output(&modal), k));
-        }
-        let crd = rd.left(&full.c);
-        let damping = (0..n)
-            .filter(|&i| full.c.row(i).iter().any(|&x| x != 0.0))
-            .map(|i| (rd.row(i).output(&modal), crd.row(i).output(&modal)))
-            .collect();
-        let power = PowerOutputs { thermal, damping };
+        let power = power_outputs(full, &r, &rd, &modal, nz);
         // Full -> phase state.
-        let mut pp = DMatrix::zeros(nr, n);
-        let mut pv = DMatrix::zeros(nr, n);
-        match kind {
-            PhaseKind::Stick => {
-                pp[(0, 1)] = 1.0;
-                let tot = full.m1 + full.m2;
-                if tot > 0.0 {
-                    pv[(0, 0)] = full.m1 / tot;
-                    pv[(0, 1)] = full.m2 / tot;
-                }
-                for i in 1..nr {
-                    pp[(i, i + 1)] = 1.0;
-                    pv[(i, i + 1)] = 1.0;
-                }
-            }
-            PhaseKind::Slip => {
-                pp = DMatrix::identity(n, n);
-                pv = DMatrix::identity(n, n);
-            }
-        }
-        let from_pos = select(&pp, &idxm, &(0..n).collect::<Vec<_>>());
-        let from_vel = select(&pv, &idxm, &(0..n).collect::<Vec<_>>());
+        let (from_pos, from_vel) = state_projection(kind, full, nr, &idxm);
         let static_gain = if nm == 0 {
             DMatrix::zeros(0, NI)
         } else {
