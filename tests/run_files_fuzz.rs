@@ -21,21 +21,9 @@ use thermal_creak::load::{parse_spec, Table};
 use thermal_creak::scenario::{LoadFile, ScenarioError};
 use thermal_creak::thermal::{Environment, ThermalError};
 
-/// SplitMix64.
-struct Rng(u64);
+mod fuzz_support;
 
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
+use fuzz_support::Rng;
 
 const VALUES: &[&str] = &[
     "0",
