@@ -421,6 +421,7 @@ pub fn reduce(
         removed_members: path.clone(),
         slip_offsets: Some(vec![0.0; s.friction_joints().len()]),
         taut_cables: Some(mask.cables.clone()),
+        ..Default::default()
     };
     let th = fe::statics(s, &load, &pin_side)?;
     let mut x1t = 0.0;

@@ -29,6 +29,7 @@ fn urdf_round_trip_matches_the_direct_structure() {
         axis: None,
         limits: FrictionLimits::Forces { fs: 50.0, fk: 0.9 },
         tangential_stiffness: Some(1e7),
+        seat: None,
     });
     let layout = box_truss(&p).unwrap();
     let direct = layout.to_structure().unwrap();

@@ -12,13 +12,15 @@
 //!   ball end none; rotations fixed by a support are not equations;
 //! * a pinned end adds one equation of its own (the end's rotation relative to the node
 //!   about the pin axis), a ball end three (its rotation about the global axes);
-//! * a friction joint ties translations only: a slider node's rotations are its own.
+//! * a friction joint ties translations; a seat (pin or ball) also ties the relative
+//!   rotation of its slider and pin nodes while it sticks ([`super::seat_tie`]).
 
 use nalgebra::{DMatrix, Matrix3, Vector3};
 
 use super::frame::{FrameElement, Matrix12, Vector12};
 use super::frame_model::held_rotations;
 use super::frame_section::FrameThermal;
+use super::seat_tie::{seat_ties, SeatTie};
 use super::FeError;
 use crate::structure::{EndConnection, Structure};
 
@@ -69,6 +71,8 @@ pub(crate) struct FrameParts {
     pub node_rot_eq: Vec<Vec<usize>>,
     pub interior_eq: Vec<usize>,
     pub own_eq: Vec<Vec<usize>>,
+    /// The rotational ties of the seats (stuck unless the mask releases them).
+    pub seats: Vec<SeatTie>,
 }
 
 impl FrameParts {
@@ -143,6 +147,7 @@ impl FrameParts {
                 }
             }
         }
+        p.seats = seat_ties(s, &mut held);
         let mut fixed = vec![[false; 3]; s.nodes().len()];
         for sp in s.supports() {
             for (f, r) in fixed[sp.node.0].iter_mut().zip(sp.rotations.as_array()) {

@@ -24,6 +24,9 @@ mod frame_parts;
 mod frame_section;
 mod model;
 pub(crate) mod modes;
+mod seat_slip;
+mod seat_statics;
+mod seat_tie;
 mod skyline;
 mod statics;
 
@@ -41,6 +44,8 @@ pub use frame_section::{
 };
 pub use model::{ElementMask, MassModel, Model, SINGULAR_PIVOT};
 pub use modes::{modes, Mode, ModeOptions, Modes};
+pub use seat_slip::{relax_seats, seat_release_response, ReleaseMode, SeatSlip, MAX_SEAT_SLIPS};
+pub use seat_tie::SEAT_PENALTY;
 pub use skyline::{NotPositiveDefinite, SkylineCholesky, SkylineMatrix};
 pub use statics::{
     statics, BucklingCheck, CableResult, JointResult, MemberResult, Reaction, StaticsOptions,

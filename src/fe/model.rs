@@ -19,6 +19,9 @@ pub struct ElementMask {
     pub cables: Vec<bool>,
     /// One flag per node: whether its fitting mass is assembled.
     pub node_masses: Vec<bool>,
+    /// One flag per friction joint: whether a seat's rotation is held (stuck; `false`:
+    /// slipping, the seat's tie left out). Axial joints ignore it.
+    pub seats: Vec<bool>,
 }
 
 impl ElementMask {
@@ -28,6 +31,7 @@ impl ElementMask {
             members: vec![true; s.members().len()],
             cables: vec![true; s.cables().len()],
             node_masses: vec![true; s.nodes().len()],
+            seats: vec![true; s.friction_joints().len()],
         }
     }
 }
@@ -222,6 +226,11 @@ impl<'s> Model<'s> {
             for (e, el) in fp.elements.iter().enumerate() {
                 if mask.members[fp.element_member[e]] {
                     fp.assemble(e, &self.eq, &el.stiffness(), &mut k);
+                }
+            }
+            for tie in &fp.seats {
+                if mask.seats.get(tie.joint).copied().unwrap_or(true) {
+                    tie.assemble(&fp.node_rotations, &fp.node_rot_eq, &mut k);
                 }
             }
             self.ground_unheld(&mut k, 1.0);
@@ -513,6 +522,14 @@ fn number_mixed(
     }
     for e in 0..fp.elements.len() {
         couple(&mut first, &fp.element_map(e, &eq).0);
+    }
+    for tie in &fp.seats {
+        let eqs: Vec<usize> = tie
+            .columns(&fp.node_rotations, &fp.node_rot_eq)
+            .iter()
+            .map(|c| c.0)
+            .collect();
+        couple(&mut first, &eqs);
     }
     (eq, n_eq, first)
 }

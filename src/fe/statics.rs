@@ -4,6 +4,7 @@ use nalgebra::Vector3;
 
 use super::frame_parts::{EndAt, FrameParts};
 use super::model::{ElementMask, Model, SINGULAR_PIVOT};
+use super::seat_statics::{demand, member_normal, seat_moment, seat_slip_factors, SeatParts};
 use super::{describe_mechanism, FeError};
 use crate::structure::{CableId, FrictionJointId, MemberId, NodeId, Structure};
 
@@ -77,6 +78,10 @@ pub struct StaticsOptions {
     /// A fixed set of taut cables (true = taut) instead of the tension-only iteration,
     /// e.g. the reference state's set for a linear increment.
     pub taut_cables: Option<Vec<bool>>,
+    /// Slip rotation (rad, structure frame; the slider's rotation relative to its pin
+    /// node that the seat has taken up by slipping) of every friction joint; axial joints
+    /// ignore theirs. `None`: zero. Enters with the pretension and offsets (the `pre` case).
+    pub seat_offsets: Option<Vec<Vector3<f64>>>,
 }
 
 /// Force in one member.
@@ -123,13 +128,26 @@ pub struct JointResult {
     /// Magnitude of the interface force normal to the axis, N (carried by the joint's rigid
     /// directions).
     pub transverse_force: f64,
-    /// Static limit Fs, N.
+    /// Static limit Fs, N (a seat: Ms, N m), at the current normal load for a
+    /// load-dependent joint.
     pub static_limit: f64,
-    /// Smallest load factor lambda >= 0 at which |F| reaches Fs (0 if already reached);
-    /// None if the thermal load does not change F.
+    /// Smallest load factor lambda >= 0 at which the demand reaches the limit (0 if
+    /// already reached); None if the thermal load never brings it there. The load factor
+    /// scales the thermal case; pretension and offsets stay.
     pub slip_factor: Option<f64>,
     /// The same for the reversed load (lambda <= 0).
     pub slip_factor_reverse: Option<f64>,
+    /// A seat's moment: what the socket exerts on the slider (N m, structure frame) while
+    /// the seat sticks; `None` for an axial joint.
+    pub moment: Option<Vector3<f64>>,
+    /// The normal load through a seat or a load-dependent joint (compressive positive, N;
+    /// a ball: its slipping members' compression, a pin: the force they carry through it,
+    /// a load-dependent slider: the force across it); `None` for fixed limits on an axial
+    /// joint.
+    pub normal_load: Option<f64>,
+    /// What the limit is compared with: |F| of an axial joint, |M . axis| of a pin, |M| of
+    /// a ball (N or N m).
+    pub demand: f64,
 }
 
 /// Euler buckling check of one strut with buckling data.
@@ -229,6 +247,16 @@ pub fn statics(
             .map(|j| j.initial_offset)
             .collect(),
     };
+    let seat_offsets = match &opts.seat_offsets {
+        Some(v) if v.len() != nj => {
+            return Err(FeError::BadInput {
+                parameter: "seat_offsets",
+                message: format!("expected {nj} seat rotations, got {}", v.len()),
+            })
+        }
+        Some(v) => v.clone(),
+        None => vec![Vector3::zeros(); nj],
+    };
     let model = Model::new(s, true)?;
     let mut mask = ElementMask::all(s);
     for m in &opts.removed_members {
@@ -287,10 +315,11 @@ pub fn statics(
             &chol,
             &mask,
             &zero_dt,
-            &offsets,
+            (&offsets, &seat_offsets),
             !opts.no_pretension,
         );
-        let th = solve(&model, &chol, &mask, load, &zero_off, false);
+        let zero_seats = vec![Vector3::zeros(); nj];
+        let th = solve(&model, &chol, &mask, load, (&zero_off, &zero_seats), false);
         // Would-be tension of every cable (slack ones too).
         let mut changed = false;
         for c in 0..s.cables().len() {
@@ -380,16 +409,56 @@ pub fn statics(
         let (f0, f1) = (fp.dot(&e), ft.dot(&e));
         let ftot = fp + ft;
         let fax = ftot.dot(&e);
-        let fs = j.static_force;
-        let (fwd, rev) = slip_factors(f0, f1, fs);
+        let transverse = (ftot - e * fax).norm();
+        let id = FrictionJointId(ji);
+        if !j.kind.is_rotation() && j.normal_load.is_none() {
+            let fs = j.static_force;
+            let (fwd, rev) = slip_factors(f0, f1, fs);
+            joints.push(JointResult {
+                id,
+                interface_force: fax,
+                thermal_interface_force: f1,
+                transverse_force: transverse,
+                static_limit: fs,
+                slip_factor: fwd,
+                slip_factor_reverse: rev,
+                moment: None,
+                normal_load: None,
+                demand: fax.abs(),
+            });
+            continue;
+        }
+        let parts = if j.kind.is_rotation() {
+            SeatParts {
+                moment_pre: seat_moment(&model, ji, &pre.x, &seat_offsets[ji]),
+                moment_th: seat_moment(&model, ji, &th.x, &Vector3::zeros()),
+                normal_pre: member_normal(s, id, j, &pre.member_force),
+                normal_th: member_normal(s, id, j, &th.member_force),
+            }
+        } else {
+            // A load-dependent slider: the force across it (linearised in the load factor
+            // through the pretension case's transverse force).
+            let n_pre = (fp - e * f0).norm();
+            SeatParts {
+                normal_pre: n_pre,
+                normal_th: transverse - n_pre,
+                ..Default::default()
+            }
+        };
+        let moment = parts.moment_pre + parts.moment_th;
+        let normal = parts.normal_pre + parts.normal_th;
+        let (fwd, rev) = seat_slip_factors(j, &parts, f0, f1);
         joints.push(JointResult {
-            id: FrictionJointId(ji),
+            id,
             interface_force: fax,
             thermal_interface_force: f1,
-            transverse_force: (ftot - e * fax).norm(),
-            static_limit: fs,
+            transverse_force: transverse,
+            static_limit: j.static_limit_at(normal),
             slip_factor: fwd,
             slip_factor_reverse: rev,
+            moment: j.kind.is_rotation().then_some(moment),
+            normal_load: Some(normal),
+            demand: demand(j, &moment, fax),
         });
     }
     let mut reactions = Vec::new();
@@ -516,7 +585,7 @@ fn solve(
     chol: &super::SkylineCholesky,
     mask: &ElementMask,
     load: &ThermalLoad,
-    offsets: &[Vector3<f64>],
+    (offsets, seat_offsets): (&[Vector3<f64>], &[Vector3<f64>]),
     pretension: bool,
 ) -> Solution {
     let s = model.structure();
@@ -561,6 +630,16 @@ fn solve(
             let u_off = fp.element_displacements(e, &model.eq, &zero, offsets);
             let f = el.thermal_load(&t) - el.stiffness() * u_off;
             fp.scatter(e, &model.eq, &f, &mut rhs);
+        }
+        for tie in &fp.seats {
+            if mask.seats.get(tie.joint).copied().unwrap_or(true) {
+                tie.scatter_offset(
+                    &fp.node_rotations,
+                    &fp.node_rot_eq,
+                    &seat_offsets[tie.joint],
+                    &mut rhs,
+                );
+            }
         }
     }
     chol.solve_in_place(&mut rhs);

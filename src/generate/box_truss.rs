@@ -5,7 +5,7 @@ use crate::structure::{Boundary, FixedDofs, ThermalProps};
 
 use super::layout::{
     ElementKind, FrictionLimits, LayoutElement, LayoutJoint, LayoutNode, LayoutSupport,
-    MemberProps, TrussLayout,
+    MemberProps, SeatSpec, TrussLayout,
 };
 use super::{key_values, GenerateError};
 
@@ -70,6 +70,9 @@ pub struct FrictionJointSpec {
     pub limits: FrictionLimits,
     /// Tangential stiffness, N/m.
     pub tangential_stiffness: Option<f64>,
+    /// A seat (slips in rotation about `axis` or, a ball, about any axis) instead of an
+    /// axial slider; `limits` are then unused.
+    pub seat: Option<SeatSpec>,
 }
 
 impl FrictionJointSpec {
@@ -142,6 +145,7 @@ impl FrictionJointSpec {
             axis,
             limits,
             tangential_stiffness: nums.get("kt").copied(),
+            seat: None,
         })
     }
 }
@@ -403,6 +407,7 @@ pub fn box_truss(p: &BoxTrussParams) -> Result<TrussLayout, GenerateError> {
             limits: fj.limits,
             tangential_stiffness: fj.tangential_stiffness,
             initial_offset: 0.0,
+            seat: fj.seat,
         });
     }
     // Members run from the lower to the higher node index (as the loader reads them).
@@ -419,6 +424,13 @@ pub fn box_truss(p: &BoxTrussParams) -> Result<TrussLayout, GenerateError> {
                     node: id(0, c),
                     fixed: FixedDofs::ALL,
                     springs: [0.0; 3],
+                    // The host clamps the base fittings: their rotations matter only where
+                    // a frame longeron holds them.
+                    fix_rotation: if p.longeron.frame.is_some() {
+                        FixedDofs::ALL
+                    } else {
+                        FixedDofs::NONE
+                    },
                 });
             }
             Boundary::Supported
@@ -457,6 +469,7 @@ pub fn box_truss(p: &BoxTrussParams) -> Result<TrussLayout, GenerateError> {
                     node: id(f, c),
                     fixed: FixedDofs::NONE,
                     springs: [k, k, k],
+                    fix_rotation: FixedDofs::NONE,
                 });
             }
         }

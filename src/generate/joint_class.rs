@@ -146,6 +146,7 @@ impl ClassJoints {
                     end_b,
                     axis: None,
                     tangential_stiffness: self.tangential_stiffness,
+                    seat: None,
                 });
                 added += 1;
             }

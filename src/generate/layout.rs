@@ -3,9 +3,10 @@
 
 use std::fmt::Write as _;
 
+use crate::friction::NormalLoad;
 use crate::structure::{
-    Boundary, CableDesc, FixedDofs, FrictionJointDesc, MemberDesc, MemberId, NodeDesc, Section,
-    Structure, StructureBuilder, SupportDesc, ThermalProps,
+    BendingSection, Boundary, CableDesc, FixedDofs, FrameDesc, FrictionJointDesc, MemberDesc,
+    MemberId, NodeDesc, Section, SlipKind, Structure, StructureBuilder, SupportDesc, ThermalProps,
 };
 
 use super::GenerateError;
@@ -29,6 +30,34 @@ pub struct MemberProps {
     pub end_fixity: Option<f64>,
     /// Thermal slots.
     pub thermal: ThermalProps,
+    /// Frame (bending) member data; `None`: an axial member.
+    pub frame: Option<LayoutFrame>,
+}
+
+/// A member family that bends: written as `frame="true"` with its segment count and
+/// Poisson's ratio; the bending section is the solid round `diameter`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LayoutFrame {
+    /// Elements per member (1..=10000).
+    pub segments: usize,
+    /// Poisson's ratio for the shear modulus.
+    pub poisson_ratio: f64,
+}
+
+/// A seat: a friction joint that slips in rotation with load-dependent limits
+/// `mu (N + preload) r`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SeatSpec {
+    /// [`SlipKind::Ball`] or [`SlipKind::Pin`] (about the joint axis).
+    pub kind: SlipKind,
+    /// Static coefficient.
+    pub mu_static: f64,
+    /// Kinetic coefficient.
+    pub mu_kinetic: f64,
+    /// Seat radius (ball or pin), m.
+    pub radius: f64,
+    /// Clamp or latch preload added to the member load, N.
+    pub preload: f64,
 }
 
 impl MemberProps {
@@ -152,6 +181,9 @@ pub struct LayoutJoint {
     pub tangential_stiffness: Option<f64>,
     /// Initial offset, m.
     pub initial_offset: f64,
+    /// A seat (rotation slip, load-dependent limits) instead of an axial slider: `limits`
+    /// are then unused.
+    pub seat: Option<SeatSpec>,
 }
 
 /// A support of a layout.
@@ -163,6 +195,8 @@ pub struct LayoutSupport {
     pub fixed: FixedDofs,
     /// Springs, N/m.
     pub springs: [f64; 3],
+    /// Fixed rotations (nodes where a frame member holds them).
+    pub fix_rotation: FixedDofs,
 }
 
 /// A complete truss description.
@@ -221,6 +255,13 @@ impl TrussLayout {
                     if let Some(i) = p.second_moment() {
                         d = d.buckling(i, p.end_fixity.unwrap_or(1.0));
                     }
+                    if let (Some(f), Some(diameter)) = (p.frame, p.diameter) {
+                        d = d.frame(
+                            FrameDesc::new(BendingSection::Solid { diameter })
+                                .segments(f.segments)
+                                .poisson_ratio(f.poisson_ratio),
+                        );
+                    }
                     member_ids.push(Some(b.add_member(d)));
                 }
                 ElementKind::Cable { pretension } => {
@@ -242,10 +283,19 @@ impl TrussLayout {
             if let Some(k) = j.tangential_stiffness {
                 d = d.tangential_stiffness(k);
             }
+            if let Some(seat) = j.seat {
+                let n = NormalLoad::new(seat.mu_static, seat.mu_kinetic, seat.radius, seat.preload)
+                    .map_err(|e| GenerateError::Layout(format!("seat `{}`: {e}", j.name)))?;
+                d = d.kind(seat.kind).normal_load(n);
+            }
             b.add_friction_joint(d);
         }
         for s in &self.supports {
-            b.add_support(SupportDesc::fixed(ids[s.node], s.fixed).with_springs(s.springs));
+            b.add_support(
+                SupportDesc::fixed(ids[s.node], s.fixed)
+                    .with_springs(s.springs)
+                    .fix_rotations(s.fix_rotation),
+            );
         }
         Ok(b.build()?)
     }
@@ -444,6 +494,14 @@ impl TrussLayout {
                 if let Some(k) = p.end_fixity {
                     let _ = write!(extra, " end_fixity=\"{}\"", fmt_num(k));
                 }
+                if let Some(f) = p.frame {
+                    let _ = write!(
+                        extra,
+                        " frame=\"true\" segments=\"{}\" poisson_ratio=\"{}\"",
+                        f.segments,
+                        fmt_num(f.poisson_ratio)
+                    );
+                }
             }
             let tag = match e.kind {
                 ElementKind::Member => "member".to_string(),
@@ -473,14 +531,7 @@ impl TrussLayout {
         for s in &self.supports {
             let mut attrs = String::new();
             if s.fixed.any() {
-                let f = s.fixed.as_array();
-                let letters: String = ["x", "y", "z"]
-                    .iter()
-                    .zip(f)
-                    .filter(|(_, b)| *b)
-                    .map(|(l, _)| *l)
-                    .collect();
-                let _ = write!(attrs, " fix=\"{letters}\"");
+                let _ = write!(attrs, " fix=\"{}\"", axes_letters(s.fixed));
             }
             if s.springs.iter().any(|k| *k != 0.0) {
                 let _ = write!(
@@ -490,6 +541,9 @@ impl TrussLayout {
                     fmt_num(s.springs[1]),
                     fmt_num(s.springs[2])
                 );
+            }
+            if s.fix_rotation.any() {
+                let _ = write!(attrs, " fix_rotation=\"{}\"", axes_letters(s.fix_rotation));
             }
             let _ = writeln!(
                 out,
@@ -511,6 +565,9 @@ impl TrussLayout {
 
     fn friction_joint_xml(&self, ji: usize) -> String {
         let j = &self.joints[ji];
+        if let Some(seat) = j.seat {
+            return self.seat_xml(ji, seat);
+        }
         let (pin, sl) = (&self.nodes[j.pin], &self.nodes[j.slider]);
         let d = sub(sl.position, pin.position);
         let (fs, _) = j.limits.forces();
@@ -572,6 +629,66 @@ impl TrussLayout {
             fmt_num(fs)
         );
         let _ = writeln!(s, "    <creak:friction {limits}{extra}/>");
+        let _ = writeln!(s, "  </joint>");
+        s
+    }
+}
+
+/// `"xyz"`-style letters of the fixed axes.
+fn axes_letters(f: FixedDofs) -> String {
+    ["x", "y", "z"]
+        .iter()
+        .zip(f.as_array())
+        .filter(|(_, b)| *b)
+        .map(|(l, _)| *l)
+        .collect()
+}
+
+impl TrussLayout {
+    /// A seat as a `continuous` joint (a ball or a pin in its clevis) with load-dependent
+    /// limits.
+    fn seat_xml(&self, ji: usize, seat: SeatSpec) -> String {
+        let j = &self.joints[ji];
+        let (pin, sl) = (&self.nodes[j.pin], &self.nodes[j.slider]);
+        let d = sub(sl.position, pin.position);
+        let mut s = String::new();
+        self.item_comment(&mut s, &j.name);
+        let _ = writeln!(
+            s,
+            "  <joint name=\"{}\" type=\"continuous\">",
+            xml_attr(&j.name)
+        );
+        if d != [0.0; 3] {
+            let _ = writeln!(
+                s,
+                "    <origin xyz=\"{} {} {}\"/>",
+                fmt_num(d[0]),
+                fmt_num(d[1]),
+                fmt_num(d[2])
+            );
+        }
+        let _ = writeln!(s, "    <parent link=\"{}\"/>", xml_attr(&pin.name));
+        let _ = writeln!(s, "    <child link=\"{}\"/>", xml_attr(&sl.name));
+        let _ = writeln!(
+            s,
+            "    <axis xyz=\"{} {} {}\"/>",
+            fmt_num(j.axis[0]),
+            fmt_num(j.axis[1]),
+            fmt_num(j.axis[2])
+        );
+        let preload = if seat.preload > 0.0 {
+            format!(" preload=\"{}\"", fmt_num(seat.preload))
+        } else {
+            String::new()
+        };
+        let _ = writeln!(
+            s,
+            "    <creak:friction seat=\"{}\" mu_static=\"{}\" mu_kinetic=\"{}\" radius=\"{}\"{preload}/>",
+            seat.kind.name(),
+            fmt_num(seat.mu_static),
+            fmt_num(seat.mu_kinetic),
+            fmt_num(seat.radius)
+        );
         let _ = writeln!(s, "  </joint>");
         s
     }

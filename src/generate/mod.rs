@@ -14,8 +14,8 @@ pub use box_truss::{
 };
 pub use joint_class::{ClassJoints, JointClass};
 pub use layout::{
-    ElementKind, FrictionLimits, LayoutElement, LayoutJoint, LayoutNode, LayoutSupport,
-    MemberProps, TrussLayout,
+    ElementKind, FrictionLimits, LayoutElement, LayoutFrame, LayoutJoint, LayoutNode,
+    LayoutSupport, MemberProps, SeatSpec, TrussLayout,
 };
 pub use reference::{reference_layout, reference_layout_with, REFERENCE_NAMES};
 pub use strut::{strut_urdf, StrutEnds, StrutParams};

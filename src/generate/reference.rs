@@ -2,7 +2,7 @@
 //! structures.md C, D, E). Every assumed value is noted in the written file.
 
 use crate::fe::{self, ModeOptions};
-use crate::structure::{FixedDofs, ThermalProps};
+use crate::structure::{FixedDofs, SlipKind, ThermalProps};
 
 use super::box_truss::{
     box_truss, BoxBoundary, BoxTrussParams, Diagonals, FrameDiagonals, FrictionJointSpec,
@@ -10,14 +10,16 @@ use super::box_truss::{
 };
 use super::joint_class::{ClassJoints, JointClass};
 use super::layout::{
-    ElementKind, FrictionLimits, LayoutElement, LayoutNode, LayoutSupport, MemberProps, TrussLayout,
+    ElementKind, FrictionLimits, LayoutElement, LayoutFrame, LayoutNode, LayoutSupport,
+    MemberProps, SeatSpec, TrussLayout,
 };
 use super::GenerateError;
 
 /// Names accepted by [`reference_layout`].
-pub const REFERENCE_NAMES: &[&str] = &["mode", "ipex", "petal"];
+pub const REFERENCE_NAMES: &[&str] = &["mode", "ipex", "petal", "ipex_seats", "mode_seats"];
 
-/// The layout of a shipped reference structure (`mode`, `ipex`, `petal`).
+/// The layout of a shipped reference structure (`mode`, `ipex`, `petal`, and the frame
+/// variants with seats `ipex_seats`, `mode_seats`).
 pub fn reference_layout(name: &str) -> Result<TrussLayout, GenerateError> {
     reference_layout_with(name, None)
 }
@@ -39,8 +41,10 @@ pub fn reference_layout_with(
         }
     }
     match name {
-        "mode" => mode(class),
-        "ipex" => ipex(class),
+        "mode" => mode(class, false),
+        "ipex" => ipex(class, false),
+        "mode_seats" => mode(class, true),
+        "ipex_seats" => ipex(class, true),
         "petal" => petal(),
         other => Err(GenerateError::BadSpec {
             spec: other.to_string(),
@@ -67,7 +71,7 @@ fn note(l: &mut TrussLayout, group: &str, text: &str) {
     l.group_notes.push((group.to_string(), text.to_string()));
 }
 
-fn mode(class: Option<&ClassJoints>) -> Result<TrussLayout, GenerateError> {
+fn mode(class: Option<&ClassJoints>, seats: bool) -> Result<TrussLayout, GenerateError> {
     let lexan_e = 2.4e9;
     let bay = 0.81 / 4.0;
     // Longeron diameter for an Euler load of about 250 N over one bay, pinned-pinned.
@@ -137,10 +141,17 @@ fn mode(class: Option<&ClassJoints>) -> Result<TrussLayout, GenerateError> {
             fk: 0.95,
         },
         tangential_stiffness: None,
+        seat: None,
     });
+    if seats {
+        mode_seats(&mut p);
+    }
     let class_note = add_class(&mut p, class)?;
     let mut l = box_truss(&p)?;
     l.notes.extend(class_note);
+    if seats {
+        mode_seat_notes(&mut l);
+    }
     l.notes.splice(
         0..0,
         [
@@ -170,7 +181,7 @@ fn mode(class: Option<&ClassJoints>) -> Result<TrussLayout, GenerateError> {
     Ok(l)
 }
 
-fn ipex(class: Option<&ClassJoints>) -> Result<TrussLayout, GenerateError> {
+fn ipex(class: Option<&ClassJoints>, seats: bool) -> Result<TrussLayout, GenerateError> {
     let graphite = |cte: f64| MemberProps {
         youngs_modulus: 2.34e11,
         diameter: Some(0.0116),
@@ -232,10 +243,17 @@ fn ipex(class: Option<&ClassJoints>) -> Result<TrussLayout, GenerateError> {
             fk: 0.9,
         },
         tangential_stiffness: None,
+        seat: None,
     });
+    if seats {
+        ipex_seats(&mut p);
+    }
     let class_note = add_class(&mut p, class)?;
     let mut l = box_truss(&p)?;
     l.notes.extend(class_note);
+    if seats {
+        ipex_seat_notes(&mut l);
+    }
     l.notes.splice(
         0..0,
         [
@@ -256,6 +274,121 @@ fn ipex(class: Option<&ClassJoints>) -> Result<TrussLayout, GenerateError> {
     l.item_notes.push(("bay1_longeron_ball".into(), "Spec source: the ball end of a first-bay longeron slipping transversely in its socket. A pin-jointed truss has no transverse stiffness at a ball end, so this model lets it slip axially instead (fk 0.9 from the spec); Fs = 2500 N is assumed, above the 1780 N longeron preload so the joint sticks at T_ref.".into()));
     l.item_notes.push(("f0_c0".into(), "Fittings: joint assemblies as 12 x 12 x 19 mm steel blocks (spec): 21.6 g each, stainless optical properties assumed.".into()));
     Ok(l)
+}
+
+/// Segments of a frame longeron in the seat variants (enough for its first local bending
+/// modes; end loads and uniform gradients are exact with one).
+const SEAT_VARIANT_SEGMENTS: usize = 4;
+
+/// The seat variant's longerons: frame members, the axial slider replaced by seats.
+fn frame_longerons(p: &mut BoxTrussParams, poisson_ratio: f64) {
+    p.longeron.frame = Some(LayoutFrame {
+        segments: SEAT_VARIANT_SEGMENTS,
+        poisson_ratio,
+    });
+    p.friction_joints.clear();
+}
+
+/// A seat spec at one end of a member.
+fn seat_at(
+    name: String,
+    member: String,
+    end_b: bool,
+    axis: Option<[f64; 3]>,
+    seat: SeatSpec,
+) -> FrictionJointSpec {
+    FrictionJointSpec {
+        name,
+        member,
+        end_b,
+        axis,
+        limits: FrictionLimits::Forces { fs: 1.0, fk: 1.0 },
+        tangential_stiffness: None,
+        seat: Some(seat),
+    }
+}
+
+/// IPEX-II with frame longerons and ball seats at both ends of the four first-bay
+/// longerons (the thesis's hypothesised source: a first-bay ball slipping in its socket).
+fn ipex_seats(p: &mut BoxTrussParams) {
+    frame_longerons(p, IPEX_POISSON);
+    let ball = SeatSpec {
+        kind: SlipKind::Ball,
+        mu_static: IPEX_MU_S,
+        mu_kinetic: IPEX_MU_S * 0.9,
+        radius: IPEX_BALL_RADIUS,
+        preload: 0.0,
+    };
+    for c in 0..4 {
+        for (end_b, at) in [(false, "base"), (true, "f1")] {
+            p.friction_joints.push(seat_at(
+                format!("bay1_c{c}_{at}_ball"),
+                format!("longeron_b0_c{c}"),
+                end_b,
+                None,
+                ball,
+            ));
+        }
+    }
+}
+
+/// Assumed IPEX-II ball seat: mu_s (spec: 0.1-0.3, assumed 0.2; fk 0.9 from the spec's
+/// creak model) and ball radius.
+const IPEX_MU_S: f64 = 0.2;
+const IPEX_BALL_RADIUS: f64 = 0.005;
+const IPEX_POISSON: f64 = 0.3;
+
+fn ipex_seat_notes(l: &mut TrussLayout) {
+    l.notes.push("Seat variant (issue 12): every longeron is a frame member (solid 11.6 mm graphite rod, 4 segments, Poisson's ratio 0.3 assumed), moment-connected at its fittings (fixed joints); the host clamps the base fittings in rotation.".into());
+    l.notes.push("Both ends of the four first-bay longerons sit in ball seats (continuous joints with seat=\"ball\"): limits mu (N + preload) r with N the longeron's compression (about 1780 N at the preload).".into());
+    l.notes.push(format!("Assumed (not in the spec): ball radius {} m, mu_s {} (the spec's range 0.1-0.3), mu_k {} (fk 0.9 from the spec's creak model), no preload beyond the longeron's.", IPEX_BALL_RADIUS, IPEX_MU_S, super::layout::fmt_num(IPEX_MU_S * 0.9)));
+}
+
+/// MODE with frame longerons and pin seats at both ends of the four longerons of the
+/// end bay at frame 0 (the test-day-7 source was an end-bay longeron pin).
+fn mode_seats(p: &mut BoxTrussParams) {
+    frame_longerons(p, MODE_POISSON);
+    // The batten frames are rigid (battens epoxied into the corner fittings): frame
+    // members too. Without them nothing holds a fitting's spin about its longerons (the
+    // free truss has no clamp to ground it, as IPEX-II's host does).
+    p.batten.frame = Some(LayoutFrame {
+        segments: 1,
+        poisson_ratio: MODE_POISSON,
+    });
+    let pin = SeatSpec {
+        kind: SlipKind::Pin,
+        mu_static: MODE_MU_S,
+        mu_kinetic: MODE_MU_S * 0.95,
+        radius: MODE_PIN_RADIUS,
+        preload: 0.0,
+    };
+    for c in 0..4 {
+        // The hinge axis: in the frame plane, tangential to the square section (the
+        // longeron folds radially), from the corner's position about the centre.
+        let (y, z): (f64, f64) = ([0.0, 1.0, 1.0, 0.0][c] - 0.5, [0.0, 0.0, 1.0, 1.0][c] - 0.5);
+        let n = (y * y + z * z).sqrt();
+        let axis = [0.0, -z / n, y / n];
+        for (end_b, at) in [(false, "f0"), (true, "f1")] {
+            p.friction_joints.push(seat_at(
+                format!("end_bay_c{c}_{at}_pin"),
+                format!("longeron_b0_c{c}"),
+                end_b,
+                Some(axis),
+                pin,
+            ));
+        }
+    }
+}
+
+/// Assumed MODE hinge pin: radius and mu_s (fk 0.95 from the spec's creak model).
+const MODE_MU_S: f64 = 0.3;
+const MODE_PIN_RADIUS: f64 = 0.003;
+const MODE_POISSON: f64 = 0.37;
+
+fn mode_seat_notes(l: &mut TrussLayout) {
+    l.notes.push("Seat variant (issue 12): every longeron is a frame member (solid Lexan rod, 4 segments, Poisson's ratio 0.37 assumed), moment-connected at its fittings (fixed joints); the battens and frame diagonals are frame members too (one segment), the rigid batten frames of the spec.".into());
+    l.notes.push("Both ends of the four end-bay longerons at frame 0 are hinge pins (continuous joints, seat=\"pin\"), axis in the frame plane tangential to the square section (assumed): limits mu N r with N the force the longeron carries through the pin.".into());
+    l.notes.push(format!("Assumed (not in the spec): pin radius {} m, mu_s {}, mu_k {} (fk 0.95 from the spec's creak model).", MODE_PIN_RADIUS, MODE_MU_S, super::layout::fmt_num(MODE_MU_S * 0.95)));
 }
 
 fn petal() -> Result<TrussLayout, GenerateError> {
@@ -302,6 +435,7 @@ fn petal() -> Result<TrussLayout, GenerateError> {
         axis: Some([0.0, 0.0, 1.0]),
         limits: FrictionLimits::Forces { fs: 0.125, fk: 0.5 },
         tangential_stiffness: None,
+        seat: None,
     });
     let mut l = box_truss(&p)?;
     // The faces: the spec's creak load is a through-thickness temperature difference, so
@@ -359,6 +493,7 @@ fn petal() -> Result<TrussLayout, GenerateError> {
         node: base,
         fixed: FixedDofs::ALL,
         springs: [0.0; 3],
+        fix_rotation: FixedDofs::NONE,
     });
     // The latch's slider node only has the latch: restrain nothing else (the joint couples
     // it to the tip in x and y).

@@ -47,13 +47,13 @@ pub enum GenerateWhat {
         #[arg(short, long)]
         output: Option<PathBuf>,
     },
-    /// One of the shipped reference structures (mode, ipex, petal).
+    /// One of the shipped reference structures (mode, ipex, petal, ipex_seats, mode_seats).
     #[command(
         after_help = "Examples:\n  creak generate reference ipex -o urdf/ipex.urdf\n  \
         creak generate reference mode --friction-joints longerons --friction-scatter 0.2 --seed 7 -o urdf/mode_all_joints.urdf"
     )]
     Reference {
-        /// mode, ipex or petal.
+        /// mode, ipex, petal, or the frame variants with seats ipex_seats, mode_seats.
         name: String,
         /// Class friction joints (the reference's own joint is kept; their median limits
         /// default to its limits).

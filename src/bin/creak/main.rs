@@ -8,6 +8,7 @@ mod cli_error;
 mod compare;
 mod generate;
 mod hysteresis;
+mod margins;
 mod modes;
 mod plot;
 mod progress;
@@ -50,6 +51,8 @@ enum Command {
     Statics(statics::StaticsArgs),
     /// Natural frequencies and modal masses.
     Modes(modes::ModesArgs),
+    /// Every friction joint's demand against its limit through an environment (all stuck).
+    Margins(margins::MarginsArgs),
     /// Reduce a friction joint to creak-element parameters.
     Reduce(reduce::ReduceArgs),
     /// Write truss URDF files (box trusses, reference structures).
@@ -85,6 +88,7 @@ fn main() {
         Command::Check(a) => check::run(a),
         Command::Statics(a) => statics::run(a),
         Command::Modes(a) => modes::run(a),
+        Command::Margins(a) => margins::run(a),
         Command::Reduce(a) => reduce::run(a),
         Command::Generate(a) => generate::run(a),
         Command::Plot(a) => plot::run(a),
