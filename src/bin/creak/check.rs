@@ -67,16 +67,26 @@ pub fn run(args: CheckArgs) -> Result<(), CliError> {
             s.total_mass()
         );
         for j in s.friction_joints() {
+            let unit = if j.kind.is_rotation() { "N m" } else { "N" };
+            let limits = match j.normal_load {
+                Some(n) => format!(
+                    "limits mu_s {} / mu_k {} x (N + {} N) x r {} m (load-dependent)",
+                    n.mu_static, n.mu_kinetic, n.preload, n.arm
+                ),
+                None => format!(
+                    "Fs {} {unit}, Fk {} {unit}",
+                    j.static_force, j.kinetic_force
+                ),
+            };
             println!(
-                "  friction joint `{}`: pin `{}`, slider `{}`, axis ({:.4}, {:.4}, {:.4}), Fs {} N, Fk {} N",
+                "  friction joint `{}` ({}): pin `{}`, slider `{}`, axis ({:.4}, {:.4}, {:.4}), {limits}",
                 j.name,
+                j.kind.name(),
                 s.node(j.pin).name,
                 s.node(j.slider).name,
                 j.axis.x,
                 j.axis.y,
                 j.axis.z,
-                j.static_force,
-                j.kinetic_force
             );
         }
         for x in s.sensors() {
