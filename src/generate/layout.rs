@@ -602,27 +602,7 @@ impl TrussLayout {
         let mut note = String::new();
         self.item_comment(&mut note, &j.name);
         s.push_str(&note);
-        let _ = writeln!(
-            s,
-            "  <joint name=\"{}\" type=\"prismatic\">",
-            xml_attr(&j.name)
-        );
-        let _ = writeln!(
-            s,
-            "    <origin xyz=\"{} {} {}\"/>",
-            fmt_num(d[0]),
-            fmt_num(d[1]),
-            fmt_num(d[2])
-        );
-        let _ = writeln!(s, "    <parent link=\"{}\"/>", xml_attr(&pin.name));
-        let _ = writeln!(s, "    <child link=\"{}\"/>", xml_attr(&sl.name));
-        let _ = writeln!(
-            s,
-            "    <axis xyz=\"{} {} {}\"/>",
-            fmt_num(j.axis[0]),
-            fmt_num(j.axis[1]),
-            fmt_num(j.axis[2])
-        );
+        joint_head(&mut s, j, "prismatic", Some(d), &pin.name, &sl.name);
         let _ = writeln!(
             s,
             "    <limit lower=\"-0.001\" upper=\"0.001\" effort=\"{}\" velocity=\"1\"/>",
@@ -632,6 +612,41 @@ impl TrussLayout {
         let _ = writeln!(s, "  </joint>");
         s
     }
+}
+
+/// The opening of a friction joint's `<joint>`: name and type, origin (if any), parent,
+/// child and axis lines.
+fn joint_head(
+    s: &mut String,
+    j: &LayoutJoint,
+    kind: &str,
+    origin: Option<[f64; 3]>,
+    parent: &str,
+    child: &str,
+) {
+    let _ = writeln!(
+        s,
+        "  <joint name=\"{}\" type=\"{kind}\">",
+        xml_attr(&j.name)
+    );
+    if let Some(d) = origin {
+        let _ = writeln!(
+            s,
+            "    <origin xyz=\"{} {} {}\"/>",
+            fmt_num(d[0]),
+            fmt_num(d[1]),
+            fmt_num(d[2])
+        );
+    }
+    let _ = writeln!(s, "    <parent link=\"{}\"/>", xml_attr(parent));
+    let _ = writeln!(s, "    <child link=\"{}\"/>", xml_attr(child));
+    let _ = writeln!(
+        s,
+        "    <axis xyz=\"{} {} {}\"/>",
+        fmt_num(j.axis[0]),
+        fmt_num(j.axis[1]),
+        fmt_num(j.axis[2])
+    );
 }
 
 /// `"xyz"`-style letters of the fixed axes.
@@ -653,29 +668,8 @@ impl TrussLayout {
         let d = sub(sl.position, pin.position);
         let mut s = String::new();
         self.item_comment(&mut s, &j.name);
-        let _ = writeln!(
-            s,
-            "  <joint name=\"{}\" type=\"continuous\">",
-            xml_attr(&j.name)
-        );
-        if d != [0.0; 3] {
-            let _ = writeln!(
-                s,
-                "    <origin xyz=\"{} {} {}\"/>",
-                fmt_num(d[0]),
-                fmt_num(d[1]),
-                fmt_num(d[2])
-            );
-        }
-        let _ = writeln!(s, "    <parent link=\"{}\"/>", xml_attr(&pin.name));
-        let _ = writeln!(s, "    <child link=\"{}\"/>", xml_attr(&sl.name));
-        let _ = writeln!(
-            s,
-            "    <axis xyz=\"{} {} {}\"/>",
-            fmt_num(j.axis[0]),
-            fmt_num(j.axis[1]),
-            fmt_num(j.axis[2])
-        );
+        let origin = (d != [0.0; 3]).then_some(d);
+        joint_head(&mut s, j, "continuous", origin, &pin.name, &sl.name);
         let preload = if seat.preload > 0.0 {
             format!(" preload=\"{}\"", fmt_num(seat.preload))
         } else {
