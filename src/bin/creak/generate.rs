@@ -9,7 +9,8 @@ use crate::{usage, CliError};
 use thermal_creak::generate::{
     box_truss, parse_member_props, reference_layout, reference_layout_with, strut_urdf,
     BoxBoundary, BoxTrussParams, ClassJoints, Diagonals, FrameDiagonals, FrictionJointSpec,
-    FrictionLimits, JointClass, PreloadTarget, StrutEnds, StrutParams, REFERENCE_NAMES,
+    FrictionLimits, JointClass, LayoutFrame, MemberProps, PreloadTarget, StrutEnds, StrutParams,
+    REFERENCE_NAMES,
 };
 
 /// Arguments of `creak generate`.
@@ -192,6 +193,19 @@ pub struct BoxTrussArgs {
     /// Class friction joints.
     #[command(flatten)]
     pub class: ClassJointArgs,
+    /// Make the longerons frame members (bending, moment-connected at their fittings) with
+    /// this many segments each (1..=10000); needs `d=` in --longeron. A cantilever's base
+    /// fittings are then clamped in rotation too.
+    #[arg(long, value_name = "SEGMENTS")]
+    pub frame_longerons: Option<usize>,
+    /// Make the battens (and frame diagonals) frame members with this many segments each;
+    /// needs `d=` in --batten. A free or suspended truss with frame longerons needs it:
+    /// otherwise nothing holds a fitting's spin about its longerons.
+    #[arg(long, value_name = "SEGMENTS")]
+    pub frame_battens: Option<usize>,
+    /// Poisson's ratio of the frame members (shear modulus G = E / (2 (1 + nu))).
+    #[arg(value_parser = crate::finite_f64, long, default_value_t = 0.3)]
+    pub poisson_ratio: f64,
     /// Stress-free temperature, K.
     #[arg(value_parser = crate::finite_f64, long, default_value_t = 293.15)]
     pub t_ref: f64,
@@ -201,6 +215,32 @@ pub struct BoxTrussArgs {
     /// Output file (default: stdout).
     #[arg(short, long)]
     pub output: Option<PathBuf>,
+}
+
+/// Make a member family frame members of `segments` segments (checked: a whole number in
+/// 1..=MAX_FRAME_SEGMENTS, a solid round section given by its diameter).
+fn frame_props(
+    flag: &str,
+    segments: usize,
+    poisson_ratio: f64,
+    props: &mut MemberProps,
+) -> Result<(), CliError> {
+    let max = thermal_creak::structure::MAX_FRAME_SEGMENTS;
+    if !(1..=max).contains(&segments) {
+        return Err(usage(anyhow!(
+            "{flag} {segments}: segments must be in 1..={max}"
+        )));
+    }
+    if props.diameter.is_none() {
+        return Err(usage(anyhow!(
+            "{flag} needs a solid round section: give d= (diameter, m) in the member properties"
+        )));
+    }
+    props.frame = Some(LayoutFrame {
+        segments,
+        poisson_ratio,
+    });
+    Ok(())
 }
 
 fn write(out: &Option<PathBuf>, text: &str) -> Result<(), CliError> {
@@ -298,6 +338,14 @@ pub fn run(args: GenerateArgs) -> Result<(), CliError> {
                 },
             };
             p.t_ref = a.t_ref;
+            for (flag, segments, props) in [
+                ("--frame-longerons", a.frame_longerons, &mut p.longeron),
+                ("--frame-battens", a.frame_battens, &mut p.batten),
+            ] {
+                if let Some(n) = segments {
+                    frame_props(flag, n, a.poisson_ratio, props)?;
+                }
+            }
             for spec in &a.friction_joints {
                 p.friction_joints
                     .push(FrictionJointSpec::parse(spec).map_err(usage)?);

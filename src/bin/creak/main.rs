@@ -79,6 +79,13 @@ pub fn finite_f64(s: &str) -> Result<f64, String> {
 }
 
 fn main() {
+    // A closed stdout (`creak check FILE | head`) ends the process quietly, as for any
+    // Unix filter, instead of a panic in `println!`.
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to the default before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     let result: Result<(), CliError> = match cli.command {
         Command::Rom(args) => rom::run(args),
