@@ -362,3 +362,103 @@ fn runs_are_deterministic_and_misuse_is_a_typed_error() {
         .unwrap_err();
     assert!(e.to_string().contains("dynamic element"), "{e}");
 }
+
+/// The creak element of `urdf/creak_element.urdf` (k1 = k2 = 1e6 N/m, 1 kg fittings,
+/// undamped) under its ramp (`scenarios/creak_element_ramp.toml`: x1t' = 1e-4 m/s,
+/// alpha_r = 0) with the joint `law`.
+fn creak_element_ramp(law: LuGre) -> CreakModel {
+    let el = CreakElement::dynamic(1e6, 1e6, 1.0, 1.0).unwrap();
+    CreakModel::builder(el)
+        .friction(Box::new(law))
+        .x1t(LoadProfile::ramp(1e-4, 0.0))
+        .build()
+        .unwrap()
+}
+
+#[test]
+fn a_lugre_joint_on_the_creak_element_ramp_creeps_at_the_stribeck_force() {
+    // The case that stopped the stepped ROM with "stick/slip chatter at t = 0.482"
+    // (sigma0 = 1e7, sigma1 = 1e3, vs = 1e-3, Fs = 10, Fc = 8): the joint creeps at the
+    // load rate, 1e-4 m/s < vs, on the bristle boundary (dz/dt = 0). With sigma2 the
+    // viscous term adds sigma2 v.
+    let rate = 1e-4;
+    for sigma2 in [0.0, 100.0] {
+        let law = LuGre::new(10.0, 8.0, 1e7, 1e3, sigma2, 1e-3).unwrap();
+        let exact = law.steady_force(rate);
+        let run = creak_element_ramp(law)
+            .run(1.0, RunOptions::default().sample_dt(1e-2))
+            .unwrap();
+        // Creep slower than vs is not a slip: no events.
+        assert!(run.slips.is_empty(), "{:?}", run.slips);
+        let tail: Vec<_> = run.samples.iter().filter(|s| s.t >= 0.6).collect();
+        assert!(tail.len() >= 40);
+        let worst = tail
+            .iter()
+            .map(|s| rel(s.force, exact))
+            .fold(0.0, f64::max);
+        // Slip rate in steady creep: the load rate.
+        let (a, b) = (tail[0], tail[tail.len() - 1]);
+        let v = (b.dx - a.dx) / (b.t - a.t);
+        eprintln!(
+            "lugre creak element, sigma2 {sigma2}: 0 slips, force {:.12} vs g(v) + sigma2 v = {exact:.12} (worst {worst:.1e} over t >= 0.6 s), slip rate {v:.9e} m/s, {} steps, energy residual {:.1e}",
+            b.force, run.pieces, run.energy.relative_residual
+        );
+        assert!(worst < 1e-9, "{worst}");
+        assert!(rel(v, rate) < 1e-6, "{v}");
+        assert!(run.energy.relative_residual < 1e-9);
+    }
+}
+
+#[test]
+fn a_stiff_bristle_lugre_joint_on_the_creak_element_ramp_stick_slips_from_fs() {
+    // Bristles of sigma0 = 1e9 relax in 1e-4 s at the creep rate, faster than the
+    // element rings (1e-3 s): the Stribeck weakening (slope -400 N s/m at 1e-4 m/s)
+    // destabilises the creep and the joint stick-slips. Each slip is located where the
+    // bristles relax faster than vs.
+    let (fs, fc, ks, rate) = (10.0, 8.0, 5e5, 1e-4);
+    let law = LuGre::new(fs, fc, 1e9, 1e3, 0.0, 1e-3).unwrap();
+    let run = creak_element_ramp(law)
+        .run(0.5, RunOptions::default().sample_dt(1e-5))
+        .unwrap();
+    assert!(run.slips.len() >= 3, "{}", run.slips.len());
+    let first = run.slips[0].t;
+    let peak = run
+        .samples
+        .iter()
+        .filter(|s| s.t <= first)
+        .max_by(|a, b| a.force.total_cmp(&b.force))
+        .unwrap();
+    // Up to the peak the joint is quasi-static: the peak is the Stribeck curve's static
+    // level g(0) = Fs, less what the creep's velocity takes off, reached close to the
+    // Coulomb closed form's breakaway Fs / (ks x1t') (later by the creep before it, about
+    // 1.3e-7 m of slip: 0.66 %); the slip is located when the bristles relax faster than
+    // vs, 2.9 ms after the peak.
+    let t_coulomb = fs / (ks * rate);
+    eprintln!(
+        "stiff lugre creak element: {} slips, first at {first:.6} s, intervals {:.6} s; peak force {:.6} N at {:.6} s (Coulomb breakaway {t_coulomb} s); steps {:.4e} .. {:.4e} m, {} steps",
+        run.slips.len(),
+        run.slips[1].t - run.slips[0].t,
+        peak.force,
+        peak.t,
+        run.slips.iter().map(|s| s.step).fold(f64::INFINITY, f64::min),
+        run.slips.iter().map(|s| s.step).fold(0.0, f64::max),
+        run.pieces
+    );
+    assert!(peak.force > 0.995 * fs && peak.force <= fs, "{}", peak.force);
+    assert!(rel(peak.t, t_coulomb) < 1e-2, "{}", peak.t);
+    assert!(first > peak.t && first - peak.t < 5e-3, "{first}");
+    // A limit cycle: equal intervals and steps.
+    let gaps: Vec<f64> = run.slips.windows(2).map(|w| w[1].t - w[0].t).collect();
+    for g in &gaps {
+        assert!(rel(*g, gaps[0]) < 1e-3, "{gaps:?}");
+    }
+    for s in &run.slips {
+        assert!(rel(s.step, run.slips[0].step) < 1e-3);
+    }
+    for s in &run.slips {
+        assert_eq!(s.end, SlipEnd::Stick);
+        assert!(s.force_before > fc && s.force_before < fs, "{s:?}");
+        assert!(s.step > 0.0);
+    }
+    assert!(run.energy.relative_residual < 1e-9);
+}

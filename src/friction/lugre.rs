@@ -35,15 +35,20 @@ struct Step {
 /// A driven history with varying velocity is therefore integrated at the mean velocity
 /// of each step (second order in the step).
 ///
-/// Regimes: `Stick` (presliding, and sliding without a force drop) while the bristles
-/// load, `sigma0 d z <= g(v)` for the motion direction `d`. Gross slip
-/// ([`StickSlip::SlipPositive`]/`SlipNegative`) starts at the bristle force's maximum,
-/// `sigma0 d z > g(v)` (breakaway, reached when the velocity grows enough that `g(v)`
-/// falls below the bristle force: Stribeck weakening, `Fc < Fs`), and lasts, in the same
-/// direction, until the bristles load again *and* the slip is slower than `vs`: steady
-/// sliding, where the bristle force sits on `g(v)`, stays a slip. A reversal or an
-/// arrest ends it. Event function (N), `z` and `v` at the input: stuck,
-/// `g(v) - sigma0 d z`; slipping, `max(sigma0 d z - g(v), Fs (|v| - vs) / vs)`.
+/// Regimes: `Stick` (presliding, and creep: sliding slower than `vs`) while the bristles
+/// load, `sigma0 d z <= g(v)` for the motion direction `d`, or the slip is slower than
+/// the Stribeck velocity. Gross slip ([`StickSlip::SlipPositive`]/`SlipNegative`) starts
+/// where the bristles relax, `sigma0 d z > g(v)`, *and* `|v| > vs`: sliding at a
+/// velocity where the Stribeck weakening has taken hold (`g(vs) = Fc + (Fs - Fc) / e`),
+/// which is what releases the stored energy (a creak). It lasts, in the same direction,
+/// until the bristles load again *and* the slip is slower than `vs`, so steady sliding
+/// faster than `vs` stays a slip. A reversal or an arrest ends it. Steady sliding
+/// slower than `vs` is creep, not a slip: it sits on the bristle boundary
+/// (`dz/dt = 0`, `sigma0 z = g(v)`), where the bristle force is known to a few ulp of
+/// `g`, and the slightest ringing of the velocity moves it across; the velocity
+/// condition keeps both from being taken for breakaways. Event function (N), `z` and `v`
+/// at the input: stuck, `max(g(v) - sigma0 d z, Fs (vs - |v|) / vs)`; slipping,
+/// `max(sigma0 d z - g(v), Fs (|v| - vs) / vs)`.
 /// Reversal function: `branch * velocity`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LuGre {
@@ -107,21 +112,22 @@ impl LuGre {
         self.g(v) * s + self.sigma2 * v
     }
 
-    /// Positive where a trial ends in gross slip (N): from stick, the bristle force
-    /// beyond `g(v)` (breakaway); while slipping on in the same direction, the larger of
-    /// that and `Fs (|v| - vs) / vs`, so the slip lasts until the bristles load again
-    /// *and* the slip has slowed below the Stribeck velocity (steady sliding, where
-    /// the bristle force sits on `g(v)`, stays a slip).
+    /// Positive where a trial ends in gross slip (N): from stick, the smaller of the
+    /// bristle force beyond `g(v)` and `Fs (|v| - vs) / vs` (breakaway: the bristles relax
+    /// while sliding faster than `vs`); while slipping on in the same direction, the
+    /// larger of the two, so the slip lasts until the bristles load again *and* the slip
+    /// has slowed below the Stribeck velocity.
     fn slip_margin(&self, st: &Step) -> f64 {
         let c = self.mem.committed.track;
         let bristle = self.sigma0 * st.dir * st.z - st.g;
         if st.dir == 0.0 {
             return -st.g;
         }
+        let fast = self.fs * (st.v.abs() - self.vs) / self.vs;
         if c.regime.is_slipping() && st.dir == c.branch {
-            bristle.max(self.fs * (st.v.abs() - self.vs) / self.vs)
+            bristle.max(fast)
         } else {
-            bristle
+            bristle.min(fast)
         }
     }
 
