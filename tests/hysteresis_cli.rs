@@ -121,7 +121,7 @@ fn coulomb_matches_its_closed_form_and_the_plot_is_written() {
 
 #[test]
 fn bad_input_exits_2_naming_the_parameter() {
-    let cases: [(&[&str], &str); 8] = [
+    let cases: [(&[&str], &str); 10] = [
         (
             &[
                 "--law", "iwan", "--fs", "1", "--kt", "1e3", "--chi", "0.5", "--beta", "0",
@@ -135,6 +135,12 @@ fn bad_input_exits_2_naming_the_parameter() {
             "fc",
         ),
         (&["--law", "coulomb", "--fs", "1", "--k", "-5"], "--k"),
+        (
+            &["--law", "jenkins", "--fs", "1", "--k", "-5"],
+            "--law jenkins --k",
+        ),
+        // A rigid Coulomb law has no loop to drive.
+        (&["--law", "coulomb", "--fs", "1"], "no hysteresis loop"),
         (&["--law", "coulomb", "--fs", "-1", "--k", "5"], "--fs"),
         (&["--law", "dahl", "--fc", "1", "--sigma0", "0"], "sigma0"),
         (&["--law", "dahl", "--fc", "1"], "--sigma0"),
@@ -208,4 +214,37 @@ fn a_files_rigid_coulomb_joint_has_no_loop_and_says_so() {
         "1e-3",
     ]);
     assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn jenkins_is_coulomb_behind_its_spring() {
+    let run = |law: &str| {
+        let out = creak(&[
+            "hysteresis",
+            "--law",
+            law,
+            "--fs",
+            "10",
+            "--k",
+            "1e4",
+            "--fk",
+            "0.8",
+            "--amplitudes",
+            "2e-3,5e-3",
+            "--json",
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    let (j, c) = (run("jenkins"), run("coulomb"));
+    assert_eq!(j["law"]["name"], "jenkins");
+    assert_eq!(j["loops"], c["loops"]);
+    assert_eq!(j["dissipation_per_cycle"], c["dissipation_per_cycle"]);
+    // The closed form next to the measured dissipation is the same for both names.
+    assert_eq!(j["closed_form_dissipation"], c["closed_form_dissipation"]);
+    assert!(j["closed_form_dissipation"][1].is_number());
 }

@@ -392,10 +392,7 @@ fn a_lugre_joint_on_the_creak_element_ramp_creeps_at_the_stribeck_force() {
         assert!(run.slips.is_empty(), "{:?}", run.slips);
         let tail: Vec<_> = run.samples.iter().filter(|s| s.t >= 0.6).collect();
         assert!(tail.len() >= 40);
-        let worst = tail
-            .iter()
-            .map(|s| rel(s.force, exact))
-            .fold(0.0, f64::max);
+        let worst = tail.iter().map(|s| rel(s.force, exact)).fold(0.0, f64::max);
         // Slip rate in steady creep: the load rate.
         let (a, b) = (tail[0], tail[tail.len() - 1]);
         let v = (b.dx - a.dx) / (b.t - a.t);
@@ -444,7 +441,11 @@ fn a_stiff_bristle_lugre_joint_on_the_creak_element_ramp_stick_slips_from_fs() {
         run.slips.iter().map(|s| s.step).fold(0.0, f64::max),
         run.pieces
     );
-    assert!(peak.force > 0.995 * fs && peak.force <= fs, "{}", peak.force);
+    assert!(
+        peak.force > 0.995 * fs && peak.force <= fs,
+        "{}",
+        peak.force
+    );
     assert!(rel(peak.t, t_coulomb) < 1e-2, "{}", peak.t);
     assert!(first > peak.t && first - peak.t < 5e-3, "{first}");
     // A limit cycle: equal intervals and steps.

@@ -6,6 +6,7 @@
 //! `omega^2 = K (k1 + k2) / (M (k1 + k2 + K))`, which fixes `M`; its damping `zeta`
 //! acts from the mass to ground (`xi3'' + 2 zeta xi3' + ...`, spec section 4).
 
+use crate::friction::FrictionLaw;
 use crate::load::LoadProfile;
 
 use super::element::{CreakElement, ElementKind};
@@ -154,6 +155,19 @@ impl Dimensionless {
         load: LoadProfile,
         slider: Option<LoadProfile>,
     ) -> Result<CreakModel, RomError> {
+        self.model_with_law(load, slider, None)
+    }
+
+    /// [`Dimensionless::model_with_slider`] with the joint's friction `law` (in the
+    /// model's units: forces in `Fs`, stiffnesses in `k1`, damping in `sqrt(k1 m1)`,
+    /// velocities in `x* omega`) instead of Coulomb friction of ratio `fk` (`None`).
+    /// A compliant law runs by the stepped integrator.
+    pub fn model_with_law(
+        &self,
+        load: LoadProfile,
+        slider: Option<LoadProfile>,
+        law: Option<Box<dyn FrictionLaw>>,
+    ) -> Result<CreakModel, RomError> {
         self.validate()?;
         let b = match self.element {
             ElementKind::Static => {
@@ -178,7 +192,11 @@ impl Dimensionless {
                 b
             }
         };
-        let b = b.coulomb(1.0, self.fk).x1t(load);
+        let b = match law {
+            Some(law) => b.friction(law),
+            None => b.coulomb(1.0, self.fk),
+        }
+        .x1t(load);
         match slider {
             Some(p) => b.x2t(p),
             None => b.alpha_r(self.alpha_r),

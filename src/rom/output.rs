@@ -29,6 +29,9 @@ pub struct DimensionlessRun<'a> {
     pub t_end: f64,
     /// The run.
     pub run: &'a RomRun,
+    /// The joint's friction law as given (`{"name": ..., "parameters": {...}}`), when it
+    /// is not the Coulomb friction of `dims.fk`; written as `law`.
+    pub law: Option<&'a serde_json::Value>,
 }
 
 /// The closed forms of the element (spec creak model) for its parameters and load.
@@ -96,6 +99,8 @@ struct Load<'a> {
 struct Document<'a> {
     element: ElementKind,
     parameters: Parameters,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    law: Option<&'a serde_json::Value>,
     load: Load<'a>,
     load_slider: Option<Load<'a>>,
     t_end: f64,
@@ -159,6 +164,7 @@ impl DimensionlessRun<'_> {
                 gamma0: d.gamma0,
                 initial: self.initial,
             },
+            law: self.law,
             load: Load { spec, profile },
             load_slider: self
                 .load_slider

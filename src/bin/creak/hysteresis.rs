@@ -3,28 +3,14 @@
 use std::io::Write as _;
 use std::path::PathBuf;
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 use serde_json::{json, Map, Value};
 
-use thermal_creak::friction::{
-    hysteresis, Coulomb, Dahl, FrictionError, FrictionLaw, HysteresisLoop, HysteresisOptions, Iwan,
-    Jenkins, LawSpec, LuGre,
-};
+use thermal_creak::friction::{hysteresis, HysteresisLoop, HysteresisOptions, LawSpec};
 use thermal_creak::plot::XyPlot;
 
+use crate::law_flags::{LawArg, LawFlags, ParsedLaw};
 use crate::{usage, CliError};
-
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-enum LawArg {
-    /// Coulomb slider behind a spring (a Jenkins element): --fs --k [--fk].
-    Coulomb,
-    /// Dahl: --fc --sigma0 [--alpha].
-    Dahl,
-    /// LuGre: --fs --fc --sigma0 --vs [--sigma1 --sigma2].
-    Lugre,
-    /// Iwan (Segalman four-parameter): --fs --kt --chi --beta [--fk].
-    Iwan,
-}
 
 /// Drive one friction law through sinusoidal slip cycles of given amplitudes and report
 /// the loops and the dissipation per cycle (SI units).
@@ -38,45 +24,9 @@ pub struct HysteresisArgs {
     /// The friction joint of FILE.
     #[arg(long)]
     joint: Option<String>,
-    /// The law to drive (without FILE).
-    #[arg(long, value_enum)]
-    law: Option<LawArg>,
-    /// Static limit Fs (coulomb, lugre) or macroslip force F_S (iwan), N > 0.
-    #[arg(long, allow_negative_numbers = true)]
-    fs: Option<f64>,
-    /// Kinetic ratio Fk/Fs in (0, 1] (coulomb; iwan: force in macroslip), default 1.
-    #[arg(long, allow_negative_numbers = true)]
-    fk: Option<f64>,
-    /// Spring stiffness in series with the Coulomb slider, N/m > 0 (coulomb).
-    #[arg(long, allow_negative_numbers = true)]
-    k: Option<f64>,
-    /// Coulomb level Fc, N > 0 (dahl; lugre: Fc <= Fs).
-    #[arg(long, allow_negative_numbers = true)]
-    fc: Option<f64>,
-    /// Rest stiffness sigma0, N/m > 0 (dahl, lugre).
-    #[arg(long, allow_negative_numbers = true)]
-    sigma0: Option<f64>,
-    /// Bristle damping sigma1, N s/m >= 0 (lugre), default 0.
-    #[arg(long, allow_negative_numbers = true)]
-    sigma1: Option<f64>,
-    /// Viscous coefficient sigma2, N s/m >= 0 (lugre), default 0.
-    #[arg(long, allow_negative_numbers = true)]
-    sigma2: Option<f64>,
-    /// Stribeck velocity vs, m/s > 0 (lugre).
-    #[arg(long, allow_negative_numbers = true)]
-    vs: Option<f64>,
-    /// Shape exponent alpha in (0, 10] (dahl), default 1.
-    #[arg(long, allow_negative_numbers = true)]
-    alpha: Option<f64>,
-    /// Joint stiffness K_T, N/m > 0 (iwan).
-    #[arg(long, allow_negative_numbers = true)]
-    kt: Option<f64>,
-    /// Density exponent chi in (-1, 0] (iwan).
-    #[arg(long, allow_negative_numbers = true)]
-    chi: Option<f64>,
-    /// beta >= 0, the macroslip element's share (iwan).
-    #[arg(long, allow_negative_numbers = true)]
-    beta: Option<f64>,
+    /// The law to drive (without FILE) and its parameters.
+    #[command(flatten)]
+    law: LawFlags,
     /// Slip amplitudes (m), comma separated.
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     amplitudes: Vec<f64>,
@@ -97,156 +47,30 @@ pub struct HysteresisArgs {
     plot: Option<PathBuf>,
 }
 
-impl HysteresisArgs {
-    fn given(&self) -> [(&'static str, Option<f64>); 12] {
-        [
-            ("fs", self.fs),
-            ("fk", self.fk),
-            ("k", self.k),
-            ("fc", self.fc),
-            ("sigma0", self.sigma0),
-            ("sigma1", self.sigma1),
-            ("sigma2", self.sigma2),
-            ("vs", self.vs),
-            ("alpha", self.alpha),
-            ("kt", self.kt),
-            ("chi", self.chi),
-            ("beta", self.beta),
-        ]
-    }
-}
-
-/// The law's required and optional parameters (with their defaults).
-fn parameters(law: LawArg) -> (&'static [&'static str], &'static [(&'static str, f64)]) {
-    match law {
-        LawArg::Coulomb => (&["fs", "k"], &[("fk", 1.0)]),
-        LawArg::Dahl => (&["fc", "sigma0"], &[("alpha", 1.0)]),
-        LawArg::Lugre => (
-            &["fs", "fc", "sigma0", "vs"],
-            &[("sigma1", 0.0), ("sigma2", 0.0)],
-        ),
-        LawArg::Iwan => (&["fs", "kt", "chi", "beta"], &[("fk", 1.0)]),
-    }
-}
-
-/// The parameters of `law` from the flags: every required one given, no foreign one.
-fn collect(a: &HysteresisArgs, law: LawArg, name: &str) -> Result<Map<String, Value>, CliError> {
-    let (required, optional) = parameters(law);
-    let mut out = Map::new();
-    for (flag, value) in a.given() {
-        let known = required.contains(&flag) || optional.iter().any(|(o, _)| *o == flag);
-        match (value, known) {
-            (Some(_), false) => {
-                let all: Vec<String> = required
-                    .iter()
-                    .map(|r| format!("--{r}"))
-                    .chain(optional.iter().map(|(o, _)| format!("[--{o}]")))
-                    .collect();
-                return Err(usage(anyhow::anyhow!(
-                    "--{flag} does not apply to --law {name} (its parameters: {})",
-                    all.join(" ")
-                )));
-            }
-            (None, true) if required.contains(&flag) => {
-                return Err(usage(anyhow::anyhow!("--law {name} needs --{flag}")));
-            }
-            _ => {}
-        }
-    }
-    for flag in required {
-        let v = a
-            .given()
-            .iter()
-            .find(|(f, _)| f == flag)
-            .and_then(|(_, v)| *v);
-        out.insert((*flag).into(), json!(v));
-    }
-    for (flag, default) in optional {
-        let v = a
-            .given()
-            .iter()
-            .find(|(f, _)| f == flag)
-            .and_then(|(_, v)| *v);
-        out.insert((*flag).into(), json!(v.unwrap_or(*default)));
-    }
-    Ok(out)
-}
-
-fn build(law: LawArg, p: &Map<String, Value>) -> Result<Box<dyn FrictionLaw>, FrictionError> {
-    let g = |k: &str| p[k].as_f64().unwrap_or(f64::NAN);
-    Ok(match law {
-        LawArg::Coulomb => Box::new(Jenkins::new(
-            Coulomb::from_ratio(g("fs"), g("fk"))?,
-            g("k"),
-        )?),
-        LawArg::Dahl => Box::new(Dahl::new(g("fc"), g("sigma0"), g("alpha"))?),
-        LawArg::Lugre => Box::new(LuGre::new(
-            g("fs"),
-            g("fc"),
-            g("sigma0"),
-            g("sigma1"),
-            g("sigma2"),
-            g("vs"),
-        )?),
-        LawArg::Iwan => {
-            Box::new(Iwan::new(g("fs"), g("kt"), g("chi"), g("beta"))?.with_kinetic_ratio(g("fk"))?)
-        }
-    })
-}
-
-/// The closed-form dissipation per cycle where the law has one (`None` otherwise).
-fn closed_form(law: LawArg, p: &Map<String, Value>, amplitude: f64) -> Option<f64> {
-    let g = |k: &str| p[k].as_f64().unwrap_or(f64::NAN);
-    match law {
-        LawArg::Coulomb => Coulomb::from_ratio(g("fs"), g("fk"))
-            .and_then(|c| Jenkins::new(c, g("k")))
-            .ok()
-            .map(|j| j.dissipation_per_cycle(amplitude)),
-        LawArg::Dahl => Dahl::new(g("fc"), g("sigma0"), g("alpha"))
-            .ok()
-            .and_then(|d| d.dissipation_per_cycle(amplitude)),
-        LawArg::Lugre => None,
-        LawArg::Iwan => (g("fk") == 1.0)
-            .then(|| Iwan::new(g("fs"), g("kt"), g("chi"), g("beta")).ok())
-            .flatten()
-            .map(|i| i.dissipation_per_cycle(amplitude)),
-    }
-}
-
-/// Library parameter names as the flags that set them.
-fn flag_of(parameter: &str) -> &str {
-    match parameter {
-        "static_limit" => "fs",
-        "kinetic_limit" => "fk",
-        p => p,
-    }
-}
-
 /// The law of `--law` and its parameters from the flags.
-fn from_flags(a: &HysteresisArgs) -> Result<(LawArg, String, Map<String, Value>), CliError> {
+fn from_flags(a: &HysteresisArgs) -> Result<ParsedLaw, CliError> {
     if a.joint.is_some() {
         return Err(usage(anyhow::anyhow!("--joint needs a FILE")));
     }
-    let Some(law) = a.law else {
+    let Some(law) = a.law.parse(&[])? else {
         return Err(usage(anyhow::anyhow!(
-            "give --law coulomb|dahl|lugre|iwan with its parameters (see --help), or FILE --joint NAME"
+            "give --law coulomb|jenkins|dahl|lugre|iwan with its parameters (see --help), or FILE --joint NAME"
         )));
     };
-    let name = law
-        .to_possible_value()
-        .map_or("law".to_string(), |v| v.get_name().to_string());
-    let params = collect(a, law, &name)?;
-    Ok((law, name, params))
+    if law.is_rigid() {
+        return Err(usage(anyhow::anyhow!(
+            "--law coulomb without --k is rigid: it has no hysteresis loop to drive (give --k, \
+             the spring behind the slider, or --law jenkins)"
+        )));
+    }
+    Ok(law)
 }
 
 /// The law of friction joint `--joint` of the URDF `file` with its parameters (a Coulomb
 /// joint with a tangential stiffness is the Jenkins element it is; a rigid one has no
 /// loop to drive).
-fn from_file(
-    a: &HysteresisArgs,
-    file: &std::path::Path,
-) -> Result<(LawArg, String, Map<String, Value>), CliError> {
-    if a.law.is_some() || a.given().iter().any(|(_, v)| v.is_some()) {
+fn from_file(a: &HysteresisArgs, file: &std::path::Path) -> Result<ParsedLaw, CliError> {
+    if a.law.law.is_some() || a.law.any_parameter() {
         return Err(usage(anyhow::anyhow!(
             "FILE --joint takes the law from the file: no --law or law parameters"
         )));
@@ -309,25 +133,21 @@ fn from_file(
         .into_iter()
         .map(|(k, v)| (k.to_string(), json!(v)))
         .collect();
-    let name = law
-        .to_possible_value()
-        .map_or("law".to_string(), |v| v.get_name().to_string());
-    Ok((law, name, p))
+    Ok(ParsedLaw {
+        name: law.name(),
+        law,
+        params: p,
+    })
 }
 
 /// Run `creak hysteresis`.
 pub fn run(a: HysteresisArgs) -> Result<(), CliError> {
-    let (law, name, params) = match &a.file {
+    let parsed = match &a.file {
         Some(file) => from_file(&a, file)?,
         None => from_flags(&a)?,
     };
-    let built = build(law, &params).map_err(|e| {
-        let FrictionError::OutOfRange { parameter, .. } = &e else {
-            return usage(e);
-        };
-        let flag = flag_of(parameter).to_string();
-        usage(anyhow::Error::new(e).context(format!("--law {name} --{flag}")))
-    })?;
+    let built = parsed.build()?;
+    let (name, params) = (&parsed.name, &parsed.params);
     if a.amplitudes.is_empty() {
         return Err(usage(anyhow::anyhow!("--amplitudes A1,A2,... is required")));
     }
@@ -339,10 +159,10 @@ pub fn run(a: HysteresisArgs) -> Result<(), CliError> {
     let closed: Vec<Option<f64>> = a
         .amplitudes
         .iter()
-        .map(|&x| closed_form(law, &params, x))
+        .map(|&x| parsed.closed_form_dissipation(x))
         .collect();
     if let Some(path) = &a.plot {
-        plot(path, &name, &loops)?;
+        plot(path, name, &loops)?;
     }
     let mut out = std::io::stdout().lock();
     if a.json {
@@ -361,7 +181,7 @@ pub fn run(a: HysteresisArgs) -> Result<(), CliError> {
         });
         writeln!(out, "{}", serde_json::to_string(&v)?)?;
     } else {
-        writeln!(out, "law {name}: {}", Value::Object(params))?;
+        writeln!(out, "law {name}: {}", Value::Object(params.clone()))?;
         writeln!(
             out,
             "  amplitude (m)   dissipation/cycle (J)   closed form (J)   peak |F| (N)   breakaways"

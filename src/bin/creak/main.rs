@@ -8,6 +8,7 @@ mod cli_error;
 mod compare;
 mod generate;
 mod hysteresis;
+mod law_flags;
 mod modes;
 mod plot;
 mod progress;

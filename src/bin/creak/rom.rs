@@ -11,6 +11,7 @@ use thermal_creak::rom::{
     TransmissibilitySweep,
 };
 
+use crate::law_flags::{LawFlags, ParsedLaw};
 use crate::{usage, CliError};
 
 /// Reduced-order creak models: `creak rom --element ...` runs one element under a load;
@@ -19,7 +20,7 @@ use crate::{usage, CliError};
 #[command(
     args_conflicts_with_subcommands = true,
     subcommand_negates_reqs = true,
-    after_help = "Examples:\n  creak rom --element static --kappa 1 --alpha-r 0.3 --fk 0.96 --load ramp:rate=1e-3 --t-end 6000 --json\n  creak rom --element dynamic --kappa 1 --mu 1 --fk 0.8 --load exp:amp=2,offset=1.78,tau0=100 --t-end 200 --plot exp.png\n  creak rom transmissibility --kappa 1 --fk 0.95 --plot h.png"
+    after_help = "Examples:\n  creak rom --element static --kappa 1 --alpha-r 0.3 --fk 0.96 --load ramp:rate=1e-3 --t-end 6000 --json\n  creak rom --element dynamic --kappa 1 --mu 1 --fk 0.8 --load exp:amp=2,offset=1.78,tau0=100 --t-end 200 --plot exp.png\n  creak rom --element dynamic --kappa 1 --law lugre --fc 0.8 --sigma0 100 --sigma1 5 --vs 0.05 --load ramp:rate=1e-2 --t-end 2000\n  creak rom --element static --alpha-r 0.3 --law iwan --kt 4 --chi -0.5 --beta 0.2 --fk 0.9 --load ramp:rate=1e-2 --t-end 4000\n  creak rom transmissibility --kappa 1 --fk 0.95 --plot h.png\n\nWith --law the joint's law replaces Coulomb friction of ratio --fk: --law coulomb|jenkins|dahl|lugre|iwan takes the flags of `creak hysteresis --law` (--fs defaults to 1, the force unit; --fk to 0.8), in the model's units (forces in Fs, stiffnesses in k1, damping in sqrt(k1 m1), velocities in x* omega). A compliant law (presliding) runs by the stepped integrator; lugre needs --element dynamic."
 )]
 pub struct RomArgs {
     #[command(subcommand)]
@@ -60,9 +61,11 @@ struct RunArgs {
     /// Thermal strain mismatch alpha_r = x2t/x1t.
     #[arg(long = "alpha-r", default_value_t = 0.0, allow_negative_numbers = true)]
     alpha_r: f64,
-    /// Friction ratio fk = Fk/Fs in (0, 1].
-    #[arg(long, default_value_t = 0.8, allow_negative_numbers = true)]
-    fk: f64,
+    /// The joint's friction law (default Coulomb of ratio --fk, default 0.8) and its
+    /// parameters, in the model's units: forces in Fs (--fs default 1), stiffnesses in
+    /// k1, damping in sqrt(k1 m1), velocities in x* omega.
+    #[command(flatten)]
+    law: LawFlags,
     /// Mass ratio mu = m2/m1 > 0 (dynamic element).
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     mu: f64,
@@ -205,9 +208,10 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
         }
     }
     let load = parse_spec(&spec).map_err(usage)?;
+    let (law, fk) = joint_law(&a.law, element)?;
     let mut dims = match element {
-        ElementArg::Static => Dimensionless::static_element(a.kappa, a.alpha_r, a.fk),
-        ElementArg::Dynamic => Dimensionless::dynamic(a.kappa, a.alpha_r, a.fk, a.mu),
+        ElementArg::Static => Dimensionless::static_element(a.kappa, a.alpha_r, fk),
+        ElementArg::Dynamic => Dimensionless::dynamic(a.kappa, a.alpha_r, fk, a.mu),
     }
     .zeta(a.zeta)
     .gammas(a.gamma, a.gamma0);
@@ -228,8 +232,10 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
         }
         None => None,
     };
+    let law_json = law.as_ref().map(ParsedLaw::to_json);
+    let built = law.as_ref().map(ParsedLaw::build).transpose()?;
     let model = dims
-        .model_with_slider(load.clone(), slider.clone())
+        .model_with_law(load.clone(), slider.clone(), built)
         .map_err(usage)?;
     let want_samples = a.csv.is_some() || a.plot.is_some();
     let initial = match a.initial {
@@ -260,6 +266,7 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
         load_slider: a.load_slider.as_deref().zip(slider.as_ref()),
         t_end,
         run: &run,
+        law: law_json.as_ref(),
     };
     if let Some(path) = &a.csv {
         out.write_csv(path)?;
@@ -289,6 +296,14 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
             run.slips.len(),
             t_end
         );
+        if let Some(l) = &law {
+            outln!(
+                o,
+                "law {}: {} (closed forms below: rigid Coulomb of the same fk)",
+                l.name,
+                serde_json::Value::Object(l.params.clone())
+            );
+        }
         outln!(
             o,
             "closed form: xi1t_cr {:.6}, step A_c {:.6}, load between slips {:.6}",
@@ -327,6 +342,32 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
         );
     }
     emit(&o)
+}
+
+/// The joint's law of `--law` (`None`: Coulomb of ratio `--fk`) and the friction ratio
+/// `Fk / Fs` of the model.
+fn joint_law(flags: &LawFlags, element: ElementArg) -> Result<(Option<ParsedLaw>, f64), CliError> {
+    let Some(parsed) = flags.parse(&[("fs", 1.0), ("fk", 0.8)])? else {
+        if let Some((flag, _)) = flags
+            .given()
+            .iter()
+            .find(|(f, v)| v.is_some() && *f != "fk")
+        {
+            return Err(usage(anyhow::anyhow!(
+                "--{flag} is a law parameter: give --law coulomb|jenkins|dahl|lugre|iwan"
+            )));
+        }
+        return Ok((None, flags.fk.unwrap_or(0.8)));
+    };
+    let built = parsed.build()?;
+    if built.name() == "lugre" && element == ElementArg::Static {
+        return Err(usage(anyhow::anyhow!(
+            "--law lugre needs --element dynamic: its breakaway depends on the slip velocity, \
+             which the static (massless) element does not define"
+        )));
+    }
+    let fk = (built.kinetic_limit() / built.static_limit()).min(1.0);
+    Ok((Some(parsed), fk))
 }
 
 fn transmissibility(a: TransArgs) -> Result<(), CliError> {
