@@ -380,3 +380,137 @@ fn iwan_creak_element_multirate_matches_fixed() {
         assert!(((sa - sb) / sa).abs() < 0.02, "{sa} {sb}");
     }
 }
+
+/// Half the peak-to-peak force per window of `w` seconds over `[t0, t0 + 0.03)`, and
+/// the damping ratio at `omega` of the exponential fitted to it (least squares on the
+/// log).
+fn ring_damping(samples: &[(f64, f64)], t0: f64, w: f64, omega: f64) -> (Vec<f64>, f64) {
+    let mut env = Vec::new();
+    let mut a = t0;
+    while a + w <= t0 + 0.03 {
+        let f: Vec<f64> = samples
+            .iter()
+            .filter(|(t, _)| *t >= a && *t < a + w)
+            .map(|s| s.1)
+            .collect();
+        let hi = f.iter().copied().fold(f64::MIN, f64::max);
+        let lo = f.iter().copied().fold(f64::MAX, f64::min);
+        env.push((a + w / 2.0, (hi - lo) / 2.0));
+        a += w;
+    }
+    let n = env.len() as f64;
+    let mx = env.iter().map(|e| e.0).sum::<f64>() / n;
+    let my = env.iter().map(|e| e.1.ln()).sum::<f64>() / n;
+    let sxy: f64 = env.iter().map(|e| (e.0 - mx) * (e.1.ln() - my)).sum();
+    let sxx: f64 = env.iter().map(|e| (e.0 - mx).powi(2)).sum();
+    (env.iter().map(|e| e.1).collect(), -sxy / sxx / omega)
+}
+
+/// `(t, force)` of the rapier run's joint from its histories.
+fn rapier_force(dir: &Path) -> Vec<(f64, f64)> {
+    let text = std::fs::read_to_string(dir.join("rapier/histories.csv")).unwrap();
+    let mut lines = text.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = head.iter().position(|h| *h == "force_element_N").unwrap();
+    lines
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            (v[0], v[col])
+        })
+        .collect()
+}
+
+#[test]
+fn jenkins_joint_mode_is_damped_numerically_by_the_scene_and_not_by_the_rom() {
+    // The creak element with a Jenkins joint (k = 1e7 N/m): after the first slip the
+    // joint spring carries Fk = 8 N against about 6 N in the load paths and rings in its
+    // own mode (pin against slider, 711 Hz). The undamped ROM keeps that ringing; the
+    // scene damps it at omega h / 2 whatever the physics, so the two disagree on every
+    // later slip (docs/friction-laws.md). Measured here on the ringing itself.
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(root().join("scenarios/creak_element_ramp.toml")).unwrap()
+        + "\n[[friction]]\njoint = \"element\"\nlaw = \"jenkins\"\nk = 1e7\n";
+    let load = dir.path().join("jenkins_ramp.toml");
+    std::fs::write(&load, text).unwrap();
+    let m = 1.0033333333333334;
+    let omega = (1e7_f64 * 2.0 / m).sqrt();
+    let mut zetas = Vec::new();
+    for (dt, substeps) in [("2e-5", "4"), ("1e-5", "4")] {
+        let out_dir = dir.path().join(format!("cmp_{dt}"));
+        let out = Command::new(env!("CARGO_BIN_EXE_creak"))
+            .current_dir(root())
+            .args(["compare", "urdf/creak_element.urdf", "--load"])
+            .arg(&load)
+            .args([
+                "--dt",
+                dt,
+                "--substeps",
+                substeps,
+                "--t-end",
+                "0.25",
+                "--quiet",
+            ])
+            .arg("--out")
+            .arg(&out_dir)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(text.contains("note: the scene damps the compliant joint's own mode"));
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out_dir.join("compare.json")).unwrap())
+                .unwrap();
+        let mode = &v["setup"]["joint_mode"];
+        let h = dt.parse::<f64>().unwrap() / substeps.parse::<f64>().unwrap();
+        let predicted = omega * h / 2.0;
+        assert!((mode["zeta_scene"].as_f64().unwrap() - predicted).abs() < 1e-3 * predicted);
+        assert_eq!(mode["zeta_rom"], 0.0);
+        // The first slip ends at 0.2104 s; its ringing from 0.2135 s.
+        let (env, zeta) = ring_damping(&rapier_force(&out_dir), 0.2135, 0.003, omega);
+        eprintln!(
+            "scene h = {h:e}: ringing {env:.3?} N, zeta {:.3} % (omega h / 2 = {:.3} %)",
+            100.0 * zeta,
+            100.0 * predicted
+        );
+        assert!(env[0] > 1.0, "{env:?}");
+        assert!(
+            (zeta / predicted - 1.0).abs() < 0.15,
+            "{zeta} vs {predicted}"
+        );
+        zetas.push(zeta);
+    }
+    // Halving the substep halves the scene's damping of the mode: numerical.
+    assert!((zetas[0] / zetas[1] - 2.0).abs() < 0.3, "{zetas:?}");
+    // The ROM of the same joint (undamped element, trapezoidal rule) keeps the ringing.
+    let urdf = std::fs::read_to_string(root().join("urdf/creak_element.urdf")).unwrap();
+    let s = thermal_creak::urdf::load_str(
+        &urdf.replacen(
+            COULOMB,
+            r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="jenkins" k="1e7"/>"#,
+            1,
+        ),
+        "t.urdf",
+    )
+    .unwrap();
+    let (model, _) = thermal_creak::driver::rom_for_joint(
+        &s,
+        "element",
+        &thermal_creak::load::LoadProfile::ramp(10.0, 0.0),
+    )
+    .unwrap();
+    let run = model
+        .run(
+            0.25,
+            thermal_creak::rom::RunOptions::default().sample_dt(2e-5),
+        )
+        .unwrap();
+    let samples: Vec<(f64, f64)> = run.samples.iter().map(|s| (s.t, s.force)).collect();
+    let (env, zeta) = ring_damping(&samples, 0.2135, 0.003, omega);
+    eprintln!("ROM: ringing {env:.3?} N, zeta {:.4} %", 100.0 * zeta);
+    assert!(env[0] > 1.0, "{env:?}");
+    assert!(zeta.abs() < 0.1 * zetas[1], "{zeta}");
+}

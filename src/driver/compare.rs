@@ -5,6 +5,7 @@ use std::path::Path;
 use serde::{Serialize, Serializer};
 
 use crate::fe::FeError;
+use crate::friction::Presliding;
 use crate::load::LoadProfile;
 use crate::reduce::{reduce, CreakElementParams, ReduceOptions};
 use crate::rom::{CreakElement, CreakModel, ElementKind, Initial, RomRun, RunOptions, SlipEvent};
@@ -110,6 +111,62 @@ pub struct CompareSetup {
     pub omega_h_slider: f64,
     /// Why this element (the rule, or that it was asked for).
     pub reason: String,
+    /// The compliant joint's own mode and the damping each side gives it (`None` for a
+    /// rigid law or the static element); serialised only when present.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub joint_mode: Option<JointMode>,
+}
+
+/// The mode of a compliant joint's own spring in the dynamic element (pin against
+/// slider across the law's presliding stiffness `k0`), and how each integrator damps it.
+///
+/// The scene integrates the joint's spring row implicitly in each substep (a
+/// backward-Euler spring, like its members), which damps a free ring at `omega h / 2`
+/// whatever the physical damping; the ROM's trapezoidal rule does not damp it at all,
+/// so its only damping is the element's path dampers. Ringing left at a re-stick
+/// (the spring carries `Fk`, the load paths less) decides the next breakaway and whether
+/// the joint sticks again, so where the two dampings differ much the runs differ after
+/// the first slip: a difference of integrators, not of the law (measured on the creak
+/// element with a Jenkins joint, `docs/friction-laws.md`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct JointMode {
+    /// `sqrt(k0 (1/m1 + 1/m2)) / (2 pi)` (Hz).
+    pub frequency_hz: f64,
+    /// The scene's numerical damping ratio of the mode, `omega h / 2`.
+    pub zeta_scene: f64,
+    /// The ROM's damping ratio of the mode from its path dampers,
+    /// `(c1/m1 + c2/m2) / (4 omega)`.
+    pub zeta_rom: f64,
+    /// A warning when the scene damps the mode more than twice as much as the ROM.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
+}
+
+impl JointMode {
+    /// The joint mode of a dynamic element with masses `m1, m2`, path dampers `c1, c2`
+    /// and a compliant joint of presliding stiffness `k0`, for a scene substep `h`.
+    pub fn new(k0: f64, (m1, m2): (f64, f64), (c1, c2): (f64, f64), h: f64) -> Self {
+        let omega = (k0 * (1.0 / m1 + 1.0 / m2)).sqrt();
+        let zeta_scene = omega * h / 2.0;
+        let zeta_rom = (c1 / m1 + c2 / m2) / (4.0 * omega);
+        let note = (zeta_scene > 2.0 * zeta_rom).then(|| {
+            format!(
+                "the scene damps the compliant joint's own mode ({:.0} Hz) numerically at \
+                 zeta = omega h / 2 = {:.2} %, the ROM at {:.2} % (its path dampers): ringing \
+                 left at a re-stick decays faster in the scene, so slips after the first may \
+                 differ (a smaller substep brings the scene towards the ROM)",
+                omega / (2.0 * std::f64::consts::PI),
+                100.0 * zeta_scene,
+                100.0 * zeta_rom
+            )
+        });
+        Self {
+            frequency_hz: omega / (2.0 * std::f64::consts::PI),
+            zeta_scene,
+            zeta_rom,
+            note,
+        }
+    }
 }
 
 /// The element kind for `choice` given the reduced element `p` and the scene's substep
@@ -308,6 +365,16 @@ fn rom_for_joint_with(
     Ok((model, p))
 }
 
+/// The compliant joint's mode of a dynamic `model` for the scene substep `h`.
+fn joint_mode(model: &CreakModel, h: f64) -> Option<JointMode> {
+    let Presliding::Compliant { stiffness } = model.friction().presliding() else {
+        return None;
+    };
+    let e = model.element();
+    (e.kind == ElementKind::Dynamic)
+        .then(|| JointMode::new(stiffness, (e.m1, e.m2), (e.c1, e.c2), h))
+}
+
 /// Intervals between successive breakaway times.
 fn intervals(t: impl Iterator<Item = f64>) -> Vec<f64> {
     let t: Vec<f64> = t.collect();
@@ -451,6 +518,7 @@ pub fn compare_with(
         omega_h_pin: (p.k1 / p.m1).sqrt() * h,
         omega_h_slider: (p.k2 / p.m2).sqrt() * h,
         reason,
+        joint_mode: joint_mode(&model, h),
     };
     let scene = if beta > 0.0 {
         scene_from_structure_damped(structure, solver, beta)?

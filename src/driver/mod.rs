@@ -33,7 +33,7 @@ mod sensors;
 
 pub use compare::{
     choose_element, compare, compare_slips, compare_with, rom_for_joint, CompareErrors,
-    CompareOptions, CompareSetup, Comparison, ElementSummary, RomChoice, STATIC_OMEGA_H,
+    CompareOptions, CompareSetup, Comparison, ElementSummary, JointMode, RomChoice, STATIC_OMEGA_H,
 };
 pub use fixed::{run_fixed, FixedRunOptions, Progress};
 pub use interrupt::{signal_name, Interrupt};

@@ -138,6 +138,9 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
             pct(e.interval_rel_max),
             args.out.display()
         );
+        if let Some(note) = c.setup.joint_mode.as_ref().and_then(|m| m.note.as_ref()) {
+            println!("note: {note}");
+        }
     }
     Ok(())
 }
