@@ -514,3 +514,53 @@ fn jenkins_joint_mode_is_damped_numerically_by_the_scene_and_not_by_the_rom() {
     assert!(env[0] > 1.0, "{env:?}");
     assert!(zeta.abs() < 0.1 * zetas[1], "{zeta}");
 }
+
+/// `creak compare` of the creak element with a LuGre joint (`sigma1 = 1e3`,
+/// `vs = 1e-3`, Fs = 10 N, Fc = 8 N) of bristle stiffness `sigma0`, with extra
+/// arguments; returns `compare.json`'s errors.
+fn lugre_compare(dir: &Path, sigma0: &str, extra: &[&str]) -> serde_json::Value {
+    let text = std::fs::read_to_string(root().join("scenarios/creak_element_ramp.toml")).unwrap()
+        + &format!(
+            "\n[[friction]]\njoint = \"element\"\nlaw = \"lugre\"\nsigma0 = {sigma0}\nsigma1 = 1e3\nvs = 1e-3\n"
+        );
+    let load = dir.join(format!("lugre_{sigma0}.toml"));
+    std::fs::write(&load, text).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_creak"))
+        .current_dir(root())
+        .args(["compare", "urdf/creak_element.urdf", "--load"])
+        .arg(&load)
+        .args(extra)
+        .args(["--json", "--quiet", "--force", "--out"])
+        .arg(dir.join(format!("cmp_{sigma0}")))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    v["errors"].clone()
+}
+
+#[test]
+fn lugre_creak_element_rapier_matches_the_rom() {
+    let dir = tempfile::tempdir().unwrap();
+    // Soft bristles: both integrators creep at the Stribeck force, no event.
+    let e = lugre_compare(dir.path(), "1e7", &[]);
+    eprintln!("lugre sigma0 1e7: {e}");
+    assert_eq!(
+        (e["count_rapier"].as_u64(), e["count_rom"].as_u64()),
+        (Some(0), Some(0))
+    );
+    // Stiff bristles: stick-slip, the same events.
+    for (extra, interval) in [(&[][..], 0.1), (&["--dt", "1e-5"][..], 0.01)] {
+        let e = lugre_compare(dir.path(), "1e9", extra);
+        eprintln!("lugre sigma0 1e9 {extra:?}: {e}");
+        assert_eq!(e["count_rapier"], e["count_rom"], "{e}");
+        assert!(e["count_rom"].as_u64().unwrap() >= 8, "{e}");
+        assert!(e["first_slip_rel"].as_f64().unwrap() < 0.005, "{e}");
+        assert!(e["step_rel_max"].as_f64().unwrap() < 0.02, "{e}");
+        assert!(e["interval_rel_max"].as_f64().unwrap() < interval, "{e}");
+    }
+}
