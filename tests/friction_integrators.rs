@@ -564,3 +564,134 @@ fn lugre_creak_element_rapier_matches_the_rom() {
         assert!(e["interval_rel_max"].as_f64().unwrap() < interval, "{e}");
     }
 }
+
+/// Two friction joints in series (`a`: Fs = 10 N, `b`: Fs = 12 N, both fk = 0.8, 1 kg
+/// fittings): ground -k1- pin =a= slider -mid- pin2 =b= slider2 -k2- ground, the pin path
+/// heated (CTE 1e-5 /K, k1 = 1e6 N/m), mid path 1e6 N/m, slider path 1e6 N/m (2 m).
+const TWO_JOINTS: &str = r#"<?xml version="1.0"?>
+<robot name="two_joints" xmlns:creak="https://thermal-creak.dev/urdf/1">
+  <creak:structure t_ref="293.15" boundary="supported"/>
+  <link name="ground"/>
+  <link name="k1_bar">
+    <creak:member group="pin_path" youngs_modulus="1e10" area="1e-4" cte="1e-5" density="100" length="1"/>
+  </link>
+  <link name="pin"><creak:fitting mass="1" group="fitting"/></link>
+  <link name="slider"><creak:fitting mass="1" group="fitting"/></link>
+  <link name="mid_bar">
+    <creak:member group="mid_path" youngs_modulus="1e10" area="1e-4" cte="0" density="100" length="1"/>
+  </link>
+  <link name="pin2"><creak:fitting mass="1" group="fitting"/></link>
+  <link name="slider2"><creak:fitting mass="1" group="fitting"/></link>
+  <link name="k2_bar">
+    <creak:member group="slider_path" youngs_modulus="2e10" area="1e-4" cte="0" density="100" length="2"/>
+  </link>
+  <joint name="ground_to_k1" type="fixed"><parent link="ground"/><child link="k1_bar"/></joint>
+  <joint name="k1_to_pin" type="fixed"><origin xyz="1 0 0"/><parent link="k1_bar"/><child link="pin"/></joint>
+  <joint name="a" type="prismatic">
+    <parent link="pin"/><child link="slider"/><axis xyz="1 0 0"/>
+    <limit lower="-0.01" upper="0.01" effort="10" velocity="1"/>
+    <creak:friction static_force="10" kinetic_ratio="0.8"/>
+  </joint>
+  <joint name="slider_to_mid" type="fixed"><parent link="slider"/><child link="mid_bar"/></joint>
+  <joint name="mid_to_pin2" type="fixed"><origin xyz="1 0 0"/><parent link="mid_bar"/><child link="pin2"/></joint>
+  <joint name="b" type="prismatic">
+    <parent link="pin2"/><child link="slider2"/><axis xyz="1 0 0"/>
+    <limit lower="-0.01" upper="0.01" effort="12" velocity="1"/>
+    <creak:friction static_force="12" kinetic_ratio="0.8"/>
+  </joint>
+  <joint name="slider2_to_k2" type="fixed"><origin xyz="-2 0 0"/><parent link="slider2"/><child link="k2_bar"/></joint>
+  <creak:closure id="k2_to_ground" a="k2_bar" b="ground" at_a="0 0 0" at_b="0 0 0"/>
+  <creak:support ref="ground" fix="xyz"/>
+  <creak:support ref="pin" fix="yz"/>
+  <creak:support ref="pin2" fix="yz"/>
+</robot>
+"#;
+
+#[test]
+fn two_compliant_joints_in_series_multirate_matches_fixed_at_the_first_slip() {
+    // Both joints Iwan (kt = 1e7, chi = -0.5, beta = 0.1): the multi-rate driver's
+    // quasi-static phases solve the two compliant joints one at a time (Gauss-Seidel).
+    // The weaker joint `a` breaks away, `b` stays in microslip (its force is `a`'s).
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = dir.path().join("two.urdf");
+    std::fs::write(&urdf, TWO_JOINTS).unwrap();
+    let text = std::fs::read_to_string(root().join("scenarios/creak_element_ramp.toml"))
+        .unwrap()
+        .replace(
+            "substeps = 4",
+            "substeps = 4\ndamping_ratio = 0.05\ndamping_frequency_hz = 160.0",
+        );
+    let iwan = |j: &str| {
+        format!(
+            "\n[[friction]]\njoint = \"{j}\"\nlaw = \"iwan\"\nkt = 1e7\nchi = -0.5\nbeta = 0.1\n"
+        )
+    };
+    let load = dir.path().join("two_iwan.toml");
+    std::fs::write(&load, text + &iwan("a") + &iwan("b")).unwrap();
+    let mut runs = Vec::new();
+    for integrator in ["fixed", "multirate"] {
+        let out_dir = dir.path().join(integrator);
+        let out = Command::new(env!("CARGO_BIN_EXE_creak"))
+            .arg("run")
+            .arg(&urdf)
+            .args(["--quiet", "--integrator", integrator, "--load"])
+            .arg(&load)
+            .arg("--out")
+            .arg(&out_dir)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        runs.push(events(&out_dir));
+    }
+    let (fixed, multi) = (&runs[0], &runs[1]);
+    let t = |e: &serde_json::Value| e["t"].as_f64().unwrap();
+    let step = |e: &serde_json::Value| e["step"].as_f64().unwrap();
+    for (a, b) in fixed.iter().zip(multi) {
+        eprintln!(
+            "fixed {} t {:.5} step {:.4e} | multirate {} t {:.5} step {:.4e}",
+            a["joint"],
+            t(a),
+            step(a),
+            b["joint"],
+            t(b),
+            step(b)
+        );
+    }
+    assert_eq!(fixed.len(), multi.len());
+    assert!(fixed.len() >= 6, "{}", fixed.len());
+    assert!(fixed.iter().chain(multi).all(|e| e["joint"] == "a"));
+    // The first breakaway: Coulomb's (Fs_a / k_s at 1e-4 m/s, k_s = 1e6 / 3: 0.3 s), later
+    // by the microslip of both joints at 10 N: phi_max of `a`, and `b`'s backbone slip
+    // at 10 N of its 12 N (closed form, bisected); within the scene's step (4e-5 s, the
+    // events sit on its grid) plus the members' damping time beta = 2 zeta / omega_ref
+    // = 1e-4 s, by which the damped response departs from the quasi-static one.
+    let a_law = thermal_creak::friction::Iwan::new(10.0, 1e7, -0.5, 0.1).unwrap();
+    let b_law = thermal_creak::friction::Iwan::new(12.0, 1e7, -0.5, 0.1).unwrap();
+    let (mut lo, mut hi) = (0.0, b_law.phi_max());
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if b_law.backbone(mid) < 10.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let t_first = 0.3 + (a_law.phi_max() + lo) / 1e-4;
+    eprintln!("first breakaway closed form {t_first:.6} s (b's microslip {lo:.4e} m)");
+    assert!(
+        (t(&fixed[0]) - t_first).abs() < 8e-5,
+        "{} vs {t_first}",
+        t(&fixed[0])
+    );
+    assert!(
+        (t(&fixed[0]) - t(&multi[0])).abs() <= 4e-5,
+        "{} {}",
+        t(&fixed[0]),
+        t(&multi[0])
+    );
+    assert!((step(&fixed[0]) / step(&multi[0]) - 1.0).abs() < 5e-3);
+}
