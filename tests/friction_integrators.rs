@@ -298,11 +298,11 @@ fn hysteresis_drives_a_files_joint_with_its_law() {
 
 /// The creak element's ramp with the joint as an Iwan joint (run-file override).
 fn iwan_ramp(dir: &Path) -> PathBuf {
-    let text = std::fs::read_to_string(root().join("scenarios/creak_element_ramp.toml")).unwrap()
-        + "\n[[friction]]\njoint = \"element\"\nlaw = \"iwan\"\nkt = 1e7\nchi = -0.5\nbeta = 0.1\n";
-    let p = dir.join("iwan_ramp.toml");
-    std::fs::write(&p, text).unwrap();
-    p
+    ramp_with(
+        dir,
+        "iwan_ramp.toml",
+        "law = \"iwan\"\nkt = 1e7\nchi = -0.5\nbeta = 0.1\n",
+    )
 }
 
 #[test]
@@ -341,35 +341,74 @@ fn events(dir: &Path) -> Vec<serde_json::Value> {
     serde_json::from_str::<Vec<serde_json::Value>>(&text).unwrap()
 }
 
+/// Run `creak ARGS` from the repository root and return its stdout; a failure panics
+/// with its stderr.
+fn creak_ok(args: &[&std::ffi::OsStr]) -> Vec<u8> {
+    let out = Command::new(env!("CARGO_BIN_EXE_creak"))
+        .current_dir(root())
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}
+
+/// `creak compare urdf/creak_element.urdf --load LOAD EXTRA --quiet --force --out OUT`:
+/// its stdout.
+fn compare_ok(load: &Path, extra: &[&str], out: &Path) -> Vec<u8> {
+    let mut a: Vec<&std::ffi::OsStr> = vec![
+        "compare".as_ref(),
+        "urdf/creak_element.urdf".as_ref(),
+        "--load".as_ref(),
+        load.as_os_str(),
+    ];
+    a.extend(extra.iter().map(std::ffi::OsStr::new));
+    a.extend(["--quiet", "--force", "--out"].map(std::ffi::OsStr::new));
+    a.push(out.as_os_str());
+    creak_ok(&a)
+}
+
+/// The creak element's ramp with a run-file `[[friction]]` entry for its joint
+/// (`law = ...` and the law's parameters as TOML lines), written to `dir/name`.
+fn ramp_with(dir: &Path, name: &str, entry: &str) -> PathBuf {
+    let text = std::fs::read_to_string(root().join("scenarios/creak_element_ramp.toml")).unwrap()
+        + "\n[[friction]]\njoint = \"element\"\n"
+        + entry;
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// `creak run URDF --load LOAD` with the fixed and the multi-rate integrator: their
+/// events.
+fn fixed_and_multirate(urdf: &Path, load: &Path, dir: &Path) -> [Vec<serde_json::Value>; 2] {
+    ["fixed", "multirate"].map(|integrator| {
+        let out_dir = dir.join(integrator);
+        let a: [&std::ffi::OsStr; 9] = [
+            "run".as_ref(),
+            urdf.as_os_str(),
+            "--quiet".as_ref(),
+            "--integrator".as_ref(),
+            integrator.as_ref(),
+            "--load".as_ref(),
+            load.as_os_str(),
+            "--out".as_ref(),
+            out_dir.as_os_str(),
+        ];
+        creak_ok(&a);
+        events(&out_dir)
+    })
+}
+
 #[test]
 fn iwan_creak_element_multirate_matches_fixed() {
     let dir = tempfile::tempdir().unwrap();
     let load = iwan_ramp(dir.path());
-    let mut runs = Vec::new();
-    for integrator in ["fixed", "multirate"] {
-        let out_dir = dir.path().join(integrator);
-        let out = Command::new(env!("CARGO_BIN_EXE_creak"))
-            .current_dir(root())
-            .args([
-                "run",
-                "urdf/creak_element.urdf",
-                "--quiet",
-                "--integrator",
-                integrator,
-            ])
-            .arg("--load")
-            .arg(&load)
-            .arg("--out")
-            .arg(&out_dir)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        runs.push(events(&out_dir));
-    }
+    let runs = fixed_and_multirate(Path::new("urdf/creak_element.urdf"), &load, dir.path());
     let (fixed, multi) = (&runs[0], &runs[1]);
     assert_eq!(fixed.len(), multi.len());
     assert!(fixed.len() >= 8);
@@ -428,38 +467,22 @@ fn jenkins_joint_mode_is_damped_numerically_by_the_scene_and_not_by_the_rom() {
     // scene damps it at omega h / 2 whatever the physics, so the two disagree on every
     // later slip (docs/friction-laws.md). Measured here on the ringing itself.
     let dir = tempfile::tempdir().unwrap();
-    let text = std::fs::read_to_string(root().join("scenarios/creak_element_ramp.toml")).unwrap()
-        + "\n[[friction]]\njoint = \"element\"\nlaw = \"jenkins\"\nk = 1e7\n";
-    let load = dir.path().join("jenkins_ramp.toml");
-    std::fs::write(&load, text).unwrap();
+    let load = ramp_with(
+        dir.path(),
+        "jenkins_ramp.toml",
+        "law = \"jenkins\"\nk = 1e7\n",
+    );
     let m = 1.0033333333333334;
     let omega = (1e7_f64 * 2.0 / m).sqrt();
     let mut zetas = Vec::new();
     for (dt, substeps) in [("2e-5", "4"), ("1e-5", "4")] {
         let out_dir = dir.path().join(format!("cmp_{dt}"));
-        let out = Command::new(env!("CARGO_BIN_EXE_creak"))
-            .current_dir(root())
-            .args(["compare", "urdf/creak_element.urdf", "--load"])
-            .arg(&load)
-            .args([
-                "--dt",
-                dt,
-                "--substeps",
-                substeps,
-                "--t-end",
-                "0.25",
-                "--quiet",
-            ])
-            .arg("--out")
-            .arg(&out_dir)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
+        let stdout = compare_ok(
+            &load,
+            &["--dt", dt, "--substeps", substeps, "--t-end", "0.25"],
+            &out_dir,
         );
-        let text = String::from_utf8_lossy(&out.stdout);
+        let text = String::from_utf8_lossy(&stdout);
         assert!(text.contains("note: the scene damps the compliant joint's own mode"));
         let v: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(out_dir.join("compare.json")).unwrap())
@@ -519,27 +542,15 @@ fn jenkins_joint_mode_is_damped_numerically_by_the_scene_and_not_by_the_rom() {
 /// `vs = 1e-3`, Fs = 10 N, Fc = 8 N) of bristle stiffness `sigma0`, with extra
 /// arguments; returns `compare.json`'s errors.
 fn lugre_compare(dir: &Path, sigma0: &str, extra: &[&str]) -> serde_json::Value {
-    let text = std::fs::read_to_string(root().join("scenarios/creak_element_ramp.toml")).unwrap()
-        + &format!(
-            "\n[[friction]]\njoint = \"element\"\nlaw = \"lugre\"\nsigma0 = {sigma0}\nsigma1 = 1e3\nvs = 1e-3\n"
-        );
-    let load = dir.join(format!("lugre_{sigma0}.toml"));
-    std::fs::write(&load, text).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_creak"))
-        .current_dir(root())
-        .args(["compare", "urdf/creak_element.urdf", "--load"])
-        .arg(&load)
-        .args(extra)
-        .args(["--json", "--quiet", "--force", "--out"])
-        .arg(dir.join(format!("cmp_{sigma0}")))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let load = ramp_with(
+        dir,
+        &format!("lugre_{sigma0}.toml"),
+        &format!("law = \"lugre\"\nsigma0 = {sigma0}\nsigma1 = 1e3\nvs = 1e-3\n"),
     );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let mut extra = extra.to_vec();
+    extra.push("--json");
+    let out = compare_ok(&load, &extra, &dir.join(format!("cmp_{sigma0}")));
+    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
     v["errors"].clone()
 }
 
@@ -628,25 +639,7 @@ fn two_compliant_joints_in_series_multirate_matches_fixed_at_the_first_slip() {
     };
     let load = dir.path().join("two_iwan.toml");
     std::fs::write(&load, text + &iwan("a") + &iwan("b")).unwrap();
-    let mut runs = Vec::new();
-    for integrator in ["fixed", "multirate"] {
-        let out_dir = dir.path().join(integrator);
-        let out = Command::new(env!("CARGO_BIN_EXE_creak"))
-            .arg("run")
-            .arg(&urdf)
-            .args(["--quiet", "--integrator", integrator, "--load"])
-            .arg(&load)
-            .arg("--out")
-            .arg(&out_dir)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        runs.push(events(&out_dir));
-    }
+    let runs = fixed_and_multirate(&urdf, &load, dir.path());
     let (fixed, multi) = (&runs[0], &runs[1]);
     let t = |e: &serde_json::Value| e["t"].as_f64().unwrap();
     let step = |e: &serde_json::Value| e["step"].as_f64().unwrap();
