@@ -278,70 +278,82 @@ fn run_element(a: RunArgs) -> Result<(), CliError> {
     if a.json {
         outln!(o, "{}", out.to_json()?);
     } else {
-        outln!(
-            o,
-            "{} element, kappa {}, alpha_r {}, fk {}{}: {} slips in tau [0, {}]",
-            match element {
-                ElementArg::Static => "static",
-                ElementArg::Dynamic => "dynamic",
-            },
-            dims.kappa,
-            dims.alpha_r,
-            dims.fk,
-            if element == ElementArg::Dynamic {
-                format!(", mu {}", dims.mu)
-            } else {
-                String::new()
-            },
-            run.slips.len(),
-            t_end
-        );
-        if let Some(l) = &law {
-            outln!(
-                o,
-                "law {}: {} (closed forms below: rigid Coulomb of the same fk)",
-                l.name,
-                serde_json::Value::Object(l.params.clone())
-            );
-        }
-        outln!(
-            o,
-            "closed form: xi1t_cr {:.6}, step A_c {:.6}, load between slips {:.6}",
-            closed_form::xi1t_cr(dims.kappa, dims.alpha_r),
-            closed_form::step(dims.kappa, dims.fk),
-            closed_form::load_between_slips(dims.kappa, dims.alpha_r, dims.fk)
-        );
-        for (k, s) in run.slips.iter().take(20).enumerate() {
-            outln!(
-                o,
-                "slip {:>4}: tau {:>12.6} xi1t {:>10.6} step {:>+10.6} duration {:>9.6} dir {:+}",
-                k + 1,
-                s.t,
-                s.x1t,
-                s.step,
-                s.duration,
-                s.direction
-            );
-        }
-        if run.slips.len() > 20 {
-            outln!(o, "... ({} more; use --json)", run.slips.len() - 20);
-        }
-        let e = &run.energy;
-        outln!(
-            o,
-            "energy: work {:.6e}, d(kinetic) {:.3e}, d(elastic) {:.6e}, friction {:.6e}, damping {:.3e}, jump release {:.3e}, residual {:.2e} (relative {:.1e}, {})",
-            e.work_thermal,
-            e.kinetic_end - e.kinetic_start,
-            e.elastic_end - e.elastic_start,
-            e.friction,
-            e.damping,
-            e.jump_release,
-            e.residual,
-            e.relative_residual,
-            thermal_creak::rundir::residual_verdict(e.relative_residual)
-        );
+        text_report(&mut o, element, &dims, law.as_ref(), &run, t_end);
     }
     emit(&o)
+}
+
+/// The text report of an element run.
+fn text_report(
+    o: &mut String,
+    element: ElementArg,
+    dims: &Dimensionless,
+    law: Option<&ParsedLaw>,
+    run: &thermal_creak::rom::RomRun,
+    t_end: f64,
+) {
+    outln!(
+        o,
+        "{} element, kappa {}, alpha_r {}, fk {}{}: {} slips in tau [0, {}]",
+        match element {
+            ElementArg::Static => "static",
+            ElementArg::Dynamic => "dynamic",
+        },
+        dims.kappa,
+        dims.alpha_r,
+        dims.fk,
+        if element == ElementArg::Dynamic {
+            format!(", mu {}", dims.mu)
+        } else {
+            String::new()
+        },
+        run.slips.len(),
+        t_end
+    );
+    if let Some(l) = &law {
+        outln!(
+            o,
+            "law {}: {} (closed forms below: rigid Coulomb of the same fk)",
+            l.name,
+            serde_json::Value::Object(l.params.clone())
+        );
+    }
+    outln!(
+        o,
+        "closed form: xi1t_cr {:.6}, step A_c {:.6}, load between slips {:.6}",
+        closed_form::xi1t_cr(dims.kappa, dims.alpha_r),
+        closed_form::step(dims.kappa, dims.fk),
+        closed_form::load_between_slips(dims.kappa, dims.alpha_r, dims.fk)
+    );
+    for (k, s) in run.slips.iter().take(20).enumerate() {
+        outln!(
+            o,
+            "slip {:>4}: tau {:>12.6} xi1t {:>10.6} step {:>+10.6} duration {:>9.6} dir {:+}",
+            k + 1,
+            s.t,
+            s.x1t,
+            s.step,
+            s.duration,
+            s.direction
+        );
+    }
+    if run.slips.len() > 20 {
+        outln!(o, "... ({} more; use --json)", run.slips.len() - 20);
+    }
+    let e = &run.energy;
+    outln!(
+        o,
+        "energy: work {:.6e}, d(kinetic) {:.3e}, d(elastic) {:.6e}, friction {:.6e}, damping {:.3e}, jump release {:.3e}, residual {:.2e} (relative {:.1e}, {})",
+        e.work_thermal,
+        e.kinetic_end - e.kinetic_start,
+        e.elastic_end - e.elastic_start,
+        e.friction,
+        e.damping,
+        e.jump_release,
+        e.residual,
+        e.relative_residual,
+        thermal_creak::rundir::residual_verdict(e.relative_residual)
+    );
 }
 
 /// The joint's law of `--law` (`None`: Coulomb of ratio `--fk`) and the friction ratio
