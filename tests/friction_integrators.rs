@@ -298,11 +298,11 @@ fn hysteresis_drives_a_files_joint_with_its_law() {
 
 /// The creak element's ramp with the joint as an Iwan joint (run-file override).
 fn iwan_ramp(dir: &Path) -> PathBuf {
-    let text = std::fs::read_to_string(root().join("scenarios/creak_element_ramp.toml")).unwrap()
-        + "\n[[friction]]\njoint = \"element\"\nlaw = \"iwan\"\nkt = 1e7\nchi = -0.5\nbeta = 0.1\n";
-    let p = dir.join("iwan_ramp.toml");
-    std::fs::write(&p, text).unwrap();
-    p
+    ramp_with(
+        dir,
+        "iwan_ramp.toml",
+        "law = \"iwan\"\nkt = 1e7\nchi = -0.5\nbeta = 0.1\n",
+    )
 }
 
 #[test]
@@ -341,35 +341,74 @@ fn events(dir: &Path) -> Vec<serde_json::Value> {
     serde_json::from_str::<Vec<serde_json::Value>>(&text).unwrap()
 }
 
+/// Run `creak ARGS` from the repository root and return its stdout; a failure panics
+/// with its stderr.
+fn creak_ok(args: &[&std::ffi::OsStr]) -> Vec<u8> {
+    let out = Command::new(env!("CARGO_BIN_EXE_creak"))
+        .current_dir(root())
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}
+
+/// `creak compare urdf/creak_element.urdf --load LOAD EXTRA --quiet --force --out OUT`:
+/// its stdout.
+fn compare_ok(load: &Path, extra: &[&str], out: &Path) -> Vec<u8> {
+    let mut a: Vec<&std::ffi::OsStr> = vec![
+        "compare".as_ref(),
+        "urdf/creak_element.urdf".as_ref(),
+        "--load".as_ref(),
+        load.as_os_str(),
+    ];
+    a.extend(extra.iter().map(std::ffi::OsStr::new));
+    a.extend(["--quiet", "--force", "--out"].map(std::ffi::OsStr::new));
+    a.push(out.as_os_str());
+    creak_ok(&a)
+}
+
+/// The creak element's ramp with a run-file `[[friction]]` entry for its joint
+/// (`law = ...` and the law's parameters as TOML lines), written to `dir/name`.
+fn ramp_with(dir: &Path, name: &str, entry: &str) -> PathBuf {
+    let text = std::fs::read_to_string(root().join("scenarios/creak_element_ramp.toml")).unwrap()
+        + "\n[[friction]]\njoint = \"element\"\n"
+        + entry;
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// `creak run URDF --load LOAD` with the fixed and the multi-rate integrator: their
+/// events.
+fn fixed_and_multirate(urdf: &Path, load: &Path, dir: &Path) -> [Vec<serde_json::Value>; 2] {
+    ["fixed", "multirate"].map(|integrator| {
+        let out_dir = dir.join(integrator);
+        let a: [&std::ffi::OsStr; 9] = [
+            "run".as_ref(),
+            urdf.as_os_str(),
+            "--quiet".as_ref(),
+            "--integrator".as_ref(),
+            integrator.as_ref(),
+            "--load".as_ref(),
+            load.as_os_str(),
+            "--out".as_ref(),
+            out_dir.as_os_str(),
+        ];
+        creak_ok(&a);
+        events(&out_dir)
+    })
+}
+
 #[test]
 fn iwan_creak_element_multirate_matches_fixed() {
     let dir = tempfile::tempdir().unwrap();
     let load = iwan_ramp(dir.path());
-    let mut runs = Vec::new();
-    for integrator in ["fixed", "multirate"] {
-        let out_dir = dir.path().join(integrator);
-        let out = Command::new(env!("CARGO_BIN_EXE_creak"))
-            .current_dir(root())
-            .args([
-                "run",
-                "urdf/creak_element.urdf",
-                "--quiet",
-                "--integrator",
-                integrator,
-            ])
-            .arg("--load")
-            .arg(&load)
-            .arg("--out")
-            .arg(&out_dir)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        runs.push(events(&out_dir));
-    }
+    let runs = fixed_and_multirate(Path::new("urdf/creak_element.urdf"), &load, dir.path());
     let (fixed, multi) = (&runs[0], &runs[1]);
     assert_eq!(fixed.len(), multi.len());
     assert!(fixed.len() >= 8);
@@ -379,4 +418,273 @@ fn iwan_creak_element_multirate_matches_fixed() {
         assert!((ta - tb).abs() < 2e-3 * ta, "{ta} {tb}");
         assert!(((sa - sb) / sa).abs() < 0.02, "{sa} {sb}");
     }
+}
+
+/// Half the peak-to-peak force per window of `w` seconds over `[t0, t0 + 0.03)`, and
+/// the damping ratio at `omega` of the exponential fitted to it (least squares on the
+/// log).
+fn ring_damping(samples: &[(f64, f64)], t0: f64, w: f64, omega: f64) -> (Vec<f64>, f64) {
+    let mut env = Vec::new();
+    let mut a = t0;
+    while a + w <= t0 + 0.03 {
+        let f: Vec<f64> = samples
+            .iter()
+            .filter(|(t, _)| *t >= a && *t < a + w)
+            .map(|s| s.1)
+            .collect();
+        let hi = f.iter().copied().fold(f64::MIN, f64::max);
+        let lo = f.iter().copied().fold(f64::MAX, f64::min);
+        env.push((a + w / 2.0, (hi - lo) / 2.0));
+        a += w;
+    }
+    let n = env.len() as f64;
+    let mx = env.iter().map(|e| e.0).sum::<f64>() / n;
+    let my = env.iter().map(|e| e.1.ln()).sum::<f64>() / n;
+    let sxy: f64 = env.iter().map(|e| (e.0 - mx) * (e.1.ln() - my)).sum();
+    let sxx: f64 = env.iter().map(|e| (e.0 - mx).powi(2)).sum();
+    (env.iter().map(|e| e.1).collect(), -sxy / sxx / omega)
+}
+
+/// `(t, force)` of the rapier run's joint from its histories.
+fn rapier_force(dir: &Path) -> Vec<(f64, f64)> {
+    let text = std::fs::read_to_string(dir.join("rapier/histories.csv")).unwrap();
+    let mut lines = text.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = head.iter().position(|h| *h == "force_element_N").unwrap();
+    lines
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            (v[0], v[col])
+        })
+        .collect()
+}
+
+#[test]
+fn jenkins_joint_mode_is_damped_numerically_by_the_scene_and_not_by_the_rom() {
+    // The creak element with a Jenkins joint (k = 1e7 N/m): after the first slip the
+    // joint spring carries Fk = 8 N against about 6 N in the load paths and rings in its
+    // own mode (pin against slider, 711 Hz). The undamped ROM keeps that ringing; the
+    // scene damps it at omega h / 2 whatever the physics, so the two disagree on every
+    // later slip (docs/friction-laws.md). Measured here on the ringing itself.
+    let dir = tempfile::tempdir().unwrap();
+    let load = ramp_with(
+        dir.path(),
+        "jenkins_ramp.toml",
+        "law = \"jenkins\"\nk = 1e7\n",
+    );
+    let m = 1.0033333333333334;
+    let omega = (1e7_f64 * 2.0 / m).sqrt();
+    let mut zetas = Vec::new();
+    for (dt, substeps) in [("2e-5", "4"), ("1e-5", "4")] {
+        let out_dir = dir.path().join(format!("cmp_{dt}"));
+        let stdout = compare_ok(
+            &load,
+            &["--dt", dt, "--substeps", substeps, "--t-end", "0.25"],
+            &out_dir,
+        );
+        let text = String::from_utf8_lossy(&stdout);
+        assert!(text.contains("note: the scene damps the compliant joint's own mode"));
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out_dir.join("compare.json")).unwrap())
+                .unwrap();
+        let mode = &v["setup"]["joint_mode"];
+        let h = dt.parse::<f64>().unwrap() / substeps.parse::<f64>().unwrap();
+        let predicted = omega * h / 2.0;
+        assert!((mode["zeta_scene"].as_f64().unwrap() - predicted).abs() < 1e-3 * predicted);
+        assert_eq!(mode["zeta_rom"], 0.0);
+        // The first slip ends at 0.2104 s; its ringing from 0.2135 s.
+        let (env, zeta) = ring_damping(&rapier_force(&out_dir), 0.2135, 0.003, omega);
+        eprintln!(
+            "scene h = {h:e}: ringing {env:.3?} N, zeta {:.3} % (omega h / 2 = {:.3} %)",
+            100.0 * zeta,
+            100.0 * predicted
+        );
+        assert!(env[0] > 1.0, "{env:?}");
+        assert!(
+            (zeta / predicted - 1.0).abs() < 0.15,
+            "{zeta} vs {predicted}"
+        );
+        zetas.push(zeta);
+    }
+    // Halving the substep halves the scene's damping of the mode: numerical.
+    assert!((zetas[0] / zetas[1] - 2.0).abs() < 0.3, "{zetas:?}");
+    // The ROM of the same joint (undamped element, trapezoidal rule) keeps the ringing.
+    let urdf = std::fs::read_to_string(root().join("urdf/creak_element.urdf")).unwrap();
+    let s = thermal_creak::urdf::load_str(
+        &urdf.replacen(
+            COULOMB,
+            r#"<creak:friction static_force="10" kinetic_ratio="0.8" law="jenkins" k="1e7"/>"#,
+            1,
+        ),
+        "t.urdf",
+    )
+    .unwrap();
+    let (model, _) = thermal_creak::driver::rom_for_joint(
+        &s,
+        "element",
+        &thermal_creak::load::LoadProfile::ramp(10.0, 0.0),
+    )
+    .unwrap();
+    let run = model
+        .run(
+            0.25,
+            thermal_creak::rom::RunOptions::default().sample_dt(2e-5),
+        )
+        .unwrap();
+    let samples: Vec<(f64, f64)> = run.samples.iter().map(|s| (s.t, s.force)).collect();
+    let (env, zeta) = ring_damping(&samples, 0.2135, 0.003, omega);
+    eprintln!("ROM: ringing {env:.3?} N, zeta {:.4} %", 100.0 * zeta);
+    assert!(env[0] > 1.0, "{env:?}");
+    assert!(zeta.abs() < 0.1 * zetas[1], "{zeta}");
+}
+
+/// `creak compare` of the creak element with a LuGre joint (`sigma1 = 1e3`,
+/// `vs = 1e-3`, Fs = 10 N, Fc = 8 N) of bristle stiffness `sigma0`, with extra
+/// arguments; returns `compare.json`'s errors.
+fn lugre_compare(dir: &Path, sigma0: &str, extra: &[&str]) -> serde_json::Value {
+    let load = ramp_with(
+        dir,
+        &format!("lugre_{sigma0}.toml"),
+        &format!("law = \"lugre\"\nsigma0 = {sigma0}\nsigma1 = 1e3\nvs = 1e-3\n"),
+    );
+    let mut extra = extra.to_vec();
+    extra.push("--json");
+    let out = compare_ok(&load, &extra, &dir.join(format!("cmp_{sigma0}")));
+    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    v["errors"].clone()
+}
+
+#[test]
+fn lugre_creak_element_rapier_matches_the_rom() {
+    let dir = tempfile::tempdir().unwrap();
+    // Soft bristles: both integrators creep at the Stribeck force, no event.
+    let e = lugre_compare(dir.path(), "1e7", &[]);
+    eprintln!("lugre sigma0 1e7: {e}");
+    assert_eq!(
+        (e["count_rapier"].as_u64(), e["count_rom"].as_u64()),
+        (Some(0), Some(0))
+    );
+    // Stiff bristles: stick-slip, the same events.
+    for (extra, interval) in [(&[][..], 0.1), (&["--dt", "1e-5"][..], 0.01)] {
+        let e = lugre_compare(dir.path(), "1e9", extra);
+        eprintln!("lugre sigma0 1e9 {extra:?}: {e}");
+        assert_eq!(e["count_rapier"], e["count_rom"], "{e}");
+        assert!(e["count_rom"].as_u64().unwrap() >= 8, "{e}");
+        assert!(e["first_slip_rel"].as_f64().unwrap() < 0.005, "{e}");
+        assert!(e["step_rel_max"].as_f64().unwrap() < 0.02, "{e}");
+        assert!(e["interval_rel_max"].as_f64().unwrap() < interval, "{e}");
+    }
+}
+
+/// Two friction joints in series (`a`: Fs = 10 N, `b`: Fs = 12 N, both fk = 0.8, 1 kg
+/// fittings): ground -k1- pin =a= slider -mid- pin2 =b= slider2 -k2- ground, the pin path
+/// heated (CTE 1e-5 /K, k1 = 1e6 N/m), mid path 1e6 N/m, slider path 1e6 N/m (2 m).
+const TWO_JOINTS: &str = r#"<?xml version="1.0"?>
+<robot name="two_joints" xmlns:creak="https://thermal-creak.dev/urdf/1">
+  <creak:structure t_ref="293.15" boundary="supported"/>
+  <link name="ground"/>
+  <link name="k1_bar">
+    <creak:member group="pin_path" youngs_modulus="1e10" area="1e-4" cte="1e-5" density="100" length="1"/>
+  </link>
+  <link name="pin"><creak:fitting mass="1" group="fitting"/></link>
+  <link name="slider"><creak:fitting mass="1" group="fitting"/></link>
+  <link name="mid_bar">
+    <creak:member group="mid_path" youngs_modulus="1e10" area="1e-4" cte="0" density="100" length="1"/>
+  </link>
+  <link name="pin2"><creak:fitting mass="1" group="fitting"/></link>
+  <link name="slider2"><creak:fitting mass="1" group="fitting"/></link>
+  <link name="k2_bar">
+    <creak:member group="slider_path" youngs_modulus="2e10" area="1e-4" cte="0" density="100" length="2"/>
+  </link>
+  <joint name="ground_to_k1" type="fixed"><parent link="ground"/><child link="k1_bar"/></joint>
+  <joint name="k1_to_pin" type="fixed"><origin xyz="1 0 0"/><parent link="k1_bar"/><child link="pin"/></joint>
+  <joint name="a" type="prismatic">
+    <parent link="pin"/><child link="slider"/><axis xyz="1 0 0"/>
+    <limit lower="-0.01" upper="0.01" effort="10" velocity="1"/>
+    <creak:friction static_force="10" kinetic_ratio="0.8"/>
+  </joint>
+  <joint name="slider_to_mid" type="fixed"><parent link="slider"/><child link="mid_bar"/></joint>
+  <joint name="mid_to_pin2" type="fixed"><origin xyz="1 0 0"/><parent link="mid_bar"/><child link="pin2"/></joint>
+  <joint name="b" type="prismatic">
+    <parent link="pin2"/><child link="slider2"/><axis xyz="1 0 0"/>
+    <limit lower="-0.01" upper="0.01" effort="12" velocity="1"/>
+    <creak:friction static_force="12" kinetic_ratio="0.8"/>
+  </joint>
+  <joint name="slider2_to_k2" type="fixed"><origin xyz="-2 0 0"/><parent link="slider2"/><child link="k2_bar"/></joint>
+  <creak:closure id="k2_to_ground" a="k2_bar" b="ground" at_a="0 0 0" at_b="0 0 0"/>
+  <creak:support ref="ground" fix="xyz"/>
+  <creak:support ref="pin" fix="yz"/>
+  <creak:support ref="pin2" fix="yz"/>
+</robot>
+"#;
+
+#[test]
+fn two_compliant_joints_in_series_multirate_matches_fixed_at_the_first_slip() {
+    // Both joints Iwan (kt = 1e7, chi = -0.5, beta = 0.1): the multi-rate driver's
+    // quasi-static phases solve the two compliant joints one at a time (Gauss-Seidel).
+    // The weaker joint `a` breaks away, `b` stays in microslip (its force is `a`'s).
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = dir.path().join("two.urdf");
+    std::fs::write(&urdf, TWO_JOINTS).unwrap();
+    let text = std::fs::read_to_string(root().join("scenarios/creak_element_ramp.toml"))
+        .unwrap()
+        .replace(
+            "substeps = 4",
+            "substeps = 4\ndamping_ratio = 0.05\ndamping_frequency_hz = 160.0",
+        );
+    let iwan = |j: &str| {
+        format!(
+            "\n[[friction]]\njoint = \"{j}\"\nlaw = \"iwan\"\nkt = 1e7\nchi = -0.5\nbeta = 0.1\n"
+        )
+    };
+    let load = dir.path().join("two_iwan.toml");
+    std::fs::write(&load, text + &iwan("a") + &iwan("b")).unwrap();
+    let runs = fixed_and_multirate(&urdf, &load, dir.path());
+    let (fixed, multi) = (&runs[0], &runs[1]);
+    let t = |e: &serde_json::Value| e["t"].as_f64().unwrap();
+    let step = |e: &serde_json::Value| e["step"].as_f64().unwrap();
+    for (a, b) in fixed.iter().zip(multi) {
+        eprintln!(
+            "fixed {} t {:.5} step {:.4e} | multirate {} t {:.5} step {:.4e}",
+            a["joint"],
+            t(a),
+            step(a),
+            b["joint"],
+            t(b),
+            step(b)
+        );
+    }
+    assert_eq!(fixed.len(), multi.len());
+    assert!(fixed.len() >= 6, "{}", fixed.len());
+    assert!(fixed.iter().chain(multi).all(|e| e["joint"] == "a"));
+    // The first breakaway: Coulomb's (Fs_a / k_s at 1e-4 m/s, k_s = 1e6 / 3: 0.3 s), later
+    // by the microslip of both joints at 10 N: phi_max of `a`, and `b`'s backbone slip
+    // at 10 N of its 12 N (closed form, bisected); within the scene's step (4e-5 s, the
+    // events sit on its grid) plus the members' damping time beta = 2 zeta / omega_ref
+    // = 1e-4 s, by which the damped response departs from the quasi-static one.
+    let a_law = thermal_creak::friction::Iwan::new(10.0, 1e7, -0.5, 0.1).unwrap();
+    let b_law = thermal_creak::friction::Iwan::new(12.0, 1e7, -0.5, 0.1).unwrap();
+    let (mut lo, mut hi) = (0.0, b_law.phi_max());
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if b_law.backbone(mid) < 10.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let t_first = 0.3 + (a_law.phi_max() + lo) / 1e-4;
+    eprintln!("first breakaway closed form {t_first:.6} s (b's microslip {lo:.4e} m)");
+    assert!(
+        (t(&fixed[0]) - t_first).abs() < 8e-5,
+        "{} vs {t_first}",
+        t(&fixed[0])
+    );
+    assert!(
+        (t(&fixed[0]) - t(&multi[0])).abs() <= 4e-5,
+        "{} {}",
+        t(&fixed[0]),
+        t(&multi[0])
+    );
+    assert!((step(&fixed[0]) / step(&multi[0]) - 1.0).abs() < 5e-3);
 }
