@@ -108,6 +108,8 @@ fn write_run(dir: &Path, drop_column: Option<&str>) {
     RunSummary {
         structure: "creak_element".into(),
         load: "synthetic.toml".into(),
+        structure_file: None,
+        load_file: None,
         integrator: "fixed".into(),
         status: RunStatus::Completed,
         simulated_seconds: 0.1,

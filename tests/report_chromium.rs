@@ -213,7 +213,14 @@ fn plot_and_report_exit_codes() {
     let out = dir.path().join("run");
     run_element(&out);
     let r = out.to_str().unwrap();
-    // A report needs --structure to build the catalogue.
+    // Without a recorded structure file (a summary of an older version) a report needs
+    // --structure to build the catalogue.
+    let sp = out.join("summary.json");
+    let mut summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&sp).unwrap()).unwrap();
+    assert!(summary.get("structure_file").is_some());
+    summary.as_object_mut().unwrap().remove("structure_file");
+    std::fs::write(&sp, serde_json::to_string_pretty(&summary).unwrap()).unwrap();
     let o = code(&["report", r, "--quiet"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--structure"));

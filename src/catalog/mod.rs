@@ -142,10 +142,12 @@ impl From<RunDirError> for CatalogError {
             RunDirError::MissingColumn { path, column } => {
                 CatalogError::MissingColumn { path, column }
             }
-            e @ RunDirError::NotEmpty { .. } => CatalogError::Io {
-                path: PathBuf::new(),
-                message: e.to_string(),
-            },
+            e @ (RunDirError::NotEmpty { .. } | RunDirError::InputMissing { .. }) => {
+                CatalogError::Io {
+                    path: PathBuf::new(),
+                    message: e.to_string(),
+                }
+            }
         }
     }
 }

@@ -8,7 +8,7 @@ use crate::fe::FeError;
 use crate::load::LoadProfile;
 use crate::reduce::{reduce, CreakElementParams, ReduceOptions};
 use crate::rom::{CreakElement, CreakModel, ElementKind, Initial, RomRun, RunOptions, SlipEvent};
-use crate::rundir::{read_events, EventRecord, EVENTS_FILE};
+use crate::rundir::{read_events, EventRecord, InputFile, EVENTS_FILE};
 use crate::scenario::{LoadFile, TemperatureField, TemperatureSpec};
 use crate::scene::{
     scene_from_structure, scene_from_structure_damped, AssemblyMode, SolverSettings,
@@ -68,7 +68,7 @@ pub enum RomChoice {
 }
 
 /// Options of [`compare_with`].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct CompareOptions {
     /// Solver settings of the rapier scene (its `assembly` unless `auto_assembly`).
     pub solver: SolverSettings,
@@ -82,6 +82,9 @@ pub struct CompareOptions {
     /// `damping_ratio`), matched in the dynamic element as `c1 = beta k1`, `c2 = beta k2`;
     /// zero: both undamped (rapier keeps its numerical damping).
     pub damping_beta: f64,
+    /// The structure file, recorded in the rapier run's `summary.json` (`None`: a
+    /// structure built in code).
+    pub structure_file: Option<InputFile>,
 }
 
 impl Default for CompareOptions {
@@ -92,6 +95,7 @@ impl Default for CompareOptions {
             rom: RomChoice::Auto,
             auto_assembly: true,
             damping_beta: 0.0,
+            structure_file: None,
         }
     }
 }
@@ -460,6 +464,9 @@ pub fn compare_with(
     let opts = FixedRunOptions {
         t_end,
         load_name: load.path.display().to_string(),
+        // A load built in code has no file behind it.
+        load_file: InputFile::record(&load.path).ok(),
+        structure_file: options.structure_file.clone(),
         start_in_equilibrium: solver.assembly == AssemblyMode::ImpulseOnly,
         ..FixedRunOptions::default()
     };

@@ -6,7 +6,7 @@ use std::time::Instant;
 use nalgebra::DVector;
 
 use crate::rundir::{
-    relative_residual, EventRecord, RunStatus, RunSummary, ENERGY_RESIDUAL_BOUND, SUMMARY_FILE,
+    relative_residual, EventRecord, InputFile, RunStatus, RunSummary, ENERGY_RESIDUAL_BOUND, SUMMARY_FILE,
 };
 use crate::scenario::{Instrumentation, TemperatureField};
 use crate::scene::{CreakWorld, JointRow, LoweredScene, NodeId};
@@ -31,6 +31,11 @@ pub struct FixedRunOptions {
     pub accel_nodes: Vec<String>,
     /// Name of the load file (for the summary).
     pub load_name: String,
+    /// The structure file the run was made from, recorded in the summary so `creak plot
+    /// DIR` and `creak report DIR` find it again (`None`: a structure built in code).
+    pub structure_file: Option<InputFile>,
+    /// The load (or environment) file, recorded in the summary.
+    pub load_file: Option<InputFile>,
     /// Stop when stored + kinetic energy exceeds this multiple of
     /// `max(|thermal work|, initial energy, 1e-12 J)` (energy blow-up).
     pub energy_bound: f64,
@@ -55,6 +60,8 @@ impl Default for FixedRunOptions {
             sample_every: 10,
             accel_nodes: Vec::new(),
             load_name: String::new(),
+            structure_file: None,
+            load_file: None,
             energy_bound: 1e3,
             closure_bound: 1e-4,
             start_in_equilibrium: true,
@@ -177,6 +184,8 @@ impl<'a> Runner<'a> {
         RunSummary {
             structure: self.structure.name().to_string(),
             load: self.opts.load_name.clone(),
+            structure_file: self.opts.structure_file.clone(),
+            load_file: self.opts.load_file.clone(),
             integrator: self.integrator.into(),
             status,
             simulated_seconds: self.world.time(),

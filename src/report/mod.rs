@@ -387,6 +387,8 @@ mod tests {
         RunSummary {
             structure: "s".into(),
             load: "l.toml".into(),
+            structure_file: None,
+            load_file: None,
             integrator: "fixed".into(),
             status: crate::rundir::RunStatus::Completed,
             simulated_seconds: 60.0,

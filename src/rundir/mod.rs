@@ -4,7 +4,8 @@
 //! [`crate::driver::run_multirate`]) holds
 //!
 //! * `events.json`: the slip events, an array of [`EventRecord`] in breakaway order;
-//! * `summary.json`: the [`RunSummary`] (inputs, status, steps, energy balance);
+//! * `summary.json`: the [`RunSummary`] (inputs, with their paths and SHA-256
+//!   ([`InputFile`]), status, steps, energy balance);
 //! * `histories.csv`: time histories written by [`HistoryWriter`] and read by
 //!   [`Histories`] (the column names are listed there);
 //! * with sensors, `records/index.json` ([`RecordIndex`]) and `records/record_NNNN.csv`
@@ -32,6 +33,7 @@
 
 mod events;
 mod histories;
+mod inputs;
 mod records;
 mod summary;
 
@@ -41,6 +43,7 @@ pub use histories::{
     SensorColumns, SENSOR_UNITS,
 };
 pub(crate) use histories::{interpolate, is_uniform, median_spacing};
+pub use inputs::{sha256_hex, InputFile, LocatedInput};
 pub use records::{ChannelEntry, NearestEvent, RecordEntry, RecordIndex};
 pub use summary::{
     relative_residual, residual_verdict, RunStatus, RunSummary, ENERGY_RESIDUAL_BOUND,
@@ -101,6 +104,19 @@ pub enum RunDirError {
         path: PathBuf,
         /// How many entries it holds.
         entries: usize,
+    },
+    /// An input file a run directory records (`summary.json`'s `structure_file`) no
+    /// longer exists at its recorded path.
+    #[error("{}: the {what} recorded there, {} ({}), no longer exists; give it explicitly (--structure FILE)", path.display(), recorded.display(), canonical.display())]
+    InputMissing {
+        /// The file holding the record (`summary.json`).
+        path: PathBuf,
+        /// Which input (`structure file`, `load file`).
+        what: String,
+        /// The path as given to the run.
+        recorded: PathBuf,
+        /// Its canonical absolute path when the run started.
+        canonical: PathBuf,
     },
     /// A column a reader needs is not in the file.
     #[error("{}: no column `{column}`", path.display())]

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::scene::EnergyLedger;
 
-use super::{read_json, write_json, RunDirError};
+use super::{read_json, write_json, InputFile, RunDirError};
 
 /// How a run ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -61,6 +61,13 @@ pub struct RunSummary {
     pub structure: String,
     /// Load file.
     pub load: String,
+    /// The structure file: path as given, canonical path and SHA-256 (absent in the
+    /// summaries of older versions and of runs made from a structure built in code).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub structure_file: Option<InputFile>,
+    /// The load (or environment) file, as [`RunSummary::structure_file`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub load_file: Option<InputFile>,
     /// Integrator (`fixed` or `multirate`).
     pub integrator: String,
     /// How the run ended.

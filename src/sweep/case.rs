@@ -6,6 +6,7 @@ use std::path::Path;
 use crate::driver::{
     run_fixed, run_multirate, scene_for_load, DriverError, FixedRunOptions, MultirateOptions,
 };
+use crate::rundir::InputFile;
 use crate::scenario::{LoadFile, TemperatureField};
 use crate::structure::Structure;
 
@@ -43,6 +44,8 @@ pub(crate) fn run_case_files(
         t_end,
         sample_every: opts.sample_every,
         load_name: load_path.display().to_string(),
+        structure_file: InputFile::record(structure_path).ok(),
+        load_file: InputFile::record(load_path).ok(),
         start_in_equilibrium: true,
         instruments: Some(instruments),
         ..FixedRunOptions::default()

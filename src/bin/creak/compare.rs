@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 
 use thermal_creak::driver::{compare_with, CompareOptions, DriverError, RomChoice};
+use thermal_creak::rundir::InputFile;
 use thermal_creak::scenario::LoadFile;
 use thermal_creak::scene::AssemblyMode;
 
@@ -98,6 +99,7 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
         },
         auto_assembly: args.assembly == Assembly::Auto,
         damping_beta: load.run.damping_beta(),
+        structure_file: Some(InputFile::record(&args.file).map_err(usage)?),
     };
     thermal_creak::rundir::prepare_dir(&args.out, args.force).map_err(usage)?;
     let bar = Bar::new("rapier", args.quiet);
@@ -141,3 +143,4 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
     }
     Ok(())
 }
+

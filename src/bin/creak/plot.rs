@@ -1,10 +1,11 @@
-//! `creak plot DIR --structure FILE`: regenerate a run's figures into `DIR/plots/`.
+//! `creak plot DIR [--structure FILE]`: regenerate a run's figures into `DIR/plots/`.
 
 use std::path::{Path, PathBuf};
 
 use clap::Args;
 
 use thermal_creak::catalog::{plots, Catalog, CatalogError, CatalogOptions};
+use thermal_creak::rundir::{RunSummary, SUMMARY_FILE};
 use thermal_creak::structure::Structure;
 
 use crate::{usage, CliError};
@@ -13,14 +14,15 @@ use crate::{usage, CliError};
 /// histories.csv) into DIR/plots/.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak plot out/element --structure urdf/creak_element.urdf"
+    after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak plot out/element   (the structure file recorded in summary.json)"
 )]
 pub struct PlotArgs {
     /// The run directory (written by `creak run`).
     pub dir: PathBuf,
-    /// The structure the run was made with (URDF with the creak: extension).
+    /// The structure the run was made with (URDF with the creak: extension); default: the
+    /// structure file recorded in DIR/summary.json.
     #[arg(long)]
-    pub structure: PathBuf,
+    pub structure: Option<PathBuf>,
     /// Print nothing on success.
     #[arg(long)]
     pub quiet: bool,
@@ -51,6 +53,45 @@ pub fn check_dir(dir: &Path) -> Result<(), CliError> {
     Ok(())
 }
 
+/// The structure of the run in `dir`: `given` (`--structure FILE`) when there is one,
+/// else the structure file `summary.json` records; bad input (exit 2) naming the file when
+/// it is not recorded or no longer exists, a warning on stderr when its SHA-256 differs
+/// from the recorded one (the file as it is now is used).
+pub fn structure_of(dir: &Path, given: Option<&Path>) -> Result<Structure, CliError> {
+    let file = match given {
+        Some(f) => f.to_path_buf(),
+        None => recorded_structure(dir)?,
+    };
+    thermal_creak::urdf::load_file(&file).map_err(usage)
+}
+
+fn recorded_structure(dir: &Path) -> Result<PathBuf, CliError> {
+    let path = dir.join(SUMMARY_FILE);
+    let summary = RunSummary::read_dir(dir).map_err(usage)?.ok_or_else(|| {
+        usage(anyhow::anyhow!(
+            "{} has no {SUMMARY_FILE} to find the structure in; give --structure FILE",
+            dir.display()
+        ))
+    })?;
+    let recorded = summary.structure_file.ok_or_else(|| {
+        usage(anyhow::anyhow!(
+            "{}: records no structure file (written by an older version, or a run of a structure built in code); give --structure FILE",
+            path.display()
+        ))
+    })?;
+    let found = recorded.locate("structure file", &path).map_err(usage)?;
+    if found.changed(&recorded) {
+        eprintln!(
+            "warning: {} changed since the run (sha256 {} in {}, {} now); the figures use the file as it is now",
+            found.path.display(),
+            recorded.sha256,
+            path.display(),
+            found.sha256
+        );
+    }
+    Ok(found.path)
+}
+
 /// Build the catalogue of `dir` (inputs are checked first: bad input is exit status 2).
 pub fn catalog(dir: &Path, structure: &Structure) -> Result<Catalog, CliError> {
     check_dir(dir)?;
@@ -64,7 +105,8 @@ pub fn draw(dir: &Path, structure: &Structure, cat: &Catalog) -> Result<Vec<Path
 
 /// Run `creak plot`.
 pub fn run(args: PlotArgs) -> Result<(), CliError> {
-    let structure = thermal_creak::urdf::load_file(&args.structure).map_err(usage)?;
+    check_dir(&args.dir)?;
+    let structure = structure_of(&args.dir, args.structure.as_deref())?;
     let cat = catalog(&args.dir, &structure)?;
     let files = draw(&args.dir, &structure, &cat)?;
     if !args.quiet {

@@ -6,22 +6,24 @@ use clap::Args;
 
 use thermal_creak::rundir::RunDirError;
 
-use crate::plot::{catalog, check_dir, classify, draw};
+use crate::plot::{catalog, check_dir, classify, draw, structure_of};
 use crate::{usage, CliError};
 
 /// Write DIR/report.html (self-contained: images inlined) from a run directory. Builds
 /// the event catalogue (catalog.json, events.csv) and the plots first when they are
-/// missing (or with --rebuild); that needs --structure. On a sweep folder (written by
+/// missing (or with --rebuild), from the structure file recorded in DIR/summary.json (or
+/// --structure). On a sweep folder (written by
 /// `creak sweep plan`), the sweep's distributions: events per thermal cycle, critical
 /// |dT|, heating/cooling split, steps, energies, peaks and which joints slip.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak report out/element --structure urdf/creak_element.urdf --title \"Creak element, 10 K ramp\"\n  creak report out/sweep   (a sweep folder: its distributions)"
+    after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak report out/element --title \"Creak element, 10 K ramp\"\n  creak report out/sweep   (a sweep folder: its distributions)"
 )]
 pub struct ReportArgs {
     /// The run directory (written by `creak run`) or a sweep folder (`creak sweep plan`).
     pub dir: PathBuf,
-    /// The structure the run was made with (needed to build a missing catalogue or plots).
+    /// The structure the run was made with, to build a missing catalogue or plots
+    /// (default: the structure file recorded in DIR/summary.json).
     #[arg(long)]
     pub structure: Option<PathBuf>,
     /// Report title (default: the structure name and the directory).
@@ -74,23 +76,7 @@ pub fn run(args: ReportArgs) -> Result<(), CliError> {
     let need_plots = args.rebuild || !has_plots(&args.dir);
     let mut name = None;
     if need_catalog || need_plots {
-        let Some(file) = &args.structure else {
-            return Err(usage(anyhow::anyhow!(
-                "{} has no {}; give --structure FILE to build {}",
-                args.dir.display(),
-                if need_catalog {
-                    "catalog.json"
-                } else {
-                    "plots"
-                },
-                if need_catalog {
-                    "the catalogue"
-                } else {
-                    "them"
-                },
-            )));
-        };
-        let structure = thermal_creak::urdf::load_file(file).map_err(usage)?;
+        let structure = structure_of(&args.dir, args.structure.as_deref())?;
         let cat = catalog(&args.dir, &structure)?;
         if need_catalog {
             let files = cat.write(&args.dir).map_err(classify)?;

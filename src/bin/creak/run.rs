@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 use thermal_creak::driver::{
     run_fixed, run_multirate, DriverError, FixedRunOptions, MultirateOptions,
 };
-use thermal_creak::rundir::{prepare_dir, residual_verdict, RunStatus};
+use thermal_creak::rundir::{prepare_dir, residual_verdict, InputFile, RunStatus};
 use thermal_creak::scenario::{LoadFile, TemperatureField};
 use thermal_creak::scene::{scene_from_structure_damped, AssemblyMode};
 
@@ -102,6 +102,8 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         sample_every: args.sample_every,
         accel_nodes: args.accel.clone(),
         load_name: args.load.display().to_string(),
+        structure_file: Some(InputFile::record(&args.file).map_err(usage)?),
+        load_file: Some(InputFile::record(&args.load).map_err(usage)?),
         // Quasi-static placement positions bodies directly, which a multibody tree does
         // not allow: that assembly starts from the reference state.
         start_in_equilibrium: args.assembly == Assembly::Impulse,
