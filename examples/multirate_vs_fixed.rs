@@ -132,11 +132,11 @@ fn main() {
     let (ef, em) = (events(&out.join("fixed")), events(&out.join("multirate")));
     let tf: Vec<f64> = ef
         .iter()
-        .map(|e| e["t"].as_f64().unwrap_or(f64::NAN))
+        .map(|e| e["t_s"].as_f64().unwrap_or(f64::NAN))
         .collect();
     let tm: Vec<f64> = em
         .iter()
-        .map(|e| e["t"].as_f64().unwrap_or(f64::NAN))
+        .map(|e| e["t_s"].as_f64().unwrap_or(f64::NAN))
         .collect();
     let (pf, pm) = (
         record_peaks(&out.join("fixed"), &tf, 0.02)
@@ -177,8 +177,8 @@ fn main() {
     for (i, (x, y)) in ef.iter().zip(&em).enumerate() {
         let dtw = (tm[i] - tf[i]) / t_end;
         let (sx, sy) = (
-            x["step"].as_f64().unwrap_or(0.0),
-            y["step"].as_f64().unwrap_or(0.0),
+            x["step_m"].as_f64().unwrap_or(0.0),
+            y["step_m"].as_f64().unwrap_or(0.0),
         );
         let se = (sy - sx) / sx;
         let (peak, pe) = peak_cmp(i);

@@ -214,7 +214,7 @@ fn dominant_frequency_arrival_order_and_run_figures_are_computed() {
     let header: Vec<&str> = lines[0].split(',').collect();
     for col in [
         "t_s",
-        "energy_released_J",
+        "energy_released_j",
         "T_pin_path_K",
         "peak_early_m_s2",
         "arrival_late_s",

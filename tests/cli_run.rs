@@ -113,7 +113,7 @@ fn compare_case(load: &str, min_slips: u64) {
     assert_eq!(e["direction_mismatches"], 0);
     for side in ["rapier", "rom"] {
         let s = &v[side]["slips"][0];
-        for key in ["t", "step", "direction"] {
+        for key in ["t_s", "step_m", "direction"] {
             assert!(s.get(key).is_some(), "{side} slip lacks {key}");
         }
     }

@@ -57,7 +57,7 @@ fn accept(label: &str, v: &serde_json::Value, min_slips: u64) -> Vec<f64> {
         .as_array()
         .unwrap()
         .iter()
-        .map(|s| s["step"].as_f64().unwrap())
+        .map(|s| s["step_m"].as_f64().unwrap())
         .collect()
 }
 
@@ -158,7 +158,7 @@ fn dynamic_rom_of_the_stiff_light_file_steps_twice_the_static_element() {
     // one every 0.8 K (each drops the force by 2 (Fs - Fk) = 4 N): 11 by 10 K.
     assert_eq!(slips.len(), 11, "{slips:?}");
     for s in slips {
-        let step = s["step"].as_f64().unwrap();
+        let step = s["step_m"].as_f64().unwrap();
         assert!(
             (step / (2.0 * A_C) - 1.0).abs() < 1e-3,
             "step {step} m vs {} m",

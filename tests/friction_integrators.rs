@@ -332,7 +332,7 @@ fn iwan_creak_element_rapier_matches_the_rom() {
     assert!(e["step_rel_max"].as_f64().unwrap() < 0.02, "{e}");
     // The Iwan joint's microslip delays the first slip past Coulomb's (dT = 2 K at 0.2 s)
     // by phi_max of slip at the load rate.
-    let first = v["rapier"]["slips"][0]["t"].as_f64().unwrap();
+    let first = v["rapier"]["slips"][0]["t_s"].as_f64().unwrap();
     assert!(first > 0.205, "{first}");
 }
 
@@ -374,8 +374,8 @@ fn iwan_creak_element_multirate_matches_fixed() {
     assert_eq!(fixed.len(), multi.len());
     assert!(fixed.len() >= 8);
     for (a, b) in fixed.iter().zip(multi) {
-        let (ta, tb) = (a["t"].as_f64().unwrap(), b["t"].as_f64().unwrap());
-        let (sa, sb) = (a["step"].as_f64().unwrap(), b["step"].as_f64().unwrap());
+        let (ta, tb) = (a["t_s"].as_f64().unwrap(), b["t_s"].as_f64().unwrap());
+        let (sa, sb) = (a["step_m"].as_f64().unwrap(), b["step_m"].as_f64().unwrap());
         assert!((ta - tb).abs() < 2e-3 * ta, "{ta} {tb}");
         assert!(((sa - sb) / sa).abs() < 0.02, "{sa} {sb}");
     }

@@ -43,9 +43,9 @@ fn multirate_and_fixed_give_the_same_events_on_the_creak_element() {
     for (x, y) in a.iter().zip(b) {
         assert_eq!(x["joint"], y["joint"]);
         assert_eq!(x["direction"], y["direction"]);
-        let dt = (x["t"].as_f64().unwrap() - y["t"].as_f64().unwrap()).abs();
-        assert!(dt < 1e-3 * window, "breakaway {} vs {}", x["t"], y["t"]);
-        let (sx, sy) = (x["step"].as_f64().unwrap(), y["step"].as_f64().unwrap());
+        let dt = (x["t_s"].as_f64().unwrap() - y["t_s"].as_f64().unwrap()).abs();
+        assert!(dt < 1e-3 * window, "breakaway {} vs {}", x["t_s"], y["t_s"]);
+        let (sx, sy) = (x["step_m"].as_f64().unwrap(), y["step_m"].as_f64().unwrap());
         assert!(((sx - sy) / sx).abs() < 0.02, "step {sx} vs {sy}");
     }
     // The multirate run steps the dynamics only inside windows.
@@ -133,12 +133,12 @@ fn multirate_matches_fixed_on_a_time_compressed_mode_heating() {
     );
     assert_eq!(coarse.len(), multi.len());
     for (x, y) in multi.iter().zip(&coarse) {
-        let d = (x["t"].as_f64().unwrap() - y["t"].as_f64().unwrap()).abs();
+        let d = (x["t_s"].as_f64().unwrap() - y["t_s"].as_f64().unwrap()).abs();
         assert!(
             d < 1e-3 * 1.5,
             "coarse scan: breakaway {} vs {}",
-            x["t"],
-            y["t"]
+            x["t_s"],
+            y["t_s"]
         );
     }
     assert_eq!(fixed.len(), multi.len());
@@ -147,19 +147,19 @@ fn multirate_matches_fixed_on_a_time_compressed_mode_heating() {
     for (x, y) in fixed.iter().zip(&multi) {
         assert_eq!(x["joint"], y["joint"]);
         assert_eq!(x["direction"], y["direction"]);
-        let (sx, sy) = (x["step"].as_f64().unwrap(), y["step"].as_f64().unwrap());
+        let (sx, sy) = (x["step_m"].as_f64().unwrap(), y["step_m"].as_f64().unwrap());
         assert!(((sx - sy) / sx).abs() < 0.02, "step {sx} vs {sy}");
     }
     // Every breakaway, not only the first: later ones start, in the fixed run, from a
     // structure still ringing from the previous slip (its low modes decay over seconds);
     // the multi-rate driver carries that ringing across its quasi-static phases as modes.
     for (x, y) in fixed.iter().zip(&multi) {
-        let d = (x["t"].as_f64().unwrap() - y["t"].as_f64().unwrap()).abs();
+        let d = (x["t_s"].as_f64().unwrap() - y["t_s"].as_f64().unwrap()).abs();
         assert!(
             d < 1e-3 * window,
             "breakaway {} vs {}: {d} s apart",
-            x["t"],
-            y["t"]
+            x["t_s"],
+            y["t_s"]
         );
     }
     assert!(
@@ -242,13 +242,13 @@ fn multirate_matches_fixed_on_cascading_slips_of_two_joints() {
     assert_eq!(joints.len(), 2, "both joints slip");
     // A slip of one joint followed within 1 ms by a slip of the other: a cascade.
     assert!(fixed.windows(2).any(|w| w[0]["joint"] != w[1]["joint"]
-        && w[1]["t"].as_f64().unwrap() - w[0]["t"].as_f64().unwrap() < 1e-3));
+        && w[1]["t_s"].as_f64().unwrap() - w[0]["t_s"].as_f64().unwrap() < 1e-3));
     for (x, y) in fixed.iter().zip(&multi) {
         assert_eq!(x["joint"], y["joint"]);
         assert_eq!(x["direction"], y["direction"]);
-        let d = (x["t"].as_f64().unwrap() - y["t"].as_f64().unwrap()).abs();
-        assert!(d < 1e-3 * 0.17, "breakaway {} vs {}", x["t"], y["t"]);
-        let (sx, sy) = (x["step"].as_f64().unwrap(), y["step"].as_f64().unwrap());
+        let d = (x["t_s"].as_f64().unwrap() - y["t_s"].as_f64().unwrap()).abs();
+        assert!(d < 1e-3 * 0.17, "breakaway {} vs {}", x["t_s"], y["t_s"]);
+        let (sx, sy) = (x["step_m"].as_f64().unwrap(), y["step_m"].as_f64().unwrap());
         assert!(((sx - sy) / sx).abs() < 0.02, "step {sx} vs {sy}");
     }
     assert!(ms["steps"].as_u64().unwrap() < fs["steps"].as_u64().unwrap());
@@ -294,9 +294,9 @@ fn multirate_matches_fixed_on_the_slip_joint_heater_start() {
     for (x, y) in fixed.iter().zip(&multi) {
         assert_eq!(x["joint"], y["joint"]);
         assert_eq!(x["direction"], y["direction"]);
-        let d = (x["t"].as_f64().unwrap() - y["t"].as_f64().unwrap()).abs();
-        assert!(d < 1e-3 * window, "breakaway {} vs {}", x["t"], y["t"]);
-        let (sx, sy) = (x["step"].as_f64().unwrap(), y["step"].as_f64().unwrap());
+        let d = (x["t_s"].as_f64().unwrap() - y["t_s"].as_f64().unwrap()).abs();
+        assert!(d < 1e-3 * window, "breakaway {} vs {}", x["t_s"], y["t_s"]);
+        let (sx, sy) = (x["step_m"].as_f64().unwrap(), y["step_m"].as_f64().unwrap());
         assert!(((sx - sy) / sx).abs() < 0.02, "step {sx} vs {sy}");
     }
 }

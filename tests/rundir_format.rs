@@ -257,6 +257,6 @@ fn malformed_files_name_the_file_line_and_column() {
     };
     write_events(&events, std::slice::from_ref(&ok)).unwrap();
     let text = std::fs::read_to_string(&events).unwrap();
-    assert!(text.contains("\"stick_time\": null"), "{text}");
+    assert!(text.contains("\"stick_time_s\": null"), "{text}");
     assert_eq!(read_events(&events).unwrap(), [ok]);
 }

@@ -23,7 +23,10 @@ fn code(cwd: &Path, args: &[&str]) -> Output {
 /// Copy the creak element and its ramp into `dir` and run 0.3 s of it (one slip) into
 /// `dir/run`, from `dir` with relative paths.
 fn run_copy(dir: &Path) -> PathBuf {
-    for f in ["urdf/creak_element.urdf", "scenarios/creak_element_ramp.toml"] {
+    for f in [
+        "urdf/creak_element.urdf",
+        "scenarios/creak_element_ramp.toml",
+    ] {
         let to = dir.join(Path::new(f).file_name().unwrap());
         std::fs::copy(root().join(f), to).unwrap();
     }
@@ -85,7 +88,11 @@ fn report_and_plot_need_only_the_directory() {
         "{}",
         String::from_utf8_lossy(&o.stderr)
     );
-    assert!(o.stderr.is_empty(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     assert!(std::fs::read_dir(out.join("plots")).unwrap().count() > 0);
 }
 
@@ -116,7 +123,11 @@ fn a_changed_structure_warns_and_a_missing_one_is_bad_input_naming_it() {
         ],
     );
     assert_eq!(o.status.code(), Some(0));
-    assert!(o.stderr.is_empty(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     std::fs::remove_file(&urdf).unwrap();
     let o = code(&root(), &["plot", r, "--quiet"]);
     assert_eq!(o.status.code(), Some(2));

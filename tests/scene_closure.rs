@@ -141,7 +141,7 @@ fn a_loop_closure_error_stops_the_run_and_keeps_what_was_recorded() {
     assert_eq!(events.len(), 4);
     for (e, c) in events.iter().zip(&events_before) {
         assert_eq!(e["joint"], "element");
-        let te = e["t"].as_f64().unwrap();
+        let te = e["t_s"].as_f64().unwrap();
         assert!(
             (te - c.breakaway_time).abs() < 2.0 * DT,
             "{te} vs {}",

@@ -190,9 +190,9 @@ fn the_through_thickness_difference_slips_the_latch_once() {
     assert_eq!(events.len(), 1, "{events:?}");
     let e = &events[0];
     let (t, d, dur) = (
-        e["t"].as_f64().unwrap(),
-        e["step"].as_f64().unwrap().abs(),
-        e["duration"].as_f64().unwrap(),
+        e["t_s"].as_f64().unwrap(),
+        e["step_m"].as_f64().unwrap().abs(),
+        e["duration_s"].as_f64().unwrap(),
     );
     eprintln!(
         "first slip at dT_m = {dt_first:.3} K: t {t:.3} s vs {t_first:.3} s; step {d:.5} m vs {step:.5} m; duration {dur:.3} s vs {half_period:.3} s"

@@ -10,7 +10,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use thermal_creak::instruments::Record;
+use thermal_creak::rundir::RecordIndex;
 
 const RATE: f64 = 51_200.0;
 const POINTS: usize = 1024;
@@ -143,16 +143,20 @@ fn check_run(out: &Path, dt: f64) -> usize {
     assert_eq!(records.len(), events.len(), "{records:?}");
     let tol = 1.0 / RATE + dt;
     for (i, (r, e)) in records.iter().zip(events).enumerate() {
-        let t_break = e["t"].as_f64().unwrap();
+        let t_break = e["t_s"].as_f64().unwrap();
         let trigger = r["trigger_time_s"].as_f64().unwrap();
         let lag = trigger - t_break;
         assert!(
             (0.0..=tol).contains(&lag),
             "trigger {trigger} s vs breakaway {t_break} s: lag {lag} s (bound {tol} s)"
         );
-        assert_eq!(r["nearest_event"]["t"].as_f64().unwrap(), t_break);
+        assert_eq!(r["nearest_event"]["t_s"].as_f64().unwrap(), t_break);
         assert_eq!(r["trigger_channel"], "a_slider");
-        let rec = Record::read_csv(&out.join("records").join(r["file"].as_str().unwrap())).unwrap();
+        let rec = RecordIndex::read(&out.join("records/index.json"))
+            .unwrap()
+            .read_record(&out.join("records"), i)
+            .unwrap();
+        assert_eq!(rec.trigger_time, trigger);
         // The pre-trigger fraction: 10 % of 1024 points before the trigger sample.
         let pre = (rec.trigger_time - rec.start_time) * rec.sample_rate;
         assert!((pre - 102.0).abs() < 1e-6, "pre-trigger {pre} samples");
@@ -258,7 +262,7 @@ fn multirate_run_records_each_slip_without_stitching_across_gaps() {
         skipped.len() >= 2,
         "the gaps before both windows are skipped: {skipped:?}"
     );
-    for r in index["records"].as_array().unwrap() {
+    for (k, r) in index["records"].as_array().unwrap().iter().enumerate() {
         let (s, e) = (
             r["start_time_s"].as_f64().unwrap(),
             r["end_time_s"].as_f64().unwrap(),
@@ -283,7 +287,10 @@ fn multirate_run_records_each_slip_without_stitching_across_gaps() {
                 "padded after the trigger: {r}"
             );
         }
-        let rec = Record::read_csv(&a.join("records").join(r["file"].as_str().unwrap())).unwrap();
+        let rec = RecordIndex::read(&a.join("records/index.json"))
+            .unwrap()
+            .read_record(&a.join("records"), k)
+            .unwrap();
         // Consecutive sample times: no jump inside a record.
         assert!((rec.start_time - s).abs() < 1e-12);
         assert!((e - s - (rec.len() - 1) as f64 / RATE).abs() < 1e-9);

@@ -14,7 +14,7 @@ impl Catalog {
     /// The `events.csv` text: one row per event, units in the header.
     pub fn events_csv(&self) -> String {
         let mut s = String::from(
-            "index,joint,t_s,stick_time_s,duration_s,step_m,direction,force_before_N,force_after_N,energy_released_J,friction_work_J,mean_temperature_K",
+            "index,joint,t_s,stick_time_s,duration_s,step_m,direction,force_before_n,force_after_n,energy_released_j,friction_work_j,mean_temperature_k",
         );
         for g in &self.groups {
             let _ = write!(s, ",T_{g}_K");

@@ -162,7 +162,7 @@ pub struct Comparison {
     /// Element kind and assembly used.
     pub setup: CompareSetup,
     /// The rapier run's slips of the joint (as in its `events.json`); serialised as
-    /// `{"slips": [{"t", "step", "direction"}, ...]}`.
+    /// `{"slips": [{"t_s", "step_m", "direction"}, ...]}`.
     #[serde(serialize_with = "rapier_slips")]
     pub rapier: Vec<EventRecord>,
     /// The ROM's slips; serialised as the rapier ones.
@@ -175,7 +175,7 @@ pub struct Comparison {
     pub rom_run: RomRun,
 }
 
-/// `{"slips": [{"t", "step", "direction"}, ...]}`: what a comparison reads of a slip,
+/// `{"slips": [{"t_s", "step_m", "direction"}, ...]}`: what a comparison reads of a slip,
 /// whichever integrator recorded it.
 fn write_slips<S: Serializer>(
     slips: impl Iterator<Item = (f64, f64, f64)>,
@@ -183,7 +183,9 @@ fn write_slips<S: Serializer>(
 ) -> Result<S::Ok, S::Error> {
     #[derive(Serialize)]
     struct Slip {
+        #[serde(rename = "t_s")]
         t: f64,
+        #[serde(rename = "step_m")]
         step: f64,
         direction: f64,
     }

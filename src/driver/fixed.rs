@@ -6,7 +6,8 @@ use std::time::Instant;
 use nalgebra::DVector;
 
 use crate::rundir::{
-    relative_residual, EventRecord, InputFile, RunStatus, RunSummary, ENERGY_RESIDUAL_BOUND, SUMMARY_FILE,
+    relative_residual, EventRecord, InputFile, RunStatus, RunSummary, ENERGY_RESIDUAL_BOUND,
+    SUMMARY_FILE,
 };
 use crate::scenario::{Instrumentation, TemperatureField};
 use crate::scene::{CreakWorld, JointRow, LoweredScene, NodeId};

@@ -48,6 +48,20 @@ impl Default for AnalyserConfig {
     }
 }
 
+/// What a record's CSV file does not hold: a run directory keeps it in
+/// `records/index.json` (`RecordIndex::read_record` in `rundir` puts the two together).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RecordMeta {
+    /// Time of the trigger sample (s).
+    pub trigger_time: f64,
+    /// Sample rate (Hz).
+    pub sample_rate: f64,
+    /// Index of the channel that triggered.
+    pub trigger_channel: usize,
+    /// Channel units as column suffixes, one per channel or none.
+    pub units: Vec<String>,
+}
+
 /// One captured record.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Record {
@@ -87,25 +101,17 @@ impl Record {
         }
     }
 
-    /// Write as CSV: a `#` metadata line (trigger time, sample rate, trigger channel and,
-    /// when known, the units), the header `t_s,<channel>_<unit>,...`, then one row per
-    /// sample.
+    /// Write as CSV: the header `t_s,<channel>_<unit>,...`, then one row per sample (a
+    /// plain CSV reader, `pandas.read_csv` included, takes the first line as the header).
+    /// What the columns do not hold (trigger time and channel, sample rate, units) is the
+    /// caller's to record beside it ([`RecordMeta`]; a run directory's
+    /// `records/index.json`).
     pub fn write_csv(&self, path: &Path) -> Result<(), InstrumentError> {
         let io = |e: std::io::Error| InstrumentError::Io {
             path: path.to_path_buf(),
             message: e.to_string(),
         };
         let mut f = std::io::BufWriter::new(std::fs::File::create(path).map_err(io)?);
-        write!(
-            f,
-            "# trigger_time_s={} sample_rate_hz={} trigger_channel={}",
-            self.trigger_time, self.sample_rate, self.trigger_channel
-        )
-        .map_err(io)?;
-        if self.units.len() == self.channels.len() && !self.units.is_empty() {
-            write!(f, " units={}", self.units.join(",")).map_err(io)?;
-        }
-        writeln!(f).map_err(io)?;
         let names: Vec<String> = (0..self.channels.len())
             .map(|c| self.column_name(c))
             .collect();
@@ -120,8 +126,20 @@ impl Record {
         f.flush().map_err(io)
     }
 
-    /// Read a record written by [`Record::write_csv`].
-    pub fn read_csv(path: &Path) -> Result<Self, InstrumentError> {
+    /// What [`Record::write_csv`] leaves out of the file.
+    pub fn meta(&self) -> RecordMeta {
+        RecordMeta {
+            trigger_time: self.trigger_time,
+            sample_rate: self.sample_rate,
+            trigger_channel: self.trigger_channel,
+            units: self.units.clone(),
+        }
+    }
+
+    /// Read a record written by [`Record::write_csv`], with what the file does not hold
+    /// (`meta`). A first line starting with `#` (the metadata line of files written by
+    /// earlier versions) is skipped.
+    pub fn read_csv(path: &Path, meta: &RecordMeta) -> Result<Self, InstrumentError> {
         let bad = |line: usize, message: String| InstrumentError::Io {
             path: path.to_path_buf(),
             message: format!("line {line}: {message}"),
@@ -130,7 +148,10 @@ impl Record {
             path: path.to_path_buf(),
             message: e.to_string(),
         })?;
-        let mut lines = std::io::BufReader::new(file).lines().enumerate();
+        let mut lines = std::io::BufReader::new(file)
+            .lines()
+            .enumerate()
+            .filter(|(i, l)| !(*i == 0 && l.as_ref().is_ok_and(|l| l.starts_with('#'))));
         let mut next = |what: &str| -> Result<(usize, String), InstrumentError> {
             match lines.next() {
                 Some((i, Ok(l))) => Ok((i + 1, l)),
@@ -138,31 +159,14 @@ impl Record {
                 None => Err(bad(0, format!("missing {what}"))),
             }
         };
-        let (ln, meta) = next("the metadata line")?;
-        let field = |key: &str| -> Result<f64, InstrumentError> {
-            meta.split_whitespace()
-                .find_map(|kv| kv.strip_prefix(&format!("{key}=")))
-                .and_then(|v| v.parse().ok())
-                .ok_or_else(|| bad(ln, format!("missing `{key}=`")))
-        };
-        let trigger_time = field("trigger_time_s")?;
-        let sample_rate = field("sample_rate_hz")?;
-        let trigger_channel = field("trigger_channel")? as usize;
-        let units: Vec<String> = meta
-            .split_whitespace()
-            .find_map(|kv| kv.strip_prefix("units="))
-            .map(|u| u.split(',').map(str::to_string).collect())
-            .unwrap_or_default();
+        let (trigger_time, sample_rate) = (meta.trigger_time, meta.sample_rate);
+        let (trigger_channel, units) = (meta.trigger_channel, meta.units.clone());
         let (hl, header) = next("the column header")?;
         let columns: Vec<&str> = header.split(',').skip(1).collect();
         if !units.is_empty() && units.len() != columns.len() {
             return Err(bad(
                 hl,
-                format!(
-                    "{} columns but {} units in the metadata line",
-                    columns.len(),
-                    units.len()
-                ),
+                format!("{} columns but {} units given", columns.len(), units.len()),
             ));
         }
         let channels: Vec<String> = columns
@@ -437,7 +441,8 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join("r.csv");
         recs[0].write_csv(&p).unwrap();
-        let back = Record::read_csv(&p).unwrap();
+        let back = Record::read_csv(&p, &recs[0].meta()).unwrap();
+        assert_eq!(back, recs[0]);
         assert_eq!(back.len(), 100);
         assert_eq!(back.channels, recs[0].channels);
         assert_eq!(back.data[1][10], 1.0);
@@ -477,10 +482,10 @@ mod tests {
         recs[0].write_csv(&p).unwrap();
         let text = std::fs::read_to_string(&p).unwrap();
         assert!(
-            text.lines().nth(1).unwrap() == "t_s,acc_1_m_s2,temp_K",
+            text.lines().next().unwrap() == "t_s,acc_1_m_s2,temp_K",
             "{text}"
         );
-        let back = Record::read_csv(&p).unwrap();
+        let back = Record::read_csv(&p, &recs[0].meta()).unwrap();
         assert_eq!(back.channels, ["acc_1", "temp"]);
         assert_eq!(back.units, ["m_s2", "K"]);
         assert_eq!(back.data, recs[0].data);

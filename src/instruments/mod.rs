@@ -13,7 +13,7 @@ mod chain;
 mod noise;
 mod resample;
 
-pub use analyser::{AnalyserConfig, Record, TriggerSource, TriggeredAnalyser};
+pub use analyser::{AnalyserConfig, Record, RecordMeta, TriggerSource, TriggeredAnalyser};
 pub use chain::{ChainSpec, ChannelProcessor};
 pub use noise::NoiseSource;
 pub use resample::Resampler;

@@ -52,23 +52,23 @@ pub fn escape(s: &str) -> String {
     out
 }
 
-/// An `events.json` key with its unit, for the event table's header.
+/// An `events.json` key with its unit, for the event table's header: the key's unit
+/// suffix (`t_s`, `step_m`, `force_before_n`, `energy_released_j`, `mean_temperature_k`)
+/// written as a unit in parentheses.
 fn column_label(key: &str) -> String {
-    let unit = match key {
-        "t" | "stick_time" | "duration" => Some("s"),
-        "step" => Some("m"),
-        "force_before" | "force_after" => Some("N"),
-        "energy_released" | "friction_work" => Some("J"),
-        "direction" => None,
-        k if k.ends_with("_k") => return format!("{} (K)", &k[..k.len() - 2]),
-        k if k.ends_with("_m_s2") => return format!("{} (m/s²)", &k[..k.len() - 5]),
-        k if k.ends_with("_hz") => return format!("{} (Hz)", &k[..k.len() - 3]),
-        _ => None,
-    };
-    match unit {
-        Some(u) => format!("{key} ({u})"),
-        None => key.to_string(),
-    }
+    const UNITS: [(&str, &str); 7] = [
+        ("_m_s2", "m/s²"),
+        ("_hz", "Hz"),
+        ("_s", "s"),
+        ("_m", "m"),
+        ("_n", "N"),
+        ("_j", "J"),
+        ("_k", "K"),
+    ];
+    UNITS
+        .iter()
+        .find_map(|(suffix, unit)| key.strip_suffix(suffix).map(|b| format!("{b} ({unit})")))
+        .unwrap_or_else(|| key.to_string())
 }
 
 fn scalar(v: &Value) -> String {
@@ -260,7 +260,7 @@ fn catalog_section(html: &mut String, c: &Value) {
         for e in events {
             let idx = e.get("index").and_then(Value::as_u64).map_or(0, |i| i + 1);
             let joint = e.get("joint").map(scalar).unwrap_or_default();
-            let t = opt_number(e.get("t"));
+            let t = opt_number(e.get("t_s"));
             for s in e
                 .get("sensors")
                 .and_then(Value::as_array)

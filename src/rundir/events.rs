@@ -11,27 +11,40 @@ use super::{read_json, write_json, RunDirError};
 
 /// One slip event as a run directory records it (`events.json`): the scene's
 /// [`SlipEvent`] with the joint named and the temperature at breakaway.
+///
+/// The JSON keys carry their unit as a snake_case suffix (`t_s`, `step_m`,
+/// `force_before_n`, `energy_released_j`, `mean_temperature_k`), the same names as the
+/// columns of the catalogue's `events.csv`; the unsuffixed keys of earlier versions
+/// (`t`, `step`, `force_before`, ...) are still read.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EventRecord {
     /// Joint name.
     pub joint: String,
     /// Breakaway time (s).
+    #[serde(rename = "t_s", alias = "t")]
     pub t: f64,
     /// Re-stick time (s; `null` if the run ended while slipping).
+    #[serde(rename = "stick_time_s", alias = "stick_time")]
     pub stick_time: Option<f64>,
     /// Slip duration (s; `null` if the run ended while slipping).
+    #[serde(rename = "duration_s", alias = "duration")]
     pub duration: Option<f64>,
     /// Change of the relative displacement over the slip (m).
+    #[serde(rename = "step_m", alias = "step")]
     pub step: f64,
     /// `+1` or `-1`.
     pub direction: f64,
     /// Interface force before the slip (N).
+    #[serde(rename = "force_before_n", alias = "force_before")]
     pub force_before: f64,
     /// Interface force after re-sticking (N).
+    #[serde(rename = "force_after_n", alias = "force_after")]
     pub force_after: f64,
     /// Stored elastic energy released (J).
+    #[serde(rename = "energy_released_j", alias = "energy_released")]
     pub energy_released: f64,
     /// Work dissipated at the interface during the slip (J).
+    #[serde(rename = "friction_work_j", alias = "friction_work")]
     pub friction_work: f64,
     /// Mean member temperature at breakaway (K).
     pub mean_temperature_k: f64,

@@ -1,12 +1,13 @@
 //! `records/index.json`: the triggered analyser's records of a run and how they were
 //! sampled (each record itself is `records/record_NNNN.csv`, written by
-//! [`Record::write_csv`]).
+//! [`Record::write_csv`]: a header line, then the samples; its trigger time, trigger
+//! channel, sample rate and units are here).
 
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use crate::instruments::{AnalyserConfig, Record};
+use crate::instruments::{AnalyserConfig, Record, RecordMeta};
 use crate::structure::{Sensor, SensorTarget};
 
 use super::{read_json, write_json, EventRecord, RunDirError};
@@ -102,6 +103,7 @@ pub struct NearestEvent {
     /// Joint name.
     pub joint: String,
     /// Breakaway time (s).
+    #[serde(rename = "t_s", alias = "t")]
     pub t: f64,
     /// Trigger time minus breakaway time (s).
     pub lag_s: f64,
@@ -181,6 +183,41 @@ impl RecordIndex {
     /// Read `records/index.json` (the path of the file).
     pub fn read(path: &Path) -> Result<Self, RunDirError> {
         read_json(path)
+    }
+
+    /// What record `entry`'s CSV does not hold: its trigger time, the analyser's sample
+    /// rate, the index of its trigger channel and the channels' unit suffixes.
+    pub fn meta(&self, entry: &RecordEntry) -> RecordMeta {
+        RecordMeta {
+            trigger_time: entry.trigger_time_s,
+            sample_rate: self.sample_rate_hz,
+            trigger_channel: self
+                .channels
+                .iter()
+                .position(|c| c.name == entry.trigger_channel)
+                .unwrap_or(0),
+            units: self
+                .channels
+                .iter()
+                .map(|c| {
+                    c.column
+                        .strip_prefix(&format!("{}_", c.name))
+                        .unwrap_or("")
+                        .to_string()
+                })
+                .collect(),
+        }
+    }
+
+    /// Read record `k` (0-based, in [`RecordIndex::records`] order) of the records
+    /// directory `dir` (the one holding `index.json`), with its metadata from the index.
+    pub fn read_record(&self, dir: &Path, k: usize) -> Result<Record, RunDirError> {
+        let entry = self.records.get(k).ok_or_else(|| RunDirError::Io {
+            path: dir.join("index.json"),
+            message: format!("no record {k} (the index lists {})", self.records.len()),
+        })?;
+        let path = dir.join(&entry.file);
+        Record::read_csv(&path, &self.meta(entry)).map_err(|e| RunDirError::io(&path, &e))
     }
 
     /// Write `records/index.json` (the path of the file).

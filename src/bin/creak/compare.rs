@@ -143,4 +143,3 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
     }
     Ok(())
 }
-
