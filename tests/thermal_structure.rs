@@ -48,7 +48,8 @@ fn members_become_nodes_with_rho_a_l_cp_and_series_conductance() {
     let s = two_bars(false);
     let (net, map) = network_from_structure(&s, None).unwrap();
     assert_eq!(net.nodes().len(), 2);
-    assert_eq!(map.members, vec![0, 1]);
+    assert_eq!(map.members, vec![Some(0), Some(1)]);
+    assert_eq!(map.held_temperature, None);
     let c = 2700.0 * 1e-4 * 1.0 * 962.0;
     assert!((net.nodes()[0].capacity - c).abs() < 1e-9);
     // Junction "mid": two half-bars k A / (L/2) = 0.04 W/K each in series = 0.02 W/K,

@@ -119,7 +119,7 @@ impl TemperatureField {
             ),
             Source::Solved { solution, map } => {
                 let temps = solution.temperatures_at(t);
-                out.extend(map.members.iter().map(|&i| temps[i]));
+                out.extend(map.member_temperatures(&temps));
             }
         }
     }
@@ -135,7 +135,7 @@ impl TemperatureField {
             ),
             Source::Solved { solution, map } => {
                 let temps = solution.temperatures_at(t);
-                out.extend(map.cables.iter().map(|&i| temps[i]));
+                out.extend(map.cable_temperatures(&temps));
             }
         }
     }

@@ -49,6 +49,15 @@ pub fn run(args: ThermalArgs) -> Result<(), CliError> {
     let structure = thermal_creak::urdf::load_file(&args.file).map_err(usage)?;
     let env = Environment::from_file(&args.env).map_err(usage)?;
     let (network, map) = network_from_structure(&structure, Some(&env)).map_err(usage)?;
+    let held = map.held_items(&structure);
+    if let (Some(t), false) = (map.held_temperature, held.is_empty()) {
+        eprintln!(
+            "note: {} member(s)/cable(s) without thermal slots stay at the initial temperature {:.2} degC and are not in the network: {}",
+            held.len(),
+            t - CELSIUS_OFFSET,
+            held.join(", ")
+        );
+    }
     let solver = ThermalSolver::new(&network, &env).map_err(usage)?;
     let end = match (args.at, args.t_end) {
         (Some(t), _) | (None, Some(t)) if !(t.is_finite() && t >= 0.0) => {
@@ -94,13 +103,17 @@ pub fn run(args: ThermalArgs) -> Result<(), CliError> {
             .save_png(path)?;
     }
     let last = solution.temperatures_at(end);
+    let (member_t, cable_t) = (
+        map.member_temperatures(&last),
+        map.cable_temperatures(&last),
+    );
     if let Some(path) = &args.temps_out {
         let mut text = String::from("name,temperature_k\n");
-        for (m, &i) in structure.members().iter().zip(&map.members) {
-            text.push_str(&format!("{},{}\n", m.name, last[i]));
+        for (m, t) in structure.members().iter().zip(&member_t) {
+            text.push_str(&format!("{},{t}\n", m.name));
         }
-        for (c, &i) in structure.cables().iter().zip(&map.cables) {
-            text.push_str(&format!("{},{}\n", c.name, last[i]));
+        for (c, t) in structure.cables().iter().zip(&cable_t) {
+            text.push_str(&format!("{},{t}\n", c.name));
         }
         std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))?;
     }
@@ -109,14 +122,14 @@ pub fn run(args: ThermalArgs) -> Result<(), CliError> {
     let members: Vec<_> = structure
         .members()
         .iter()
-        .zip(&map.members)
-        .map(|(m, &i)| item(&m.name, &m.group, last[i]))
+        .zip(&member_t)
+        .map(|(m, &t)| item(&m.name, &m.group, t))
         .chain(
             structure
                 .cables()
                 .iter()
-                .zip(&map.cables)
-                .map(|(c, &i)| item(&c.name, &c.group, last[i])),
+                .zip(&cable_t)
+                .map(|(c, &t)| item(&c.name, &c.group, t)),
         )
         .collect();
     let fittings: Vec<_> = structure

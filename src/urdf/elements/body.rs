@@ -104,7 +104,11 @@ pub(in crate::urdf) fn body<'a>(
     let cte = src.req_f64(b, "cte")?;
     let density = src.req_f64(b, "density")?;
     let length = src.opt_f64(b, "length")?;
-    let group = src.req_str(b, "group")?;
+    // A cable's group defaults to `cable`; a member's is required.
+    let group = match (cable, b.attribute("group")) {
+        (true, None) => "cable",
+        _ => src.req_str(b, "group")?,
+    };
     let kind = if cable {
         BodyKind::Cable {
             pretension: pretension(src, b)?,
