@@ -22,8 +22,10 @@ pub mod generate;
 pub mod instruments;
 pub mod limits;
 pub mod load;
+#[cfg(feature = "plot")]
 pub mod plot;
 pub mod reduce;
+#[cfg(feature = "report")]
 pub mod report;
 pub mod rom;
 pub mod rundir;

@@ -38,6 +38,7 @@
 //! the header); [`plots::write_plots`] draws the figures into `DIR/plots/`.
 
 mod build;
+#[cfg(feature = "plot")]
 pub mod plots;
 mod resample;
 mod write;
@@ -104,6 +105,7 @@ pub enum CatalogError {
         range: String,
     },
     /// A plot could not be drawn.
+    #[cfg(feature = "plot")]
     #[error(transparent)]
     Plot(#[from] crate::plot::PlotError),
     /// A filter or spectrum could not be computed.

@@ -1,21 +1,33 @@
-//! A comparison's files: `compare.json` and the overlay plot `compare.png`.
+//! A comparison's files: `compare.json` and (with the `plot` feature) the overlay plot
+//! `compare.png`.
 
 use std::path::Path;
 
+#[cfg(feature = "plot")]
 use crate::plot::{Panel, TimeSeriesFigure};
-use crate::rundir::{joint_columns, Histories, RunDirError};
+#[cfg(feature = "plot")]
+use crate::rundir::{joint_columns, Histories};
+use crate::rundir::RunDirError;
 
 use super::compare::Comparison;
 use super::DriverError;
 
 impl Comparison {
-    /// Write `out/compare.json` (this comparison) and `out/compare.png` (the joint's slip
-    /// and interface force, rapier from `out/rapier/histories.csv` against the ROM's
-    /// samples, rapier's breakaways marked); returns the JSON text.
+    /// Write `out/compare.json` (this comparison) and, with the `plot` feature,
+    /// `out/compare.png` ([`Comparison::write_png`]); returns the JSON text.
     pub fn write(&self, out: &Path) -> Result<String, DriverError> {
         let json = out.join("compare.json");
         let text = serde_json::to_string_pretty(self).map_err(|e| RunDirError::io(&json, &e))?;
         std::fs::write(&json, &text).map_err(|e| RunDirError::io(&json, &e))?;
+        #[cfg(feature = "plot")]
+        self.write_png(out)?;
+        Ok(text)
+    }
+
+    /// Write `out/compare.png`: the joint's slip and interface force, rapier from
+    /// `out/rapier/histories.csv` against the ROM's samples, rapier's breakaways marked.
+    #[cfg(feature = "plot")]
+    pub fn write_png(&self, out: &Path) -> Result<(), DriverError> {
         let h = Histories::read_dir(&out.join("rapier"))?;
         let [slip, force] = joint_columns(&self.joint);
         let (t, slip, force) = (h.time(), h.require(&slip)?, h.require(&force)?);
@@ -39,6 +51,6 @@ impl Comparison {
         )
         .events(self.rapier.iter().map(|s| s.t).collect())
         .save_png(out.join("compare.png"))?;
-        Ok(text)
+        Ok(())
     }
 }

@@ -120,6 +120,7 @@ pub enum DriverError {
     #[error(transparent)]
     RunDir(#[from] crate::rundir::RunDirError),
     /// A figure could not be drawn.
+    #[cfg(feature = "plot")]
     #[error(transparent)]
     Plot(#[from] crate::plot::PlotError),
 }

@@ -27,6 +27,7 @@ mod dimensionless;
 mod element;
 mod energy;
 mod error;
+#[cfg(feature = "plot")]
 mod figure;
 mod modal;
 mod model;

@@ -75,6 +75,7 @@ mod params;
 mod plan;
 mod prepared;
 mod record;
+#[cfg(feature = "report")]
 mod report;
 mod runner;
 mod stats;
@@ -95,6 +96,7 @@ pub use plan::{
 };
 pub use prepared::PreparedSweep;
 pub use record::{CaseEvent, CaseRecord, CaseStatus, SensorChannel, RECORD_FORMAT};
+#[cfg(feature = "report")]
 pub use report::{write_sweep_report, CycleBasis, SweepReport};
 pub use runner::{case_dir, failed_case_dir, CaseOutcome, CaseSelection, RunReport, SweepRun};
 pub use stats::{spearman, JointFigures, Sensitivity, SensorFigures, Summary, SweepStats};
