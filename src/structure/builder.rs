@@ -99,7 +99,7 @@ impl MemberDesc {
         self
     }
     /// Declared length, m, checked against the node distance (relative tolerance
-    /// [`LENGTH_TOLERANCE`]).
+    /// `LENGTH_TOLERANCE` = 1e-4).
     #[must_use]
     pub fn length(mut self, length: f64) -> Self {
         self.length = Some(length);

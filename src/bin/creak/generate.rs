@@ -185,7 +185,7 @@ pub struct BoxTrussArgs {
     /// Boundary: cantilever, free or suspended:HZ.
     #[arg(long, default_value = "cantilever")]
     pub boundary: String,
-    /// Friction joint: member=NAME,end=a|b,fs=N,fk=RATIO[,name=..][,axis=member|x|y|z][,kt=..]
+    /// Friction joint: member=NAME,end=a|b,fs=N,fk=RATIO [,name=..] [,axis=member|x|y|z] [,kt=..]
     /// or mu_s=..,mu_k=..,normal=N[,interfaces=n] instead of fs, fk. Repeatable.
     #[arg(long = "friction-joint", value_name = "SPEC")]
     pub friction_joints: Vec<String>,
