@@ -5,9 +5,9 @@ use std::path::Path;
 
 #[cfg(feature = "plot")]
 use crate::plot::{Panel, TimeSeriesFigure};
+use crate::rundir::RunDirError;
 #[cfg(feature = "plot")]
 use crate::rundir::{joint_columns, Histories};
-use crate::rundir::RunDirError;
 
 use super::compare::Comparison;
 use super::DriverError;

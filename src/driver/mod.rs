@@ -30,6 +30,7 @@ mod quasi_static;
 mod recorder;
 mod ringing;
 mod sensors;
+mod settle;
 
 pub use compare::{
     choose_element, compare, compare_slips, compare_with, rom_for_joint, CompareErrors,
