@@ -260,7 +260,8 @@ fn catalog_section(html: &mut String, c: &Value) {
         for e in events {
             let idx = e.get("index").and_then(Value::as_u64).map_or(0, |i| i + 1);
             let joint = e.get("joint").map(scalar).unwrap_or_default();
-            let t = opt_number(e.get("t_s"));
+            // `t`: a catalogue written by an earlier version.
+            let t = opt_number(e.get("t_s").or_else(|| e.get("t")));
             for s in e
                 .get("sensors")
                 .and_then(Value::as_array)
