@@ -108,6 +108,8 @@ fn write_run(dir: &Path, drop_column: Option<&str>) {
     RunSummary {
         structure: "creak_element".into(),
         load: "synthetic.toml".into(),
+        structure_file: None,
+        load_file: None,
         integrator: "fixed".into(),
         status: RunStatus::Completed,
         simulated_seconds: 0.1,
@@ -212,7 +214,7 @@ fn dominant_frequency_arrival_order_and_run_figures_are_computed() {
     let header: Vec<&str> = lines[0].split(',').collect();
     for col in [
         "t_s",
-        "energy_released_J",
+        "energy_released_j",
         "T_pin_path_K",
         "peak_early_m_s2",
         "arrival_late_s",

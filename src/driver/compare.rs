@@ -9,7 +9,7 @@ use crate::friction::Presliding;
 use crate::load::LoadProfile;
 use crate::reduce::{reduce, CreakElementParams, ReduceOptions};
 use crate::rom::{CreakElement, CreakModel, ElementKind, Initial, RomRun, RunOptions, SlipEvent};
-use crate::rundir::{read_events, EventRecord, EVENTS_FILE};
+use crate::rundir::{read_events, EventRecord, InputFile, EVENTS_FILE};
 use crate::scenario::{LoadFile, TemperatureField, TemperatureSpec};
 use crate::scene::{
     scene_from_structure, scene_from_structure_damped, AssemblyMode, SolverSettings,
@@ -69,7 +69,7 @@ pub enum RomChoice {
 }
 
 /// Options of [`compare_with`].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct CompareOptions {
     /// Solver settings of the rapier scene (its `assembly` unless `auto_assembly`).
     pub solver: SolverSettings,
@@ -83,6 +83,9 @@ pub struct CompareOptions {
     /// `damping_ratio`), matched in the dynamic element as `c1 = beta k1`, `c2 = beta k2`;
     /// zero: both undamped (rapier keeps its numerical damping).
     pub damping_beta: f64,
+    /// The structure file, recorded in the rapier run's `summary.json` (`None`: a
+    /// structure built in code).
+    pub structure_file: Option<InputFile>,
 }
 
 impl Default for CompareOptions {
@@ -93,6 +96,7 @@ impl Default for CompareOptions {
             rom: RomChoice::Auto,
             auto_assembly: true,
             damping_beta: 0.0,
+            structure_file: None,
         }
     }
 }
@@ -215,7 +219,7 @@ pub struct Comparison {
     /// Element kind and assembly used.
     pub setup: CompareSetup,
     /// The rapier run's slips of the joint (as in its `events.json`); serialised as
-    /// `{"slips": [{"t", "step", "direction"}, ...]}`.
+    /// `{"slips": [{"t_s", "step_m", "direction"}, ...]}`.
     #[serde(serialize_with = "rapier_slips")]
     pub rapier: Vec<EventRecord>,
     /// The ROM's slips; serialised as the rapier ones.
@@ -228,7 +232,7 @@ pub struct Comparison {
     pub rom_run: RomRun,
 }
 
-/// `{"slips": [{"t", "step", "direction"}, ...]}`: what a comparison reads of a slip,
+/// `{"slips": [{"t_s", "step_m", "direction"}, ...]}`: what a comparison reads of a slip,
 /// whichever integrator recorded it.
 fn write_slips<S: Serializer>(
     slips: impl Iterator<Item = (f64, f64, f64)>,
@@ -236,7 +240,9 @@ fn write_slips<S: Serializer>(
 ) -> Result<S::Ok, S::Error> {
     #[derive(Serialize)]
     struct Slip {
+        #[serde(rename = "t_s")]
         t: f64,
+        #[serde(rename = "step_m")]
         step: f64,
         direction: f64,
     }
@@ -528,6 +534,9 @@ pub fn compare_with(
     let opts = FixedRunOptions {
         t_end,
         load_name: load.path.display().to_string(),
+        // A load built in code has no file behind it.
+        load_file: InputFile::record(&load.path).ok(),
+        structure_file: options.structure_file.clone(),
         start_in_equilibrium: solver.assembly == AssemblyMode::ImpulseOnly,
         ..FixedRunOptions::default()
     };

@@ -30,6 +30,7 @@ mod quasi_static;
 mod recorder;
 mod ringing;
 mod sensors;
+mod settle;
 
 pub use compare::{
     choose_element, compare, compare_slips, compare_with, rom_for_joint, CompareErrors,
@@ -120,6 +121,7 @@ pub enum DriverError {
     #[error(transparent)]
     RunDir(#[from] crate::rundir::RunDirError),
     /// A figure could not be drawn.
+    #[cfg(feature = "plot")]
     #[error(transparent)]
     Plot(#[from] crate::plot::PlotError),
 }
