@@ -152,8 +152,8 @@ pub fn run(args: MarginsArgs) -> Result<(), CliError> {
         .collect();
     for &t in &times {
         let temps = solution.temperatures_at(t);
-        let members: Vec<f64> = map.members.iter().map(|&i| temps[i]).collect();
-        let cables: Vec<f64> = map.cables.iter().map(|&i| temps[i]).collect();
+        let members = map.member_temperatures(&temps);
+        let cables = map.cable_temperatures(&temps);
         let load = ThermalLoad::from_temperatures(&s, &members, &cables).map_err(usage)?;
         let r = if args.slip {
             let (r, slips) = fe::relax_seats(&s, &load, &mut opts)
