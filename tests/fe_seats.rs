@@ -269,3 +269,28 @@ fn margins_rejects_a_bad_sampling_interval() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--every"));
 }
+
+#[test]
+fn margins_keeps_what_it_computed_when_the_truss_goes_slack() {
+    // The pin-jointed MODE truss in the chamber's cold: every cable slack at 1560 s and
+    // the truss a mechanism. The samples before are reported, then exit 1.
+    let out = creak(&[
+        "margins",
+        "urdf/mode.urdf",
+        "--env",
+        "scenarios/mode_convection.toml",
+        "--t-end",
+        "2000",
+        "--every",
+        "60",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("stopped after t = 1500 s"), "{err}");
+    assert!(err.contains("slack"), "{err}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["samples"], 26);
+    assert_eq!(v["stopped_at_t_s"], 1500.0);
+    assert_eq!(v["joints"].as_array().unwrap().len(), 1);
+}

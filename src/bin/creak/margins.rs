@@ -40,7 +40,8 @@ pub struct MarginsArgs {
     plot: Option<PathBuf>,
     /// Let seats over their static limit slip quasi-statically (each along its moment until
     /// it carries its kinetic limit) and carry the slips on; list them as events with the
-    /// modal content of the released moment.
+    /// modal content of the slip. Seats only: an axial joint over its limit is reported
+    /// (`first_breakaway_t_s`), not slipped (`creak run` slips those).
     #[arg(long)]
     slip: bool,
     /// Modes used for an event's modal content (with --slip).
@@ -150,52 +151,48 @@ pub fn run(args: MarginsArgs) -> Result<(), CliError> {
             normal: Vec::with_capacity(times.len()),
         })
         .collect();
+    let mut stopped = None;
+    let mut done = 0;
     for &t in &times {
         let temps = solution.temperatures_at(t);
         let members = map.member_temperatures(&temps);
         let cables = map.cable_temperatures(&temps);
         let load = ThermalLoad::from_temperatures(&s, &members, &cables).map_err(usage)?;
-        let r = if args.slip {
-            let (r, slips) = fe::relax_seats(&s, &load, &mut opts)
-                .with_context(|| format!("seat slips at t = {t} s"))?;
-            for slip in slips {
-                let pin = s.friction_joints()[slip.joint.0].pin;
-                let nodes = if response.is_empty() {
-                    vec![pin]
-                } else {
-                    response.clone()
-                };
-                let (lo, hi) = args.band.unwrap_or((0.0, f64::INFINITY));
-                let content = match &modes {
-                    Some(m) => {
-                        fe::seat_release_response(&s, m, slip.joint, &slip.rotation, &nodes)?
-                    }
-                    None => Vec::new(),
-                };
-                let content: Vec<_> = content
-                    .into_iter()
-                    .filter(|m| m.frequency_hz >= lo && m.frequency_hz <= hi)
-                    .collect();
-                events.push(event_json(&s, t, &slip, &content));
+        let step = SeatSlipper {
+            s: &s,
+            modes: modes.as_ref(),
+            response: &response,
+            band: args.band.unwrap_or((0.0, f64::INFINITY)),
+        };
+        let r = match step.at(t, &load, &mut opts, args.slip, &mut events) {
+            Ok(r) => r,
+            Err(e) => {
+                // Keep what was computed: report up to here, then fail.
+                stopped = Some(e);
+                break;
             }
-            r
-        } else {
-            fe::statics(&s, &load, &opts).with_context(|| format!("statics at t = {t} s"))?
         };
         for (h, j) in hist.iter_mut().zip(&r.joints) {
             h.demand.push(j.demand);
             h.limit.push(j.static_limit);
             h.normal.push(j.normal_load.unwrap_or(f64::NAN));
         }
+        done += 1;
+    }
+    let times = &times[..done];
+    if done == 0 {
+        return Err(CliError::Run(
+            stopped.unwrap_or_else(|| anyhow::anyhow!("no sample")),
+        ));
     }
     if let Some(path) = &args.csv {
-        write_csv(path, &s, &times, &hist)?;
+        write_csv(path, &s, times, &hist)?;
     }
     if let Some(path) = &args.plot {
         let mut panel = Panel::new("demand / static limit");
         for (j, h) in s.friction_joints().iter().zip(&hist) {
             let ratio: Vec<f64> = h.demand.iter().zip(&h.limit).map(|(d, l)| d / l).collect();
-            panel = panel.series(j.name.clone(), &times, &ratio);
+            panel = panel.series(j.name.clone(), times, &ratio);
         }
         TimeSeriesFigure::new(format!("{}: joint margins, {}", s.name(), env.title))
             .x_label("time (s)")
@@ -207,7 +204,7 @@ pub fn run(args: MarginsArgs) -> Result<(), CliError> {
         .friction_joints()
         .iter()
         .zip(&hist)
-        .map(|(j, h)| joint_summary(j, h, &times))
+        .map(|(j, h)| joint_summary(j, h, times))
         .collect();
     if args.slip {
         // Relaxed states never stay over the limit: the events say when a joint broke away.
@@ -226,6 +223,8 @@ pub fn run(args: MarginsArgs) -> Result<(), CliError> {
             "structure": s.name(),
             "environment": env.title,
             "samples": times.len(),
+            "stopped_at_t_s": stopped.as_ref().map(|_| times.last()),
+            "stopped_because": stopped.as_ref().map(|e| format!("{e:#}")),
             "t_end_s": end,
             "joints": summary,
             "events": events,
@@ -237,7 +236,61 @@ pub fn run(args: MarginsArgs) -> Result<(), CliError> {
             print_events(&events);
         }
     }
-    Ok(())
+    match stopped {
+        None => Ok(()),
+        Some(e) => Err(CliError::Run(e.context(format!(
+            "stopped after t = {} s ({} of the requested samples reported above)",
+            times.last().copied().unwrap_or(0.0),
+            times.len()
+        )))),
+    }
+}
+
+/// One sample's statics; with `slip`, the seats relaxed and their slips pushed as events.
+struct SeatSlipper<'a> {
+    s: &'a Structure,
+    modes: Option<&'a fe::Modes>,
+    response: &'a [thermal_creak::structure::NodeId],
+    band: (f64, f64),
+}
+
+impl SeatSlipper<'_> {
+    fn at(
+        &self,
+        t: f64,
+        load: &ThermalLoad,
+        opts: &mut StaticsOptions,
+        slip: bool,
+        events: &mut Vec<serde_json::Value>,
+    ) -> anyhow::Result<fe::StaticsResult> {
+        if !slip {
+            return fe::statics(self.s, load, opts)
+                .with_context(|| format!("statics at t = {t} s"));
+        }
+        let (r, slips) = fe::relax_seats(self.s, load, opts)
+            .with_context(|| format!("seat slips at t = {t} s"))?;
+        for slip in slips {
+            let pin = self.s.friction_joints()[slip.joint.0].pin;
+            let nodes = if self.response.is_empty() {
+                vec![pin]
+            } else {
+                self.response.to_vec()
+            };
+            let content = match self.modes {
+                Some(m) => {
+                    fe::seat_release_response(self.s, m, slip.joint, &slip.rotation, &nodes)?
+                }
+                None => Vec::new(),
+            };
+            let (lo, hi) = self.band;
+            let content: Vec<_> = content
+                .into_iter()
+                .filter(|m| m.frequency_hz >= lo && m.frequency_hz <= hi)
+                .collect();
+            events.push(event_json(self.s, t, &slip, &content));
+        }
+        Ok(r)
+    }
 }
 
 /// One quasi-static seat slip as JSON, with the three modes that ring hardest at the
