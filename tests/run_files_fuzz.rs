@@ -325,3 +325,18 @@ fn mutated_tables_never_panic() {
     });
     assert!(failures.is_empty(), "{failures:#?}");
 }
+
+#[test]
+fn errors_after_multibyte_characters_are_placed_in_characters() {
+    // Found by the 1e6-input run: a stray `é` line was placed at column 3 (bytes).
+    let text = "title = \"t\"\nduration = 1.0\n\n[initial]\ntemperature_c = 23.0\né\n";
+    let path = Path::new("env.toml");
+    match Environment::from_toml_str(text, path) {
+        Err(ThermalError::Parse { line, column, .. }) => assert_eq!((line, column), (6, 2)),
+        other => panic!("expected a parse error, got {other:?}"),
+    }
+    match LoadFile::from_toml_str(&format!("é\n{text}"), path) {
+        Err(ScenarioError::Parse { line, column, .. }) => assert_eq!((line, column), (1, 2)),
+        other => panic!("expected a parse error, got {other:?}"),
+    }
+}

@@ -273,15 +273,10 @@ struct RawHeater {
     power_w: RawHistory,
 }
 
-/// 1-based line and column of byte `offset` in `text`.
+/// 1-based line and column (in characters, as editors count them) of byte `offset` in
+/// `text`: [`crate::limits::line_col`].
 pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let column = before
-        .rfind('\n')
-        .map_or(before.len(), |p| before.len() - p - 1)
-        + 1;
-    (line, column)
+    crate::limits::line_col(text, offset)
 }
 
 impl Environment {
