@@ -100,6 +100,61 @@ pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
     (line, before[start..].chars().count() + 1)
 }
 
+/// 1-based line and column of a TOML key or table named by a dotted path (`initial`,
+/// `solver.scheme`, `heaters[1].target`: the second `[[heaters]]`), for errors found
+/// after parsing; `(0, 0)` when the text does not spell it as `[table]` and `key = ...`
+/// lines (e.g. a dotted or inline-table key).
+pub fn key_position(text: &str, dotted: &str) -> (usize, usize) {
+    let mut parts = dotted.splitn(3, '.');
+    let first = parts.next().unwrap_or("");
+    let key = parts.next();
+    let (table, index) = match first.split_once('[') {
+        Some((name, rest)) => (name, rest.trim_end_matches(']').parse::<usize>().ok()),
+        None => (first, None),
+    };
+    let mut current: Option<&str> = None;
+    let mut seen = 0usize;
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        let start = offset;
+        offset += line.len();
+        let trimmed = line.trim_start();
+        let indent = line.len() - trimmed.len();
+        if let Some(header) = trimmed.strip_prefix('[') {
+            let name = header
+                .trim_start_matches('[')
+                .split(']')
+                .next()
+                .unwrap_or("")
+                .trim();
+            current = Some(name);
+            if name == table {
+                if key.is_none() && index.is_none_or(|i| i == seen) {
+                    return line_col(text, start + indent);
+                }
+                seen += 1;
+            }
+            continue;
+        }
+        let (want_table, want_key) = match key {
+            Some(k) => (Some(table), k),
+            None => (None, table),
+        };
+        let in_table = match want_table {
+            None => current.is_none(),
+            Some(t) => current == Some(t) && index.is_none_or(|i| i + 1 == seen),
+        };
+        if in_table {
+            if let Some(rest) = trimmed.strip_prefix(want_key) {
+                if rest.trim_start().starts_with('=') {
+                    return line_col(text, start + indent);
+                }
+            }
+        }
+    }
+    (0, 0)
+}
+
 /// `s` cut to at most `max` characters, with `... (N bytes)` when cut: what messages echo
 /// of the input.
 pub fn echo(s: &str, max: usize) -> String {

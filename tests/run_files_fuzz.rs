@@ -340,3 +340,23 @@ fn errors_after_multibyte_characters_are_placed_in_characters() {
         other => panic!("expected a parse error, got {other:?}"),
     }
 }
+
+#[test]
+fn errors_found_after_parsing_are_placed_at_their_key() {
+    let base =
+        "title = \"t\"\nduration = 10.0\n\n[initial]\ntemperature_c = 23.0\n\n[solver]\ndt = 1.0\n";
+    let place = |text: &str| match Environment::from_toml_str(text, Path::new("env.toml")) {
+        Err(ThermalError::Parse { line, column, .. }) => (line, column),
+        other => panic!("expected a parse error, got {other:?}"),
+    };
+    // [initial] with neither a temperature nor `steady`: the table header.
+    assert_eq!(place(&base.replace("temperature_c = 23.0\n", "")), (4, 1));
+    // An unknown scheme: the key.
+    assert_eq!(place(&format!("{base}scheme = \"rk9\"\n")), (9, 1));
+    // [solar] with both `sunrise` and `sunlit`: its header.
+    let solar = "\n[solar]\nflux = 1350.0\ndirection = [0.0, 0.0, 1.0]\nsunrise = 5.0\nsunlit = [[0.0, 1.0]]\n";
+    assert_eq!(place(&format!("{base}{solar}")), (10, 1));
+    // The second heater's target.
+    let heaters = "\n[[heaters]]\ntarget = \"group:a\"\npower_w = 1.0\n\n[[heaters]]\n  target = \"a\"\npower_w = 1.0\n";
+    assert_eq!(place(&format!("{base}{heaters}")), (15, 3));
+}

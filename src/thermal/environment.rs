@@ -318,13 +318,19 @@ impl Environment {
             value,
             range,
         };
-        let history = |key: &str, h: &RawHistory| {
-            h.resolve(base).map_err(|message| ThermalError::Parse {
+        // An error found after parsing, placed at the key (or table) it is about.
+        let at = |key: &str, message: String| {
+            let (line, column) = crate::limits::key_position(text, key);
+            ThermalError::Parse {
                 path: path.to_path_buf(),
-                line: 0,
-                column: 0,
-                message: format!("`{key}`: {message}"),
-            })
+                line,
+                column,
+                message,
+            }
+        };
+        let history = |key: &str, h: &RawHistory| {
+            h.resolve(base)
+                .map_err(|message| at(key, format!("`{key}`: {message}")))
         };
         let positive = |key: &str, v: f64| {
             if v.is_finite() && v > 0.0 {
@@ -359,13 +365,10 @@ impl Environment {
             }
             (None, true) => InitialState::Steady,
             _ => {
-                return Err(ThermalError::Parse {
-                    path: path.to_path_buf(),
-                    line: 0,
-                    column: 0,
-                    message: "[initial] needs exactly one of `temperature_c` or `steady = true`"
-                        .into(),
-                })
+                return Err(at(
+                    "initial",
+                    "[initial] needs exactly one of `temperature_c` or `steady = true`".into(),
+                ))
             }
         };
         let mut solver = SolverSettings::default();
@@ -374,14 +377,9 @@ impl Environment {
                 solver.dt = positive("solver.dt", dt)?;
             }
             if let Some(name) = s.scheme {
-                solver.scheme = name
-                    .parse()
-                    .map_err(|message: String| ThermalError::Parse {
-                        path: path.to_path_buf(),
-                        line: 0,
-                        column: 0,
-                        message: format!("`solver.scheme`: {message}"),
-                    })?;
+                solver.scheme = name.parse().map_err(|message: String| {
+                    at("solver.scheme", format!("`solver.scheme`: {message}"))
+                })?;
             }
         }
         let convection = match raw.convection {
@@ -410,12 +408,10 @@ impl Environment {
                     (Some(t), None) => vec![[t, f64::INFINITY]],
                     (None, Some(w)) => w,
                     _ => {
-                        return Err(ThermalError::Parse {
-                            path: path.to_path_buf(),
-                            line: 0,
-                            column: 0,
-                            message: "[solar] needs exactly one of `sunrise` or `sunlit`".into(),
-                        })
+                        return Err(at(
+                            "solar",
+                            "[solar] needs exactly one of `sunrise` or `sunlit`".into(),
+                        ))
                     }
                 };
                 for (i, w) in sunlit.iter().enumerate() {
@@ -454,15 +450,13 @@ impl Environment {
                 Some(("group", g)) => Target::Group(g.to_string()),
                 Some(("node", n)) => Target::Node(n.to_string()),
                 _ => {
-                    return Err(ThermalError::Parse {
-                        path: path.to_path_buf(),
-                        line: 0,
-                        column: 0,
-                        message: format!(
+                    return Err(at(
+                        &format!("heaters[{i}].target"),
+                        format!(
                             "`heaters[{i}].target` = `{}`: expected `group:NAME` or `node:NAME`",
                             h.target
                         ),
-                    })
+                    ))
                 }
             };
             heaters.push(HeaterSpec {
