@@ -168,15 +168,19 @@ fn multirate_matches_fixed_on_a_time_compressed_mode_heating() {
     );
 }
 
-/// Two friction joints in a small generated box truss under a fast uniform ramp: a slip
-/// of one triggers the other 0.6 ms later and the second chatters (two slips 0.2 ms apart),
-/// all inside one dynamic window. The multi-rate driver must give brute force's events.
-/// (Beyond ~20 slips this case is chaotic: the fixed integrator at dt / 2 already departs
-/// from itself at the fifth slip, so the comparison stops at 0.17 s, ten slips.)
-#[test]
-fn multirate_matches_fixed_on_cascading_slips_of_two_joints() {
-    let dir = tempfile::tempdir().unwrap();
-    let urdf = dir.path().join("two.urdf");
+/// A small generated box truss (3 bays of 0.3 m, MODE's materials, x diagonals) with the
+/// friction joints `joints` (extra `creak generate box-truss` arguments), under a uniform
+/// ramp of 50 K/s for `t_end`; both integrators run. Returns (fixed events, summary),
+/// (multi-rate events, summary).
+fn generated_box_truss_runs(
+    dir: &Path,
+    joints: &[&str],
+    t_end: f64,
+) -> (
+    (Vec<serde_json::Value>, serde_json::Value),
+    (Vec<serde_json::Value>, serde_json::Value),
+) {
+    let urdf = dir.join("truss.urdf");
     let status = Command::new(env!("CARGO_BIN_EXE_creak"))
         .args([
             "generate",
@@ -197,24 +201,21 @@ fn multirate_matches_fixed_on_cascading_slips_of_two_joints() {
             "x",
             "--fitting-mass",
             "0.05",
-            "--friction-joint",
-            "member=longeron_b0_c0,end=b,fs=50,fk=0.9",
-            "--friction-joint",
-            "member=longeron_b2_c2,end=a,fs=50,fk=0.9",
-            "-o",
         ])
+        .args(joints)
+        .arg("-o")
         .arg(&urdf)
         .status()
         .unwrap();
     assert!(status.success());
-    let load = dir.path().join("two.toml");
+    let load = dir.join("ramp.toml");
     std::fs::write(
         &load,
-        "t_end = 0.17\n[temperature]\nuniform = \"ramp:rate=50\"\n[run]\ndt = 1e-5\nsubsteps = 4\ndamping_ratio = 0.015\ndamping_frequency_hz = 1000.0\n",
+        format!("t_end = {t_end}\n[temperature]\nuniform = \"ramp:rate=50\"\n[run]\ndt = 1e-5\nsubsteps = 4\ndamping_ratio = 0.015\ndamping_frequency_hz = 1000.0\n"),
     )
     .unwrap();
     let run = |integrator: &str| -> (Vec<serde_json::Value>, serde_json::Value) {
-        let out = dir.path().join(integrator);
+        let out = dir.join(integrator);
         let status = Command::new(env!("CARGO_BIN_EXE_creak"))
             .arg("run")
             .arg(&urdf)
@@ -233,24 +234,94 @@ fn multirate_matches_fixed_on_cascading_slips_of_two_joints() {
             read("summary.json"),
         )
     };
-    let (fixed, fs) = run("fixed");
-    let (multi, ms) = run("multirate");
+    (run("fixed"), run("multirate"))
+}
+
+/// Event by event: same joint and direction, breakaway within 0.1 % of the window, step
+/// within 2 %.
+fn assert_same_events(fixed: &[serde_json::Value], multi: &[serde_json::Value], window: f64) {
     assert_eq!(fixed.len(), multi.len());
+    for (i, (x, y)) in fixed.iter().zip(multi).enumerate() {
+        assert_eq!(x["joint"], y["joint"], "event {i}");
+        assert_eq!(x["direction"], y["direction"], "event {i}");
+        let d = (x["t_s"].as_f64().unwrap() - y["t_s"].as_f64().unwrap()).abs();
+        assert!(
+            d < 1e-3 * window,
+            "event {i}: breakaway {} vs {}",
+            x["t_s"],
+            y["t_s"]
+        );
+        let (sx, sy) = (x["step_m"].as_f64().unwrap(), y["step_m"].as_f64().unwrap());
+        assert!(
+            ((sx - sy) / sx).abs() < 0.02,
+            "event {i}: step {sx} vs {sy}"
+        );
+    }
+}
+
+/// Slips of one joint followed within 1 ms by a slip of another: cascades.
+fn cascades(events: &[serde_json::Value]) -> usize {
+    events
+        .windows(2)
+        .filter(|w| {
+            w[0]["joint"] != w[1]["joint"]
+                && w[1]["t_s"].as_f64().unwrap() - w[0]["t_s"].as_f64().unwrap() < 1e-3
+        })
+        .count()
+}
+
+/// Two friction joints in a small generated box truss under a fast uniform ramp: a slip
+/// of one triggers the other 0.6 ms later and the second chatters (two slips 0.2 ms apart),
+/// all inside one dynamic window. The multi-rate driver must give brute force's events.
+/// (Beyond ~20 slips this case is chaotic: the fixed integrator at dt / 2 already departs
+/// from itself at the fifth slip, so the comparison stops at 0.17 s, ten slips.)
+#[test]
+fn multirate_matches_fixed_on_cascading_slips_of_two_joints() {
+    let dir = tempfile::tempdir().unwrap();
+    let joints = [
+        "--friction-joint",
+        "member=longeron_b0_c0,end=b,fs=50,fk=0.9",
+        "--friction-joint",
+        "member=longeron_b2_c2,end=a,fs=50,fk=0.9",
+    ];
+    let ((fixed, fs), (multi, ms)) = generated_box_truss_runs(dir.path(), &joints, 0.17);
     assert!(fixed.len() >= 8, "{} slips", fixed.len());
     let joints: std::collections::BTreeSet<&str> =
         fixed.iter().map(|e| e["joint"].as_str().unwrap()).collect();
     assert_eq!(joints.len(), 2, "both joints slip");
-    // A slip of one joint followed within 1 ms by a slip of the other: a cascade.
-    assert!(fixed.windows(2).any(|w| w[0]["joint"] != w[1]["joint"]
-        && w[1]["t_s"].as_f64().unwrap() - w[0]["t_s"].as_f64().unwrap() < 1e-3));
-    for (x, y) in fixed.iter().zip(&multi) {
-        assert_eq!(x["joint"], y["joint"]);
-        assert_eq!(x["direction"], y["direction"]);
-        let d = (x["t_s"].as_f64().unwrap() - y["t_s"].as_f64().unwrap()).abs();
-        assert!(d < 1e-3 * 0.17, "breakaway {} vs {}", x["t_s"], y["t_s"]);
-        let (sx, sy) = (x["step_m"].as_f64().unwrap(), y["step_m"].as_f64().unwrap());
-        assert!(((sx - sy) / sx).abs() < 0.02, "step {sx} vs {sy}");
-    }
+    assert!(cascades(&fixed) > 0);
+    assert_same_events(&fixed, &multi, 0.17);
+    assert!(ms["steps"].as_u64().unwrap() < fs["steps"].as_u64().unwrap());
+}
+
+/// Many live joints (issue 13): every batten end of the 3-bay truss a friction joint (32,
+/// Fs 30 N median with log-normal scatter 0.1, fk 0.8, seed 7), 0.12 s of the 50 K/s
+/// ramp. Measured: 64 slips of 12 joints, 30 of them within 1 ms of another joint's slip;
+/// the multi-rate breakaways within 4.4e-4 of the window of brute force's (one joint's
+/// drift 13-52 us, growing with its slips; the others within 11 us), steps within 0.15 %.
+#[test]
+fn multirate_matches_fixed_with_many_live_joints_and_cascades() {
+    let dir = tempfile::tempdir().unwrap();
+    let joints = [
+        "--friction-joints",
+        "battens",
+        "--joint-limits",
+        "fs=30,fk=0.8",
+        "--friction-scatter",
+        "0.1",
+        "--seed",
+        "7",
+    ];
+    let window = 0.12;
+    let ((fixed, fs), (multi, ms)) = generated_box_truss_runs(dir.path(), &joints, window);
+    let text = std::fs::read_to_string(dir.path().join("truss.urdf")).unwrap();
+    assert_eq!(text.matches("<creak:friction ").count(), 32, "live joints");
+    let slipped: std::collections::BTreeSet<&str> =
+        fixed.iter().map(|e| e["joint"].as_str().unwrap()).collect();
+    assert!(slipped.len() >= 10, "{} joints slipped", slipped.len());
+    assert!(fixed.len() >= 40, "{} slips", fixed.len());
+    assert!(cascades(&fixed) >= 10, "{} cascades", cascades(&fixed));
+    assert_same_events(&fixed, &multi, window);
     assert!(ms["steps"].as_u64().unwrap() < fs["steps"].as_u64().unwrap());
 }
 
@@ -290,13 +361,5 @@ fn multirate_matches_fixed_on_the_slip_joint_heater_start() {
     };
     let (fixed, multi) = (events("fixed"), events("multirate"));
     assert!(fixed.len() >= 5, "{} slips", fixed.len());
-    assert_eq!(fixed.len(), multi.len());
-    for (x, y) in fixed.iter().zip(&multi) {
-        assert_eq!(x["joint"], y["joint"]);
-        assert_eq!(x["direction"], y["direction"]);
-        let d = (x["t_s"].as_f64().unwrap() - y["t_s"].as_f64().unwrap()).abs();
-        assert!(d < 1e-3 * window, "breakaway {} vs {}", x["t_s"], y["t_s"]);
-        let (sx, sy) = (x["step_m"].as_f64().unwrap(), y["step_m"].as_f64().unwrap());
-        assert!(((sx - sy) / sx).abs() < 0.02, "step {sx} vs {sy}");
-    }
+    assert_same_events(&fixed, &multi, window);
 }
