@@ -1,7 +1,7 @@
 //! Wall time against live friction joints (issue 13): generated box trusses with 10, 30
 //! and 100 live joints (the first N longeron ends of a `--friction-joints longerons`
 //! truss of ceil(N / 8) bays, Fs 30 N median, log-normal scatter 0.1, fk 0.8, seed 7;
-//! MODE's materials, 0.3 m bays, x diagonals) under a uniform 50 K/s ramp, each run with
+//! IPEX's materials, 0.3 m bays, x diagonals) under a uniform 50 K/s ramp, each run with
 //! the fixed and the multi-rate integrator in one process, side by side: events, dynamic
 //! steps, wall time and wall time per event. Then the IPEX-sized scene
 //! (`urdf/ipex_all_joints.urdf`, 72 live joints, no sensors: no recorder asks for
@@ -104,26 +104,40 @@ fn ramp(rate: f64, t_end: f64) -> LoadFile {
     LoadFile::from_toml_str(&text, Path::new("ramp.toml")).expect("load")
 }
 
-/// One table row: fixed and multi-rate on `s` under `l` into `dir`, the first columns given.
+/// One table row: fixed, multi-rate and multi-rate with windows cut 200 steps after the
+/// last joint sticks (`carry_after_steps`) on `s` under `l` into `dir`, the first columns
+/// given.
 fn compare_row(lead: &str, s: &Structure, l: &LoadFile, t_end: f64, dir: &Path) {
     let (f, wf) = run(s, l, t_end, None, &dir.join("fixed"));
-    let mr = MultirateOptions::default();
-    let (m, wm) = run(s, l, t_end, Some(&mr), &dir.join("multirate"));
-    let (ef, em) = (events(&dir.join("fixed")), events(&dir.join("multirate")));
-    let same = ef.iter().zip(&em).take_while(|(a, b)| a == b).count();
+    let ef = events(&dir.join("fixed"));
     let slipped: std::collections::BTreeSet<&str> = ef.iter().map(|(j, _)| j.as_str()).collect();
-    println!(
-        "| {lead} | {} | {} / {} | first {same} | {} / {} | {wf:.2} | {wm:.2} | {} / {} | {:.1}x |",
+    let mut cells = format!(
+        "| {lead} | {} | {} | {} | {wf:.2} | {} |",
         slipped.len(),
         f.events,
-        m.events,
         f.steps,
-        m.steps,
-        per_event_ms(wf, f.events),
-        per_event_ms(wm, m.events),
-        wf / wm
+        per_event_ms(wf, f.events)
     );
+    for (name, carry) in [("multirate", None), ("carry", Some(200))] {
+        let mr = MultirateOptions {
+            carry_after_steps: carry,
+            ..MultirateOptions::default()
+        };
+        let (m, wm) = run(s, l, t_end, Some(&mr), &dir.join(name));
+        let em = events(&dir.join(name));
+        let same = ef.iter().zip(&em).take_while(|(a, b)| a == b).count();
+        cells += &format!(
+            " {} (first {same} same) | {} | {wm:.2} | {} | {:.1}x |",
+            m.events,
+            m.steps,
+            per_event_ms(wm, m.events),
+            wf / wm
+        );
+    }
+    println!("{cells}");
 }
+
+const HEADER: &str = "| joints slipped (fixed) | events | steps | wall (s) | ms/event | events multi-rate | steps | wall (s) | ms/event | speed-up | events, carry after 200 | steps | wall (s) | ms/event | speed-up |";
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -131,8 +145,8 @@ fn main() {
     let out = PathBuf::from(args.get(1).map_or("out/joints_scaling", |s| s.as_str()));
     let l = ramp(50.0, t_end);
     println!("Generated box trusses, uniform 50 K/s ramp, {t_end} s simulated, dt 1e-5 s:");
-    println!("| live joints | bays | joints slipped | events fixed / multirate | same (joint, direction) | steps fixed / multirate | wall fixed (s) | wall multirate (s) | ms per event fixed / multirate | speed-up |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
+    println!("| live joints | bays {HEADER}");
+    println!("{}|", "|---".repeat(17));
     for joints in [10usize, 30, 100] {
         let s = truss(joints);
         let lead = format!("{joints} | {}", joints.div_ceil(8));
@@ -146,8 +160,8 @@ fn main() {
         "30 live joints (4 bays), the same temperature change {} K at slower rates:",
         50.0 * t_end
     );
-    println!("| rate (K/s) | simulated (s) | joints slipped | events fixed / multirate | same (joint, direction) | steps fixed / multirate | wall fixed (s) | wall multirate (s) | ms per event fixed / multirate | speed-up |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
+    println!("| rate (K/s) | simulated (s) {HEADER}");
+    println!("{}|", "|---".repeat(17));
     let s = truss(30);
     for rate in [50.0, 10.0, 5.0] {
         let te = 50.0 * t_end / rate;

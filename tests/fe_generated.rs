@@ -2,7 +2,8 @@
 
 use thermal_creak::fe::{self, ModeOptions, StaticsOptions, ThermalLoad};
 use thermal_creak::generate::{
-    box_truss, BoxBoundary, BoxTrussParams, Diagonals, FrictionJointSpec, FrictionLimits,
+    box_truss, BoxBoundary, BoxTrussParams, ClassJoints, Diagonals, FrictionJointSpec,
+    FrictionLimits, JointClass,
 };
 use thermal_creak::urdf;
 
@@ -69,6 +70,71 @@ fn urdf_round_trip_matches_the_direct_structure() {
         &StaticsOptions::default(),
     )
     .unwrap();
+    for (x, y) in ra.members.iter().zip(&rb.members) {
+        assert!((x.force - y.force).abs() < 1e-6 * (1.0 + x.force.abs()));
+    }
+}
+
+/// Friction joints at every longeron and batten end (`--friction-joints all`): the fittings
+/// of one parity class (corner + frame odd) are reached by no diagonal and only through
+/// sliders, so the spanning tree enters some joints from the slider side (parent the
+/// slider, axis negated). The loaded structure has each such joint with pin and slider
+/// swapped and its axis negated, and the same statics as the direct one.
+#[test]
+fn every_longeron_and_batten_end_a_joint_round_trips_through_urdf() {
+    let mut p = params(3);
+    p.diagonals = Diagonals::Crossing;
+    ClassJoints {
+        class: JointClass::All,
+        limits: FrictionLimits::Forces { fs: 30.0, fk: 0.8 },
+        tangential_stiffness: None,
+        scatter: 0.1,
+        seed: 7,
+    }
+    .add_to(&mut p)
+    .unwrap();
+    let layout = box_truss(&p).unwrap();
+    let direct = layout.to_structure().unwrap();
+    let text = layout.to_urdf().unwrap();
+    urdf_rs::read_from_string(&text).unwrap();
+    let loaded = urdf::load_str(&text, "all.urdf").unwrap();
+    assert_eq!(direct.friction_joints().len(), 8 * 3 + 8 * 4);
+    assert_eq!(
+        direct.friction_joints().len(),
+        loaded.friction_joints().len()
+    );
+    let mut reversed = 0;
+    for a in direct.friction_joints() {
+        let b = loaded
+            .friction_joints()
+            .iter()
+            .find(|b| b.name == a.name)
+            .unwrap();
+        let ends = |s: &thermal_creak::structure::Structure, pin, slider| {
+            (s.node(pin).name.clone(), s.node(slider).name.clone())
+        };
+        let ea = ends(&direct, a.pin, a.slider);
+        let same = ea == ends(&loaded, b.pin, b.slider);
+        let swapped = ea == ends(&loaded, b.slider, b.pin);
+        let sign = if same { 1.0 } else { -1.0 };
+        assert!(same || swapped, "joint {}", a.name);
+        assert!((a.axis.into_inner() - sign * b.axis.into_inner()).norm() < 1e-12);
+        reversed += usize::from(swapped);
+    }
+    assert!(reversed > 0 && reversed < direct.friction_joints().len());
+    let ra = fe::statics(
+        &direct,
+        &ThermalLoad::uniform(&direct, 20.0),
+        &StaticsOptions::default(),
+    )
+    .unwrap();
+    let rb = fe::statics(
+        &loaded,
+        &ThermalLoad::uniform(&loaded, 20.0),
+        &StaticsOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(ra.members.len(), rb.members.len());
     for (x, y) in ra.members.iter().zip(&rb.members) {
         assert!((x.force - y.force).abs() < 1e-6 * (1.0 + x.force.abs()));
     }

@@ -168,7 +168,7 @@ fn multirate_matches_fixed_on_a_time_compressed_mode_heating() {
     );
 }
 
-/// A small generated box truss (3 bays of 0.3 m, MODE's materials, x diagonals) with the
+/// A small generated box truss (3 bays of 0.3 m, IPEX's materials, x diagonals) with the
 /// friction joints `joints` (extra `creak generate box-truss` arguments), under a uniform
 /// ramp of 50 K/s for `t_end`; both integrators run. Returns (fixed events, summary),
 /// (multi-rate events, summary).

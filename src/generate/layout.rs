@@ -333,95 +333,15 @@ impl TrussLayout {
             self.t_ref,
             self.boundary.keyword()
         );
-        // Incidence.
-        let mut inc: Vec<Vec<usize>> = vec![Vec::new(); n];
-        for (i, e) in self.elements.iter().enumerate() {
-            inc[e.a].push(i);
-            inc[e.b].push(i);
-        }
-        let mut slider_of = vec![None; n];
-        let mut joints_at: Vec<Vec<usize>> = vec![Vec::new(); n];
-        for (ji, j) in self.joints.iter().enumerate() {
-            slider_of[j.slider] = Some(ji);
-            joints_at[j.pin].push(ji);
-        }
-        let master = |mut x: usize| {
-            let mut guard = 0;
-            while let Some(j) = slider_of[x] {
-                x = self.joints[j].pin;
-                guard += 1;
-                if guard > n {
-                    break;
-                }
-            }
-            x
+        // The spanning tree with every friction joint from pin to slider; where that
+        // cannot reach a node (a fitting all of whose members end in sliders, as with
+        // friction joints at every longeron and batten end), one with axial sliders also
+        // entered from the slider side. Files the first tree can write stay as they were.
+        let tree = match self.spanning_tree(false) {
+            Ok(t) => t,
+            Err(_) => self.spanning_tree(true)?,
         };
-        let root = self
-            .supports
-            .first()
-            .map(|s| master(s.node))
-            .unwrap_or_else(|| master(0));
-        // Breadth-first spanning tree.
-        let mut placed = vec![false; n];
-        let mut elem_parent: Vec<Option<usize>> = vec![None; self.elements.len()];
-        let mut tree_joints: Vec<String> = Vec::new();
-        let mut closures: Vec<String> = Vec::new();
-        let mut queue = std::collections::VecDeque::new();
-        let place_group = |start: usize,
-                           placed: &mut Vec<bool>,
-                           queue: &mut std::collections::VecDeque<usize>,
-                           tree: &mut Vec<String>| {
-            let mut stack = vec![start];
-            placed[start] = true;
-            queue.push_back(start);
-            while let Some(p) = stack.pop() {
-                for &ji in &joints_at[p] {
-                    let j = &self.joints[ji];
-                    if placed[j.slider] {
-                        continue;
-                    }
-                    placed[j.slider] = true;
-                    queue.push_back(j.slider);
-                    stack.push(j.slider);
-                    tree.push(self.friction_joint_xml(ji));
-                }
-            }
-        };
-        place_group(root, &mut placed, &mut queue, &mut tree_joints);
-        while let Some(x) = queue.pop_front() {
-            for &ei in &inc[x] {
-                if elem_parent[ei].is_some() {
-                    continue;
-                }
-                let e = &self.elements[ei];
-                let other = if e.a == x { e.b } else { e.a };
-                elem_parent[ei] = Some(x);
-                tree_joints.push(fixed_joint(&self.nodes[x].name, &e.name, [0.0; 3]));
-                let d = sub(self.nodes[other].position, self.nodes[x].position);
-                if !placed[other] && master(other) == other {
-                    tree_joints.push(fixed_joint(&e.name, &self.nodes[other].name, d));
-                    place_group(other, &mut placed, &mut queue, &mut tree_joints);
-                } else {
-                    closures.push(format!(
-                        "  <creak:closure id=\"{}_at_{}\" a=\"{}\" b=\"{}\" at_a=\"{} {} {}\"/>",
-                        xml_attr(&e.name),
-                        xml_attr(&self.nodes[other].name),
-                        xml_attr(&e.name),
-                        xml_attr(&self.nodes[other].name),
-                        d[0],
-                        d[1],
-                        d[2]
-                    ));
-                }
-            }
-        }
-        // Anything unplaced (a group reached only through a slider): not supported.
-        if let Some(i) = (0..n).find(|&i| !placed[i]) {
-            return Err(GenerateError::Layout(format!(
-                    "node `{}` cannot be reached by the spanning tree (is it connected only to a friction-joint slider?)",
-                    self.nodes[i].name
-                )));
-        }
+        let (elem_parent, tree_joints, closures) = (tree.elem_parent, tree.joints, tree.closures);
         // Links.
         let mut radius_at = vec![0.0_f64; n];
         for e in &self.elements {
@@ -563,12 +483,20 @@ impl TrussLayout {
         }
     }
 
-    fn friction_joint_xml(&self, ji: usize) -> String {
+    /// A friction joint's XML, from pin to slider, or `reversed` (axial sliders only)
+    /// from slider to pin with the axis and the initial offset negated.
+    fn friction_joint_xml(&self, ji: usize, reversed: bool) -> String {
         let j = &self.joints[ji];
         if let Some(seat) = j.seat {
             return self.seat_xml(ji, seat);
         }
-        let (pin, sl) = (&self.nodes[j.pin], &self.nodes[j.slider]);
+        let (mut pin, mut sl) = (&self.nodes[j.pin], &self.nodes[j.slider]);
+        let (mut axis, mut offset) = (j.axis, j.initial_offset);
+        if reversed {
+            std::mem::swap(&mut pin, &mut sl);
+            axis = axis.map(|a| -a);
+            offset = -offset;
+        }
         let d = sub(sl.position, pin.position);
         let (fs, _) = j.limits.forces();
         let limits = match j.limits {
@@ -595,14 +523,14 @@ impl TrussLayout {
         if let Some(k) = j.tangential_stiffness {
             let _ = write!(extra, " tangential_stiffness=\"{}\"", fmt_num(k));
         }
-        if j.initial_offset != 0.0 {
-            let _ = write!(extra, " initial_offset=\"{}\"", fmt_num(j.initial_offset));
+        if offset != 0.0 {
+            let _ = write!(extra, " initial_offset=\"{}\"", fmt_num(offset));
         }
         let mut s = String::new();
         let mut note = String::new();
         self.item_comment(&mut note, &j.name);
         s.push_str(&note);
-        joint_head(&mut s, j, "prismatic", Some(d), &pin.name, &sl.name);
+        joint_head(&mut s, j, axis, "prismatic", Some(d), &pin.name, &sl.name);
         let _ = writeln!(
             s,
             "    <limit lower=\"-0.001\" upper=\"0.001\" effort=\"{}\" velocity=\"1\"/>",
@@ -614,11 +542,186 @@ impl TrussLayout {
     }
 }
 
+/// The assembly tree of a layout: each element's parent node, the tree joints (XML) and
+/// the loop closures (XML).
+struct SpanningTree {
+    elem_parent: Vec<Option<usize>>,
+    joints: Vec<String>,
+    closures: Vec<String>,
+}
+
+impl TrussLayout {
+    /// Breadth-first spanning tree from the first supported node. Friction joints are tree
+    /// edges from pin to slider; with `reverse`, an axial slider reached (through its
+    /// member) before its pin is also entered from the slider side: the joint is written
+    /// with parent the slider and child the pin, its axis and initial offset negated (the
+    /// same relative motion, the same slip sign). Members that would close a loop get a
+    /// `<creak:closure>`.
+    fn spanning_tree(&self, reverse: bool) -> Result<SpanningTree, GenerateError> {
+        let n = self.nodes.len();
+        let mut inc: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (i, e) in self.elements.iter().enumerate() {
+            inc[e.a].push(i);
+            inc[e.b].push(i);
+        }
+        let mut slider_of = vec![None; n];
+        let mut joints_at: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (ji, j) in self.joints.iter().enumerate() {
+            slider_of[j.slider] = Some(ji);
+            joints_at[j.pin].push(ji);
+        }
+        let master = |mut x: usize| {
+            let mut guard = 0;
+            while let Some(j) = slider_of[x] {
+                x = self.joints[j].pin;
+                guard += 1;
+                if guard > n {
+                    break;
+                }
+            }
+            x
+        };
+        let root = self
+            .supports
+            .first()
+            .map(|s| master(s.node))
+            .unwrap_or_else(|| master(0));
+        let mut placed = vec![false; n];
+        let mut elem_parent: Vec<Option<usize>> = vec![None; self.elements.len()];
+        let mut tree_joints: Vec<String> = Vec::new();
+        let mut closures: Vec<String> = Vec::new();
+        let mut queue = std::collections::VecDeque::new();
+        let place_group = |start: usize,
+                           placed: &mut Vec<bool>,
+                           queue: &mut std::collections::VecDeque<usize>,
+                           tree: &mut Vec<String>| {
+            let mut stack = vec![start];
+            placed[start] = true;
+            queue.push_back(start);
+            while let Some(p) = stack.pop() {
+                for &ji in &joints_at[p] {
+                    let j = &self.joints[ji];
+                    if placed[j.slider] {
+                        continue;
+                    }
+                    placed[j.slider] = true;
+                    queue.push_back(j.slider);
+                    stack.push(j.slider);
+                    tree.push(self.friction_joint_xml(ji, false));
+                }
+            }
+        };
+        // An unplaced slider whose pin (and its pin's, up the chain) is unplaced too, and
+        // whose joints are axial sliders: it can be entered from the slider side.
+        let enterable = |x: usize, placed: &[bool]| {
+            reverse
+                && !placed[x]
+                && !placed[master(x)]
+                && std::iter::successors(slider_of[x], |&j| slider_of[self.joints[j].pin])
+                    .all(|j| self.joints[j].seat.is_none())
+        };
+        let closure = |e: &LayoutElement, other: usize, d: [f64; 3]| {
+            format!(
+                "  <creak:closure id=\"{}_at_{}\" a=\"{}\" b=\"{}\" at_a=\"{} {} {}\"/>",
+                xml_attr(&e.name),
+                xml_attr(&self.nodes[other].name),
+                xml_attr(&e.name),
+                xml_attr(&self.nodes[other].name),
+                d[0],
+                d[1],
+                d[2]
+            )
+        };
+        // Members that reach an enterable slider: entered from there only once the tree
+        // has grown as far as it can from pin to slider (so a fitting reachable through
+        // another member, a supported one in particular, is entered through that member).
+        let mut pending: Vec<(usize, usize)> = Vec::new();
+        let mut supported = vec![false; n];
+        for sp in &self.supports {
+            supported[sp.node] = true;
+        }
+        place_group(root, &mut placed, &mut queue, &mut tree_joints);
+        loop {
+            while let Some(x) = queue.pop_front() {
+                for &ei in &inc[x] {
+                    if elem_parent[ei].is_some() {
+                        continue;
+                    }
+                    let e = &self.elements[ei];
+                    let other = if e.a == x { e.b } else { e.a };
+                    elem_parent[ei] = Some(x);
+                    tree_joints.push(fixed_joint(&self.nodes[x].name, &e.name, [0.0; 3]));
+                    let d = sub(self.nodes[other].position, self.nodes[x].position);
+                    if !placed[other] && master(other) == other {
+                        tree_joints.push(fixed_joint(&e.name, &self.nodes[other].name, d));
+                        place_group(other, &mut placed, &mut queue, &mut tree_joints);
+                    } else if enterable(other, &placed) {
+                        pending.push((ei, x));
+                    } else {
+                        closures.push(closure(e, other, d));
+                    }
+                }
+            }
+            // A supported fitting entered through a slider would be the slider's joint's
+            // child, which the loader refuses: enter unsupported fittings first.
+            let candidate = |&(ei, x): &(usize, usize), supported_ok: bool| {
+                let e = &self.elements[ei];
+                let other = if e.a == x { e.b } else { e.a };
+                enterable(other, &placed) && (supported_ok || !supported[master(other)])
+            };
+            let next = pending
+                .iter()
+                .position(|p| candidate(p, false))
+                .or_else(|| pending.iter().position(|p| candidate(p, true)));
+            let Some(k) = next else { break };
+            let (ei, x) = pending.remove(k);
+            let e = &self.elements[ei];
+            let other = if e.a == x { e.b } else { e.a };
+            let d = sub(self.nodes[other].position, self.nodes[x].position);
+            tree_joints.push(fixed_joint(&e.name, &self.nodes[other].name, d));
+            placed[other] = true;
+            queue.push_back(other);
+            let mut s = other;
+            while let Some(ji) = slider_of[s] {
+                let pin = self.joints[ji].pin;
+                if placed[pin] {
+                    break;
+                }
+                tree_joints.push(self.friction_joint_xml(ji, true));
+                place_group(pin, &mut placed, &mut queue, &mut tree_joints);
+                s = pin;
+            }
+        }
+        for (ei, x) in pending {
+            let e = &self.elements[ei];
+            let other = if e.a == x { e.b } else { e.a };
+            closures.push(closure(
+                e,
+                other,
+                sub(self.nodes[other].position, self.nodes[x].position),
+            ));
+        }
+        // Anything unplaced (a group reached only through a slider): not supported.
+        if let Some(i) = (0..n).find(|&i| !placed[i]) {
+            return Err(GenerateError::Layout(format!(
+                "node `{}` cannot be reached by the spanning tree (is it connected only to a friction-joint slider?)",
+                self.nodes[i].name
+            )));
+        }
+        Ok(SpanningTree {
+            elem_parent,
+            joints: tree_joints,
+            closures,
+        })
+    }
+}
+
 /// The opening of a friction joint's `<joint>`: name and type, origin (if any), parent,
-/// child and axis lines.
+/// child and axis (`axis`) lines.
 fn joint_head(
     s: &mut String,
     j: &LayoutJoint,
+    axis: [f64; 3],
     kind: &str,
     origin: Option<[f64; 3]>,
     parent: &str,
@@ -643,9 +746,9 @@ fn joint_head(
     let _ = writeln!(
         s,
         "    <axis xyz=\"{} {} {}\"/>",
-        fmt_num(j.axis[0]),
-        fmt_num(j.axis[1]),
-        fmt_num(j.axis[2])
+        fmt_num(axis[0]),
+        fmt_num(axis[1]),
+        fmt_num(axis[2])
     );
 }
 
@@ -669,7 +772,7 @@ impl TrussLayout {
         let mut s = String::new();
         self.item_comment(&mut s, &j.name);
         let origin = (d != [0.0; 3]).then_some(d);
-        joint_head(&mut s, j, "continuous", origin, &pin.name, &sl.name);
+        joint_head(&mut s, j, j.axis, "continuous", origin, &pin.name, &sl.name);
         let preload = if seat.preload > 0.0 {
             format!(" preload=\"{}\"", fmt_num(seat.preload))
         } else {
