@@ -302,8 +302,8 @@ impl TrussLayout {
 
     /// Write the layout as URDF with the `creak:` extension. The assembly tree is a
     /// breadth-first spanning tree from the first supported node (friction joints are
-    /// always tree edges, pin to slider); members that would close a loop get a
-    /// `<creak:closure>`.
+    /// tree edges, pin to slider, or slider to pin where a fitting is reached only through
+    /// sliders); members that would close a loop get a `<creak:closure>`.
     pub fn to_urdf(&self) -> Result<String, GenerateError> {
         let n = self.nodes.len();
         let mut out = String::new();
