@@ -370,77 +370,9 @@ impl TrussLayout {
             let _ = writeln!(out, "  </link>");
         }
         for (ei, e) in self.elements.iter().enumerate() {
-            let Some(from) = elem_parent[ei] else {
-                continue;
-            };
-            let to = if e.a == from { e.b } else { e.a };
-            let d = sub(self.nodes[to].position, self.nodes[from].position);
-            let len = norm(d);
-            let mid = [d[0] / 2.0, d[1] / 2.0, d[2] / 2.0];
-            let pitch = (d[0] * d[0] + d[1] * d[1]).sqrt().atan2(d[2]);
-            let yaw = d[1].atan2(d[0]);
-            if noted_groups.insert(e.group.clone()) {
-                for (g, note) in &self.group_notes {
-                    if *g == e.group {
-                        let _ = writeln!(out, "  <!-- {} -->", xml_comment(note));
-                    }
-                }
+            if let Some(from) = elem_parent[ei] {
+                self.element_link_xml(&mut out, e, from, &mut noted_groups);
             }
-            self.item_comment(&mut out, &e.name);
-            let _ = writeln!(out, "  <link name=\"{}\">", xml_attr(&e.name));
-            let geom = format!(
-                "<origin xyz=\"{} {} {}\" rpy=\"0 {} {}\"/><geometry><cylinder radius=\"{}\" length=\"{}\"/></geometry>",
-                fmt_num(mid[0]),
-                fmt_num(mid[1]),
-                fmt_num(mid[2]),
-                fmt_num(pitch),
-                fmt_num(yaw),
-                fmt_num(e.props.radius()),
-                fmt_num(len)
-            );
-            let _ = writeln!(out, "    <visual>{geom}</visual>");
-            let _ = writeln!(out, "    <collision>{geom}</collision>");
-            let p = &e.props;
-            let section = match (p.area, p.diameter) {
-                (Some(a), _) => format!("area=\"{}\"", fmt_num(a)),
-                (None, Some(d)) => format!("diameter=\"{}\"", fmt_num(d)),
-                (None, None) => String::new(),
-            };
-            let mut extra = String::new();
-            if let ElementKind::Member = e.kind {
-                if let Some(i) = p.second_moment {
-                    let _ = write!(extra, " second_moment=\"{}\"", fmt_num(i));
-                }
-                if let Some(k) = p.end_fixity {
-                    let _ = write!(extra, " end_fixity=\"{}\"", fmt_num(k));
-                }
-                if let Some(f) = p.frame {
-                    let _ = write!(
-                        extra,
-                        " frame=\"true\" segments=\"{}\" poisson_ratio=\"{}\"",
-                        f.segments,
-                        fmt_num(f.poisson_ratio)
-                    );
-                }
-            }
-            let tag = match e.kind {
-                ElementKind::Member => "member".to_string(),
-                ElementKind::Cable { pretension } => {
-                    let _ = write!(extra, " pretension=\"{}\"", fmt_num(pretension));
-                    "cable".to_string()
-                }
-            };
-            let _ = writeln!(
-                out,
-                "    <creak:{tag} group=\"{}\" youngs_modulus=\"{}\" {section} cte=\"{}\" density=\"{}\" length=\"{}\"{extra}/>",
-                xml_attr(&e.group),
-                fmt_num(p.youngs_modulus),
-                fmt_num(p.cte),
-                fmt_num(p.density),
-                fmt_num(len)
-            );
-            thermal_xml(&mut out, &p.thermal);
-            let _ = writeln!(out, "  </link>");
         }
         for j in &tree_joints {
             out.push_str(j);
@@ -542,6 +474,87 @@ impl TrussLayout {
     }
 }
 
+impl TrussLayout {
+    /// The link of element `e`, placed from node `from`, with its group's notes before
+    /// the group's first link.
+    fn element_link_xml(
+        &self,
+        out: &mut String,
+        e: &LayoutElement,
+        from: usize,
+        noted_groups: &mut std::collections::BTreeSet<String>,
+    ) {
+        let to = if e.a == from { e.b } else { e.a };
+        let d = sub(self.nodes[to].position, self.nodes[from].position);
+        let len = norm(d);
+        let mid = [d[0] / 2.0, d[1] / 2.0, d[2] / 2.0];
+        let pitch = (d[0] * d[0] + d[1] * d[1]).sqrt().atan2(d[2]);
+        let yaw = d[1].atan2(d[0]);
+        if noted_groups.insert(e.group.clone()) {
+            for (g, note) in &self.group_notes {
+                if *g == e.group {
+                    let _ = writeln!(out, "  <!-- {} -->", xml_comment(note));
+                }
+            }
+        }
+        self.item_comment(out, &e.name);
+        let _ = writeln!(out, "  <link name=\"{}\">", xml_attr(&e.name));
+        let geom = format!(
+            "<origin xyz=\"{} {} {}\" rpy=\"0 {} {}\"/><geometry><cylinder radius=\"{}\" length=\"{}\"/></geometry>",
+            fmt_num(mid[0]),
+            fmt_num(mid[1]),
+            fmt_num(mid[2]),
+            fmt_num(pitch),
+            fmt_num(yaw),
+            fmt_num(e.props.radius()),
+            fmt_num(len)
+        );
+        let _ = writeln!(out, "    <visual>{geom}</visual>");
+        let _ = writeln!(out, "    <collision>{geom}</collision>");
+        let p = &e.props;
+        let section = match (p.area, p.diameter) {
+            (Some(a), _) => format!("area=\"{}\"", fmt_num(a)),
+            (None, Some(d)) => format!("diameter=\"{}\"", fmt_num(d)),
+            (None, None) => String::new(),
+        };
+        let mut extra = String::new();
+        if let ElementKind::Member = e.kind {
+            if let Some(i) = p.second_moment {
+                let _ = write!(extra, " second_moment=\"{}\"", fmt_num(i));
+            }
+            if let Some(k) = p.end_fixity {
+                let _ = write!(extra, " end_fixity=\"{}\"", fmt_num(k));
+            }
+            if let Some(f) = p.frame {
+                let _ = write!(
+                    extra,
+                    " frame=\"true\" segments=\"{}\" poisson_ratio=\"{}\"",
+                    f.segments,
+                    fmt_num(f.poisson_ratio)
+                );
+            }
+        }
+        let tag = match e.kind {
+            ElementKind::Member => "member".to_string(),
+            ElementKind::Cable { pretension } => {
+                let _ = write!(extra, " pretension=\"{}\"", fmt_num(pretension));
+                "cable".to_string()
+            }
+        };
+        let _ = writeln!(
+            out,
+            "    <creak:{tag} group=\"{}\" youngs_modulus=\"{}\" {section} cte=\"{}\" density=\"{}\" length=\"{}\"{extra}/>",
+            xml_attr(&e.group),
+            fmt_num(p.youngs_modulus),
+            fmt_num(p.cte),
+            fmt_num(p.density),
+            fmt_num(len)
+        );
+        thermal_xml(out, &p.thermal);
+        let _ = writeln!(out, "  </link>");
+    }
+}
+
 /// The assembly tree of a layout: each element's parent node, the tree joints (XML) and
 /// the loop closures (XML).
 struct SpanningTree {
@@ -559,17 +572,7 @@ impl TrussLayout {
     /// `<creak:closure>`.
     fn spanning_tree(&self, reverse: bool) -> Result<SpanningTree, GenerateError> {
         let n = self.nodes.len();
-        let mut inc: Vec<Vec<usize>> = vec![Vec::new(); n];
-        for (i, e) in self.elements.iter().enumerate() {
-            inc[e.a].push(i);
-            inc[e.b].push(i);
-        }
-        let mut slider_of = vec![None; n];
-        let mut joints_at: Vec<Vec<usize>> = vec![Vec::new(); n];
-        for (ji, j) in self.joints.iter().enumerate() {
-            slider_of[j.slider] = Some(ji);
-            joints_at[j.pin].push(ji);
-        }
+        let (inc, slider_of, joints_at) = self.incidence();
         let master = |mut x: usize| {
             let mut guard = 0;
             while let Some(j) = slider_of[x] {
@@ -621,16 +624,7 @@ impl TrussLayout {
                     .all(|j| self.joints[j].seat.is_none())
         };
         let closure = |e: &LayoutElement, other: usize, d: [f64; 3]| {
-            format!(
-                "  <creak:closure id=\"{}_at_{}\" a=\"{}\" b=\"{}\" at_a=\"{} {} {}\"/>",
-                xml_attr(&e.name),
-                xml_attr(&self.nodes[other].name),
-                xml_attr(&e.name),
-                xml_attr(&self.nodes[other].name),
-                d[0],
-                d[1],
-                d[2]
-            )
+            closure_xml(&e.name, &self.nodes[other].name, d)
         };
         // Members that reach an enterable slider: entered from there only once the tree
         // has grown as far as it can from pin to slider (so a fitting reachable through
@@ -714,6 +708,41 @@ impl TrussLayout {
             closures,
         })
     }
+}
+
+impl TrussLayout {
+    /// Per node: the elements at it, the joint whose slider it is, the joints it is the
+    /// pin of.
+    #[allow(clippy::type_complexity)]
+    fn incidence(&self) -> (Vec<Vec<usize>>, Vec<Option<usize>>, Vec<Vec<usize>>) {
+        let n = self.nodes.len();
+        let mut inc: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (i, e) in self.elements.iter().enumerate() {
+            inc[e.a].push(i);
+            inc[e.b].push(i);
+        }
+        let mut slider_of = vec![None; n];
+        let mut joints_at: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (ji, j) in self.joints.iter().enumerate() {
+            slider_of[j.slider] = Some(ji);
+            joints_at[j.pin].push(ji);
+        }
+        (inc, slider_of, joints_at)
+    }
+}
+
+/// A loop closure of member link `a` at node link `b`, `d` from `a`'s origin.
+fn closure_xml(a: &str, b: &str, d: [f64; 3]) -> String {
+    format!(
+        "  <creak:closure id=\"{}_at_{}\" a=\"{}\" b=\"{}\" at_a=\"{} {} {}\"/>",
+        xml_attr(a),
+        xml_attr(b),
+        xml_attr(a),
+        xml_attr(b),
+        d[0],
+        d[1],
+        d[2]
+    )
 }
 
 /// The opening of a friction joint's `<joint>`: name and type, origin (if any), parent,
