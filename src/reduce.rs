@@ -116,9 +116,19 @@ pub struct CreakElementParams {
     pub xi1t: f64,
     /// Critical thermal displacement of first slip, dimensionless.
     pub xi1t_cr: f64,
-    /// Load factor (x the reduction's load) of first slip for an initially unstressed
-    /// element: xi1t_cr / |xi1t|.
+    /// Interface force at the reference temperature, N (same sign convention as
+    /// `element_force`): what the cable pretension and the joints' initial offsets put on
+    /// the stuck joint at T_ref (the full structure's statics under zero thermal load).
+    /// The element starts from this pre-stressed state (`CreakModelBuilder::reference_force`).
+    pub reference_force: f64,
+    /// Load factor (x the reduction's load, >= 0) of first slip from the reference state:
+    /// the smallest `lambda` with `|reference_force + lambda element_force| = Fs`
+    /// (`xi1t_cr / |xi1t|` for an unstressed element; 0 if the reference force already
+    /// reaches Fs; infinite if the load puts no force on the joint). The same number as
+    /// `creak statics`' slip factor of the joint.
     pub critical_load_factor: f64,
+    /// The same for the reversed load (<= 0).
+    pub critical_load_factor_reverse: f64,
     /// Frequency of the chosen pin mode, Hz.
     pub pin_mode_hz: f64,
     /// Its MAC against the slip shape.
@@ -244,13 +254,16 @@ fn reducible(
 }
 
 /// The pin side's element mask: the slipping path and the slider group removed, cables
-/// taut or slack as at the reference state.
+/// taut or slack as at the reference state; and the joint's interface force at the
+/// reference state (pretension and initial offsets, no thermal load).
 fn pin_side_mask(
     s: &Structure,
+    joint: FrictionJointId,
     path: &[MemberId],
     slider_group: &[bool],
-) -> Result<ElementMask, FeError> {
+) -> Result<(ElementMask, f64), FeError> {
     let reference = fe::statics(s, &ThermalLoad::zero(s), &StaticsOptions::default())?;
+    let reference_force = reference.joints[joint.0].interface_force;
     let mut mask = ElementMask::all(s);
     for c in &reference.cables {
         mask.cables[c.id.0] = !c.slack;
@@ -263,7 +276,23 @@ fn pin_side_mask(
             mask.node_masses[x] = false;
         }
     }
-    Ok(mask)
+    Ok((mask, reference_force))
+}
+
+/// The load factors `(forward >= 0, reverse <= 0)` at which `|f0 + lambda f1|` reaches
+/// `fs`, from the unstressed element's `forward` when `f0 = 0`.
+fn slip_load_factors(f0: f64, f1: f64, fs: f64, unstressed: f64) -> (f64, f64) {
+    if f0 == 0.0 {
+        return (unstressed, -unstressed);
+    }
+    if f0.abs() >= fs {
+        return (0.0, 0.0);
+    }
+    if f1 == 0.0 {
+        return (f64::INFINITY, f64::NEG_INFINITY);
+    }
+    let (a, b) = ((fs - f0) / f1, (-fs - f0) / f1);
+    (a.max(b), a.min(b))
 }
 
 /// The pin side's modes against the slip shape.
@@ -396,7 +425,7 @@ pub fn reduce(
         .collect();
     let (ps, k2) = slip_path(s, j, &path, &slider_group, &load)?;
     // Pin side: the slipping path removed; cables as at the reference state.
-    let mask = pin_side_mask(s, &path, &slider_group)?;
+    let (mask, reference_force) = pin_side_mask(s, joint, &path, &slider_group)?;
     let l = slip_load(&model, &ps, j.pin.0, k2);
     let kmat = model.stiffness(&mask);
     let chol = kmat
@@ -455,6 +484,9 @@ pub fn reduce(
     let kappa = k2 / k1;
     let xi1t = x1t / x_star;
     let xi1t_cr = (kappa + 1.0) / (kappa * (1.0 - alpha_r).abs());
+    let element_force = k1 * k2 / (k1 + k2) * (x1t - x2t);
+    let (critical_load_factor, critical_load_factor_reverse) =
+        slip_load_factors(reference_force, element_force, fs, xi1t_cr / xi1t.abs());
     // Full structure, stuck: FE interface force per unit load (pretension excluded).
     let full = fe::statics(
         s,
@@ -485,10 +517,12 @@ pub fn reduce(
         x_star,
         xi1t,
         xi1t_cr,
-        critical_load_factor: xi1t_cr / xi1t.abs(),
+        reference_force,
+        critical_load_factor,
+        critical_load_factor_reverse,
         pin_mode_hz: modes.hz,
         pin_mode_mac: modes.mac,
-        element_force: k1 * k2 / (k1 + k2) * (x1t - x2t),
+        element_force,
         fe_force: full.joints[joint.0].thermal_interface_force,
         attached: modes.attached,
     })

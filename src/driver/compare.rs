@@ -227,6 +227,18 @@ pub struct Comparison {
     pub rom: Vec<SlipEvent>,
     /// Differences.
     pub errors: CompareErrors,
+    /// The other friction joints that slipped in the rapier run (the ROM models one
+    /// joint: their slips change its load path); serialised only when there are some.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub other_joints: Vec<OtherJointSlips>,
+    /// What the comparison left out: one warning per other joint that slipped in the
+    /// rapier run; serialised only when there are some.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
+    /// What the comparison took in that a reader should know (the reference state's
+    /// interface force); serialised only when there are some.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
     /// The ROM run (samples for plots).
     #[serde(skip)]
     pub rom_run: RomRun,
@@ -266,6 +278,71 @@ fn rom_slips<S: Serializer>(slips: &[SlipEvent], s: S) -> Result<S::Ok, S::Error
     write_slips(slips.iter().map(|e| (e.t, e.step, e.direction)), s)
 }
 
+/// Slips of another friction joint in the rapier run of a comparison.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct OtherJointSlips {
+    /// The joint.
+    pub joint: String,
+    /// Its slips in the run's window.
+    pub slips: usize,
+    /// Its first breakaway (s).
+    #[serde(rename = "first_t_s")]
+    pub first_t: f64,
+}
+
+/// The other joints' slips in `events` (all joints of a rapier run) besides `joint`, in
+/// order of their first breakaway.
+pub fn other_joint_slips(events: &[EventRecord], joint: &str) -> Vec<OtherJointSlips> {
+    let mut out: Vec<OtherJointSlips> = Vec::new();
+    for e in events.iter().filter(|e| e.joint != joint) {
+        match out.iter_mut().find(|o| o.joint == e.joint) {
+            Some(o) => {
+                o.slips += 1;
+                o.first_t = o.first_t.min(e.t);
+            }
+            None => out.push(OtherJointSlips {
+                joint: e.joint.clone(),
+                slips: 1,
+                first_t: e.t,
+            }),
+        }
+    }
+    out.sort_by(|a, b| a.first_t.total_cmp(&b.first_t));
+    out
+}
+
+/// The warnings of a comparison of `joint` (first rapier breakaway `first`): the other
+/// joints' slips.
+fn other_joint_warnings(
+    joint: &str,
+    first: Option<f64>,
+    others: &[OtherJointSlips],
+) -> Vec<String> {
+    let mut notes = Vec::new();
+    for o in others {
+        let before = match first {
+            Some(t) if o.first_t < t => format!(", before `{joint}`'s first slip at {t:.6} s"),
+            Some(_) => String::new(),
+            None => format!(" (`{joint}` did not slip)"),
+        };
+        notes.push(format!(
+            "friction joint `{}` also slipped in the rapier run: {} slip(s), the first at {:.6} s{before}; the ROM models `{joint}` alone with the other joints stuck, so the runs differ from then on",
+            o.joint, o.slips, o.first_t
+        ));
+    }
+    notes
+}
+
+/// The notes of a comparison: the reference state's interface force, when there is one.
+fn reference_notes(reference_force: f64) -> Vec<String> {
+    if reference_force == 0.0 {
+        return Vec::new();
+    }
+    vec![format!(
+        "the interface force at T_ref ({reference_force:.6e} N, from cable pretension and initial offsets) is included: the ROM starts from that pre-stressed state"
+    )]
+}
+
 /// The parameters of the joint's creak element used by the ROM.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct ElementSummary {
@@ -291,6 +368,14 @@ pub struct ElementSummary {
     pub mu: f64,
     /// omega (rad/s).
     pub omega: f64,
+    /// Interface force at T_ref (N): cable pretension and initial offsets; serialised
+    /// only when non-zero.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub reference_force: f64,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 fn fe(e: FeError) -> DriverError {
@@ -351,7 +436,8 @@ fn rom_for_joint_with(
     let (x1t, x2t) = loads(&p);
     // The joint's own law: a compliant one runs the ROM's stepped integrator.
     let joint = structure.friction_joint(id);
-    let builder = CreakModel::builder(element);
+    // The pre-stressed reference state (cable pretension, initial offsets).
+    let builder = CreakModel::builder(element).reference_force(p.reference_force);
     let builder = if joint.law.is_compliant() {
         let law = joint.friction_law().map_err(|e| DriverError::Input {
             message: format!("friction joint `{}`: {e}", joint.name),
@@ -548,7 +634,9 @@ pub fn compare_with(
         .unwrap_or(0);
     let name = &structure.friction_joints()[jid].name;
     let mut rapier = read_events(&rapier_dir.join(EVENTS_FILE))?;
+    let other_joints = other_joint_slips(&rapier, name);
     rapier.retain(|e| &e.joint == name);
+    let warnings = other_joint_warnings(name, rapier.first().map(|e| e.t), &other_joints);
     let rom = rom_run.slips.clone();
     let errors = compare_slips(&rapier, &rom, |t| x1t_profile.value(t));
     Ok(Comparison {
@@ -570,11 +658,15 @@ pub fn compare_with(
             kappa: p.kappa,
             mu: p.mu,
             omega: p.omega,
+            reference_force: p.reference_force,
         },
         setup,
         rapier,
         rom,
         errors,
+        other_joints,
+        warnings,
+        notes: reference_notes(p.reference_force),
         rom_run,
     })
 }

@@ -34,8 +34,10 @@ mod settle;
 
 pub use compare::{
     choose_element, compare, compare_slips, compare_with, rom_for_joint, CompareErrors,
-    CompareOptions, CompareSetup, Comparison, ElementSummary, JointMode, RomChoice, STATIC_OMEGA_H,
+    CompareOptions, CompareSetup, Comparison, ElementSummary, JointMode, OtherJointSlips, RomChoice,
+    STATIC_OMEGA_H,
 };
+pub use compare::other_joint_slips;
 pub use fixed::{run_fixed, FixedRunOptions, Progress};
 pub use interrupt::{signal_name, Interrupt};
 pub use multirate::{run_multirate, MultirateOptions};

@@ -30,6 +30,8 @@ pub struct CreakModel {
     structure: Option<(Structure, Coupling)>,
     x1t: LoadProfile,
     x2t: SliderLoad,
+    reference_force: f64,
+    x1_reference: f64,
     pub(crate) compiled: Compiled,
 }
 
@@ -49,6 +51,7 @@ pub struct CreakModelBuilder {
     structure: Option<(Structure, Coupling)>,
     x1t: LoadProfile,
     x2t: SliderLoad,
+    reference_force: f64,
 }
 
 impl CreakModelBuilder {
@@ -61,6 +64,7 @@ impl CreakModelBuilder {
             structure: None,
             x1t: LoadProfile::ramp(0.0, 0.0),
             x2t: SliderLoad::Ratio(0.0),
+            reference_force: 0.0,
         }
     }
 
@@ -109,6 +113,18 @@ impl CreakModelBuilder {
         self
     }
 
+    /// The interface force at zero thermal load (N, the element's sign convention
+    /// `F = k1 k2/(k1+k2) (x1t - x2t - dx)`): the pre-stressed reference state of a joint
+    /// in a structure (cable pretension, initial offsets). It enters as a constant offset
+    /// of the pin's free position, `F0 / g` with `g` the stuck force per unit `x1t`, so a
+    /// run starts stuck with `dx = 0` carrying `F0` (a compliant law on its virgin curve).
+    /// Samples and events report `x1t` without it. Default 0.
+    #[must_use]
+    pub fn reference_force(mut self, force: f64) -> Self {
+        self.reference_force = force;
+        self
+    }
+
     /// Validate and compile.
     pub fn build(self) -> Result<CreakModel, RomError> {
         let law = match (self.law, self.fs_fk) {
@@ -128,15 +144,32 @@ impl CreakModelBuilder {
         let full = assemble(&self.element, self.structure.as_ref())?;
         let stick = PhaseSystem::build(&full, PhaseKind::Stick, None)?;
         let slip = PhaseSystem::build(&full, PhaseKind::Slip, Some(&stick.force))?;
+        finite("reference force", self.reference_force)?;
+        let x1_reference = if self.reference_force == 0.0 {
+            0.0
+        } else {
+            self.reference_force / stuck_force_per_x1t(&stick)
+        };
         Ok(CreakModel {
             element: self.element,
             law,
             structure: self.structure,
             x1t: self.x1t,
             x2t: self.x2t,
+            reference_force: self.reference_force,
+            x1_reference,
             compiled: Compiled { full, stick, slip },
         })
     }
+}
+
+/// The stuck interface force in static equilibrium per unit pin displacement `x1t`
+/// (`k1 k2 / (k1 + k2)` for the bare element).
+fn stuck_force_per_x1t(stick: &PhaseSystem) -> f64 {
+    let mut w = [[0.0; NI]; 3];
+    w[0][0] = 1.0;
+    let z = stick.equilibrium(&w[0]);
+    stick.force.eval(&z, &w)[0]
 }
 
 fn assemble(
@@ -228,6 +261,18 @@ impl CreakModel {
     /// The slider's thermal history.
     pub fn x2t(&self) -> &SliderLoad {
         &self.x2t
+    }
+
+    /// The interface force at zero thermal load (N; see
+    /// [`CreakModelBuilder::reference_force`]).
+    pub fn reference_force(&self) -> f64 {
+        self.reference_force
+    }
+
+    /// The constant offset of the pin's free position that carries the reference force
+    /// (m; 0 without one).
+    pub fn x1_reference(&self) -> f64 {
+        self.x1_reference
     }
 
     pub(crate) fn law_clone(&self) -> Box<dyn FrictionLaw> {

@@ -255,6 +255,11 @@ impl<'m> RomSimulator<'m> {
             },
             SliderLoad::Profile(p) => segment(p, 1.0, t0, t1)?,
         };
+        let mut x1 = x1;
+        let x1_ref = self.model.x1_reference();
+        if x1_ref != 0.0 {
+            x1.c0 += x1_ref; // the pre-stressed reference state (after x2 = alpha_r x1t)
+        }
         let (dx, f) = match self.phase {
             Phase::Stick { dx } => (dx, 0.0),
             Phase::Slip { force, .. } => (0.0, force),
@@ -285,7 +290,7 @@ impl<'m> RomSimulator<'m> {
         };
         Sample {
             t,
-            x1t: w[0][0],
+            x1t: w[0][0] - self.model.x1_reference(),
             x2t: w[0][1],
             x1: r[0],
             x2: r[1],
@@ -411,7 +416,7 @@ impl<'m> RomSimulator<'m> {
                 }
                 self.law.commit();
                 let dir = out.state.direction();
-                let x1t = wv[0][0];
+                let x1t = wv[0][0] - model.x1_reference();
                 if full.massless {
                     let coef = model.stick_dforce_ddx();
                     let dx_new = dx + (out.force - hold) / coef;
@@ -537,7 +542,7 @@ impl<'m> RomSimulator<'m> {
                         self.open = Some(OpenSlip {
                             event: SlipEvent {
                                 t: self.t,
-                                x1t: wv[0][0],
+                                x1t: wv[0][0] - model.x1_reference(),
                                 step: 0.0,
                                 duration: 0.0,
                                 direction: ndir,

@@ -165,6 +165,7 @@ impl<'m> Stepped<'m> {
         Ok(run)
     }
 
+    /// The thermal displacements `(x1t, x2t)` at `t` (what samples and events report).
     fn x_t(&self, t: f64) -> (f64, f64) {
         let x1 = self.model.x1t().value(t);
         let x2 = match self.model.x2t() {
@@ -172,6 +173,18 @@ impl<'m> Stepped<'m> {
             SliderLoad::Profile(p) => p.value(t),
         };
         (x1, x2)
+    }
+
+    /// The pin's and slider's free positions at `t`: the thermal displacements with the
+    /// pin's reference offset (the pre-stressed reference state).
+    fn free_positions(&self, t: f64) -> (f64, f64) {
+        let (x1, x2) = self.x_t(t);
+        let x1_ref = self.model.x1_reference();
+        if x1_ref != 0.0 {
+            (x1 + x1_ref, x2)
+        } else {
+            (x1, x2)
+        }
     }
 
     fn x_t_rate(&self, t: f64) -> (f64, f64) {
@@ -185,7 +198,7 @@ impl<'m> Stepped<'m> {
 
     /// Thermal force vector `E [x1t, x2t, 0, 0]` at `t`.
     fn thermal_force(&self, t: f64) -> DVector<f64> {
-        let (x1, x2) = self.x_t(t);
+        let (x1, x2) = self.free_positions(t);
         self.full.e.column(0) * x1 + self.full.e.column(1) * x2
     }
 
@@ -489,7 +502,7 @@ impl<'m> Stepped<'m> {
 
     fn energies(&self, p: &Point) -> (f64, f64) {
         let ke = 0.5 * p.v.dot(&(&self.full.m * &p.v));
-        let (x1t, x2t) = self.x_t(p.t);
+        let (x1t, x2t) = self.free_positions(p.t);
         let (k1, k2) = (self.full.k1, self.full.k2);
         let pe = 0.5 * p.r.dot(&(&self.full.k * &p.r)) - k1 * p.r[0] * x1t - k2 * p.r[1] * x2t
             + 0.5 * k1 * x1t * x1t
@@ -515,7 +528,7 @@ impl<'m> Stepped<'m> {
         let dr = &b.r - &a.r;
         let vm = (&a.v + &b.v) * 0.5;
         self.energy.damping += dr.dot(&(&self.full.c * vm));
-        let ((p0, s0), (p1, s1)) = (self.x_t(a.t), self.x_t(b.t));
+        let ((p0, s0), (p1, s1)) = (self.free_positions(a.t), self.free_positions(b.t));
         let (k1, k2) = (self.full.k1, self.full.k2);
         let w = k1 * (0.5 * (p0 + p1) - 0.5 * (a.r[0] + b.r[0])) * (p1 - p0)
             + k2 * (0.5 * (s0 + s1) - 0.5 * (a.r[1] + b.r[1])) * (s1 - s0);

@@ -121,6 +121,14 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
         Err(e) => return Err(e.into()),
     };
     let text = c.write(&args.out)?;
+    // What the comparison left out (other joints' slips) or took in (the reference
+    // state's force): on stderr, so that --json output stays one document.
+    for w in &c.warnings {
+        eprintln!("warning: {w}");
+    }
+    for note in &c.notes {
+        eprintln!("note: {note}");
+    }
     if args.json {
         println!("{text}");
     } else {

@@ -71,6 +71,8 @@ pub fn run(args: ReduceArgs) -> Result<(), CliError> {
             "k1": r.k1, "k2": r.k2, "fs": r.fs, "fk_force": r.fk_force, "m1": r.m1, "m1_mode": r.m1_mode, "m2": r.m2,
             "x_star": r.x_star, "x1t": r.x1t, "x2t": r.x2t, "xi1t": r.xi1t,
             "xi1t_cr": finite(r.xi1t_cr), "critical_load_factor": finite(r.critical_load_factor),
+            "critical_load_factor_reverse": finite(r.critical_load_factor_reverse),
+            "reference_interface_force": r.reference_force,
             "pin_mode_hz": r.pin_mode_hz, "pin_mode_mac": r.pin_mode_mac,
             "element_interface_force": r.element_force, "fe_interface_force": r.fe_force,
             "attached_modes": r.attached.iter().map(|a| json!({
@@ -98,10 +100,21 @@ pub fn run(args: ReduceArgs) -> Result<(), CliError> {
         );
         println!("  m2 {:.6e} kg, mu {:.6}", r.m2, r.mu);
         println!("  omega {:.6e} rad/s", r.omega);
-        println!(
-            "  xi1t per load {:.6}, xi1t_cr {:.6}: first slip at {:.6} x the load",
-            r.xi1t, r.xi1t_cr, r.critical_load_factor
-        );
+        if r.reference_force == 0.0 {
+            println!(
+                "  xi1t per load {:.6}, xi1t_cr {:.6}: first slip at {:.6} x the load",
+                r.xi1t, r.xi1t_cr, r.critical_load_factor
+            );
+        } else {
+            println!(
+                "  xi1t per load {:.6}, xi1t_cr {:.6} (unstressed element)",
+                r.xi1t, r.xi1t_cr
+            );
+            println!(
+                "  interface force at T_ref {:.6e} N (cable pretension, initial offsets): first slip at {:.6} x the load (reverse {:.6})",
+                r.reference_force, r.critical_load_factor, r.critical_load_factor_reverse
+            );
+        }
         println!(
             "  stuck interface force per load: element {:.6e} N, full FE {:.6e} N",
             r.element_force, r.fe_force
