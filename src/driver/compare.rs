@@ -242,6 +242,10 @@ pub struct Comparison {
     /// The ROM run (samples for plots).
     #[serde(skip)]
     pub rom_run: RomRun,
+    /// The rapier run's relative energy residual (its `summary.json`'s
+    /// `energy_residual_relative`; bound [`crate::rundir::ENERGY_RESIDUAL_BOUND`]).
+    #[serde(skip)]
+    pub rapier_energy_residual: f64,
 }
 
 /// `{"slips": [{"t_s", "step_m", "direction"}, ...]}`: what a comparison reads of a slip,
@@ -627,7 +631,7 @@ pub fn compare_with(
         ..FixedRunOptions::default()
     };
     let rapier_dir = out.join("rapier");
-    run_fixed(structure, &scene, &field, &opts, &rapier_dir, progress)?;
+    let rapier_summary = run_fixed(structure, &scene, &field, &opts, &rapier_dir, progress)?;
     let jid = structure
         .friction_joint_by_name(joint)
         .map(|j| j.index())
@@ -668,6 +672,7 @@ pub fn compare_with(
         warnings,
         notes: reference_notes(p.reference_force),
         rom_run,
+        rapier_energy_residual: rapier_summary.energy_residual_relative,
     })
 }
 

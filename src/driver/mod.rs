@@ -32,12 +32,12 @@ mod ringing;
 mod sensors;
 mod settle;
 
+pub use compare::other_joint_slips;
 pub use compare::{
     choose_element, compare, compare_slips, compare_with, rom_for_joint, CompareErrors,
-    CompareOptions, CompareSetup, Comparison, ElementSummary, JointMode, OtherJointSlips, RomChoice,
-    STATIC_OMEGA_H,
+    CompareOptions, CompareSetup, Comparison, ElementSummary, JointMode, OtherJointSlips,
+    RomChoice, STATIC_OMEGA_H,
 };
-pub use compare::other_joint_slips;
 pub use fixed::{run_fixed, FixedRunOptions, Progress};
 pub use interrupt::{signal_name, Interrupt};
 pub use multirate::{run_multirate, MultirateOptions};

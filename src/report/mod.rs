@@ -320,6 +320,13 @@ pub fn write_report(dir: &Path, title: &str) -> Result<PathBuf, ReportError> {
             flatten("", v, &mut rows);
             html.push_str("<table id=\"summary\">\n");
             for (k, v) in rows {
+                // The energy residual says whether it is within the run's bound.
+                let v = match (k.as_str(), v.parse::<f64>()) {
+                    ("energy_residual_relative", Ok(x)) => {
+                        format!("{v} ({})", crate::rundir::residual_verdict(x))
+                    }
+                    _ => v,
+                };
                 let _ = writeln!(
                     html,
                     "<tr><td class=\"k\">{}</td><td>{}</td></tr>",
@@ -433,6 +440,7 @@ mod tests {
             html.contains("energy.thermal_work") && html.contains("0.0015"),
             "{html}"
         );
+        assert!(html.contains("(within the 5e-2 bound)"), "{html}");
         assert!(html.contains("j&lt;1&gt;"));
         assert_eq!(html.matches("<tr><td>").count(), 2);
         assert!(html.contains("data:image/png;base64,iVBORw"));

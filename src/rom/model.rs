@@ -2,7 +2,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::friction::{Coulomb, FrictionLaw};
+use crate::friction::{Coulomb, FrictionInput, FrictionLaw, Presliding};
 use crate::load::LoadProfile;
 
 use super::element::{CreakElement, ElementKind};
@@ -148,7 +148,7 @@ impl CreakModelBuilder {
         let x1_reference = if self.reference_force == 0.0 {
             0.0
         } else {
-            self.reference_force / stuck_force_per_x1t(&stick)
+            reference_offset(self.reference_force, &stick, law.as_ref())?
         };
         Ok(CreakModel {
             element: self.element,
@@ -163,13 +163,65 @@ impl CreakModelBuilder {
     }
 }
 
-/// The stuck interface force in static equilibrium per unit pin displacement `x1t`
-/// (`k1 k2 / (k1 + k2)` for the bare element).
-fn stuck_force_per_x1t(stick: &PhaseSystem) -> f64 {
-    let mut w = [[0.0; NI]; 3];
-    w[0][0] = 1.0;
-    let z = stick.equilibrium(&w[0]);
-    stick.force.eval(&z, &w)[0]
+/// The offset of the pin's free position that makes the joint carry `f0` in static
+/// equilibrium at zero thermal load: `F = g x1 + c dx` stuck (`g` per unit pin
+/// displacement, `c` per unit offset: `k1 k2 / (k1 + k2)` and its negative for the bare
+/// element), with `dx` the law's presliding displacement at `f0` on its virgin curve
+/// (zero for a rigid law).
+fn reference_offset(f0: f64, stick: &PhaseSystem, law: &dyn FrictionLaw) -> Result<f64, RomError> {
+    let static_force = |input: usize| {
+        let mut w = [[0.0; NI]; 3];
+        w[0][input] = 1.0;
+        let z = stick.equilibrium(&w[0]);
+        stick.force.eval(&z, &w)[0]
+    };
+    let (g, c) = (static_force(0), static_force(2));
+    let u = match law.presliding() {
+        Presliding::Rigid => 0.0,
+        Presliding::Compliant { stiffness } => virgin_slip(law, f0, stiffness)?,
+    };
+    Ok((f0 - c * u) / g)
+}
+
+/// The slip at which a compliant law, loaded from its committed (virgin) state, carries
+/// `f0`: bracketed from `f0 / k0` by doubling, then bisected.
+fn virgin_slip(law: &dyn FrictionLaw, f0: f64, k0: f64) -> Result<f64, RomError> {
+    if f0.abs() >= law.static_limit() {
+        return Err(RomError::Invalid {
+            message: format!(
+                "the reference force {f0} N reaches the static limit {} N: the joint slips at the reference state",
+                law.static_limit()
+            ),
+        });
+    }
+    let mut l = law.boxed_clone();
+    let mut force = |u: f64| {
+        let o = l.trial(&FrictionInput::displacement(u, 0.0, 0.0));
+        l.revert_to_last_commit();
+        o.force
+    };
+    let (target, sign) = (f0.abs(), f0.signum());
+    let mut hi = target / k0;
+    let mut n = 0;
+    while sign * force(sign * hi) < target {
+        hi *= 2.0;
+        n += 1;
+        if n > 200 {
+            return Err(RomError::Invalid {
+                message: format!("the friction law does not reach the reference force {f0} N"),
+            });
+        }
+    }
+    let mut lo = 0.0;
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if sign * force(sign * mid) < target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(sign * 0.5 * (lo + hi))
 }
 
 fn assemble(

@@ -106,12 +106,12 @@ pub fn relative_residual(energy: &EnergyLedger) -> f64 {
 }
 
 /// Whether a relative energy residual is within [`ENERGY_RESIDUAL_BOUND`], in words for
-/// the commands that print one.
+/// the commands that print one (`within the 5e-2 bound`, or `ABOVE the 5e-2 bound: the run is suspect`).
 pub fn residual_verdict(relative: f64) -> String {
     if relative.abs() <= ENERGY_RESIDUAL_BOUND {
-        format!("within the bound {ENERGY_RESIDUAL_BOUND:.0e}")
+        format!("within the {ENERGY_RESIDUAL_BOUND:.0e} bound")
     } else {
-        format!("ABOVE the bound {ENERGY_RESIDUAL_BOUND:.0e}: the run is suspect")
+        format!("ABOVE the {ENERGY_RESIDUAL_BOUND:.0e} bound: the run is suspect")
     }
 }
 

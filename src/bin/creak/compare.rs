@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 
 use thermal_creak::driver::{compare_with, CompareOptions, DriverError, RomChoice};
-use thermal_creak::rundir::InputFile;
+use thermal_creak::rundir::{residual_verdict, InputFile};
 use thermal_creak::scenario::LoadFile;
 use thermal_creak::scene::AssemblyMode;
 
@@ -147,6 +147,13 @@ pub fn run(args: CompareArgs) -> Result<(), CliError> {
             pct(e.step_rel_max),
             pct(e.interval_rel_max),
             args.out.display()
+        );
+        println!(
+            "energy residual: rapier {:.2e} ({}), ROM {:.2e} ({})",
+            c.rapier_energy_residual,
+            residual_verdict(c.rapier_energy_residual),
+            c.rom_run.energy.relative_residual,
+            residual_verdict(c.rom_run.energy.relative_residual)
         );
         if let Some(note) = c.setup.joint_mode.as_ref().and_then(|m| m.note.as_ref()) {
             println!("note: {note}");
