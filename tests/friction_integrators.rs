@@ -641,8 +641,8 @@ fn two_compliant_joints_in_series_multirate_matches_fixed_at_the_first_slip() {
     std::fs::write(&load, text + &iwan("a") + &iwan("b")).unwrap();
     let runs = fixed_and_multirate(&urdf, &load, dir.path());
     let (fixed, multi) = (&runs[0], &runs[1]);
-    let t = |e: &serde_json::Value| e["t"].as_f64().unwrap();
-    let step = |e: &serde_json::Value| e["step"].as_f64().unwrap();
+    let t = |e: &serde_json::Value| e["t_s"].as_f64().unwrap();
+    let step = |e: &serde_json::Value| e["step_m"].as_f64().unwrap();
     for (a, b) in fixed.iter().zip(multi) {
         eprintln!(
             "fixed {} t {:.5} step {:.4e} | multirate {} t {:.5} step {:.4e}",
