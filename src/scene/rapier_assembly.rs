@@ -8,16 +8,20 @@
 use std::collections::VecDeque;
 
 use rapier3d_f64::prelude::{
-    GenericJoint, GenericJointBuilder, ImpulseJointSet, JointAxesMask, MassProperties,
-    MultibodyJointSet, Pose, RigidBodyBuilder, RigidBodyHandle, RigidBodySet, Vector,
+    GenericJoint, GenericJointBuilder, ImpulseJointHandle, ImpulseJointSet, JointAxesMask,
+    MassProperties, MultibodyJointSet, Pose, RigidBodyBuilder, RigidBodyHandle, RigidBodySet,
+    Vector,
 };
 
 use super::creak_joint::CreakJointBuilder;
+use super::creak_joint_set::CreakJointHandle;
+use super::handles::SceneHandles;
 use super::model::SceneModel;
 use super::node::NodeSupport;
 use super::pipeline::{member_joint, CreakPipeline};
 use super::solver::AssemblyMode;
 use super::thermal_member::{JointRef, ThermalMemberBuilder};
+use super::thermal_member_set::ThermalMemberHandle;
 use super::SceneError;
 
 /// What the assembly produced.
@@ -63,17 +67,63 @@ fn ground_joint(locked: JointAxesMask, p: [f64; 3]) -> GenericJoint {
 }
 
 pub(crate) fn assemble(model: &SceneModel) -> Result<Assembled, SceneError> {
-    let mut a = Assembled::with_bodies(model);
+    let mut bodies = RigidBodySet::new();
+    let mut impulse_joints = ImpulseJointSet::new();
+    let mut multibody_joints = MultibodyJointSet::new();
+    let mut creak = CreakPipeline::new();
+    let h = assemble_into(
+        model,
+        &mut bodies,
+        &mut impulse_joints,
+        &mut multibody_joints,
+        &mut creak,
+    )?;
+    Ok(Assembled {
+        bodies,
+        impulse_joints,
+        multibody_joints,
+        creak,
+        ground: h.ground,
+        node_bodies: h.nodes,
+    })
+}
+
+/// Insert `model` into the given sets (see the module documentation for the order).
+pub(crate) fn assemble_into(
+    model: &SceneModel,
+    bodies: &mut RigidBodySet,
+    impulse_joints: &mut ImpulseJointSet,
+    multibody_joints: &mut MultibodyJointSet,
+    creak: &mut CreakPipeline,
+) -> Result<SceneHandles, SceneError> {
+    let mut a = Assembler::with_bodies(model, bodies, impulse_joints, multibody_joints, creak);
     let tree = match model.solver.assembly {
         AssemblyMode::MultibodyTree => spanning_tree(model),
         AssemblyMode::ImpulseOnly => Vec::new(),
     };
     let tree_joints = a.insert_tree(model, &tree)?;
-    a.insert_members(model, &tree_joints.members)?;
-    a.insert_suspensions(model, &tree_joints.suspensions)?;
-    a.insert_restraints(model);
-    a.insert_friction_joints(model)?;
-    Ok(a)
+    let members = a.insert_members(model, &tree_joints.members)?;
+    let suspensions = a.insert_suspensions(model, &tree_joints.suspensions)?;
+    let restraints = a.insert_restraints(model);
+    let joints = a.insert_friction_joints(model)?;
+    Ok(SceneHandles {
+        ground: a.ground,
+        nodes: a.node_bodies,
+        members,
+        suspensions,
+        restraints,
+        joints,
+    })
+}
+
+/// The sets being filled and the bodies inserted so far.
+struct Assembler<'a> {
+    bodies: &'a mut RigidBodySet,
+    impulse_joints: &'a mut ImpulseJointSet,
+    multibody_joints: &'a mut MultibodyJointSet,
+    creak: &'a mut CreakPipeline,
+    ground: RigidBodyHandle,
+    node_bodies: Vec<Option<RigidBodyHandle>>,
 }
 
 /// Breadth-first from the ground over members and suspensions, in insertion order;
@@ -124,11 +174,16 @@ fn spanning_tree(model: &SceneModel) -> Vec<TreeLink> {
     order
 }
 
-impl Assembled {
+impl<'a> Assembler<'a> {
     /// The ground body and one rotation-locked (impulse-only mode) point-mass body per free
     /// node; no joints yet.
-    fn with_bodies(model: &SceneModel) -> Self {
-        let mut bodies = RigidBodySet::new();
+    fn with_bodies(
+        model: &SceneModel,
+        bodies: &'a mut RigidBodySet,
+        impulse_joints: &'a mut ImpulseJointSet,
+        multibody_joints: &'a mut MultibodyJointSet,
+        creak: &'a mut CreakPipeline,
+    ) -> Self {
         let ground = bodies.insert(RigidBodyBuilder::fixed().build());
         let mut node_bodies = Vec::with_capacity(model.nodes.len());
         for node in &model.nodes {
@@ -154,9 +209,9 @@ impl Assembled {
         }
         Self {
             bodies,
-            impulse_joints: ImpulseJointSet::new(),
-            multibody_joints: MultibodyJointSet::new(),
-            creak: CreakPipeline::new(),
+            impulse_joints,
+            multibody_joints,
+            creak,
             ground,
             node_bodies,
         }
@@ -237,7 +292,8 @@ impl Assembled {
         &mut self,
         model: &SceneModel,
         tree_refs: &[Option<JointRef>],
-    ) -> Result<(), SceneError> {
+    ) -> Result<Vec<ThermalMemberHandle>, SceneError> {
+        let mut handles = Vec::with_capacity(model.members.len());
         for (i, m) in model.members.iter().enumerate() {
             let (l, u) = model.member_geometry(i).unwrap_or((0.0, [1.0, 0.0, 0.0]));
             let (ba, ra) = self.attach(model, m.a.0);
@@ -248,18 +304,18 @@ impl Assembled {
                 .thermal(m.thermal_elongation, m.channel)
                 .damping(m.damping)
                 .kind(m.kind);
-            match tree_refs[i] {
+            let h = match tree_refs[i] {
                 Some(r) => {
-                    let member = builder.build(&self.bodies, r)?;
-                    self.creak.members_mut().insert(member);
+                    let member = builder.build(self.bodies, r)?;
+                    self.creak.members_mut().insert(member)
                 }
-                None => {
-                    self.creak
-                        .insert_member(builder, &self.bodies, &mut self.impulse_joints)?;
-                }
-            }
+                None => self
+                    .creak
+                    .insert_member(builder, self.bodies, self.impulse_joints)?,
+            };
+            handles.push(h);
         }
-        Ok(())
+        Ok(handles)
     }
 
     /// Every suspension: one joint (its tree joint or an impulse joint from the ground)
@@ -268,7 +324,8 @@ impl Assembled {
         &mut self,
         model: &SceneModel,
         tree_refs: &[Option<JointRef>],
-    ) -> Result<(), SceneError> {
+    ) -> Result<Vec<[ThermalMemberHandle; 3]>, SceneError> {
+        let mut handles = Vec::with_capacity(model.suspensions.len());
         for (i, s) in model.suspensions.iter().enumerate() {
             let (b, _) = self.attach(model, s.node.0);
             let p = model.nodes[s.node.0].position;
@@ -284,7 +341,8 @@ impl Assembled {
                     axis: 0,
                 },
             };
-            for axis in 0..3 {
+            let mut springs = [ThermalMemberHandle(usize::MAX); 3];
+            for (axis, spring) in springs.iter_mut().enumerate() {
                 let mut dir = [0.0; 3];
                 dir[axis] = 1.0;
                 let joint = match base {
@@ -295,17 +353,19 @@ impl Assembled {
                     .anchors(p, [0.0; 3])
                     .geometry(dir, 0.0)
                     .damping(s.damping)
-                    .build(&self.bodies, joint)?;
-                self.creak.members_mut().insert(member);
+                    .build(self.bodies, joint)?;
+                *spring = self.creak.members_mut().insert(member);
             }
+            handles.push(springs);
         }
-        Ok(())
+        Ok(handles)
     }
 
     /// Ground locks of partially fixed nodes: an impulse joint from the ground (frame at
     /// the node's reference position, world axes) to the node body with only the fixed
     /// translations locked.
-    fn insert_restraints(&mut self, model: &SceneModel) {
+    fn insert_restraints(&mut self, model: &SceneModel) -> Vec<ImpulseJointHandle> {
+        let mut handles = Vec::with_capacity(model.restraints.len());
         for r in &model.restraints {
             let (b, _) = self.attach(model, r.node.0);
             let p = model.nodes[r.node.0].position;
@@ -322,13 +382,20 @@ impl Assembled {
                     mask |= bit;
                 }
             }
-            self.impulse_joints
-                .insert(self.ground, b, ground_joint(mask, p), true);
+            handles.push(
+                self.impulse_joints
+                    .insert(self.ground, b, ground_joint(mask, p), true),
+            );
         }
+        handles
     }
 
     /// The friction joints, each on an impulse joint of its own.
-    fn insert_friction_joints(&mut self, model: &SceneModel) -> Result<(), SceneError> {
+    fn insert_friction_joints(
+        &mut self,
+        model: &SceneModel,
+    ) -> Result<Vec<CreakJointHandle>, SceneError> {
+        let mut handles = Vec::with_capacity(model.joints.len());
         for (i, fj) in model.joints.iter().enumerate() {
             let (bp, rp) = self.attach(model, fj.pin.0);
             let (bs, rs) = self.attach(model, fj.slider.0);
@@ -337,13 +404,15 @@ impl Assembled {
                 .tangential_stiffness(fj.tangential_stiffness)
                 .initial_slip(fj.initial_slip)
                 .lateral(fj.lateral);
-            self.creak
-                .insert_joint(builder, &self.bodies, &mut self.impulse_joints)
+            let h = self
+                .creak
+                .insert_joint(builder, self.bodies, self.impulse_joints)
                 .map_err(|e| SceneError::Rapier {
                     element: format!("friction_joint[{i}]"),
                     message: e.to_string(),
                 })?;
+            handles.push(h);
         }
-        Ok(())
+        Ok(handles)
     }
 }
