@@ -2,7 +2,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::friction::{Coulomb, FrictionLaw};
+use crate::friction::{Coulomb, FrictionInput, FrictionLaw, Presliding};
 use crate::load::LoadProfile;
 
 use super::element::{CreakElement, ElementKind};
@@ -30,6 +30,8 @@ pub struct CreakModel {
     structure: Option<(Structure, Coupling)>,
     x1t: LoadProfile,
     x2t: SliderLoad,
+    reference_force: f64,
+    x1_reference: f64,
     pub(crate) compiled: Compiled,
 }
 
@@ -49,6 +51,7 @@ pub struct CreakModelBuilder {
     structure: Option<(Structure, Coupling)>,
     x1t: LoadProfile,
     x2t: SliderLoad,
+    reference_force: f64,
 }
 
 impl CreakModelBuilder {
@@ -61,6 +64,7 @@ impl CreakModelBuilder {
             structure: None,
             x1t: LoadProfile::ramp(0.0, 0.0),
             x2t: SliderLoad::Ratio(0.0),
+            reference_force: 0.0,
         }
     }
 
@@ -109,6 +113,18 @@ impl CreakModelBuilder {
         self
     }
 
+    /// The interface force at zero thermal load (N, the element's sign convention
+    /// `F = k1 k2/(k1+k2) (x1t - x2t - dx)`): the pre-stressed reference state of a joint
+    /// in a structure (cable pretension, initial offsets). It enters as a constant offset
+    /// of the pin's free position, `F0 / g` with `g` the stuck force per unit `x1t`, so a
+    /// run starts stuck with `dx = 0` carrying `F0` (a compliant law on its virgin curve).
+    /// Samples and events report `x1t` without it. Default 0.
+    #[must_use]
+    pub fn reference_force(mut self, force: f64) -> Self {
+        self.reference_force = force;
+        self
+    }
+
     /// Validate and compile.
     pub fn build(self) -> Result<CreakModel, RomError> {
         let law = match (self.law, self.fs_fk) {
@@ -128,15 +144,84 @@ impl CreakModelBuilder {
         let full = assemble(&self.element, self.structure.as_ref())?;
         let stick = PhaseSystem::build(&full, PhaseKind::Stick, None)?;
         let slip = PhaseSystem::build(&full, PhaseKind::Slip, Some(&stick.force))?;
+        finite("reference force", self.reference_force)?;
+        let x1_reference = if self.reference_force == 0.0 {
+            0.0
+        } else {
+            reference_offset(self.reference_force, &stick, law.as_ref())?
+        };
         Ok(CreakModel {
             element: self.element,
             law,
             structure: self.structure,
             x1t: self.x1t,
             x2t: self.x2t,
+            reference_force: self.reference_force,
+            x1_reference,
             compiled: Compiled { full, stick, slip },
         })
     }
+}
+
+/// The offset of the pin's free position that makes the joint carry `f0` in static
+/// equilibrium at zero thermal load: `F = g x1 + c dx` stuck (`g` per unit pin
+/// displacement, `c` per unit offset: `k1 k2 / (k1 + k2)` and its negative for the bare
+/// element), with `dx` the law's presliding displacement at `f0` on its virgin curve
+/// (zero for a rigid law).
+fn reference_offset(f0: f64, stick: &PhaseSystem, law: &dyn FrictionLaw) -> Result<f64, RomError> {
+    let static_force = |input: usize| {
+        let mut w = [[0.0; NI]; 3];
+        w[0][input] = 1.0;
+        let z = stick.equilibrium(&w[0]);
+        stick.force.eval(&z, &w)[0]
+    };
+    let (g, c) = (static_force(0), static_force(2));
+    let u = match law.presliding() {
+        Presliding::Rigid => 0.0,
+        Presliding::Compliant { stiffness } => virgin_slip(law, f0, stiffness)?,
+    };
+    Ok((f0 - c * u) / g)
+}
+
+/// The slip at which a compliant law, loaded from its committed (virgin) state, carries
+/// `f0`: bracketed from `f0 / k0` by doubling, then bisected.
+fn virgin_slip(law: &dyn FrictionLaw, f0: f64, k0: f64) -> Result<f64, RomError> {
+    if f0.abs() >= law.static_limit() {
+        return Err(RomError::Invalid {
+            message: format!(
+                "the reference force {f0} N reaches the static limit {} N: the joint slips at the reference state",
+                law.static_limit()
+            ),
+        });
+    }
+    let mut l = law.boxed_clone();
+    let mut force = |u: f64| {
+        let o = l.trial(&FrictionInput::displacement(u, 0.0, 0.0));
+        l.revert_to_last_commit();
+        o.force
+    };
+    let (target, sign) = (f0.abs(), f0.signum());
+    let mut hi = target / k0;
+    let mut n = 0;
+    while sign * force(sign * hi) < target {
+        hi *= 2.0;
+        n += 1;
+        if n > 200 {
+            return Err(RomError::Invalid {
+                message: format!("the friction law does not reach the reference force {f0} N"),
+            });
+        }
+    }
+    let mut lo = 0.0;
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if sign * force(sign * mid) < target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(sign * 0.5 * (lo + hi))
 }
 
 fn assemble(
@@ -228,6 +313,18 @@ impl CreakModel {
     /// The slider's thermal history.
     pub fn x2t(&self) -> &SliderLoad {
         &self.x2t
+    }
+
+    /// The interface force at zero thermal load (N; see
+    /// [`CreakModelBuilder::reference_force`]).
+    pub fn reference_force(&self) -> f64 {
+        self.reference_force
+    }
+
+    /// The constant offset of the pin's free position that carries the reference force
+    /// (m; 0 without one).
+    pub fn x1_reference(&self) -> f64 {
+        self.x1_reference
     }
 
     pub(crate) fn law_clone(&self) -> Box<dyn FrictionLaw> {
