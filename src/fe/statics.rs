@@ -394,73 +394,7 @@ pub fn statics(
     };
     let f_pre = node_forces(&pre);
     let f_th = node_forces(&th);
-    let mut joints = Vec::with_capacity(nj);
-    for (ji, j) in s.friction_joints().iter().enumerate() {
-        // Nodes carried by this joint: the slider and everything hanging from it.
-        let mut fp = Vector3::zeros();
-        let mut ft = Vector3::zeros();
-        for x in 0..s.nodes().len() {
-            if model.chain[x].contains(&ji) {
-                fp -= f_pre[x];
-                ft -= f_th[x];
-            }
-        }
-        let e = j.axis.into_inner();
-        let (f0, f1) = (fp.dot(&e), ft.dot(&e));
-        let ftot = fp + ft;
-        let fax = ftot.dot(&e);
-        let transverse = (ftot - e * fax).norm();
-        let id = FrictionJointId(ji);
-        if !j.kind.is_rotation() && j.normal_load.is_none() {
-            let fs = j.static_force;
-            let (fwd, rev) = slip_factors(f0, f1, fs);
-            joints.push(JointResult {
-                id,
-                interface_force: fax,
-                thermal_interface_force: f1,
-                transverse_force: transverse,
-                static_limit: fs,
-                slip_factor: fwd,
-                slip_factor_reverse: rev,
-                moment: None,
-                normal_load: None,
-                demand: fax.abs(),
-            });
-            continue;
-        }
-        let parts = if j.kind.is_rotation() {
-            SeatParts {
-                moment_pre: seat_moment(&model, ji, &pre.x, &seat_offsets[ji]),
-                moment_th: seat_moment(&model, ji, &th.x, &Vector3::zeros()),
-                normal_pre: member_normal(s, id, j, &pre.member_force),
-                normal_th: member_normal(s, id, j, &th.member_force),
-            }
-        } else {
-            // A load-dependent slider: the force across it (linearised in the load factor
-            // through the pretension case's transverse force).
-            let n_pre = (fp - e * f0).norm();
-            SeatParts {
-                normal_pre: n_pre,
-                normal_th: transverse - n_pre,
-                ..Default::default()
-            }
-        };
-        let moment = parts.moment_pre + parts.moment_th;
-        let normal = parts.normal_pre + parts.normal_th;
-        let (fwd, rev) = seat_slip_factors(j, &parts, f0, f1);
-        joints.push(JointResult {
-            id,
-            interface_force: fax,
-            thermal_interface_force: f1,
-            transverse_force: transverse,
-            static_limit: j.static_limit_at(normal),
-            slip_factor: fwd,
-            slip_factor_reverse: rev,
-            moment: j.kind.is_rotation().then_some(moment),
-            normal_load: Some(normal),
-            demand: demand(j, &moment, fax),
-        });
-    }
+    let joints = joint_results(&model, (&f_pre, &f_th), (&pre, &th), &seat_offsets);
     let mut reactions = Vec::new();
     let mut done = std::collections::BTreeSet::new();
     for sp in s.supports() {
@@ -511,6 +445,86 @@ pub fn statics(
         interior_displacements,
         cable_iterations: iterations,
     })
+}
+
+/// The interface force (and a seat's moment and normal load) of every friction joint from
+/// the element end forces on the nodes (`f`: pretension case, thermal case) and the two
+/// solutions.
+fn joint_results(
+    model: &Model<'_>,
+    (f_pre, f_th): (&[Vector3<f64>], &[Vector3<f64>]),
+    (pre, th): (&Solution, &Solution),
+    seat_offsets: &[Vector3<f64>],
+) -> Vec<JointResult> {
+    let s = model.structure();
+    let mut joints = Vec::with_capacity(s.friction_joints().len());
+    for (ji, j) in s.friction_joints().iter().enumerate() {
+        // Nodes carried by this joint: the slider and everything hanging from it.
+        let mut fp = Vector3::zeros();
+        let mut ft = Vector3::zeros();
+        for x in 0..s.nodes().len() {
+            if model.chain[x].contains(&ji) {
+                fp -= f_pre[x];
+                ft -= f_th[x];
+            }
+        }
+        let e = j.axis.into_inner();
+        let (f0, f1) = (fp.dot(&e), ft.dot(&e));
+        let ftot = fp + ft;
+        let fax = ftot.dot(&e);
+        let transverse = (ftot - e * fax).norm();
+        let id = FrictionJointId(ji);
+        if !j.kind.is_rotation() && j.normal_load.is_none() {
+            let fs = j.static_force;
+            let (fwd, rev) = slip_factors(f0, f1, fs);
+            joints.push(JointResult {
+                id,
+                interface_force: fax,
+                thermal_interface_force: f1,
+                transverse_force: transverse,
+                static_limit: fs,
+                slip_factor: fwd,
+                slip_factor_reverse: rev,
+                moment: None,
+                normal_load: None,
+                demand: fax.abs(),
+            });
+            continue;
+        }
+        let parts = if j.kind.is_rotation() {
+            SeatParts {
+                moment_pre: seat_moment(model, ji, &pre.x, &seat_offsets[ji]),
+                moment_th: seat_moment(model, ji, &th.x, &Vector3::zeros()),
+                normal_pre: member_normal(s, id, j, &pre.member_force),
+                normal_th: member_normal(s, id, j, &th.member_force),
+            }
+        } else {
+            // A load-dependent slider: the force across it (linearised in the load factor
+            // through the pretension case's transverse force).
+            let n_pre = (fp - e * f0).norm();
+            SeatParts {
+                normal_pre: n_pre,
+                normal_th: transverse - n_pre,
+                ..Default::default()
+            }
+        };
+        let moment = parts.moment_pre + parts.moment_th;
+        let normal = parts.normal_pre + parts.normal_th;
+        let (fwd, rev) = seat_slip_factors(j, &parts, f0, f1);
+        joints.push(JointResult {
+            id,
+            interface_force: fax,
+            thermal_interface_force: f1,
+            transverse_force: transverse,
+            static_limit: j.static_limit_at(normal),
+            slip_factor: fwd,
+            slip_factor_reverse: rev,
+            moment: j.kind.is_rotation().then_some(moment),
+            normal_load: Some(normal),
+            demand: demand(j, &moment, fax),
+        });
+    }
+    joints
 }
 
 /// The end forces of frame member `i` (pretension/offset case plus thermal case).

@@ -116,18 +116,7 @@ pub fn run(args: MarginsArgs) -> Result<(), CliError> {
         }
     };
     let nj = s.friction_joints().len();
-    let response: Vec<_> = args
-        .response_nodes
-        .iter()
-        .map(|n| {
-            s.node_by_name(n).ok_or_else(|| {
-                usage(anyhow::anyhow!(
-                    "--response-nodes: `{n}` is not a node link of {}",
-                    args.file.display()
-                ))
-            })
-        })
-        .collect::<Result<_, _>>()?;
+    let response = response_nodes(&s, &args)?;
     let modes = if args.slip {
         Some(
             fe::modes(
@@ -189,16 +178,7 @@ pub fn run(args: MarginsArgs) -> Result<(), CliError> {
         write_csv(path, &s, times, &hist)?;
     }
     if let Some(path) = &args.plot {
-        let mut panel = Panel::new("demand / static limit");
-        for (j, h) in s.friction_joints().iter().zip(&hist) {
-            let ratio: Vec<f64> = h.demand.iter().zip(&h.limit).map(|(d, l)| d / l).collect();
-            panel = panel.series(j.name.clone(), times, &ratio);
-        }
-        TimeSeriesFigure::new(format!("{}: joint margins, {}", s.name(), env.title))
-            .x_label("time (s)")
-            .size(1400, 700)
-            .panel(panel)
-            .save_png(path)?;
+        plot_margins(path, &s, &env.title, times, &hist)?;
     }
     let mut summary: Vec<_> = s
         .friction_joints()
@@ -350,6 +330,45 @@ fn print_events(events: &[serde_json::Value]) {
             modes.join(", ")
         );
     }
+}
+
+/// The `--response-nodes` as node ids (exit 2 naming an unknown one).
+fn response_nodes(
+    s: &Structure,
+    args: &MarginsArgs,
+) -> Result<Vec<thermal_creak::structure::NodeId>, CliError> {
+    args.response_nodes
+        .iter()
+        .map(|n| {
+            s.node_by_name(n).ok_or_else(|| {
+                usage(anyhow::anyhow!(
+                    "--response-nodes: `{n}` is not a node link of {}",
+                    args.file.display()
+                ))
+            })
+        })
+        .collect::<Result<_, _>>()
+}
+
+/// Demand / static limit of every joint against time (PNG).
+fn plot_margins(
+    path: &std::path::Path,
+    s: &Structure,
+    title: &str,
+    times: &[f64],
+    hist: &[JointHistory],
+) -> anyhow::Result<()> {
+    let mut panel = Panel::new("demand / static limit");
+    for (j, h) in s.friction_joints().iter().zip(hist) {
+        let ratio: Vec<f64> = h.demand.iter().zip(&h.limit).map(|(d, l)| d / l).collect();
+        panel = panel.series(j.name.clone(), times, &ratio);
+    }
+    TimeSeriesFigure::new(format!("{}: joint margins, {title}", s.name()))
+        .x_label("time (s)")
+        .size(1400, 700)
+        .panel(panel)
+        .save_png(path)?;
+    Ok(())
 }
 
 /// Units of a joint's demand and limit.
