@@ -229,32 +229,120 @@ const CORNERS: [[f64; 2]; 4] = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// `longeron_b{bay}_c{corner}`, `batten_f{frame}_s{side}`, `diagonal_b{bay}_s{side}[_p|_m]`,
 /// `frame_diagonal_f{frame}`.
 pub fn box_truss(p: &BoxTrussParams) -> Result<TrussLayout, GenerateError> {
-    let pos = |name: &str, v: f64, ok: bool, range: &'static str| {
-        if ok && v.is_finite() {
-            Ok(())
-        } else {
-            Err(GenerateError::OutOfRange {
-                parameter: name.to_string(),
-                value: v,
-                range,
-            })
+    check_params(p)?;
+    let mut nodes = frame_nodes(p);
+    let id = |f: usize, c: usize| 4 * f + (c % 4);
+    let mut elements = members(p);
+    let joints = split_for_joints(p, &mut nodes, &mut elements)?;
+    // Members run from the lower to the higher node index (as the loader reads them).
+    for e in elements.iter_mut() {
+        if e.a > e.b {
+            std::mem::swap(&mut e.a, &mut e.b);
+        }
+    }
+    let mut supports = Vec::new();
+    let boundary = match p.boundary {
+        BoxBoundary::Cantilever => {
+            for c in 0..4 {
+                supports.push(LayoutSupport {
+                    node: id(0, c),
+                    fixed: FixedDofs::ALL,
+                    springs: [0.0; 3],
+                    // The host clamps the base fittings: their rotations matter only where
+                    // a frame longeron holds them.
+                    fix_rotation: if p.longeron.frame.is_some() {
+                        FixedDofs::ALL
+                    } else {
+                        FixedDofs::NONE
+                    },
+                });
+            }
+            Boundary::Supported
+        }
+        BoxBoundary::Free => Boundary::Free,
+        BoxBoundary::Suspended { frequency_hz } => {
+            in_range(
+                "suspension frequency",
+                frequency_hz,
+                frequency_hz > 0.0,
+                "(0, inf) Hz",
+            )?;
+            // Filled in below once the mass is known.
+            Boundary::Supported
         }
     };
-    pos("bays", p.bays as f64, p.bays >= 1, "[1, inf)")?;
-    pos("width", p.width, p.width > 0.0, "(0, inf) m")?;
-    pos("bay_length", p.bay_length, p.bay_length > 0.0, "(0, inf) m")?;
-    pos(
+    let mut layout = TrussLayout {
+        name: p.name.clone(),
+        t_ref: p.t_ref,
+        boundary,
+        nodes,
+        elements,
+        joints,
+        supports,
+        notes: Vec::new(),
+        group_notes: Vec::new(),
+        item_notes: Vec::new(),
+    };
+    if let BoxBoundary::Suspended { frequency_hz } = p.boundary {
+        let mass = layout.to_structure_unchecked_mass();
+        let w = 2.0 * std::f64::consts::PI * frequency_hz;
+        let k = mass * w * w / 8.0;
+        for f in [0, p.bays] {
+            for c in 0..4 {
+                layout.supports.push(LayoutSupport {
+                    node: id(f, c),
+                    fixed: FixedDofs::NONE,
+                    springs: [k, k, k],
+                    fix_rotation: FixedDofs::NONE,
+                });
+            }
+        }
+        layout.notes.push(format!(
+            "Suspension: springs of {} N/m per direction at the 8 end-frame nodes give {} Hz rigid-body modes for the {} kg truss.",
+            super::layout::fmt_num(k),
+            frequency_hz,
+            super::layout::fmt_num(mass)
+        ));
+    }
+    scale_preload(&mut layout, p.preload)?;
+    Ok(layout)
+}
+
+/// `Ok` when `ok` holds for the finite value `v`, else the parameter's range error.
+fn in_range(name: &str, v: f64, ok: bool, range: &'static str) -> Result<(), GenerateError> {
+    if ok && v.is_finite() {
+        Ok(())
+    } else {
+        Err(GenerateError::OutOfRange {
+            parameter: name.to_string(),
+            value: v,
+            range,
+        })
+    }
+}
+
+/// The ranges of a box truss's scalar parameters.
+fn check_params(p: &BoxTrussParams) -> Result<(), GenerateError> {
+    in_range("bays", p.bays as f64, p.bays >= 1, "[1, inf)")?;
+    in_range("width", p.width, p.width > 0.0, "(0, inf) m")?;
+    in_range("bay_length", p.bay_length, p.bay_length > 0.0, "(0, inf) m")?;
+    in_range(
         "pretension",
         p.pretension,
         p.pretension >= 0.0,
         "[0, inf) N",
     )?;
-    pos(
+    in_range(
         "fitting_mass",
         p.fitting_mass,
         p.fitting_mass >= 0.0,
         "[0, inf) kg",
     )?;
+    Ok(())
+}
+
+/// The corner fittings of every frame, `f{frame}_c{corner}`.
+fn frame_nodes(p: &BoxTrussParams) -> Vec<LayoutNode> {
     let mut nodes = Vec::new();
     for f in 0..=p.bays {
         for (c, yz) in CORNERS.iter().enumerate() {
@@ -267,6 +355,12 @@ pub fn box_truss(p: &BoxTrussParams) -> Result<TrussLayout, GenerateError> {
             });
         }
     }
+    nodes
+}
+
+/// Battens, frame diagonals, longerons and side-face diagonals, in that order per frame
+/// and bay.
+fn members(p: &BoxTrussParams) -> Vec<LayoutElement> {
     let id = |f: usize, c: usize| 4 * f + (c % 4);
     let mut elements = Vec::new();
     let cable = ElementKind::Cable {
@@ -364,7 +458,16 @@ pub fn box_truss(p: &BoxTrussParams) -> Result<TrussLayout, GenerateError> {
             }
         }
     }
-    // Friction joints: split the member's end node.
+    elements
+}
+
+/// Insert each friction joint: split the member's end node into the fitting (pin) and a
+/// coincident slider node carrying the member.
+fn split_for_joints(
+    p: &BoxTrussParams,
+    nodes: &mut Vec<LayoutNode>,
+    elements: &mut [LayoutElement],
+) -> Result<Vec<LayoutJoint>, GenerateError> {
     let mut joints = Vec::new();
     for fj in &p.friction_joints {
         let ei = elements
@@ -410,78 +513,7 @@ pub fn box_truss(p: &BoxTrussParams) -> Result<TrussLayout, GenerateError> {
             seat: fj.seat,
         });
     }
-    // Members run from the lower to the higher node index (as the loader reads them).
-    for e in elements.iter_mut() {
-        if e.a > e.b {
-            std::mem::swap(&mut e.a, &mut e.b);
-        }
-    }
-    let mut supports = Vec::new();
-    let boundary = match p.boundary {
-        BoxBoundary::Cantilever => {
-            for c in 0..4 {
-                supports.push(LayoutSupport {
-                    node: id(0, c),
-                    fixed: FixedDofs::ALL,
-                    springs: [0.0; 3],
-                    // The host clamps the base fittings: their rotations matter only where
-                    // a frame longeron holds them.
-                    fix_rotation: if p.longeron.frame.is_some() {
-                        FixedDofs::ALL
-                    } else {
-                        FixedDofs::NONE
-                    },
-                });
-            }
-            Boundary::Supported
-        }
-        BoxBoundary::Free => Boundary::Free,
-        BoxBoundary::Suspended { frequency_hz } => {
-            pos(
-                "suspension frequency",
-                frequency_hz,
-                frequency_hz > 0.0,
-                "(0, inf) Hz",
-            )?;
-            // Filled in below once the mass is known.
-            Boundary::Supported
-        }
-    };
-    let mut layout = TrussLayout {
-        name: p.name.clone(),
-        t_ref: p.t_ref,
-        boundary,
-        nodes,
-        elements,
-        joints,
-        supports,
-        notes: Vec::new(),
-        group_notes: Vec::new(),
-        item_notes: Vec::new(),
-    };
-    if let BoxBoundary::Suspended { frequency_hz } = p.boundary {
-        let mass = layout.to_structure_unchecked_mass();
-        let w = 2.0 * std::f64::consts::PI * frequency_hz;
-        let k = mass * w * w / 8.0;
-        for f in [0, p.bays] {
-            for c in 0..4 {
-                layout.supports.push(LayoutSupport {
-                    node: id(f, c),
-                    fixed: FixedDofs::NONE,
-                    springs: [k, k, k],
-                    fix_rotation: FixedDofs::NONE,
-                });
-            }
-        }
-        layout.notes.push(format!(
-            "Suspension: springs of {} N/m per direction at the 8 end-frame nodes give {} Hz rigid-body modes for the {} kg truss.",
-            super::layout::fmt_num(k),
-            frequency_hz,
-            super::layout::fmt_num(mass)
-        ));
-    }
-    scale_preload(&mut layout, p.preload)?;
-    Ok(layout)
+    Ok(joints)
 }
 
 impl TrussLayout {

@@ -395,168 +395,192 @@ impl<'m> RomSimulator<'m> {
         index: usize,
         dt: f64,
     ) -> Result<(), RomError> {
+        match self.phase {
+            Phase::Stick { dx } => self.transition_from_stick(sys, wv, index, dt, dx),
+            Phase::Slip { dir, force } => self.transition_from_slip(sys, wv, dt, dir, force),
+        }
+    }
+
+    /// A stuck joint's crossing: the law decides on a breakaway (a massless slider jumps
+    /// to its new equilibrium at once; a slider with mass starts slipping).
+    fn transition_from_stick(
+        &mut self,
+        sys: &'m PhaseSystem,
+        wv: &[[f64; NI]; 3],
+        index: usize,
+        dt: f64,
+        dx: f64,
+    ) -> Result<(), RomError> {
         let model = self.model;
         let stick = &model.compiled.stick;
         let slip = &model.compiled.slip;
         let full = &model.compiled.full;
-        match self.phase {
-            Phase::Stick { dx } => {
-                let hold = ModalPiece::eval(&sys.obs.hold, &self.z, wv);
-                let sign = if index == 0 { 1.0 } else { -1.0 };
-                let snapped = sign * hold.abs().max(self.fs);
-                let out = self.law.trial(&FrictionInput {
-                    slip: dx,
-                    velocity: 0.0,
-                    hold_force: snapped,
-                    dt,
-                });
-                if !out.state.is_slipping() {
-                    self.law.revert_to_last_commit();
-                    return Ok(());
-                }
-                self.law.commit();
-                let dir = out.state.direction();
-                let x1t = wv[0][0] - model.x1_reference();
-                if full.massless {
-                    let coef = model.stick_dforce_ddx();
-                    let dx_new = dx + (out.force - hold) / coef;
-                    let (_, e_before) = self.energies(stick, &self.z, &with_dx(wv, dx));
-                    let (_, e_after) = self.energies(stick, &self.z, &with_dx(wv, dx_new));
-                    let fric = out.force * (dx_new - dx);
-                    if self.opts.energy {
-                        self.energy.friction += fric;
-                        self.energy.jump_release += (e_before - e_after) - fric;
-                    }
-                    let hold_after = stick.force.eval(&self.z, &with_dx(wv, dx_new))[0];
-                    let out2 = self.law.trial(&FrictionInput {
-                        slip: dx_new,
-                        velocity: 0.0,
-                        hold_force: hold_after,
-                        dt: 0.0,
-                    });
-                    self.law.commit();
-                    let event = SlipEvent {
-                        t: self.t,
-                        x1t,
-                        step: dx_new - dx,
-                        duration: 0.0,
-                        direction: dir,
-                        force_before: snapped,
-                        force_after: hold_after,
-                        accel_jump_start: 0.0,
-                        accel_jump_end: 0.0,
-                        end: SlipEnd::Stick,
-                    };
-                    if out2.state.is_slipping() {
-                        self.phase = Phase::Slip {
-                            force: out2.force,
-                            dir: out2.state.direction(),
-                        };
-                        self.open = Some(OpenSlip {
-                            event,
-                            dx_start: dx,
-                            rel_acc_last: 0.0,
-                        });
-                    } else {
-                        self.phase = Phase::Stick { dx: dx_new };
-                        self.slips.push(event);
-                    }
-                } else {
-                    let r = stick.r.eval(&self.z, wv);
-                    let rd = stick.rd.eval(&self.z, wv);
-                    let acc_before = Self::rel_acc(stick, &self.z, wv);
-                    self.z = slip.state_from_full(&r, &rd);
-                    self.phase = Phase::Slip {
-                        force: out.force,
-                        dir,
-                    };
-                    let wslip = with_force(wv, out.force);
-                    let acc_after = Self::rel_acc(slip, &self.z, &wslip);
-                    self.open = Some(OpenSlip {
-                        event: SlipEvent {
-                            t: self.t,
-                            x1t,
-                            step: 0.0,
-                            duration: 0.0,
-                            direction: dir,
-                            force_before: snapped,
-                            force_after: f64::NAN,
-                            accel_jump_start: acc_after - acc_before,
-                            accel_jump_end: 0.0,
-                            end: SlipEnd::RunEnd,
-                        },
-                        dx_start: r[0] - r[1],
-                        rel_acc_last: acc_after,
-                    });
-                }
+        let hold = ModalPiece::eval(&sys.obs.hold, &self.z, wv);
+        let sign = if index == 0 { 1.0 } else { -1.0 };
+        let snapped = sign * hold.abs().max(self.fs);
+        let out = self.law.trial(&FrictionInput {
+            slip: dx,
+            velocity: 0.0,
+            hold_force: snapped,
+            dt,
+        });
+        if !out.state.is_slipping() {
+            self.law.revert_to_last_commit();
+            return Ok(());
+        }
+        self.law.commit();
+        let dir = out.state.direction();
+        let x1t = wv[0][0] - model.x1_reference();
+        if full.massless {
+            let coef = model.stick_dforce_ddx();
+            let dx_new = dx + (out.force - hold) / coef;
+            let (_, e_before) = self.energies(stick, &self.z, &with_dx(wv, dx));
+            let (_, e_after) = self.energies(stick, &self.z, &with_dx(wv, dx_new));
+            let fric = out.force * (dx_new - dx);
+            if self.opts.energy {
+                self.energy.friction += fric;
+                self.energy.jump_release += (e_before - e_after) - fric;
             }
-            Phase::Slip { dir, force } => {
-                let wslip = with_force(wv, force);
-                let r = sys.r.eval(&self.z, &wslip);
-                let rd = sys.rd.eval(&self.z, &wslip);
-                let dx = r[0] - r[1];
-                let mut hold = ModalPiece::eval(&sys.obs.hold, &self.z, &wslip);
-                let acc_before = Self::rel_acc(sys, &self.z, &wslip);
-                if (hold.abs() - self.fs).abs() <= 1e-9 * self.fs {
-                    // A tie with the static limit (fk = 1): decide on the force the stuck
-                    // joint would need an instant later.
-                    hold = self.hold_lookahead(&r, &rd, dx)?.unwrap_or(hold);
-                }
-                let out = self.law.trial(&FrictionInput {
-                    slip: dx,
-                    velocity: 0.0,
-                    hold_force: hold,
-                    dt,
-                });
-                self.law.commit();
-                let close = |sim: &mut Self, end: SlipEnd, force_after: f64, acc_after: f64| {
-                    if let Some(mut open) = sim.open.take() {
-                        open.event.step = dx - open.dx_start;
-                        open.event.duration = sim.t - open.event.t;
-                        open.event.end = end;
-                        open.event.force_after = force_after;
-                        open.event.accel_jump_end = acc_after - acc_before;
-                        open.rel_acc_last = acc_after;
-                        sim.slips.push(open.event);
-                    }
+            let hold_after = stick.force.eval(&self.z, &with_dx(wv, dx_new))[0];
+            let out2 = self.law.trial(&FrictionInput {
+                slip: dx_new,
+                velocity: 0.0,
+                hold_force: hold_after,
+                dt: 0.0,
+            });
+            self.law.commit();
+            let event = SlipEvent {
+                t: self.t,
+                x1t,
+                step: dx_new - dx,
+                duration: 0.0,
+                direction: dir,
+                force_before: snapped,
+                force_after: hold_after,
+                accel_jump_start: 0.0,
+                accel_jump_end: 0.0,
+                end: SlipEnd::Stick,
+            };
+            if out2.state.is_slipping() {
+                self.phase = Phase::Slip {
+                    force: out2.force,
+                    dir: out2.state.direction(),
                 };
-                match out.state {
-                    StickSlip::Stick => {
-                        let zs = stick.state_from_full(&r, &rd);
-                        self.z = zs;
-                        self.phase = Phase::Stick { dx };
-                        let wst = with_dx(wv, dx);
-                        let f_after = stick.force.eval(&self.z, &wst)[0];
-                        let acc_after = Self::rel_acc(stick, &self.z, &wst);
-                        close(self, SlipEnd::Stick, f_after, acc_after);
-                    }
-                    st if st.direction() == dir => {}
-                    st => {
-                        close(self, SlipEnd::Reversal, out.force, acc_before);
-                        let ndir = st.direction();
-                        self.phase = Phase::Slip {
-                            force: out.force,
-                            dir: ndir,
-                        };
-                        let acc_after = Self::rel_acc(sys, &self.z, &with_force(wv, out.force));
-                        self.open = Some(OpenSlip {
-                            event: SlipEvent {
-                                t: self.t,
-                                x1t: wv[0][0] - model.x1_reference(),
-                                step: 0.0,
-                                duration: 0.0,
-                                direction: ndir,
-                                force_before: hold,
-                                force_after: f64::NAN,
-                                accel_jump_start: acc_after - acc_before,
-                                accel_jump_end: 0.0,
-                                end: SlipEnd::RunEnd,
-                            },
-                            dx_start: dx,
-                            rel_acc_last: acc_after,
-                        });
-                    }
-                }
+                self.open = Some(OpenSlip {
+                    event,
+                    dx_start: dx,
+                    rel_acc_last: 0.0,
+                });
+            } else {
+                self.phase = Phase::Stick { dx: dx_new };
+                self.slips.push(event);
+            }
+        } else {
+            let r = stick.r.eval(&self.z, wv);
+            let rd = stick.rd.eval(&self.z, wv);
+            let acc_before = Self::rel_acc(stick, &self.z, wv);
+            self.z = slip.state_from_full(&r, &rd);
+            self.phase = Phase::Slip {
+                force: out.force,
+                dir,
+            };
+            let wslip = with_force(wv, out.force);
+            let acc_after = Self::rel_acc(slip, &self.z, &wslip);
+            self.open = Some(OpenSlip {
+                event: SlipEvent {
+                    t: self.t,
+                    x1t,
+                    step: 0.0,
+                    duration: 0.0,
+                    direction: dir,
+                    force_before: snapped,
+                    force_after: f64::NAN,
+                    accel_jump_start: acc_after - acc_before,
+                    accel_jump_end: 0.0,
+                    end: SlipEnd::RunEnd,
+                },
+                dx_start: r[0] - r[1],
+                rel_acc_last: acc_after,
+            });
+        }
+        Ok(())
+    }
+
+    /// A slipping joint's crossing: it sticks again, reverses, or keeps slipping.
+    fn transition_from_slip(
+        &mut self,
+        sys: &'m PhaseSystem,
+        wv: &[[f64; NI]; 3],
+        dt: f64,
+        dir: f64,
+        force: f64,
+    ) -> Result<(), RomError> {
+        let model = self.model;
+        let stick = &model.compiled.stick;
+        let wslip = with_force(wv, force);
+        let r = sys.r.eval(&self.z, &wslip);
+        let rd = sys.rd.eval(&self.z, &wslip);
+        let dx = r[0] - r[1];
+        let mut hold = ModalPiece::eval(&sys.obs.hold, &self.z, &wslip);
+        let acc_before = Self::rel_acc(sys, &self.z, &wslip);
+        if (hold.abs() - self.fs).abs() <= 1e-9 * self.fs {
+            // A tie with the static limit (fk = 1): decide on the force the stuck
+            // joint would need an instant later.
+            hold = self.hold_lookahead(&r, &rd, dx)?.unwrap_or(hold);
+        }
+        let out = self.law.trial(&FrictionInput {
+            slip: dx,
+            velocity: 0.0,
+            hold_force: hold,
+            dt,
+        });
+        self.law.commit();
+        let close = |sim: &mut Self, end: SlipEnd, force_after: f64, acc_after: f64| {
+            if let Some(mut open) = sim.open.take() {
+                open.event.step = dx - open.dx_start;
+                open.event.duration = sim.t - open.event.t;
+                open.event.end = end;
+                open.event.force_after = force_after;
+                open.event.accel_jump_end = acc_after - acc_before;
+                open.rel_acc_last = acc_after;
+                sim.slips.push(open.event);
+            }
+        };
+        match out.state {
+            StickSlip::Stick => {
+                let zs = stick.state_from_full(&r, &rd);
+                self.z = zs;
+                self.phase = Phase::Stick { dx };
+                let wst = with_dx(wv, dx);
+                let f_after = stick.force.eval(&self.z, &wst)[0];
+                let acc_after = Self::rel_acc(stick, &self.z, &wst);
+                close(self, SlipEnd::Stick, f_after, acc_after);
+            }
+            st if st.direction() == dir => {}
+            st => {
+                close(self, SlipEnd::Reversal, out.force, acc_before);
+                let ndir = st.direction();
+                self.phase = Phase::Slip {
+                    force: out.force,
+                    dir: ndir,
+                };
+                let acc_after = Self::rel_acc(sys, &self.z, &with_force(wv, out.force));
+                self.open = Some(OpenSlip {
+                    event: SlipEvent {
+                        t: self.t,
+                        x1t: wv[0][0] - model.x1_reference(),
+                        step: 0.0,
+                        duration: 0.0,
+                        direction: ndir,
+                        force_before: hold,
+                        force_after: f64::NAN,
+                        accel_jump_start: acc_after - acc_before,
+                        accel_jump_end: 0.0,
+                        end: SlipEnd::RunEnd,
+                    },
+                    dx_start: dx,
+                    rel_acc_last: acc_after,
+                });
             }
         }
         Ok(())

@@ -279,6 +279,119 @@ pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
     crate::limits::line_col(text, offset)
 }
 
+/// What an environment's values are checked against, and where its errors are placed.
+struct Checker<'t> {
+    text: &'t str,
+    path: &'t Path,
+    /// Where relative table paths start.
+    base: &'t Path,
+}
+
+impl Checker<'_> {
+    fn range(&self, key: &str, value: f64, range: &'static str) -> ThermalError {
+        ThermalError::OutOfRange {
+            path: Some(self.path.to_path_buf()),
+            key: key.to_string(),
+            value,
+            range,
+        }
+    }
+
+    /// An error found after parsing, placed at the key (or table) it is about.
+    fn at(&self, key: &str, message: String) -> ThermalError {
+        let (line, column) = crate::limits::key_position(self.text, key);
+        ThermalError::Parse {
+            path: self.path.to_path_buf(),
+            line,
+            column,
+            message,
+        }
+    }
+
+    fn history(&self, key: &str, h: &RawHistory) -> Result<History, ThermalError> {
+        h.resolve(self.base)
+            .map_err(|message| self.at(key, format!("`{key}`: {message}")))
+    }
+
+    fn positive(&self, key: &str, v: f64) -> Result<f64, ThermalError> {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(self.range(key, v, "(0, inf)"))
+        }
+    }
+
+    fn unit(&self, key: &str, v: f64) -> Result<f64, ThermalError> {
+        if (0.0..=1.0).contains(&v) {
+            Ok(v)
+        } else {
+            Err(self.range(key, v, "[0, 1]"))
+        }
+    }
+
+    fn direction(&self, key: &str, d: [f64; 3]) -> Result<Vector3<f64>, ThermalError> {
+        let v = Vector3::from(d);
+        if v.iter().all(|x| x.is_finite()) && v.norm() > 0.0 {
+            Ok(v.normalize())
+        } else {
+            Err(self.range(key, v.norm(), "a non-zero finite vector"))
+        }
+    }
+
+    /// `[solar]`: exactly one of `sunrise` or `sunlit` windows, a penumbra >= 0.
+    fn solar(&self, s: RawSolar) -> Result<Solar, ThermalError> {
+        let sunlit = match (s.sunrise, s.sunlit) {
+            (Some(t), None) => vec![[t, f64::INFINITY]],
+            (None, Some(w)) => w,
+            _ => {
+                return Err(self.at(
+                    "solar",
+                    "[solar] needs exactly one of `sunrise` or `sunlit`".into(),
+                ))
+            }
+        };
+        for (i, w) in sunlit.iter().enumerate() {
+            if !(w[1] > w[0]) {
+                return Err(self.range(&format!("solar.sunlit[{i}] end"), w[1], "> start"));
+            }
+        }
+        if !(s.penumbra.is_finite() && s.penumbra >= 0.0) {
+            return Err(self.range("solar.penumbra", s.penumbra, "[0, inf) s"));
+        }
+        Ok(Solar {
+            flux: self.positive("solar.flux", s.flux)?,
+            direction: self.direction("solar.direction", s.direction)?,
+            sunlit,
+            penumbra: s.penumbra,
+        })
+    }
+
+    /// `[[heaters]]`: a `group:` or `node:` target and a power history each.
+    fn heaters(&self, raw: &[RawHeater]) -> Result<Vec<HeaterSpec>, ThermalError> {
+        let mut heaters = Vec::new();
+        for (i, h) in raw.iter().enumerate() {
+            let target = match h.target.split_once(':') {
+                Some(("group", g)) => Target::Group(g.to_string()),
+                Some(("node", n)) => Target::Node(n.to_string()),
+                _ => {
+                    return Err(self.at(
+                        &format!("heaters[{i}].target"),
+                        format!(
+                            "`heaters[{i}].target` = `{}`: expected `group:NAME` or `node:NAME`",
+                            h.target
+                        ),
+                    ))
+                }
+            };
+            heaters.push(HeaterSpec {
+                target,
+                power_w: self.history(&format!("heaters[{i}].power_w"), &h.power_w)?,
+            });
+        }
+        Ok(heaters)
+    }
+}
+
 impl Environment {
     /// Read an environment file.
     pub fn from_file(path: &Path) -> Result<Self, ThermalError> {
@@ -310,62 +423,22 @@ impl Environment {
                 message: e.message().trim().to_string(),
             }
         })?;
-        let base = path.parent().unwrap_or(Path::new("."));
-        let file = Some(path.to_path_buf());
-        let range = |key: &str, value: f64, range: &'static str| ThermalError::OutOfRange {
-            path: file.clone(),
-            key: key.to_string(),
-            value,
-            range,
+        let c = Checker {
+            text,
+            path,
+            base: path.parent().unwrap_or(Path::new(".")),
         };
-        // An error found after parsing, placed at the key (or table) it is about.
-        let at = |key: &str, message: String| {
-            let (line, column) = crate::limits::key_position(text, key);
-            ThermalError::Parse {
-                path: path.to_path_buf(),
-                line,
-                column,
-                message,
-            }
-        };
-        let history = |key: &str, h: &RawHistory| {
-            h.resolve(base)
-                .map_err(|message| at(key, format!("`{key}`: {message}")))
-        };
-        let positive = |key: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(v)
-            } else {
-                Err(range(key, v, "(0, inf)"))
-            }
-        };
-        let unit = |key: &str, v: f64| {
-            if (0.0..=1.0).contains(&v) {
-                Ok(v)
-            } else {
-                Err(range(key, v, "[0, 1]"))
-            }
-        };
-        let direction = |key: &str, d: [f64; 3]| {
-            let v = Vector3::from(d);
-            if v.iter().all(|x| x.is_finite()) && v.norm() > 0.0 {
-                Ok(v.normalize())
-            } else {
-                Err(range(key, v.norm(), "a non-zero finite vector"))
-            }
-        };
-
-        let duration = positive("duration", raw.duration)?;
+        let duration = c.positive("duration", raw.duration)?;
         let initial = match (raw.initial.temperature_c, raw.initial.steady) {
             (Some(t), false) if t.is_finite() && t > -CELSIUS_OFFSET => {
                 InitialState::Uniform(t + CELSIUS_OFFSET)
             }
             (Some(t), false) => {
-                return Err(range("initial.temperature_c", t, "(-273.15, inf) degC"))
+                return Err(c.range("initial.temperature_c", t, "(-273.15, inf) degC"))
             }
             (None, true) => InitialState::Steady,
             _ => {
-                return Err(at(
+                return Err(c.at(
                     "initial",
                     "[initial] needs exactly one of `temperature_c` or `steady = true`".into(),
                 ))
@@ -374,98 +447,51 @@ impl Environment {
         let mut solver = SolverSettings::default();
         if let Some(s) = raw.solver {
             if let Some(dt) = s.dt {
-                solver.dt = positive("solver.dt", dt)?;
+                solver.dt = c.positive("solver.dt", dt)?;
             }
             if let Some(name) = s.scheme {
                 solver.scheme = name.parse().map_err(|message: String| {
-                    at("solver.scheme", format!("`solver.scheme`: {message}"))
+                    c.at("solver.scheme", format!("`solver.scheme`: {message}"))
                 })?;
             }
         }
         let convection = match raw.convection {
-            Some(c) => Some(Convection {
-                h: positive("convection.h", c.h)?,
-                air_c: history("convection.air_c", &c.air_c)?,
+            Some(cv) => Some(Convection {
+                h: c.positive("convection.h", cv.h)?,
+                air_c: c.history("convection.air_c", &cv.air_c)?,
             }),
             None => None,
         };
         let radiation = match raw.radiation {
             Some(r) => Some(Radiation {
-                sink_c: history("radiation.sink_c", &r.sink_c)?,
+                sink_c: c.history("radiation.sink_c", &r.sink_c)?,
                 gradient: match r.gradient {
                     Some(g) => Some((
-                        direction("radiation.gradient.axis", g.axis)?,
-                        history("radiation.gradient.top_c", &g.top_c)?,
+                        c.direction("radiation.gradient.axis", g.axis)?,
+                        c.history("radiation.gradient.top_c", &g.top_c)?,
                     )),
                     None => None,
                 },
             }),
             None => None,
         };
-        let solar = match raw.solar {
-            Some(s) => {
-                let sunlit = match (s.sunrise, s.sunlit) {
-                    (Some(t), None) => vec![[t, f64::INFINITY]],
-                    (None, Some(w)) => w,
-                    _ => {
-                        return Err(at(
-                            "solar",
-                            "[solar] needs exactly one of `sunrise` or `sunlit`".into(),
-                        ))
-                    }
-                };
-                for (i, w) in sunlit.iter().enumerate() {
-                    if !(w[1] > w[0]) {
-                        return Err(range(&format!("solar.sunlit[{i}] end"), w[1], "> start"));
-                    }
-                }
-                if !(s.penumbra.is_finite() && s.penumbra >= 0.0) {
-                    return Err(range("solar.penumbra", s.penumbra, "[0, inf) s"));
-                }
-                Some(Solar {
-                    flux: positive("solar.flux", s.flux)?,
-                    direction: direction("solar.direction", s.direction)?,
-                    sunlit,
-                    penumbra: s.penumbra,
-                })
-            }
-            None => None,
-        };
+        let solar = raw.solar.map(|s| c.solar(s)).transpose()?;
         let earth = match raw.earth {
             Some(e) => {
                 if !(e.ir_flux.is_finite() && e.ir_flux >= 0.0) {
-                    return Err(range("earth.ir_flux", e.ir_flux, "[0, inf) W/m^2"));
+                    return Err(c.range("earth.ir_flux", e.ir_flux, "[0, inf) W/m^2"));
                 }
                 Some(EarthView {
-                    albedo: unit("earth.albedo", e.albedo)?,
+                    albedo: c.unit("earth.albedo", e.albedo)?,
                     ir_flux: e.ir_flux,
-                    view_factor: unit("earth.view_factor", e.view_factor)?,
+                    view_factor: c.unit("earth.view_factor", e.view_factor)?,
                 })
             }
             None => None,
         };
-        let mut heaters = Vec::new();
-        for (i, h) in raw.heaters.iter().enumerate() {
-            let target = match h.target.split_once(':') {
-                Some(("group", g)) => Target::Group(g.to_string()),
-                Some(("node", n)) => Target::Node(n.to_string()),
-                _ => {
-                    return Err(at(
-                        &format!("heaters[{i}].target"),
-                        format!(
-                            "`heaters[{i}].target` = `{}`: expected `group:NAME` or `node:NAME`",
-                            h.target
-                        ),
-                    ))
-                }
-            };
-            heaters.push(HeaterSpec {
-                target,
-                power_w: history(&format!("heaters[{i}].power_w"), &h.power_w)?,
-            });
-        }
+        let heaters = c.heaters(&raw.heaters)?;
         Ok(Environment {
-            path: file.clone(),
+            path: Some(path.to_path_buf()),
             title: raw.title,
             duration,
             initial,
