@@ -25,6 +25,12 @@ pub struct ElementMask {
 }
 
 impl ElementMask {
+    /// Whether joint `joint`'s seat tie is assembled (stuck; true for a joint it does not
+    /// list).
+    pub fn seat_held(&self, joint: usize) -> bool {
+        self.seats.get(joint).copied().unwrap_or(true)
+    }
+
     /// Every member and cable active.
     pub fn all(s: &Structure) -> Self {
         Self {
@@ -229,7 +235,7 @@ impl<'s> Model<'s> {
                 }
             }
             for tie in &fp.seats {
-                if mask.seats.get(tie.joint).copied().unwrap_or(true) {
+                if mask.seat_held(tie.joint) {
                     tie.assemble(&fp.node_rotations, &fp.node_rot_eq, &mut k);
                 }
             }

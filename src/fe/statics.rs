@@ -395,6 +395,29 @@ pub fn statics(
     let f_pre = node_forces(&pre);
     let f_th = node_forces(&th);
     let joints = joint_results(&model, (&f_pre, &f_th), (&pre, &th), &seat_offsets);
+    let reactions = reactions(&model, &f_pre, &f_th);
+    let buckling = buckling_checks(s, &mask, &pre, &th);
+    let displacements = pre.u.iter().zip(&th.u).map(|(a, b)| a + b).collect();
+    let x: Vec<f64> = pre.x.iter().zip(&th.x).map(|(a, b)| a + b).collect();
+    let rotations = model.node_rotations(&x);
+    let interior_displacements = model.interior_displacements(&x);
+    Ok(StaticsResult {
+        members,
+        cables,
+        joints,
+        reactions,
+        buckling,
+        displacements,
+        thermal_displacements: th.u,
+        rotations,
+        interior_displacements,
+        cable_iterations: iterations,
+    })
+}
+
+/// The force the supports exert on each supported node (once per node).
+fn reactions(model: &Model<'_>, f_pre: &[Vector3<f64>], f_th: &[Vector3<f64>]) -> Vec<Reaction> {
+    let s = model.structure();
     let mut reactions = Vec::new();
     let mut done = std::collections::BTreeSet::new();
     for sp in s.supports() {
@@ -412,6 +435,16 @@ pub fn statics(
             force: r,
         });
     }
+    reactions
+}
+
+/// The Euler check of every member with buckling data.
+fn buckling_checks(
+    s: &Structure,
+    mask: &ElementMask,
+    pre: &Solution,
+    th: &Solution,
+) -> Vec<BucklingCheck> {
     let mut buckling = Vec::new();
     for (i, m) in s.members().iter().enumerate() {
         if let Some(pcr) = m.euler_load() {
@@ -429,22 +462,7 @@ pub fn statics(
             });
         }
     }
-    let displacements = pre.u.iter().zip(&th.u).map(|(a, b)| a + b).collect();
-    let x: Vec<f64> = pre.x.iter().zip(&th.x).map(|(a, b)| a + b).collect();
-    let rotations = model.node_rotations(&x);
-    let interior_displacements = model.interior_displacements(&x);
-    Ok(StaticsResult {
-        members,
-        cables,
-        joints,
-        reactions,
-        buckling,
-        displacements,
-        thermal_displacements: th.u,
-        rotations,
-        interior_displacements,
-        cable_iterations: iterations,
-    })
+    buckling
 }
 
 /// The interface force (and a seat's moment and normal load) of every friction joint from
@@ -646,7 +664,7 @@ fn solve(
             fp.scatter(e, &model.eq, &f, &mut rhs);
         }
         for tie in &fp.seats {
-            if mask.seats.get(tie.joint).copied().unwrap_or(true) {
+            if mask.seat_held(tie.joint) {
                 tie.scatter_offset(
                     &fp.node_rotations,
                     &fp.node_rot_eq,

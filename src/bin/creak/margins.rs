@@ -140,6 +140,12 @@ pub fn run(args: MarginsArgs) -> Result<(), CliError> {
             normal: Vec::with_capacity(times.len()),
         })
         .collect();
+    let step = SeatSlipper {
+        s: &s,
+        modes: modes.as_ref(),
+        response: &response,
+        band: args.band.unwrap_or((0.0, f64::INFINITY)),
+    };
     let mut stopped = None;
     let mut done = 0;
     for &t in &times {
@@ -147,12 +153,6 @@ pub fn run(args: MarginsArgs) -> Result<(), CliError> {
         let members = map.member_temperatures(&temps);
         let cables = map.cable_temperatures(&temps);
         let load = ThermalLoad::from_temperatures(&s, &members, &cables).map_err(usage)?;
-        let step = SeatSlipper {
-            s: &s,
-            modes: modes.as_ref(),
-            response: &response,
-            band: args.band.unwrap_or((0.0, f64::INFINITY)),
-        };
         let r = match step.at(t, &load, &mut opts, args.slip, &mut events) {
             Ok(r) => r,
             Err(e) => {
