@@ -27,6 +27,9 @@
 //! The attached-structure data are the pin-side modes with their interface participation
 //! `(l^T phi)^2 / (phi^T M phi)`: `sum participation / omega^2 = 1 / k1` over all modes.
 
+mod seat;
+pub use seat::{reduce_seat, SeatElementParams};
+
 use nalgebra::Vector3;
 
 use crate::fe::SkylineMatrix;
@@ -232,10 +235,18 @@ fn reducible(
         return Err(FeError::BadInput {
             parameter: "joint",
             message: format!(
-                "joint `{}` is a {} joint{}: its reduction to a rotational creak element needs the bending stiffness of frame members at the seat (not in this truss model yet)",
+                "joint `{}` is {}: {}",
                 j.name,
-                j.kind.name(),
-                if j.normal_load.is_some() { " with load-dependent limits" } else { "" }
+                if j.kind.is_rotation() {
+                    format!("a {} seat", j.kind.name())
+                } else {
+                    "an axial joint with load-dependent limits".into()
+                },
+                if j.kind.is_rotation() {
+                    "reduce it to a rotational creak element with `reduce_seat`"
+                } else {
+                    "the axial creak element needs fixed limits (Fs, Fk)"
+                }
             ),
         });
     }

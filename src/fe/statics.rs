@@ -197,6 +197,9 @@ pub struct StaticsResult {
     pub interior_displacements: Vec<Vector3<f64>>,
     /// Active-set iterations used for the cables.
     pub cable_iterations: usize,
+    /// The solution in the equations of `Model::new(structure, true)` (translations and
+    /// rotations), for energy and mass products.
+    pub(crate) solution: Vec<f64>,
 }
 
 struct Solution {
@@ -412,6 +415,7 @@ pub fn statics(
         rotations,
         interior_displacements,
         cable_iterations: iterations,
+        solution: x,
     })
 }
 

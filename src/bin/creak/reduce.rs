@@ -8,7 +8,7 @@ use serde_json::json;
 
 use crate::{usage, CliError};
 use thermal_creak::fe::ThermalLoad;
-use thermal_creak::reduce::{reduce, ReduceOptions};
+use thermal_creak::reduce::{reduce, reduce_seat, ReduceOptions, SeatElementParams};
 
 /// Arguments of `creak reduce`.
 #[derive(Args, Debug)]
@@ -53,6 +53,11 @@ pub fn run(args: ReduceArgs) -> Result<(), CliError> {
         (None, Some(dt)) => ThermalLoad::uniform(&s, dt),
         (None, None) => ThermalLoad::uniform(&s, 1.0),
     };
+    if s.friction_joints()[j.0].kind.is_rotation() {
+        let r = reduce_seat(&s, j, Some(&load)).map_err(usage)?;
+        print_seat(&args, &r)?;
+        return Ok(());
+    }
     let r = reduce(
         &s,
         j,
@@ -63,7 +68,6 @@ pub fn run(args: ReduceArgs) -> Result<(), CliError> {
         },
     )
     .map_err(usage)?;
-    let finite = |x: f64| if x.is_finite() { Some(x) } else { None };
     if args.json {
         let v = json!({
             "joint": args.joint,
@@ -121,4 +125,80 @@ pub fn run(args: ReduceArgs) -> Result<(), CliError> {
         );
     }
     Ok(())
+}
+
+/// `None` for a value JSON cannot hold (infinite, NaN).
+fn finite(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+/// Print a seat's rotational creak element.
+fn print_seat(args: &ReduceArgs, r: &SeatElementParams) -> Result<(), CliError> {
+    if args.json {
+        let v = json!({
+            "joint": args.joint, "kind": r.kind.name(), "units": {
+                "stiffness": "N m/rad", "rotation": "rad", "moment": "N m", "inertia": "kg m^2",
+                "normal_load": "N"},
+            "direction": r.direction,
+            "k1": finite(r.k1), "k1_rigid": !r.k1.is_finite(), "k2": r.k2, "k_series": r.k_series,
+            "kappa": r.kappa, "x1t": r.x1t, "x2t": r.x2t, "alpha_r": finite(r.alpha_r),
+            "normal_load": r.normal_load, "normal_load_per_load": r.normal_load_per_load,
+            "ms": r.ms, "mk": r.mk, "fk": r.fk,
+            "m1": finite(r.m1), "m2": r.m2, "omega1": finite(r.omega1), "omega2": r.omega2,
+            "reference_moment": r.reference_moment, "element_moment": r.element_moment,
+            "fe_moment": r.fe_moment,
+            "critical_load_factor": finite(r.critical_load_factor),
+            "critical_load_factor_reverse": finite(r.critical_load_factor_reverse),
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
+    let [dx, dy, dz] = r.direction;
+    println!(
+        "joint {}: {} seat, rotational creak element about ({dx:.6}, {dy:.6}, {dz:.6})",
+        args.joint,
+        r.kind.name()
+    );
+    if r.k1.is_finite() {
+        println!(
+            "  k1 {:.6e} N m/rad, k2 {:.6e} N m/rad, kappa {:.6}",
+            r.k1, r.k2, r.kappa
+        );
+    } else {
+        println!(
+            "  k1 rigid (the socket is held), k2 {:.6e} N m/rad: a single-DOF element",
+            r.k2
+        );
+    }
+    println!(
+        "  x1t {:.6e} rad, x2t {:.6e} rad, alpha_r {:.6}",
+        r.x1t, r.x2t, r.alpha_r
+    );
+    println!(
+        "  normal load {:.6e} N at T_ref ({:+.6e} N per load): Ms {:.6e} N m, Mk {:.6e} N m, fk {:.6}",
+        r.normal_load, r.normal_load_per_load, r.ms, r.mk, r.fk
+    );
+    println!(
+        "  m1 {:.6e} kg m^2, m2 {:.6e} kg m^2 (Rayleigh-Ritz, consistent mass); omega1 {:.6e} rad/s, omega2 {:.6e} rad/s",
+        r.m1, r.m2, r.omega1, r.omega2
+    );
+    println!(
+        "  stuck moment about the slip direction: at T_ref {:.6e} N m; per load: element {:.6e} N m, full FE {:.6e} N m",
+        r.reference_moment, r.element_moment, r.fe_moment
+    );
+    println!(
+        "  first slip at {} x the load (reverse {}), with the load-dependent limit",
+        fmt_factor(r.critical_load_factor),
+        fmt_factor(r.critical_load_factor_reverse)
+    );
+    Ok(())
+}
+
+/// A load factor, or `never`.
+fn fmt_factor(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:.6}")
+    } else {
+        "never".into()
+    }
 }
