@@ -11,6 +11,7 @@
   Seat variant (issue 12): every longeron is a frame member (solid 11.6 mm graphite rod, 4 segments, Poisson's ratio 0.3 assumed), moment-connected at its fittings (fixed joints); the host clamps the base fittings in rotation.
   Both ends of the four first-bay longerons sit in ball seats (continuous joints with seat="ball"): limits mu (N + preload) r with N the longeron's compression (about 1780 N at the preload).
   Assumed (not in the spec): ball radius 0.005 m, mu_s 0.2 (the spec's range 0.1-0.3), mu_k 0.18 (fk 0.9 from the spec's creak model), no preload beyond the longeron's.
+  Assumed (not in the spec): the longerons' conductivity across the fibres 1 W/(m K) (transverse_conductivity; graphite/epoxy 0.5-1): it sets the sunlit-to-shaded difference of a longeron in the sun.
 -->
 <robot name="ipex" xmlns:creak="https://thermal-creak.dev/urdf/1">
   <creak:structure t_ref="293.15" boundary="supported"/>
@@ -497,25 +498,25 @@
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b0_c1">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b0_c2">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b0_c3">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <!-- Diagonals: stainless cables E 5.62e10, CTE 1.53e-5, rho 7900, d 3.175e-3 m (spec). -->
   <link name="diagonal_b0_s0_p">
@@ -570,25 +571,25 @@
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b1_c1">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b1_c2">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b1_c3">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="diagonal_b1_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
@@ -642,25 +643,25 @@
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b2_c1">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b2_c2">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b2_c3">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="diagonal_b2_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
@@ -714,25 +715,25 @@
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b3_c1">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b3_c2">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b3_c3">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="diagonal_b3_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
@@ -786,25 +787,25 @@
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b4_c1">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b4_c2">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b4_c3">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="diagonal_b4_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
@@ -858,25 +859,25 @@
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b5_c1">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b5_c2">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b5_c3">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="diagonal_b5_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
@@ -930,25 +931,25 @@
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b6_c1">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b6_c2">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b6_c3">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="diagonal_b6_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
@@ -1002,25 +1003,25 @@
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b7_c1">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b7_c2">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b7_c3">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="diagonal_b7_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381794"/><geometry><cylinder radius="0.0015875" length="0.3894868418830089"/></geometry></visual>
@@ -1074,25 +1075,25 @@
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b8_c1">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b8_c2">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="longeron_b8_c3">
     <visual><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></visual>
     <collision><origin xyz="0.13 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.0058" length="0.26"/></geometry></collision>
     <creak:member group="longeron" youngs_modulus="234000000000" diameter="0.0116" cte="-0.00000043" density="1605" length="0.26" frame="true" segments="4" poisson_ratio="0.3"/>
-    <creak:thermal specific_heat="880" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
+    <creak:thermal specific_heat="880" transverse_conductivity="1" absorptivity="0.97" emissivity="0.86" diameter="0.0116"/>
   </link>
   <link name="diagonal_b8_s0_p">
     <visual><origin xyz="0.13 0.145 0" rpy="0 1.5707963267948966 0.8398896196381799"/><geometry><cylinder radius="0.0015875" length="0.3894868418830088"/></geometry></visual>

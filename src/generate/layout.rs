@@ -846,6 +846,7 @@ fn thermal_xml(out: &mut String, t: &ThermalProps) {
     for (k, v) in [
         ("specific_heat", t.specific_heat),
         ("conductivity", t.conductivity),
+        ("transverse_conductivity", t.transverse_conductivity),
         ("absorptivity", t.absorptivity),
         ("emissivity", t.emissivity),
         ("diameter", t.diameter),

@@ -312,6 +312,7 @@ fn seat_at(
 /// longerons (the thesis's hypothesised source: a first-bay ball slipping in its socket).
 fn ipex_seats(p: &mut BoxTrussParams) {
     frame_longerons(p, IPEX_POISSON);
+    p.longeron.thermal.transverse_conductivity = Some(IPEX_TRANSVERSE_CONDUCTIVITY);
     let ball = SeatSpec {
         kind: SlipKind::Ball,
         mu_static: IPEX_MU_S,
@@ -337,11 +338,17 @@ fn ipex_seats(p: &mut BoxTrussParams) {
 const IPEX_MU_S: f64 = 0.2;
 const IPEX_BALL_RADIUS: f64 = 0.005;
 const IPEX_POISSON: f64 = 0.3;
+/// Assumed conductivity of the graphite longerons across the fibres (W/(m K); a
+/// unidirectional graphite/epoxy rod: 0.5-1 across, far more along): what sets their
+/// sun-driven through-section difference. The seat variant only (the axial model has no
+/// section to bend).
+const IPEX_TRANSVERSE_CONDUCTIVITY: f64 = 1.0;
 
 fn ipex_seat_notes(l: &mut TrussLayout) {
     l.notes.push("Seat variant (issue 12): every longeron is a frame member (solid 11.6 mm graphite rod, 4 segments, Poisson's ratio 0.3 assumed), moment-connected at its fittings (fixed joints); the host clamps the base fittings in rotation.".into());
     l.notes.push("Both ends of the four first-bay longerons sit in ball seats (continuous joints with seat=\"ball\"): limits mu (N + preload) r with N the longeron's compression (about 1780 N at the preload).".into());
     l.notes.push(format!("Assumed (not in the spec): ball radius {} m, mu_s {} (the spec's range 0.1-0.3), mu_k {} (fk 0.9 from the spec's creak model), no preload beyond the longeron's.", IPEX_BALL_RADIUS, IPEX_MU_S, super::layout::fmt_num(IPEX_MU_S * 0.9)));
+    l.notes.push(format!("Assumed (not in the spec): the longerons' conductivity across the fibres {} W/(m K) (transverse_conductivity; graphite/epoxy 0.5-1): it sets the sunlit-to-shaded difference of a longeron in the sun.", super::layout::fmt_num(IPEX_TRANSVERSE_CONDUCTIVITY)));
 }
 
 /// MODE with frame longerons and pin seats at both ends of the four longerons of the

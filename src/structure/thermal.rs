@@ -8,6 +8,9 @@ pub struct ThermalProps {
     pub specific_heat: Option<f64>,
     /// Thermal conductivity k, W/(m K) (along the member axis for anisotropic parts).
     pub conductivity: Option<f64>,
+    /// Thermal conductivity across the section, W/(m K), for a frame member's sun-driven
+    /// through-section difference (default: `conductivity`, an isotropic material).
+    pub transverse_conductivity: Option<f64>,
     /// Solar absorptivity a_s, in [0, 1].
     pub absorptivity: Option<f64>,
     /// Infrared hemispherical emissivity eps, in [0, 1].

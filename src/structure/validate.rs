@@ -772,6 +772,11 @@ fn check_thermal(item: &str, t: &ThermalProps) -> Result<(), StructureError> {
     let pos = [
         ("specific_heat", t.specific_heat, "(0, inf) J/(kg K)"),
         ("conductivity", t.conductivity, "(0, inf) W/(m K)"),
+        (
+            "transverse_conductivity",
+            t.transverse_conductivity,
+            "(0, inf) W/(m K)",
+        ),
         ("diameter", t.diameter, "(0, inf) m"),
         ("surface_area", t.surface_area, "(0, inf) m^2"),
         ("projected_area", t.projected_area, "(0, inf) m^2"),

@@ -58,6 +58,7 @@ impl UrdfKind {
             UrdfKind::Thermal => &[
                 ("specific_heat", "J/(kg K)"),
                 ("conductivity", "W/(m K)"),
+                ("transverse_conductivity", "W/(m K)"),
                 ("absorptivity", "1"),
                 ("emissivity", "1"),
                 ("diameter", "m"),

@@ -19,6 +19,7 @@ mod from_structure;
 mod geometry;
 mod history;
 mod network;
+mod section_gradient;
 mod solution;
 mod solver;
 
@@ -31,6 +32,7 @@ pub use from_structure::{network_from_structure, StructureThermalMap, CONTACT_CO
 pub use geometry::NodeGeometry;
 pub use history::History;
 pub use network::{Conductance, ThermalNetwork, ThermalNetworkBuilder, ThermalNode};
+pub use section_gradient::{GradientHistory, SectionGradients};
 pub use solution::ThermalSolution;
 pub use solver::{Scheme, ThermalSolver};
 

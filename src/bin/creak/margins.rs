@@ -10,7 +10,10 @@ use serde_json::json;
 use thermal_creak::fe::{self, StaticsOptions, ThermalLoad};
 use thermal_creak::plot::{Panel, TimeSeriesFigure};
 use thermal_creak::structure::{SlipKind, Structure};
-use thermal_creak::thermal::{network_from_structure, Environment, ThermalSolver};
+use thermal_creak::thermal::{
+    network_from_structure, Environment, GradientHistory, SectionGradients, StructureThermalMap,
+    ThermalSolution, ThermalSolver,
+};
 
 use crate::{usage, CliError};
 
@@ -55,6 +58,10 @@ pub struct MarginsArgs {
     /// e.g. a sensor's pass band).
     #[arg(long, value_parser = parse_band)]
     band: Option<(f64, f64)>,
+    /// Leave out the sun-driven through-section differences of frame members (by default
+    /// each frame member with a conductivity gets one when the environment has a sun).
+    #[arg(long)]
+    no_gradients: bool,
     /// Print JSON on stdout.
     #[arg(long)]
     json: bool,
@@ -115,7 +122,6 @@ pub fn run(args: MarginsArgs) -> Result<(), CliError> {
             (0..=n).map(|k| k as f64 * e).collect()
         }
     };
-    let nj = s.friction_joints().len();
     let response = response_nodes(&s, &args)?;
     let modes = if args.slip {
         Some(
@@ -131,43 +137,19 @@ pub fn run(args: MarginsArgs) -> Result<(), CliError> {
     } else {
         None
     };
-    let mut opts = StaticsOptions::default();
-    let mut events = Vec::new();
-    let mut hist: Vec<JointHistory> = (0..nj)
-        .map(|_| JointHistory {
-            demand: Vec::with_capacity(times.len()),
-            limit: Vec::with_capacity(times.len()),
-            normal: Vec::with_capacity(times.len()),
-        })
-        .collect();
+    let gradients = (!args.no_gradients)
+        .then(|| SectionGradients::new(&s, &network, &map, &env))
+        .filter(|g| !g.is_empty())
+        .map(|g| g.history(&env, &solution));
     let step = SeatSlipper {
         s: &s,
         modes: modes.as_ref(),
         response: &response,
         band: args.band.unwrap_or((0.0, f64::INFINITY)),
     };
-    let mut stopped = None;
-    let mut done = 0;
-    for &t in &times {
-        let temps = solution.temperatures_at(t);
-        let members = map.member_temperatures(&temps);
-        let cables = map.cable_temperatures(&temps);
-        let load = ThermalLoad::from_temperatures(&s, &members, &cables).map_err(usage)?;
-        let r = match step.at(t, &load, &mut opts, args.slip, &mut events) {
-            Ok(r) => r,
-            Err(e) => {
-                // Keep what was computed: report up to here, then fail.
-                stopped = Some(e);
-                break;
-            }
-        };
-        for (h, j) in hist.iter_mut().zip(&r.joints) {
-            h.demand.push(j.demand);
-            h.limit.push(j.static_limit);
-            h.normal.push(j.normal_load.unwrap_or(f64::NAN));
-        }
-        done += 1;
-    }
+    let sampled = step.sample_all(&map, &solution, gradients.as_ref(), &times, args.slip)?;
+    let (hist, events, stopped) = (sampled.hist, sampled.events, sampled.stopped);
+    let done = hist.first().map_or(0, |h| h.demand.len());
     let times = &times[..done];
     if done == 0 {
         return Err(CliError::Run(
@@ -206,11 +188,18 @@ pub fn run(args: MarginsArgs) -> Result<(), CliError> {
             "stopped_at_t_s": stopped.as_ref().map(|_| times.last()),
             "stopped_because": stopped.as_ref().map(|e| format!("{e:#}")),
             "t_end_s": end,
+            "max_gradient_k": gradients.as_ref().map(|g| g.max_magnitude()),
             "joints": summary,
             "events": events,
         });
         println!("{}", serde_json::to_string_pretty(&out)?);
     } else {
+        if let Some(g) = &gradients {
+            println!(
+                "through-section differences of the frame members in the sun: up to {:.4} K",
+                g.max_magnitude()
+            );
+        }
         print_table(&s, &summary);
         if args.slip {
             print_events(&events);
@@ -223,6 +212,65 @@ pub fn run(args: MarginsArgs) -> Result<(), CliError> {
             times.last().copied().unwrap_or(0.0),
             times.len()
         )))),
+    }
+}
+
+/// What the samples gave: per-joint histories, the slips, and the error that stopped them.
+struct Sampled {
+    hist: Vec<JointHistory>,
+    events: Vec<serde_json::Value>,
+    stopped: Option<anyhow::Error>,
+}
+
+impl SeatSlipper<'_> {
+    /// Statics at every time of `times` (temperatures from `solution`, through-section
+    /// gradients from `gradients`); a failing sample stops the loop, keeping the others.
+    fn sample_all(
+        &self,
+        map: &StructureThermalMap,
+        solution: &ThermalSolution,
+        gradients: Option<&GradientHistory>,
+        times: &[f64],
+        slip: bool,
+    ) -> Result<Sampled, CliError> {
+        let s = self.s;
+        let mut opts = StaticsOptions::default();
+        let mut events = Vec::new();
+        let mut hist: Vec<JointHistory> = (0..s.friction_joints().len())
+            .map(|_| JointHistory {
+                demand: Vec::with_capacity(times.len()),
+                limit: Vec::with_capacity(times.len()),
+                normal: Vec::with_capacity(times.len()),
+            })
+            .collect();
+        let mut stopped = None;
+        for &t in times {
+            let temps = solution.temperatures_at(t);
+            let members = map.member_temperatures(&temps);
+            let cables = map.cable_temperatures(&temps);
+            let mut load = ThermalLoad::from_temperatures(s, &members, &cables).map_err(usage)?;
+            if let Some(g) = gradients {
+                load.gradients = g.at(t);
+            }
+            let r = match self.at(t, &load, &mut opts, slip, &mut events) {
+                Ok(r) => r,
+                Err(e) => {
+                    // Keep what was computed: report up to here, then fail.
+                    stopped = Some(e);
+                    break;
+                }
+            };
+            for (h, j) in hist.iter_mut().zip(&r.joints) {
+                h.demand.push(j.demand);
+                h.limit.push(j.static_limit);
+                h.normal.push(j.normal_load.unwrap_or(f64::NAN));
+            }
+        }
+        Ok(Sampled {
+            hist,
+            events,
+            stopped,
+        })
     }
 }
 

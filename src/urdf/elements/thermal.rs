@@ -8,6 +8,7 @@ use crate::urdf::source::{Source, R};
 const THERMAL_ATTRS: &[&str] = &[
     "specific_heat",
     "conductivity",
+    "transverse_conductivity",
     "absorptivity",
     "emissivity",
     "diameter",
@@ -22,6 +23,7 @@ pub(in crate::urdf) fn thermal(src: &Source<'_, '_>, t: XNode<'_, '_>) -> R<Ther
     Ok(ThermalProps {
         specific_heat: src.opt_f64(t, "specific_heat")?,
         conductivity: src.opt_f64(t, "conductivity")?,
+        transverse_conductivity: src.opt_f64(t, "transverse_conductivity")?,
         diameter: src.opt_f64(t, "diameter")?,
         surface_area: src.opt_f64(t, "surface_area")?,
         projected_area: src.opt_f64(t, "projected_area")?,
