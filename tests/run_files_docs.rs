@@ -70,6 +70,15 @@ fn every_run_files_example_parses_and_runs() {
         let file = file.display().to_string();
         let out = dir.path().join(format!("run_{k}")).display().to_string();
         let environment_file = text.contains("[initial]");
+        if !load.gradients.is_empty() {
+            // No driver reads through-section differences yet: build the field on the
+            // shipped frame strut (its group checks included) instead of a run.
+            let s = thermal_creak::urdf::load_file(&root().join("urdf/strut_pinned.urdf")).unwrap();
+            let field = thermal_creak::scenario::TemperatureField::new(&s, &load, None)
+                .unwrap_or_else(|e| panic!("example {k}: {e}"));
+            assert!(field.has_gradients(), "example {k}");
+            continue;
+        }
         match (&load.temperature, environment_file) {
             (_, true) => creak(&[
                 "thermal",

@@ -174,3 +174,83 @@ fn creak_margins_includes_the_gradients_unless_told_not_to() {
     );
     assert!((a - b).abs() > 0.05 * b, "{a} vs {b}");
 }
+
+/// A load file for the shipped pinned strut with a prescribed difference on its group.
+fn strut_load(gradient: &str) -> String {
+    format!("t_end = 10.0\n[temperature]\nuniform = \"ramp:rate=1\"\n{gradient}")
+}
+
+fn load_file(text: &str) -> Result<thermal_creak::scenario::LoadFile, String> {
+    thermal_creak::scenario::LoadFile::from_toml_str(text, std::path::Path::new("grad.toml"))
+        .map_err(|e| e.to_string())
+}
+
+fn structure(path: &str) -> thermal_creak::structure::Structure {
+    thermal_creak::urdf::load_file(std::path::Path::new(path)).unwrap()
+}
+
+#[test]
+fn a_load_file_prescribes_a_difference_per_group_of_frame_members() {
+    use thermal_creak::scenario::TemperatureField;
+    let text = strut_load(
+        "[temperature.gradients.strut]\ndirection = [0.0, 0.0, 2.0]\ndifference = \"ramp:rate=0.5\"\n",
+    );
+    let load = load_file(&text).unwrap();
+    let s = structure("urdf/strut_pinned.urdf");
+    let field = TemperatureField::new(&s, &load, None).unwrap();
+    assert!(field.has_gradients());
+    let mut g = Vec::new();
+    field.member_gradients(4.0, s.members().len(), &mut g);
+    // 0.5 K/s for 4 s towards +z (the direction normalised).
+    assert_eq!(g.len(), 1);
+    assert!(
+        (g[0].z - 2.0).abs() < 1e-12 && g[0].x == 0.0 && g[0].y == 0.0,
+        "{:?}",
+        g[0]
+    );
+    // Without the table: none.
+    let plain = TemperatureField::new(&s, &load_file(&strut_load("")).unwrap(), None).unwrap();
+    assert!(!plain.has_gradients());
+}
+
+#[test]
+fn a_gradient_on_no_frame_member_or_a_zero_direction_is_refused_with_its_place() {
+    use thermal_creak::scenario::TemperatureField;
+    let zero = strut_load(
+        "[temperature.gradients.strut]\ndirection = [0.0, 0.0, 0.0]\ndifference = \"ramp:rate=0.5\"\n",
+    );
+    let err = load_file(&zero).unwrap_err();
+    assert!(err.starts_with("grad.toml:4:"), "{err}");
+    assert!(err.contains("non-zero"), "{err}");
+    let bad_spec = strut_load(
+        "[temperature.gradients.strut]\ndirection = [0.0, 0.0, 1.0]\ndifference = \"ramp:rat=0.5\"\n",
+    );
+    let err = load_file(&bad_spec).unwrap_err();
+    assert!(err.starts_with("grad.toml:6:"), "{err}");
+    // The slip joint's members are axial: a difference would bend nothing.
+    let axial = strut_load(
+        "[temperature.gradients.aluminum]\ndirection = [0.0, 0.0, 1.0]\ndifference = \"ramp:rate=0.5\"\n",
+    );
+    let s = structure("urdf/slip_joint.urdf");
+    let err = TemperatureField::new(&s, &load_file(&axial).unwrap(), None)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("temperature.gradients.aluminum") && err.contains("no frame members"),
+        "{err}"
+    );
+    let unknown = strut_load(
+        "[temperature.gradients.nope]\ndirection = [0.0, 0.0, 1.0]\ndifference = \"ramp:rate=0.5\"\n",
+    );
+    let err = TemperatureField::new(
+        &structure("urdf/strut_pinned.urdf"),
+        &load_file(&unknown).unwrap(),
+        None,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        err.contains("no such group") && err.contains("strut"),
+        "{err}"
+    );
+}

@@ -1,9 +1,14 @@
 //! Member and cable temperatures over time, from prescribed histories or a solved
 //! thermal environment.
 
+use nalgebra::Vector3;
+
 use crate::load::LoadProfile;
 use crate::structure::Structure;
-use crate::thermal::{network_from_structure, StructureThermalMap, ThermalSolution, ThermalSolver};
+use crate::thermal::{
+    network_from_structure, GradientHistory, SectionGradients, StructureThermalMap,
+    ThermalSolution, ThermalSolver,
+};
 
 use super::load_file::{LoadFile, TemperatureSpec};
 use super::ScenarioError;
@@ -28,6 +33,51 @@ pub struct TemperatureField {
     reference: f64,
     source: Source,
     breakpoints: Vec<f64>,
+    /// Prescribed through-section difference of each member (unit direction, history).
+    prescribed_gradients: Vec<Option<(Vector3<f64>, LoadProfile)>>,
+    /// The sun-driven differences of a solved environment's frame members.
+    sun_gradients: Option<GradientHistory>,
+}
+
+/// The prescribed gradients of `load` per member of `structure`: each group must exist
+/// and have frame members.
+fn prescribed_gradients(
+    structure: &Structure,
+    load: &LoadFile,
+) -> Result<Vec<Option<(Vector3<f64>, LoadProfile)>>, ScenarioError> {
+    let mut frame_groups: Vec<&str> = structure
+        .members()
+        .iter()
+        .filter(|m| m.is_frame())
+        .map(|m| m.group.as_str())
+        .collect();
+    frame_groups.sort_unstable();
+    frame_groups.dedup();
+    if let Some(g) = load
+        .gradients
+        .keys()
+        .find(|g| !frame_groups.contains(&g.as_str()))
+    {
+        let known = structure.groups().contains(g);
+        return Err(ScenarioError::BadGradientGroup {
+            path: load.path.clone(),
+            group: g.clone(),
+            message: format!(
+                "{} of `{}` (groups with frame members: {}); a through-section difference bends frame members only",
+                if known { "the group has no frame members" } else { "no such group" },
+                structure.name(),
+                if frame_groups.is_empty() { "none".to_string() } else { frame_groups.join(", ") }
+            ),
+        });
+    }
+    Ok(structure
+        .members()
+        .iter()
+        .map(|m| {
+            let g = load.gradients.get(&m.group).filter(|_| m.is_frame())?;
+            Some((Vector3::from(g.direction), g.difference.clone()))
+        })
+        .collect())
 }
 
 impl TemperatureField {
@@ -66,6 +116,8 @@ impl TemperatureField {
                     reference,
                     source: Source::Prescribed { members, cables },
                     breakpoints,
+                    prescribed_gradients: prescribed_gradients(structure, load)?,
+                    sun_gradients: None,
                 })
             }
             TemperatureSpec::Environment(env) => {
@@ -73,6 +125,8 @@ impl TemperatureField {
                 let solver = ThermalSolver::new(&network, env)?;
                 let end = t_end.or(load.t_end).unwrap_or(env.duration);
                 let solution = solver.solve_until(end)?;
+                let sun = SectionGradients::new(structure, &network, &map, env);
+                let sun_gradients = (!sun.is_empty()).then(|| sun.history(env, &solution));
                 Ok(Self {
                     reference,
                     breakpoints: env.breakpoints(),
@@ -80,6 +134,8 @@ impl TemperatureField {
                         solution: Box::new(solution),
                         map,
                     },
+                    prescribed_gradients: prescribed_gradients(structure, load)?,
+                    sun_gradients,
                 })
             }
         }
@@ -95,6 +151,28 @@ impl TemperatureField {
             reference,
             source: Source::Prescribed { members, cables },
             breakpoints: Vec::new(),
+            prescribed_gradients: Vec::new(),
+            sun_gradients: None,
+        }
+    }
+
+    /// Whether any member has a through-section difference (prescribed or from the sun).
+    pub fn has_gradients(&self) -> bool {
+        self.sun_gradients.is_some() || self.prescribed_gradients.iter().any(Option::is_some)
+    }
+
+    /// Through-section differences (K, structure frame, pointing to the warm face) of every
+    /// member at `t` into `out`: the prescribed ones plus the sun's; zero without either.
+    pub fn member_gradients(&self, t: f64, members: usize, out: &mut Vec<Vector3<f64>>) {
+        out.clear();
+        match &self.sun_gradients {
+            Some(h) => out.extend(h.at(t)),
+            None => out.resize(members, Vector3::zeros()),
+        }
+        for (g, p) in out.iter_mut().zip(&self.prescribed_gradients) {
+            if let Some((d, profile)) = p {
+                *g += d * profile.value(t);
+            }
         }
     }
 

@@ -85,6 +85,19 @@ pub struct LoadFile {
     pub analyser: Option<AnalyserEntry>,
     /// `[[friction]]`: friction laws replacing the structure's for this run.
     pub friction: Vec<FrictionOverride>,
+    /// `[temperature.gradients.GROUP]`: prescribed through-section differences of the
+    /// group's frame members (added to an environment's sun-driven ones).
+    pub gradients: BTreeMap<String, GroupGradient>,
+}
+
+/// A prescribed through-section difference of a group's frame members.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GroupGradient {
+    /// Unit vector towards the warm face (structure frame); its component along a member's
+    /// axis does not bend it.
+    pub direction: [f64; 3],
+    /// `T(warm face) - T(cold face)` over time (K).
+    pub difference: LoadProfile,
 }
 
 #[derive(Deserialize)]
@@ -211,6 +224,16 @@ struct RawTemperature {
     #[serde(default)]
     groups: BTreeMap<String, Spanned<String>>,
     environment: Option<String>,
+    #[serde(default)]
+    gradients: BTreeMap<String, Spanned<RawGradient>>,
+}
+
+/// `[temperature.gradients.GROUP]`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawGradient {
+    direction: [f64; 3],
+    difference: Spanned<String>,
 }
 
 #[derive(Deserialize)]
@@ -266,6 +289,7 @@ impl LoadFile {
                 sensors: Vec::new(),
                 analyser: None,
                 friction: Vec::new(),
+                gradients: BTreeMap::new(),
             });
         }
         let raw: RawLoad = toml::from_str(text)
@@ -347,6 +371,26 @@ impl LoadFile {
             TemperatureSpec::Environment(e) => Some(e.duration),
             TemperatureSpec::Prescribed { .. } => None,
         });
+        let mut gradients = BTreeMap::new();
+        for (g, raw_g) in &raw.temperature.gradients {
+            let key = format!("temperature.gradients.{g}");
+            let d = raw_g.get_ref().direction;
+            let norm = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            if !(norm.is_finite() && norm > 0.0) {
+                return Err(parse_err(
+                    Some(raw_g.span()),
+                    format!("`{key}.direction` = {d:?} must be a finite, non-zero vector (towards the warm face)"),
+                ));
+            }
+            let difference = profile(&format!("{key}.difference"), &raw_g.get_ref().difference)?;
+            gradients.insert(
+                g.clone(),
+                GroupGradient {
+                    direction: d.map(|x| x / norm),
+                    difference,
+                },
+            );
+        }
         let sensors = parse_sensors(raw.sensors, text, path)?;
         let friction = parse_friction(raw.friction, text, path)?;
         let analyser = match raw.analyser {
@@ -362,6 +406,7 @@ impl LoadFile {
             sensors,
             analyser,
             friction,
+            gradients,
         })
     }
 

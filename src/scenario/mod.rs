@@ -44,7 +44,7 @@ mod load_file;
 pub use field::TemperatureField;
 pub use instrumentation::Instrumentation;
 pub use instruments::{AnalyserEntry, SensorEntry};
-pub use load_file::{FrictionOverride, LoadFile, RunSettings, TemperatureSpec};
+pub use load_file::{FrictionOverride, GroupGradient, LoadFile, RunSettings, TemperatureSpec};
 
 use std::path::PathBuf;
 
@@ -95,6 +95,17 @@ pub enum ScenarioError {
         structure: String,
         /// The structure's groups.
         known: String,
+    },
+    /// A `[temperature.gradients.GROUP]` that bends nothing: the group is unknown or has
+    /// no frame members.
+    #[error("{}: `temperature.gradients.{group}`: {message}", path.display())]
+    BadGradientGroup {
+        /// The file.
+        path: PathBuf,
+        /// The group.
+        group: String,
+        /// What is wrong (naming the structure's groups that have frame members).
+        message: String,
     },
     /// The thermal environment failed.
     #[error(transparent)]
