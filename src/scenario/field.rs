@@ -33,18 +33,22 @@ pub struct TemperatureField {
     reference: f64,
     source: Source,
     breakpoints: Vec<f64>,
-    /// Prescribed through-section difference of each member (unit direction, history).
-    prescribed_gradients: Vec<Option<(Vector3<f64>, LoadProfile)>>,
+    /// Prescribed through-section difference of each member.
+    prescribed_gradients: Vec<Option<MemberGradient>>,
     /// The sun-driven differences of a solved environment's frame members.
     sun_gradients: Option<GradientHistory>,
 }
+
+/// A member's prescribed through-section difference: unit direction towards the warm
+/// face, and its history (K).
+type MemberGradient = (Vector3<f64>, LoadProfile);
 
 /// The prescribed gradients of `load` per member of `structure`: each group must exist
 /// and have frame members.
 fn prescribed_gradients(
     structure: &Structure,
     load: &LoadFile,
-) -> Result<Vec<Option<(Vector3<f64>, LoadProfile)>>, ScenarioError> {
+) -> Result<Vec<Option<MemberGradient>>, ScenarioError> {
     let mut frame_groups: Vec<&str> = structure
         .members()
         .iter()
