@@ -73,7 +73,7 @@ fn every_run_files_example_parses_and_runs() {
         if !load.gradients.is_empty() {
             // No driver reads through-section differences yet: build the field on the
             // shipped frame strut (its group checks included) instead of a run.
-            let s = thermal_creak::urdf::load_file(&root().join("urdf/strut_pinned.urdf")).unwrap();
+            let s = thermal_creak::urdf::load_file(root().join("urdf/strut_pinned.urdf")).unwrap();
             let field = thermal_creak::scenario::TemperatureField::new(&s, &load, None)
                 .unwrap_or_else(|e| panic!("example {k}: {e}"));
             assert!(field.has_gradients(), "example {k}");
