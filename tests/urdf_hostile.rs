@@ -206,6 +206,33 @@ fn urdf_errors_are_placed_on_the_element_at_fault() {
     let e = err(&t);
     assert!(matches!(&e.kind, LoadErrorKind::Urdf(_)), "{e}");
     assert_eq!(at(&e), pos(&t, "1 1\"", 0, 0), "{e}");
+    // urdf-rs sees a repeated <collision> once: a good one repeated on two links does not
+    // hide a bad one on a third, and a bad one repeated is placed on its first link.
+    let good = "<collision><geometry><box size=\"2 2 2\"/></geometry></collision>";
+    let bad = "<collision><geometry><box size=\"1 1\"/></geometry></collision>";
+    let t = edit("<link name=\"pin\">", &format!("<link name=\"pin\">{good}"));
+    let t = t.replacen(
+        "<link name=\"slider\">",
+        &format!("<link name=\"slider\">{good}"),
+        1,
+    );
+    let t = t.replacen(
+        "<link name=\"ground\"/>",
+        &format!("<link name=\"ground\">{bad}</link>"),
+        1,
+    );
+    let e = err(&t);
+    assert!(matches!(&e.kind, LoadErrorKind::Urdf(_)), "{e}");
+    assert_eq!(at(&e), pos(&t, "1 1\"", 0, 0), "{e}");
+    let t = edit("<link name=\"pin\">", &format!("<link name=\"pin\">{bad}"));
+    let t = t.replacen(
+        "<link name=\"slider\">",
+        &format!("<link name=\"slider\">{bad}"),
+        1,
+    );
+    let e = err(&t);
+    assert!(matches!(&e.kind, LoadErrorKind::Urdf(_)), "{e}");
+    assert_eq!(at(&e), pos(&t, "1 1\"", 0, 0), "{e}");
 }
 
 #[test]

@@ -90,17 +90,26 @@ impl<'a, 'i> Reduced<'_, 'a, 'i> {
 }
 
 /// Check the standard part with urdf-rs; its error is placed on the element at fault.
-pub(super) fn check(src: &Source<'_, '_>, robot: XNode<'_, '_>, text: &str) -> R<()> {
+pub(super) fn check<'a, 'i>(src: &Source<'_, '_>, robot: XNode<'a, 'i>, text: &str) -> R<()> {
     let Some(first) = robot.first_child() else {
         return Ok(());
     };
     let mut units = Vec::new();
+    // A unit whose text (apart from the element's name) repeats an earlier one gets the
+    // same verdict: only the first is given to urdf-rs (generated trusses repeat the same
+    // <visual> and <collision> on every member of a kind).
+    let mut seen = std::collections::HashSet::new();
+    let mut push = |unit: Unit<'a, 'i>| {
+        if seen.insert(unit_key(text, &unit)) {
+            units.push(unit);
+        }
+    };
     for x in robot.children() {
         let std_children = || x.children().filter(|c| is_standard(c)).collect::<Vec<_>>();
         if is_urdf(&x, "link") {
             let children = std_children();
             if !children.is_empty() {
-                units.push(Unit {
+                push(Unit {
                     x,
                     children,
                     whole: false,
@@ -112,14 +121,14 @@ pub(super) fn check(src: &Source<'_, '_>, robot: XNode<'_, '_>, text: &str) -> R
                 .iter()
                 .any(|c| !JOINT_OWN.contains(&c.tag_name().name()))
             {
-                units.push(Unit {
+                push(Unit {
                     x,
                     children,
                     whole: false,
                 });
             }
         } else if is_urdf(&x, "material") {
-            units.push(Unit {
+            push(Unit {
                 x,
                 children: Vec::new(),
                 whole: true,
@@ -135,6 +144,26 @@ pub(super) fn check(src: &Source<'_, '_>, robot: XNode<'_, '_>, text: &str) -> R
         return Ok(());
     };
     Err(locate(src, robot, &reduced, &message))
+}
+
+/// What decides a unit's verdict: its element's tag and attributes other than `name`,
+/// and the text of the children (or the whole element) it is given with.
+fn unit_key(text: &str, u: &Unit<'_, '_>) -> String {
+    if u.whole {
+        return text[u.x.range()].to_string();
+    }
+    let mut key = String::from(u.x.tag_name().name());
+    for a in u.x.attributes().filter(|a| a.name() != "name") {
+        key.push('\u{0}');
+        key.push_str(a.name());
+        key.push('=');
+        key.push_str(a.value());
+    }
+    for c in &u.children {
+        key.push('\u{1}');
+        key.push_str(&text[c.range()]);
+    }
+    key
 }
 
 /// A standard (non-namespaced) element.
