@@ -80,8 +80,12 @@ impl CycleProfile {
             return (0.0, 0.0);
         }
         let period = self.period();
-        let mut start = 0.0; // value at the start of cycle k (relative)
-        for k in 0..self.cycles {
+        // Cycles before the one holding `t` only set its start value: step through the
+        // first ones, jump over the rest with the recurrence's closed form.
+        let current = ((t / period).floor() as u32).min(self.cycles - 1);
+        let first = current.saturating_sub(STEPPED_CYCLES);
+        let mut start = self.start_of(first); // value at the start of cycle k (relative)
+        for k in first..self.cycles {
             let t0 = f64::from(k) * period;
             let heat_end = t0 + self.t_on;
             if t < heat_end {
@@ -105,6 +109,26 @@ impl CycleProfile {
         (0.0, 0.0)
     }
 
+    /// The value (relative) at the start of cycle `k`: 0 for the first; after it
+    /// `s_{k+1} = q (amp + (s_k - amp) a)` (`a`, `q` the decay over a heating and a cooling),
+    /// `s_1 = q c_0` with `c_0` the first cooling's start (`amp_cool` if given), so
+    /// `s_k = s* + (s_1 - s*) (q a)^(k - 1)`, `s* = q amp (1 - a) / (1 - q a)`.
+    fn start_of(&self, k: u32) -> f64 {
+        if k == 0 {
+            return 0.0;
+        }
+        let a = (-self.t_on / self.tc).exp();
+        let q = (-self.t_off / self.tc).exp();
+        let c0 = self.amp_cool.unwrap_or(self.amp * (1.0 - a));
+        let s1 = q * c0;
+        if k == 1 {
+            return s1;
+        }
+        let beta = q * a;
+        let fixed = q * self.amp * (1.0 - a) / (1.0 - beta);
+        fixed + (s1 - fixed) * beta.powi((k - 1) as i32)
+    }
+
     /// Times at which the profile switches phase, up to `t_end` (for integrators that must
     /// not step over a kink).
     pub fn breakpoints(&self, t_end: f64) -> Vec<f64> {
@@ -120,6 +144,11 @@ impl CycleProfile {
         out
     }
 }
+
+/// Cycles of a `cycle` profile stepped through before the one holding `t` (earlier ones
+/// are jumped over in closed form): the values within the first ones are the step-by-step
+/// recurrence's, bit for bit.
+const STEPPED_CYCLES: u32 = 64;
 
 impl LoadProfile {
     /// A ramp `rate * t + offset`.
