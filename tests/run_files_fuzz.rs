@@ -327,6 +327,23 @@ fn mutated_tables_never_panic() {
 }
 
 #[test]
+fn every_table_error_names_a_line_of_the_file() {
+    use thermal_creak::load::LoadError;
+    for (text, line) in [
+        ("", 1),
+        ("t_s,dT_K\n# nothing yet\n", 2),
+        ("0,0\n1\n", 2),
+        ("0,0\n0,1\n", 2),
+        ("0,0\n1,x\n", 2),
+    ] {
+        match Table::parse_csv(text, Path::new("t.csv")) {
+            Err(LoadError::Table { line: l, .. }) => assert_eq!(l, line, "{text:?}"),
+            other => panic!("{text:?}: expected a table error, got {other:?}"),
+        }
+    }
+}
+
+#[test]
 fn errors_after_multibyte_characters_are_placed_in_characters() {
     // Found by the 1e6-input run: a stray `é` line was placed at column 3 (bytes).
     let text = "title = \"t\"\nduration = 1.0\n\n[initial]\ntemperature_c = 23.0\né\n";

@@ -49,7 +49,8 @@ pub enum LoadError {
     Table {
         /// The file.
         path: PathBuf,
-        /// 1-based line (0 when the whole file is at fault).
+        /// 1-based line (the last line when the file has no data rows; 0 for a table
+        /// built from points, which has no file).
         line: usize,
         /// What is wrong.
         message: String,

@@ -116,7 +116,12 @@ impl Table {
             }
         }
         if times.is_empty() {
-            return Err(err(0, "the table has no data rows".into()));
+            // At the end of the file, where the data rows were expected.
+            let last = text.lines().count().max(1);
+            return Err(err(
+                last,
+                "the table has no data rows (only blank, comment or header lines)".into(),
+            ));
         }
         Ok(Self {
             source: Some(path.to_path_buf()),
