@@ -266,13 +266,19 @@ impl<'a> Runner<'a> {
         let slips = self.slips();
         let h = self.world.model().solver().dt;
         self.temperatures_at(t + h);
-        let ahead = qs.placement(
-            &self.data.channels,
-            self.slips_ahead.as_deref().unwrap_or(&slips),
-        );
+        let ahead = self.data.channels.clone();
         self.temperatures_at(t);
+        let d_delta_t: Vec<f64> = ahead
+            .iter()
+            .zip(&self.data.channels)
+            .map(|(a, b)| a - b)
+            .collect();
+        let d_slips: Vec<f64> = match self.slips_ahead.as_deref() {
+            Some(s) => s.iter().zip(&slips).map(|(a, b)| a - b).collect(),
+            None => vec![0.0; slips.len()],
+        };
+        let v = qs.placement_rate(&d_delta_t, &d_slips, h);
         let (u, forces) = qs.placement_and_forces(&self.data.channels, &slips);
-        let v = (ahead - &u) / h;
         (u, v, forces)
     }
 

@@ -92,17 +92,34 @@ struct Search {
 }
 
 impl Search {
-    /// The ringing modes of the current taut set (computed at its first use).
-    fn basis(&mut self, substep: f64) -> &ModalBasis {
+    /// The ringing modes of the current taut set (computed at its first use; a large
+    /// model's lowest modes, grown until they cover the residual `r`, `rv`).
+    fn basis(
+        &mut self,
+        substep: f64,
+        structure: &Structure,
+        r: &DVector<f64>,
+        rv: &DVector<f64>,
+    ) -> &ModalBasis {
         let taut = self.qs.taut_set();
         let i = match self.bases.iter().position(|(t, _)| t.as_slice() == taut) {
             Some(i) => i,
             None => {
-                let basis = ModalBasis::new(&self.qs, substep);
+                let basis = if self.qs.is_sparse() {
+                    ModalBasis::lowest(&self.qs, substep, structure, FIRST_LOWEST_MODES)
+                } else {
+                    ModalBasis::new(&self.qs, substep)
+                };
                 self.bases.push((taut.to_vec(), basis));
                 self.bases.len() - 1
             }
         };
+        while let Some(count) = self.bases[i].1.growable() {
+            if self.bases[i].1.uncovered(r, rv, &self.limits) <= RING_TOLERANCE {
+                break;
+            }
+            self.bases[i].1 = ModalBasis::lowest(&self.qs, substep, structure, 2 * count);
+        }
         &self.bases[i].1
     }
 
@@ -123,8 +140,8 @@ impl Search {
             self.held.clear();
             self.held.extend_from_slice(&held);
         }
-        let u = self.qs.solve(&r.data.channels, &held);
-        self.qs.joint_forces(&u, &held, &mut self.quasi);
+        self.qs
+            .holding_forces(&r.data.channels, &held, &mut self.quasi);
         self.quasi
             .iter_mut()
             .zip(&self.bias)
@@ -238,6 +255,10 @@ fn residual(r: &mut Runner<'_>, qs: &QuasiStatic, t: f64) -> (DVector<f64>, DVec
 /// early).
 const RING_TOLERANCE: f64 = 1e-6;
 
+/// Lowest modes a large model's ringing basis starts with (it doubles while the modes
+/// left out could carry more than `RING_TOLERANCE Fs`).
+const FIRST_LOWEST_MODES: usize = 24;
+
 /// Samples per period of the shortest carried mode where the scan for a breakaway the
 /// ringing may cause is closer to Fs than its safe step resolves: a sampled peak misses
 /// the true one by at most `1 - cos(pi / N)` (7.5e-5) of the ringing amplitude, so a
@@ -263,6 +284,7 @@ enum Window {
 /// The multi-rate driver's state between phases: the breakaway search and the settings.
 struct Multirate<'o> {
     search: Search,
+    structure: &'o Structure,
     mr: &'o MultirateOptions,
     sample_every: u64,
     dt: f64,
@@ -482,7 +504,7 @@ impl Multirate<'_> {
         search.ring = None;
         let (resid, resid_v) = residual(r, &search.qs, t);
         let limits = search.limits.clone();
-        let basis = search.basis(self.substep);
+        let basis = search.basis(self.substep, self.structure, &resid, &resid_v);
         let ring = Ringing::from_basis(basis, &resid, &resid_v, t, &limits, RING_TOLERANCE);
         search.ring = (!ring.is_empty()).then_some(ring);
         // A window in which nothing slipped although the quasi-static model predicted a
@@ -586,6 +608,7 @@ pub fn run_multirate(
             bound: Vec::new(),
             bases: Vec::new(),
         },
+        structure,
         mr,
         sample_every: opts.sample_every,
         dt,

@@ -7,17 +7,20 @@
 //! and restraints as penalty springs, cables per taut set, a grounded regularisation of
 //! the DOFs nothing holds.
 
-use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
+use nalgebra::{DMatrix, DVector};
 
 use crate::scene::linear::{
-    add_axial, add_axial_load, block, dot, JointDofs, LinearAssembly, MemberRow, SpringKind,
+    add_axial_load, block, dot, JointDofs, LinearAssembly, MemberRow, SpringKind,
 };
 use crate::scene::SceneModel;
 
 use super::DriverError;
 
 mod influence;
+mod matrix;
 use influence::Influence;
+use matrix::QsFactor;
+pub(crate) use matrix::QsMatrix;
 
 /// Taut sets whose influence coefficients are kept.
 const INFLUENCE_CACHE: usize = 16;
@@ -58,13 +61,13 @@ pub struct QuasiStatic {
     assembly: LinearAssembly,
     /// Stiffness of the current set of taut cables as factored (with the regularisation
     /// fallback, if it was needed) and its Cholesky factor.
-    k_now: DMatrix<f64>,
-    chol: Option<Cholesky<f64, Dyn>>,
+    k_now: QsMatrix,
+    chol: Option<QsFactor>,
     /// Stiffness without the cables and without the penalty springs.
-    k_base: DMatrix<f64>,
+    k_base: QsMatrix,
     /// The penalty springs (anchors, locked lateral directions, restraints) per unit of
     /// penalty (stiffness `k_max` each).
-    k_penalty: DMatrix<f64>,
+    k_penalty: QsMatrix,
     /// The cables (indices into the assembly's members) and which are taut.
     cables: Vec<usize>,
     taut: Vec<bool>,
@@ -76,7 +79,7 @@ pub struct QuasiStatic {
     /// Penalty stiffness of rigid anchors (N/m).
     penalty: f64,
     /// Viscous damping matrix without the cables (N s/m).
-    c_base: DMatrix<f64>,
+    c_base: QsMatrix,
     /// Grounded stiffness added to every DOF when the stiffness is otherwise singular.
     regularisation: f64,
     /// Influence coefficients of the current taut set, and of the last sets met.
@@ -90,17 +93,18 @@ impl QuasiStatic {
         let assembly = LinearAssembly::new(model);
         let ndof = assembly.ndof();
         let kmax = assembly.stiffest_member();
-        let zeros = || DMatrix::<f64>::zeros(ndof, ndof);
+        let zero = QsMatrix::zeros(&assembly);
+        let zeros = || zero.clone();
         // The structure's own springs; the penalty springs per unit of penalty; the
         // dampers. Cables are added per taut set.
         let (mut k, mut kp, mut c_base) = (zeros(), zeros(), zeros());
-        assembly.add_springs(&mut k, |s| match s.kind {
+        k.add_springs(&assembly, |s| match s.kind {
             SpringKind::Strut { .. } | SpringKind::Suspension => s.stiffness,
             SpringKind::SlipAxis { .. } => s.stiffness,
             _ => None,
         });
-        assembly.add_springs(&mut kp, |s| s.is_constraint().then_some(kmax));
-        assembly.add_springs(&mut c_base, |s| match s.kind {
+        kp.add_springs(&assembly, |s| s.is_constraint().then_some(kmax));
+        c_base.add_springs(&assembly, |s| match s.kind {
             SpringKind::Strut { .. } | SpringKind::Suspension => Some(s.damping),
             _ => None,
         });
@@ -124,15 +128,15 @@ impl QuasiStatic {
         // [`QuasiStatic::refactor`] regularises every DOF if that is not enough.
         let regularisation = REGULARISATION * kmax;
         for i in 0..ndof {
-            if k[(i, i)] + PENALTY * kp[(i, i)] < 1e-3 * kmax * REGULARISATION.sqrt() {
-                k[(i, i)] += regularisation;
+            if k.diagonal(i) + PENALTY * kp.diagonal(i) < 1e-3 * kmax * REGULARISATION.sqrt() {
+                k.add_diagonal(i, regularisation);
             }
         }
         let mut qs = Self {
             taut: vec![true; cables.len()],
             cables,
             assembly,
-            k_now: DMatrix::zeros(0, 0),
+            k_now: zeros(),
             chol: None,
             k_base: k,
             k_penalty: kp,
@@ -157,12 +161,12 @@ impl QuasiStatic {
     /// Stiffness (N/m, with the penalty anchors) and viscous damping (N s/m) matrices of
     /// the current taut set, and the lumped mass of each DOF (kg): the linear dynamics of
     /// the stuck structure about its quasi-static state.
-    pub(crate) fn dynamics(&self) -> (DMatrix<f64>, DMatrix<f64>, &[f64]) {
+    pub(crate) fn dynamics(&self) -> (QsMatrix, QsMatrix, &[f64]) {
         let mut c = self.c_base.clone();
         for (i, &t) in self.taut.iter().enumerate() {
             if t {
                 let cr = self.cable(i);
-                add_axial(&mut c, cr.a, cr.b, cr.axis, cr.damping);
+                c.add_axial(cr.a, cr.b, cr.axis, cr.damping);
             }
         }
         (
@@ -173,21 +177,31 @@ impl QuasiStatic {
     }
 
     /// Stiffness of the current taut set (N/m, with the penalty anchors).
-    fn stiffness(&self) -> DMatrix<f64> {
+    fn stiffness(&self) -> QsMatrix {
         self.stiffness_with(PENALTY)
     }
 
     /// Stiffness of the current taut set with the penalty springs at `penalty` (relative
     /// to the stiffest member).
-    fn stiffness_with(&self, penalty: f64) -> DMatrix<f64> {
-        let mut k = &self.k_base + &self.k_penalty * penalty;
+    fn stiffness_with(&self, penalty: f64) -> QsMatrix {
+        let mut k = self.k_base.plus_scaled(penalty, &self.k_penalty);
         for (i, &t) in self.taut.iter().enumerate() {
             if t {
                 let cr = self.cable(i);
-                add_axial(&mut k, cr.a, cr.b, cr.axis, cr.stiffness);
+                k.add_axial(cr.a, cr.b, cr.axis, cr.stiffness);
             }
         }
         k
+    }
+
+    /// Whether the model's matrices are skylines (a large model) rather than dense.
+    pub fn is_sparse(&self) -> bool {
+        self.k_base.is_skyline()
+    }
+
+    /// Entries stored per matrix (the skyline's envelope, or `ndof^2`).
+    pub fn stored_entries(&self) -> usize {
+        self.k_base.stored()
     }
 
     /// Which cables are taut in the current set (structure order of the cables).
@@ -203,6 +217,26 @@ impl QuasiStatic {
     /// The DOF vector of per-node vectors (fixed nodes dropped).
     pub(crate) fn dof_vector(&self, nodes: &[[f64; 3]]) -> DVector<f64> {
         self.assembly.dof_vector(nodes)
+    }
+
+    /// Number of friction joints.
+    pub fn joint_count(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The functional `g` of joint `j`'s holding force in the linear dynamics
+    /// (`g . phi` is [`QuasiStatic::shape_forces`]' entry `j`).
+    pub(crate) fn shape_functional(&self, j: usize) -> DVector<f64> {
+        let mut g = DVector::zeros(self.ndof());
+        let jd = &self.joints[j];
+        for (d, sign) in [(jd.dofs.pin, 1.0), (jd.dofs.slider, -1.0)] {
+            if let Some(d) = d {
+                for p in 0..3 {
+                    g[d + p] += sign * jd.stiffness_dynamics * jd.dofs.axis[p];
+                }
+            }
+        }
+        g
     }
 
     /// Holding force of each joint (N) per unit of the displacement shape `phi` (a mode
@@ -222,18 +256,18 @@ impl QuasiStatic {
         let mut k = self.stiffness();
         let ndof = self.ndof();
         if ndof == 0 {
-            self.k_now = DMatrix::zeros(0, 0);
+            self.k_now = k;
             self.chol = None;
             self.update_influence();
             return Ok(());
         }
-        let chol = match k.clone().cholesky() {
+        let chol = match k.cholesky() {
             Some(c) => Some(c),
             None => {
                 for i in 0..ndof {
-                    k[(i, i)] += self.regularisation;
+                    k.add_diagonal(i, self.regularisation);
                 }
-                k.clone().cholesky()
+                k.cholesky()
             }
         };
         self.chol = Some(chol.ok_or_else(|| DriverError::Input {
@@ -320,7 +354,21 @@ impl QuasiStatic {
     /// Displacements (one vector per DOF) for channel temperature changes `delta_t` and
     /// joint slips `slips` (the stuck anchors' `dx`).
     pub fn solve(&self, delta_t: &[f64], slips: &[f64]) -> DVector<f64> {
-        let mut f = &self.thermal * DVector::from_column_slice(delta_t) + &self.pretension;
+        let f = &self.thermal * DVector::from_column_slice(delta_t) + &self.pretension;
+        let s = self.slips_past_initial(slips);
+        self.refined_solve(self.add_loads(f, delta_t, &s, -1.0))
+    }
+
+    /// `f` plus the loads of the slack cables at `delta_t` (their pretension weighted by
+    /// `pretension`: -1 for the state, 0 for a change of state) and of the anchors at
+    /// slips past the initial ones `s`.
+    fn add_loads(
+        &self,
+        mut f: DVector<f64>,
+        delta_t: &[f64],
+        s: &[f64],
+        pretension: f64,
+    ) -> DVector<f64> {
         // Slack cables carry nothing: remove their thermal and pretension loads (the pull
         // of `k alpha_l dT - P0`).
         for (c, &taut) in self.taut.iter().enumerate() {
@@ -328,26 +376,45 @@ impl QuasiStatic {
                 continue;
             }
             let cr = self.cable(c);
-            let n0 = cr.stiffness * cr.thermal_elongation * delta_t[cr.channel] - cr.pretension;
+            let n0 = cr.stiffness * cr.thermal_elongation * delta_t[cr.channel]
+                + pretension * cr.pretension;
             add_axial_load(f.as_mut_slice(), cr.b, cr.a, cr.axis, n0);
         }
         // A stuck anchor at slip `d` pulls pin and slider apart along the slip axis.
-        for (j, &slip) in self.joints.iter().zip(slips) {
-            let d = slip - j.dofs.initial_slip;
+        for (j, &d) in self.joints.iter().zip(s) {
             let (pin, slider) = (j.dofs.pin, j.dofs.slider);
             add_axial_load(f.as_mut_slice(), slider, pin, j.dofs.axis, j.stiffness * d);
         }
+        f
+    }
+
+    /// `K^-1 f`: a Cholesky solve and one step of iterative refinement. The penalty
+    /// anchors make the stiffness ill-conditioned (1e11 N/m beside 24 N/m suspensions),
+    /// and a joint's holding force is the small difference `k (rel - slip)` of large
+    /// terms. An explicit inverse left round-off noise of ~2e-4 Fs in it once a joint had
+    /// slipped.
+    fn refined_solve(&self, f: DVector<f64>) -> DVector<f64> {
         let Some(chol) = &self.chol else {
             return DVector::zeros(self.ndof());
         };
-        // A Cholesky solve and one step of iterative refinement: the penalty anchors make
-        // the stiffness ill-conditioned (1e11 N/m beside 24 N/m suspensions), and a joint's
-        // holding force is the small difference `k (rel - slip)` of large terms. An explicit
-        // inverse left round-off noise of ~2e-4 Fs in it once a joint had slipped.
         let mut u = chol.solve(&f);
-        let r = &f - &self.k_now * &u;
+        let r = &f - self.k_now.mul(&u);
         u += chol.solve(&r);
         u
+    }
+
+    /// The quasi-static velocity (per DOF, anchors projected) of a change of the channel
+    /// temperatures by `d_delta_t` and of the slips by `d_slips` over `h` seconds: one
+    /// solve of the load's change. (The difference of two states' solves instead carried
+    /// their round-off: in the soft directions of an ill-conditioned structure it is
+    /// `cond(K) eps |u|`, on the petal up to 8e-6 m, which over a 1e-4 s step placed the
+    /// scene at 0.08 m/s and slipped its latch 5 % too far.)
+    pub fn placement_rate(&self, d_delta_t: &[f64], d_slips: &[f64], h: f64) -> DVector<f64> {
+        let f = &self.thermal * DVector::from_column_slice(d_delta_t);
+        let mut v = self.refined_solve(self.add_loads(f, d_delta_t, d_slips, 0.0)) / h;
+        let rates: Vec<f64> = d_slips.iter().map(|d| d / h).collect();
+        self.project_offsets(&mut v, &rates);
+        v
     }
 
     /// [`QuasiStatic::solve`] with every rigid joint projected onto its anchor: the
@@ -371,10 +438,16 @@ impl QuasiStatic {
     /// restrained DOFs: the penalty springs leave residuals of `F / k_penalty` that a rigid
     /// rapier anchor would correct in one substep with a large impulse.
     pub fn project(&self, u: &mut DVector<f64>, slips: &[f64]) {
+        let s = self.slips_past_initial(slips);
+        self.project_offsets(u, &s);
+    }
+
+    /// [`QuasiStatic::project`] with the anchors' offsets past the initial slips `s`.
+    fn project_offsets(&self, u: &mut DVector<f64>, s: &[f64]) {
         for &d in self.assembly.restrained() {
             u[d] = 0.0;
         }
-        for (j, &slip) in self.joints.iter().zip(slips) {
+        for (j, &d) in self.joints.iter().zip(s) {
             if j.stiffness < self.penalty {
                 continue; // a physical tangential spring: its deflection is real
             }
@@ -382,7 +455,6 @@ impl QuasiStatic {
             let axis = j.dofs.axis;
             let p = block(u, j.dofs.pin);
             // Slider displacement that makes (u_p - u_s) = d s exactly.
-            let d = slip - j.dofs.initial_slip;
             let s_now = [u[sd], u[sd + 1], u[sd + 2]];
             let rel = [p[0] - s_now[0], p[1] - s_now[1], p[2] - s_now[2]];
             let along = dot(rel, axis);

@@ -22,7 +22,9 @@ use nalgebra::{Complex, DVector};
 
 use crate::scene::linear::mass_scaled_eigen;
 
-use super::quasi_static::QuasiStatic;
+use super::quasi_static::{QsMatrix, QuasiStatic};
+
+mod lowest;
 
 /// One carried mode.
 #[derive(Clone, Debug)]
@@ -87,14 +89,17 @@ struct BasisMode {
 #[derive(Clone, Debug)]
 pub struct ModalBasis {
     modes: Vec<BasisMode>,
+    /// For a basis of the lowest modes only: what the modes left out can add.
+    rest: Option<lowest::RestBound>,
 }
 
 impl ModalBasis {
     /// The modes of `qs`'s stuck structure (its current taut set) that ring under a
     /// backward-Euler substep `h`: penalty modes the substep kills (`|z| < 0.5`) and
-    /// overdamped modes are left out.
+    /// overdamped modes are left out. All of them, by a dense eigen-decomposition (a
+    /// large model's matrices are made dense for it: see [`ModalBasis::lowest`]).
     pub fn new(qs: &QuasiStatic, h: f64) -> Self {
-        let mut basis = Self { modes: Vec::new() };
+        let mut basis = Self::empty();
         let n = qs.ndof();
         if n == 0 || !(h > 0.0) {
             return basis;
@@ -103,38 +108,60 @@ impl ModalBasis {
         if mass.iter().any(|m| !(*m > 0.0)) {
             return basis; // massless DOFs: no vibration to carry
         }
-        let (eig, sq) = mass_scaled_eigen(&k, mass);
-        let mut gains = Vec::new();
+        let (eig, sq) = mass_scaled_eigen(&k.to_dense(), mass);
         for (m, &lambda) in eig.eigenvalues.iter().enumerate() {
             let y = eig.eigenvectors.column(m);
             let shape = DVector::from_fn(n, |i, _| y[i] / sq[i]);
-            let cm = (&c * &shape).dot(&shape);
-            let w2 = lambda.max(0.0);
-            // Continuous root s of s^2 + c s + w^2 = 0 (upper half plane), then the
-            // backward-Euler substep's z = 1 / (1 - h s) and s_eff = ln z / h.
-            let disc = w2 - 0.25 * cm * cm;
-            if !(disc > 0.0) {
-                continue; // overdamped: decays without ringing
-            }
-            let s = Complex::new(-0.5 * cm, disc.sqrt());
-            let z = Complex::new(1.0, 0.0) / (Complex::new(1.0, 0.0) - s * h);
-            if z.norm() < 0.5 {
-                continue; // a constraint-like mode the substep kills at once
-            }
-            let s_eff = z.ln() / h;
-            if !(s_eff.im > 0.0) {
-                continue;
-            }
-            qs.shape_forces(&shape, &mut gains);
-            basis.modes.push(BasisMode {
-                weights: (0..n).map(|i| y[i] * sq[i]).collect(),
-                shape,
-                sigma: -s_eff.re,
-                omega: s_eff.im,
-                gains: gains.clone(),
-            });
+            let weights = (0..n).map(|i| y[i] * sq[i]).collect();
+            basis.push(qs, &c, h, lambda, shape, weights);
         }
         basis
+    }
+
+    fn empty() -> Self {
+        Self {
+            modes: Vec::new(),
+            rest: None,
+        }
+    }
+
+    /// Keep the mode `(lambda, shape)` (mass-normalised; `weights = M shape`) if it rings
+    /// under the substep `h` with the damping `c`.
+    fn push(
+        &mut self,
+        qs: &QuasiStatic,
+        c: &QsMatrix,
+        h: f64,
+        lambda: f64,
+        shape: DVector<f64>,
+        weights: Vec<f64>,
+    ) {
+        let cm = c.mul(&shape).dot(&shape);
+        let w2 = lambda.max(0.0);
+        // Continuous root s of s^2 + c s + w^2 = 0 (upper half plane), then the
+        // backward-Euler substep's z = 1 / (1 - h s) and s_eff = ln z / h.
+        let disc = w2 - 0.25 * cm * cm;
+        if !(disc > 0.0) {
+            return; // overdamped: decays without ringing
+        }
+        let s = Complex::new(-0.5 * cm, disc.sqrt());
+        let z = Complex::new(1.0, 0.0) / (Complex::new(1.0, 0.0) - s * h);
+        if z.norm() < 0.5 {
+            return; // a constraint-like mode the substep kills at once
+        }
+        let s_eff = z.ln() / h;
+        if !(s_eff.im > 0.0) {
+            return;
+        }
+        let mut gains = Vec::new();
+        qs.shape_forces(&shape, &mut gains);
+        self.modes.push(BasisMode {
+            weights,
+            shape,
+            sigma: -s_eff.re,
+            omega: s_eff.im,
+            gains,
+        });
     }
 
     /// Number of ringing modes.

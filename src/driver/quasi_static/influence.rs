@@ -63,7 +63,7 @@ impl Influence {
             let mut g = DVector::zeros(qs.ndof());
             put(&mut g, j.dofs.pin, j.dofs.axis, j.stiffness);
             put(&mut g, j.dofs.slider, j.dofs.axis, -j.stiffness);
-            joints.push(qs.load_coefficients(&qs.adjoint(g)));
+            joints.push(qs.load_coefficients(&qs.refined_solve(g)));
         }
         for (k, (row, j)) in joints.iter_mut().zip(&qs.joints).enumerate() {
             row[1 + channels + k] -= j.stiffness;
@@ -75,7 +75,7 @@ impl Influence {
             let mut g = DVector::zeros(qs.ndof());
             put(&mut g, cr.b, cr.axis, cr.stiffness);
             put(&mut g, cr.a, cr.axis, -cr.stiffness);
-            let mut row = qs.load_coefficients(&qs.adjoint(g));
+            let mut row = qs.load_coefficients(&qs.refined_solve(g));
             row[0] += cr.pretension;
             row[1 + cr.channel] -= cr.stiffness * cr.thermal_elongation;
             cables.push(row);
@@ -109,17 +109,6 @@ impl Influence {
 }
 
 impl QuasiStatic {
-    /// `K^-1 g` with one step of iterative refinement.
-    fn adjoint(&self, g: DVector<f64>) -> DVector<f64> {
-        let Some(chol) = &self.chol else {
-            return DVector::zeros(self.ndof());
-        };
-        let mut w = chol.solve(&g);
-        let r = &g - &self.k_now * &w;
-        w += chol.solve(&r);
-        w
-    }
-
     /// `w . f(dT, s)` as coefficients `[constant, per channel..., per slip...]`: the same
     /// load rows as [`QuasiStatic::solve`] assembles, dotted with `w`.
     fn load_coefficients(&self, w: &DVector<f64>) -> Vec<f64> {

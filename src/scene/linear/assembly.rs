@@ -305,6 +305,11 @@ impl LinearAssembly {
         self.stiffest
     }
 
+    /// Every axial spring, in assembly order (for consumers with their own storage).
+    pub fn springs(&self) -> &[Spring] {
+        &self.springs
+    }
+
     /// Add `value(spring)` (N/m or N s/m; `None`: leave the spring out) of every spring,
     /// in assembly order, to the dense matrix `k`.
     pub fn add_springs(&self, k: &mut DMatrix<f64>, value: impl Fn(&Spring) -> Option<f64>) {

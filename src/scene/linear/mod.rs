@@ -9,7 +9,7 @@ use nalgebra::{DMatrix, DVector};
 
 pub(crate) use assembly::{
     add_axial, add_axial_load, block, dot, mass_scaled_eigen, JointDofs, LinearAssembly, MemberRow,
-    SpringKind,
+    Spring, SpringKind,
 };
 
 use super::{SceneError, SceneModel};
