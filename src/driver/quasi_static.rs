@@ -85,6 +85,17 @@ pub struct QuasiStatic {
     /// Influence coefficients of the current taut set, and of the last sets met.
     influence: Influence,
     influences: Vec<Influence>,
+    /// The cables' violations at the last slack check of the current taut set.
+    cable_check: Option<CableCheck>,
+}
+
+/// The state of the last slack check: the temperatures, the slips past the initial ones
+/// and each cable's violation (compression of a taut cable, stretch of a slack one; N).
+#[derive(Clone, Debug)]
+struct CableCheck {
+    delta_t: Vec<f64>,
+    s: Vec<f64>,
+    violations: Vec<f64>,
 }
 
 impl QuasiStatic {
@@ -148,6 +159,7 @@ impl QuasiStatic {
             regularisation,
             influence: Influence::empty(),
             influences: Vec::new(),
+            cable_check: None,
         };
         qs.refactor()?;
         Ok(qs)
@@ -281,6 +293,7 @@ impl QuasiStatic {
     /// Make the current taut set's influence coefficients current (from the cache, or
     /// computed).
     fn update_influence(&mut self) {
+        self.cable_check = None;
         let inf = match self.influences.iter().find(|i| i.taut == self.taut) {
             Some(i) => i.clone(),
             None => {
@@ -314,41 +327,78 @@ impl QuasiStatic {
 
     /// Find the set of taut cables consistent with `delta_t` and `slips` (active-set
     /// iteration: a taut cable in compression goes slack, a slack one stretched beyond its
-    /// rest length becomes taut). Returns whether the set changed.
+    /// rest length becomes taut). Returns whether the set changed. The tensions come from
+    /// a solve of the structure, and only where a cable's tension may have come within
+    /// its tolerance of flipping since the last check (the influence bounds).
     pub fn settle_cables(&mut self, delta_t: &[f64], slips: &[f64]) -> Result<bool, DriverError> {
         let mut changed = false;
         if self.cables.is_empty() {
             return Ok(false);
         }
         let s = self.slips_past_initial(slips);
+        if self.cables_clear(delta_t, &s) {
+            return Ok(false);
+        }
         for _ in 0..4 * self.cables.len() {
+            let u = self.solve(delta_t, slips);
             // Flip the worst violation first; a small tolerance keeps a cable at zero
             // tension from chattering between the two sets.
             let mut flip: Option<(usize, f64)> = None;
+            let mut violations = Vec::with_capacity(self.cables.len());
             for c in 0..self.cables.len() {
                 let cable = self.cable(c);
                 // Tension of the cable in state `u` if it were taut (N).
-                let n = self.influence.cable_tension(c, delta_t, &s);
+                let n = cable.force(&u, delta_t[cable.channel]);
                 let violation = if self.taut[c] { -n } else { n };
-                let tol = 1e-3 * cable.pretension.abs() + 1e-9;
+                let tol = Self::cable_tolerance(cable);
                 if violation > tol && flip.is_none_or(|(_, v)| violation > v) {
                     flip = Some((c, violation));
                 }
+                violations.push(violation);
             }
-            let flip = flip.map(|(c, _)| c);
-            match flip {
+            match flip.map(|(c, _)| c) {
                 Some(c) => {
                     self.taut[c] = !self.taut[c];
                     self.refactor()?;
                     changed = true;
                 }
-                None => return Ok(changed),
+                None => {
+                    self.cable_check = Some(CableCheck {
+                        delta_t: delta_t.to_vec(),
+                        s,
+                        violations,
+                    });
+                    return Ok(changed);
+                }
             }
         }
         // No consistent set within the iteration budget (near a mechanism: slack
         // diagonals leave shear modes held only by the regularisation): keep the last set;
         // the dynamic windows resolve slack exactly.
         Ok(changed)
+    }
+
+    /// The tension a cable may be off zero before its taut state flips (N).
+    fn cable_tolerance(cable: &MemberRow) -> f64 {
+        1e-3 * cable.pretension.abs() + 1e-9
+    }
+
+    /// Whether no cable can have reached its flip since the last check (same taut set):
+    /// each cable's violation then plus the bound of its change is within its tolerance.
+    fn cables_clear(&self, delta_t: &[f64], s: &[f64]) -> bool {
+        let Some(check) = &self.cable_check else {
+            return false;
+        };
+        let max_dt = delta_t
+            .iter()
+            .zip(&check.delta_t)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        let ds: Vec<f64> = s.iter().zip(&check.s).map(|(a, b)| a - b).collect();
+        check.violations.iter().enumerate().all(|(c, v)| {
+            let bound = self.influence.cable_change_bound(c, max_dt, &ds);
+            v + bound <= Self::cable_tolerance(self.cable(c))
+        })
     }
 
     /// Displacements (one vector per DOF) for channel temperature changes `delta_t` and

@@ -1,7 +1,9 @@
-//! Influence coefficients of one taut set: every joint's holding force and every cable's
-//! tension (if taut) as an affine function of the channel temperature changes and the
-//! joints' slips, so that the breakaway scan evaluates a few dot products per point
-//! instead of a solve of the whole structure.
+//! Influence coefficients of one taut set: every joint's holding force as an affine
+//! function of the channel temperature changes and the joints' slips, so that the
+//! breakaway scan evaluates a few dot products per point instead of a solve of the whole
+//! structure; and for every cable a bound of how fast its tension (if taut) can change
+//! with them, so that the slack check solves the structure only where a cable's tension
+//! may have crossed zero.
 //!
 //! A holding force is a linear functional of the displacements, `F_j = g_j . u - k_j s_j`
 //! (`s_j` the slip past the initial one), and `u = K^-1 f(dT, s)` with a load that is
@@ -10,6 +12,12 @@
 //! refinement as for the states), and `w_j . f` is summed element by element from the
 //! loads' own rows (a member's thermal push, its pretension, a slack cable's removed pull,
 //! an anchor's slip load).
+//!
+//! A cable's full row is not kept: a generated truss has a thermal channel per member, so
+//! the rows of all cables would be `cables x channels` (2400 x 4804 on the 300-bay box
+//! truss, 92 MB per taut set, and that many multiplications per scan point). Its sum of
+//! `|coefficient|` over the channels and its slip coefficients bound the change of its
+//! tension: `|dN| <= sum |a| max |d dT| + sum |b_j| |d s_j|`.
 
 use nalgebra::DVector;
 
@@ -24,7 +32,16 @@ pub(super) struct Influence {
     pub taut: Vec<bool>,
     channels: usize,
     joints: Vec<Vec<f64>>,
-    cables: Vec<Vec<f64>>,
+    cables: Vec<CableBound>,
+}
+
+/// How fast a cable's tension can change (module documentation).
+#[derive(Clone, Debug)]
+struct CableBound {
+    /// `sum |dN / d dT_channel|` (N/K).
+    per_kelvin: f64,
+    /// `|dN / d s_j|` per joint (N/m).
+    per_slip: Vec<f64>,
 }
 
 /// `(w_b - w_a) . u`: the work of a unit axial push between blocks `a` and `b`.
@@ -76,9 +93,12 @@ impl Influence {
             put(&mut g, cr.b, cr.axis, cr.stiffness);
             put(&mut g, cr.a, cr.axis, -cr.stiffness);
             let mut row = qs.load_coefficients(&qs.refined_solve(g));
-            row[0] += cr.pretension;
             row[1 + cr.channel] -= cr.stiffness * cr.thermal_elongation;
-            cables.push(row);
+            let (t, sl) = row[1..].split_at(channels);
+            cables.push(CableBound {
+                per_kelvin: t.iter().map(|a| a.abs()).sum(),
+                per_slip: sl.iter().map(|b| b.abs()).collect(),
+            });
         }
         Self {
             taut: qs.taut.clone(),
@@ -102,9 +122,11 @@ impl Influence {
         out.extend(self.joints.iter().map(|r| self.eval(r, delta_t, s)));
     }
 
-    /// Tension of cable `c` if it were taut (N).
-    pub fn cable_tension(&self, c: usize, delta_t: &[f64], s: &[f64]) -> f64 {
-        self.eval(&self.cables[c], delta_t, s)
+    /// Largest change of cable `c`'s tension (N) for temperature changes that differ by
+    /// at most `max_dt` (K) on every channel and slips that differ by `ds`.
+    pub fn cable_change_bound(&self, c: usize, max_dt: f64, ds: &[f64]) -> f64 {
+        let b = &self.cables[c];
+        b.per_kelvin * max_dt + b.per_slip.iter().zip(ds).map(|(a, d)| a * d.abs()).sum::<f64>()
     }
 }
 
