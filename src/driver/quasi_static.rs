@@ -72,7 +72,11 @@ pub struct QuasiStatic {
     cables: Vec<usize>,
     taut: Vec<bool>,
     /// Load per unit temperature change of each channel (ndof x channels).
-    thermal: DMatrix<f64>,
+    /// (Dense models only: a large model has a channel per member, and the loads are
+    /// summed from the members' rows instead.)
+    thermal: Option<DMatrix<f64>>,
+    /// Number of temperature channels.
+    channels: usize,
     /// Load of the cable pretensions.
     pretension: DVector<f64>,
     joints: Vec<HeldJoint>,
@@ -119,7 +123,16 @@ impl QuasiStatic {
             SpringKind::Strut { .. } | SpringKind::Suspension => Some(s.damping),
             _ => None,
         });
-        let (thermal, pretension) = assembly.thermal_loads();
+        let (thermal, pretension) = if k.is_skyline() {
+            let mut p = DVector::zeros(ndof);
+            for m in assembly.members() {
+                add_axial_load(p.as_mut_slice(), m.b, m.a, m.axis, m.pretension);
+            }
+            (None, p)
+        } else {
+            let (t, p) = assembly.thermal_loads();
+            (Some(t), p)
+        };
         let cables: Vec<usize> = (0..assembly.members().len())
             .filter(|&i| assembly.members()[i].cable)
             .collect();
@@ -152,6 +165,7 @@ impl QuasiStatic {
             k_base: k,
             k_penalty: kp,
             thermal,
+            channels: model.channels(),
             pretension,
             joints,
             penalty: PENALTY * kmax,
@@ -404,9 +418,25 @@ impl QuasiStatic {
     /// Displacements (one vector per DOF) for channel temperature changes `delta_t` and
     /// joint slips `slips` (the stuck anchors' `dx`).
     pub fn solve(&self, delta_t: &[f64], slips: &[f64]) -> DVector<f64> {
-        let f = &self.thermal * DVector::from_column_slice(delta_t) + &self.pretension;
+        let f = self.thermal_load(delta_t) + &self.pretension;
         let s = self.slips_past_initial(slips);
         self.refined_solve(self.add_loads(f, delta_t, &s, -1.0))
+    }
+
+    /// The members' thermal load (all cables taut) at channel temperature changes
+    /// `delta_t`: each pushes its ends apart by `k alpha_l dT`.
+    fn thermal_load(&self, delta_t: &[f64]) -> DVector<f64> {
+        match &self.thermal {
+            Some(t) => t * DVector::from_column_slice(delta_t),
+            None => {
+                let mut f = DVector::zeros(self.ndof());
+                for m in self.assembly.members() {
+                    let n = m.stiffness * m.thermal_elongation * delta_t[m.channel];
+                    add_axial_load(f.as_mut_slice(), m.a, m.b, m.axis, n);
+                }
+                f
+            }
+        }
     }
 
     /// `f` plus the loads of the slack cables at `delta_t` (their pretension weighted by
@@ -460,7 +490,7 @@ impl QuasiStatic {
     /// `cond(K) eps |u|`, on the petal up to 8e-6 m, which over a 1e-4 s step placed the
     /// scene at 0.08 m/s and slipped its latch 5 % too far.)
     pub fn placement_rate(&self, d_delta_t: &[f64], d_slips: &[f64], h: f64) -> DVector<f64> {
-        let f = &self.thermal * DVector::from_column_slice(d_delta_t);
+        let f = self.thermal_load(d_delta_t);
         let mut v = self.refined_solve(self.add_loads(f, d_delta_t, d_slips, 0.0)) / h;
         let rates: Vec<f64> = d_slips.iter().map(|d| d / h).collect();
         self.project_offsets(&mut v, &rates);

@@ -72,7 +72,7 @@ impl Influence {
 
     /// The coefficients of `qs`'s current taut set (`qs` factored).
     pub fn new(qs: &QuasiStatic) -> Self {
-        let channels = qs.thermal.ncols();
+        let channels = qs.channels;
         let nj = qs.joints.len();
         let mut joints = Vec::with_capacity(nj);
         for j in &qs.joints {
@@ -134,7 +134,7 @@ impl QuasiStatic {
     /// `w . f(dT, s)` as coefficients `[constant, per channel..., per slip...]`: the same
     /// load rows as [`QuasiStatic::solve`] assembles, dotted with `w`.
     fn load_coefficients(&self, w: &DVector<f64>) -> Vec<f64> {
-        let channels = self.thermal.ncols();
+        let channels = self.channels;
         let mut row = vec![0.0; 1 + channels + self.joints.len()];
         for m in self.assembly.members() {
             let n_per_k = m.stiffness * m.thermal_elongation;
