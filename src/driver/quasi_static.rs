@@ -354,42 +354,66 @@ impl QuasiStatic {
             return Ok(false);
         }
         for _ in 0..4 * self.cables.len() {
-            let u = self.solve(delta_t, slips);
+            let violations = self.cable_violations(delta_t, slips);
             // Flip the worst violation first; a small tolerance keeps a cable at zero
             // tension from chattering between the two sets.
             let mut flip: Option<(usize, f64)> = None;
-            let mut violations = Vec::with_capacity(self.cables.len());
-            for c in 0..self.cables.len() {
-                let cable = self.cable(c);
-                // Tension of the cable in state `u` if it were taut (N).
-                let n = cable.force(&u, delta_t[cable.channel]);
-                let violation = if self.taut[c] { -n } else { n };
-                let tol = Self::cable_tolerance(cable);
-                if violation > tol && flip.is_none_or(|(_, v)| violation > v) {
-                    flip = Some((c, violation));
-                }
-                violations.push(violation);
-            }
-            match flip.map(|(c, _)| c) {
-                Some(c) => {
-                    self.taut[c] = !self.taut[c];
-                    self.refactor()?;
-                    changed = true;
-                }
-                None => {
-                    self.cable_check = Some(CableCheck {
-                        delta_t: delta_t.to_vec(),
-                        s,
-                        violations,
-                    });
-                    return Ok(changed);
+            for (c, &v) in violations.iter().enumerate() {
+                if v > Self::cable_tolerance(self.cable(c)) && flip.is_none_or(|(_, w)| v > w) {
+                    flip = Some((c, v));
                 }
             }
+            let Some((c, _)) = flip else {
+                self.ensure_cable_bounds();
+                self.cable_check = Some(CableCheck {
+                    delta_t: delta_t.to_vec(),
+                    s,
+                    violations,
+                });
+                return Ok(changed);
+            };
+            self.taut[c] = !self.taut[c];
+            self.refactor()?;
+            changed = true;
         }
         // No consistent set within the iteration budget (near a mechanism: slack
         // diagonals leave shear modes held only by the regularisation): keep the last set;
         // the dynamic windows resolve slack exactly.
         Ok(changed)
+    }
+
+    /// Each cable's violation of its state in the current taut set at `delta_t` and
+    /// `slips` (N, from a solve of the structure): the compression of a taut cable, the
+    /// stretch a slack one would carry if it were taut. A consistent set has every
+    /// violation below `1e-3` of the cable's pretension (plus 1e-9 N).
+    pub fn cable_violations(&self, delta_t: &[f64], slips: &[f64]) -> Vec<f64> {
+        let u = self.solve(delta_t, slips);
+        (0..self.cables.len())
+            .map(|c| {
+                let cable = self.cable(c);
+                // Tension of the cable in state `u` if it were taut (N).
+                let n = cable.force(&u, delta_t[cable.channel]);
+                if self.taut[c] {
+                    -n
+                } else {
+                    n
+                }
+            })
+            .collect()
+    }
+
+    /// Give the current taut set's influence coefficients their cable bounds (and the
+    /// cached copy of the set).
+    fn ensure_cable_bounds(&mut self) {
+        if self.influence.has_cable_bounds() {
+            return;
+        }
+        let mut inf = std::mem::replace(&mut self.influence, Influence::empty());
+        inf.add_cable_bounds(self);
+        if let Some(cached) = self.influences.iter_mut().find(|i| i.taut == inf.taut) {
+            *cached = inf.clone();
+        }
+        self.influence = inf;
     }
 
     /// The tension a cable may be off zero before its taut state flips (N).

@@ -32,7 +32,9 @@ pub(super) struct Influence {
     pub taut: Vec<bool>,
     channels: usize,
     joints: Vec<Vec<f64>>,
-    cables: Vec<CableBound>,
+    /// Computed at the first slack check that needs them (not during the active-set
+    /// iteration, whose intermediate sets only need the joints' rows).
+    cables: Option<Vec<CableBound>>,
 }
 
 /// How fast a cable's tension can change (module documentation).
@@ -66,7 +68,7 @@ impl Influence {
             taut: Vec::new(),
             channels: 0,
             joints: Vec::new(),
-            cables: Vec::new(),
+            cables: None,
         }
     }
 
@@ -85,6 +87,22 @@ impl Influence {
         for (k, (row, j)) in joints.iter_mut().zip(&qs.joints).enumerate() {
             row[1 + channels + k] -= j.stiffness;
         }
+        Self {
+            taut: qs.taut.clone(),
+            channels,
+            joints,
+            cables: None,
+        }
+    }
+
+    /// Whether the cables' bounds are there.
+    pub fn has_cable_bounds(&self) -> bool {
+        self.cables.is_some()
+    }
+
+    /// Compute the cables' bounds of `qs`'s current taut set (`qs` factored).
+    pub fn add_cable_bounds(&mut self, qs: &QuasiStatic) {
+        let channels = self.channels;
         let mut cables = Vec::with_capacity(qs.cables.len());
         for c in 0..qs.cables.len() {
             // N = k (e(u) - alpha_l dT) + P0 with e(u) = (u_b - u_a) . axis.
@@ -100,12 +118,7 @@ impl Influence {
                 per_slip: sl.iter().map(|b| b.abs()).collect(),
             });
         }
-        Self {
-            taut: qs.taut.clone(),
-            channels,
-            joints,
-            cables,
-        }
+        self.cables = Some(cables);
     }
 
     fn eval(&self, row: &[f64], delta_t: &[f64], s: &[f64]) -> f64 {
@@ -125,8 +138,15 @@ impl Influence {
     /// Largest change of cable `c`'s tension (N) for temperature changes that differ by
     /// at most `max_dt` (K) on every channel and slips that differ by `ds`.
     pub fn cable_change_bound(&self, c: usize, max_dt: f64, ds: &[f64]) -> f64 {
-        let b = &self.cables[c];
-        b.per_kelvin * max_dt + b.per_slip.iter().zip(ds).map(|(a, d)| a * d.abs()).sum::<f64>()
+        let Some(b) = self.cables.as_ref().map(|b| &b[c]) else {
+            return f64::INFINITY;
+        };
+        b.per_kelvin * max_dt
+            + b.per_slip
+                .iter()
+                .zip(ds)
+                .map(|(a, d)| a * d.abs())
+                .sum::<f64>()
     }
 }
 
