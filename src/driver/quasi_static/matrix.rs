@@ -9,8 +9,8 @@ use crate::fe::{SkylineCholesky, SkylineMatrix};
 use crate::scene::linear::{add_axial, LinearAssembly, Spring};
 
 /// Models with more DOFs than this use skyline matrices. Every shipped structure is below
-/// it (the largest, `ipex_all_joints`, has 780 DOFs), so their results keep the dense
-/// arithmetic; a 300-bay box truss (3600 DOFs) is above it.
+/// it (the largest, `ipex_all_joints`, has 112 nodes: at most 336 DOFs), so they keep the
+/// dense arithmetic; a 300-bay box truss (3600 DOFs) is above it.
 pub(crate) const DENSE_LIMIT: usize = 1500;
 
 /// A symmetric matrix on the quasi-static DOFs.
