@@ -66,6 +66,38 @@ fn bench(c: &mut Criterion) {
         }
     }
     group.finish();
+    solver_settings(c);
+}
+
+/// IPEX impulse-only per step at dt = 1e-5 s with fewer substeps or PGS iterations than
+/// the shipped 4 x 4 (the 60 us goal); whether their accuracy is enough is the dt
+/// study's question, not this benchmark's.
+fn solver_settings(c: &mut Criterion) {
+    let mut group = c.benchmark_group("ipex_impulse_settings");
+    group.sample_size(10);
+    let path = format!("{}/urdf/ipex.urdf", env!("CARGO_MANIFEST_DIR"));
+    let s = thermal_creak::urdf::load_file(&path).expect("structure");
+    for (substeps, pgs_iterations) in [(4, 4), (2, 4), (4, 2), (2, 2), (1, 4)] {
+        let solver = SolverSettings {
+            dt: 1e-5,
+            substeps,
+            pgs_iterations,
+            stabilization_iterations: 1,
+            assembly: AssemblyMode::ImpulseOnly,
+        };
+        let scene = thermal_creak::scene::scene_from_structure(&s, solver).expect("scene");
+        let mut w = CreakWorld::new(&scene.model).expect("world");
+        let n = scene.model.channels();
+        let mut k = 0u64;
+        group.bench_function(format!("substeps_{substeps}_pgs_{pgs_iterations}"), |b| {
+            b.iter(|| {
+                k += 1;
+                let dt = vec![1e-4 * k as f64; n];
+                w.step(&dt).expect("step");
+            })
+        });
+    }
+    group.finish();
 }
 
 criterion_group!(benches, bench);
