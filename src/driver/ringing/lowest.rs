@@ -4,9 +4,10 @@
 //! What the modes left out can add to a joint's holding force is bounded by the residual's
 //! energy outside the basis: with mass-normalised modes `phi_i`, a joint's force from them
 //! is `F = sum (g . phi_i) q_i`, and by Cauchy-Schwarz
-//! `|F| <= sqrt(sum (g . phi_i)^2 / omega_i^2) sqrt(sum omega_i^2 q_i^2)
-//!     <= sqrt(g^T K^-1 g) sqrt(2 E_rest)`,
-//! at every later time too (damping only removes energy). The driver grows the basis
+//! `|F| <= sqrt(sum (g . phi_i)^2 / omega_i^2) sqrt(sum omega_i^2 q_i^2)`, where the first
+//! sum over the left-out modes is `g^T K^-1 g` less the kept modes' `(g . phi_i)^2 /
+//! omega_i^2` and the second is at most `2 E_rest`, at every later time too (damping only
+//! removes energy). The driver grows the basis
 //! until that bound is below the ringing's tolerance for the residual at hand.
 
 use nalgebra::DVector;
@@ -26,7 +27,8 @@ pub(crate) struct RestBound {
     /// The dynamics stiffness (N/m) and lumped masses (kg).
     k: SkylineMatrix,
     mass: Vec<f64>,
-    /// `g_j^T K^-1 g_j` of each joint's holding-force functional (N/m).
+    /// `g_j^T K^-1 g_j` of each joint's holding-force functional less the kept modes'
+    /// share (N/m): the left-out modes' part.
     compliance: Vec<f64>,
     /// Modes asked for (the basis keeps those that ring).
     pub count: usize,
@@ -66,10 +68,6 @@ impl ModalBasis {
         let Some(pairs) = pairs else {
             return basis;
         };
-        for (lambda, q) in pairs {
-            let weights = q.iter().zip(mass).map(|(x, mi)| x * mi).collect();
-            basis.push(qs, &c, h, lambda, DVector::from_vec(q), weights);
-        }
         let mut compliance = Vec::new();
         let mut forces = Vec::new();
         for j in 0..qs.joint_count() {
@@ -77,6 +75,21 @@ impl ModalBasis {
             let w = DVector::from_vec(chol.solve(g.as_slice()));
             qs.shape_forces(&w, &mut forces);
             compliance.push(forces[j].abs());
+        }
+        let full = compliance.clone();
+        for (lambda, q) in pairs {
+            let weights = q.iter().zip(mass).map(|(x, mi)| x * mi).collect();
+            let kept = basis.modes.len();
+            basis.push(qs, &c, h, lambda, DVector::from_vec(q), weights);
+            if basis.modes.len() > kept && lambda > 0.0 {
+                for (c, g) in compliance.iter_mut().zip(&basis.modes[kept].gains) {
+                    *c -= g * g / lambda;
+                }
+            }
+        }
+        // Round-off of the subtraction: never below 1e-12 of the whole.
+        for (c, f) in compliance.iter_mut().zip(&full) {
+            *c = c.max(1e-12 * f);
         }
         basis.rest = Some(RestBound {
             k: ks.clone(),
