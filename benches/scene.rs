@@ -52,17 +52,7 @@ fn bench(c: &mut Criterion) {
                 stabilization_iterations: 1,
                 assembly,
             };
-            let scene = thermal_creak::scene::scene_from_structure(&s, solver).expect("scene");
-            let mut w = CreakWorld::new(&scene.model).expect("world");
-            let n = scene.model.channels();
-            let mut k = 0u64;
-            group.bench_function(format!("{file}_{name}"), |b| {
-                b.iter(|| {
-                    k += 1;
-                    let dt = vec![1e-4 * k as f64; n];
-                    w.step(&dt).expect("step");
-                })
-            });
+            bench_steps(&mut group, &format!("{file}_{name}"), &s, solver);
         }
     }
     group.finish();
@@ -85,19 +75,30 @@ fn solver_settings(c: &mut Criterion) {
             stabilization_iterations: 1,
             assembly: AssemblyMode::ImpulseOnly,
         };
-        let scene = thermal_creak::scene::scene_from_structure(&s, solver).expect("scene");
-        let mut w = CreakWorld::new(&scene.model).expect("world");
-        let n = scene.model.channels();
-        let mut k = 0u64;
-        group.bench_function(format!("substeps_{substeps}_pgs_{pgs_iterations}"), |b| {
-            b.iter(|| {
-                k += 1;
-                let dt = vec![1e-4 * k as f64; n];
-                w.step(&dt).expect("step");
-            })
-        });
+        let name = format!("substeps_{substeps}_pgs_{pgs_iterations}");
+        bench_steps(&mut group, &name, &s, solver);
     }
     group.finish();
+}
+
+/// Steps of `s`'s scene with `solver` under a slow uniform ramp, as benchmark `name`.
+fn bench_steps(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    name: &str,
+    s: &thermal_creak::structure::Structure,
+    solver: SolverSettings,
+) {
+    let scene = thermal_creak::scene::scene_from_structure(s, solver).expect("scene");
+    let mut w = CreakWorld::new(&scene.model).expect("world");
+    let n = scene.model.channels();
+    let mut k = 0u64;
+    group.bench_function(name, |b| {
+        b.iter(|| {
+            k += 1;
+            let dt = vec![1e-4 * k as f64; n];
+            w.step(&dt).expect("step");
+        })
+    });
 }
 
 criterion_group!(benches, bench);

@@ -107,25 +107,24 @@ fn a_large_truss_carries_its_lowest_modes() {
     let kick = DVector::from_fn(n, |i, _| 1e-2 * ((i as f64) * 0.7).sin());
     let zero = DVector::zeros(n);
     let ring = Ringing::from_basis(&basis, &zero, &kick, 0.0, &limits, 0.0);
-    let mut f = ring.frequencies_hz();
-    f.sort_by(f64::total_cmp);
-    let fe = thermal_creak::fe::modes(
-        &s,
-        &thermal_creak::fe::ModeOptions {
-            count: 6,
-            mass_model: thermal_creak::fe::MassModel::Lumped,
-            ..Default::default()
-        },
-    )
-    .unwrap();
-    for (a, m) in f.iter().zip(&fe.modes) {
-        let rel = a / m.frequency_hz - 1.0;
-        assert!(
-            rel.abs() < 2e-4,
-            "carried {a} Hz vs fe {} Hz",
-            m.frequency_hz
-        );
-    }
+    let mut carried = ring.frequencies_hz();
+    carried.sort_by(f64::total_cmp);
+    let opts = thermal_creak::fe::ModeOptions {
+        count: 6,
+        mass_model: thermal_creak::fe::MassModel::Lumped,
+        ..Default::default()
+    };
+    let fe: Vec<f64> = thermal_creak::fe::modes(&s, &opts)
+        .unwrap()
+        .frequencies_hz();
+    assert_eq!(fe.len(), 6);
+    let worst = carried
+        .iter()
+        .zip(&fe)
+        .map(|(a, b)| (a / b - 1.0).abs())
+        .fold(0.0, f64::max);
+    eprintln!("lowest carried {:?} Hz, fe {fe:?} Hz", &carried[..6]);
+    assert!(worst < 2e-4, "carried vs fe frequencies: {worst:e}");
     let outside = basis.uncovered(&zero, &kick, &limits);
     let more = ModalBasis::lowest(&qs, 1e-9, &s, 96).uncovered(&zero, &kick, &limits);
     let (_, in_basis) = ring.state(0.0, n);
