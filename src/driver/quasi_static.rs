@@ -7,17 +7,20 @@
 //! and restraints as penalty springs, cables per taut set, a grounded regularisation of
 //! the DOFs nothing holds.
 
-use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
+use nalgebra::{DMatrix, DVector};
 
 use crate::scene::linear::{
-    add_axial, add_axial_load, block, dot, JointDofs, LinearAssembly, MemberRow, SpringKind,
+    add_axial_load, block, dot, JointDofs, LinearAssembly, MemberRow, SpringKind,
 };
 use crate::scene::SceneModel;
 
 use super::DriverError;
 
 mod influence;
+mod matrix;
 use influence::Influence;
+use matrix::QsFactor;
+pub(crate) use matrix::QsMatrix;
 
 /// Taut sets whose influence coefficients are kept.
 const INFLUENCE_CACHE: usize = 16;
@@ -58,30 +61,45 @@ pub struct QuasiStatic {
     assembly: LinearAssembly,
     /// Stiffness of the current set of taut cables as factored (with the regularisation
     /// fallback, if it was needed) and its Cholesky factor.
-    k_now: DMatrix<f64>,
-    chol: Option<Cholesky<f64, Dyn>>,
+    k_now: QsMatrix,
+    chol: Option<QsFactor>,
     /// Stiffness without the cables and without the penalty springs.
-    k_base: DMatrix<f64>,
+    k_base: QsMatrix,
     /// The penalty springs (anchors, locked lateral directions, restraints) per unit of
     /// penalty (stiffness `k_max` each).
-    k_penalty: DMatrix<f64>,
+    k_penalty: QsMatrix,
     /// The cables (indices into the assembly's members) and which are taut.
     cables: Vec<usize>,
     taut: Vec<bool>,
     /// Load per unit temperature change of each channel (ndof x channels).
-    thermal: DMatrix<f64>,
+    /// (Dense models only: a large model has a channel per member, and the loads are
+    /// summed from the members' rows instead.)
+    thermal: Option<DMatrix<f64>>,
+    /// Number of temperature channels.
+    channels: usize,
     /// Load of the cable pretensions.
     pretension: DVector<f64>,
     joints: Vec<HeldJoint>,
     /// Penalty stiffness of rigid anchors (N/m).
     penalty: f64,
     /// Viscous damping matrix without the cables (N s/m).
-    c_base: DMatrix<f64>,
+    c_base: QsMatrix,
     /// Grounded stiffness added to every DOF when the stiffness is otherwise singular.
     regularisation: f64,
     /// Influence coefficients of the current taut set, and of the last sets met.
     influence: Influence,
     influences: Vec<Influence>,
+    /// The cables' violations at the last slack check of the current taut set.
+    cable_check: Option<CableCheck>,
+}
+
+/// The state of the last slack check: the temperatures, the slips past the initial ones
+/// and each cable's violation (compression of a taut cable, stretch of a slack one; N).
+#[derive(Clone, Debug)]
+struct CableCheck {
+    delta_t: Vec<f64>,
+    s: Vec<f64>,
+    violations: Vec<f64>,
 }
 
 impl QuasiStatic {
@@ -90,21 +108,31 @@ impl QuasiStatic {
         let assembly = LinearAssembly::new(model);
         let ndof = assembly.ndof();
         let kmax = assembly.stiffest_member();
-        let zeros = || DMatrix::<f64>::zeros(ndof, ndof);
+        let zero = QsMatrix::zeros(&assembly);
+        let zeros = || zero.clone();
         // The structure's own springs; the penalty springs per unit of penalty; the
         // dampers. Cables are added per taut set.
         let (mut k, mut kp, mut c_base) = (zeros(), zeros(), zeros());
-        assembly.add_springs(&mut k, |s| match s.kind {
+        k.add_springs(&assembly, |s| match s.kind {
             SpringKind::Strut { .. } | SpringKind::Suspension => s.stiffness,
             SpringKind::SlipAxis { .. } => s.stiffness,
             _ => None,
         });
-        assembly.add_springs(&mut kp, |s| s.is_constraint().then_some(kmax));
-        assembly.add_springs(&mut c_base, |s| match s.kind {
+        kp.add_springs(&assembly, |s| s.is_constraint().then_some(kmax));
+        c_base.add_springs(&assembly, |s| match s.kind {
             SpringKind::Strut { .. } | SpringKind::Suspension => Some(s.damping),
             _ => None,
         });
-        let (thermal, pretension) = assembly.thermal_loads();
+        let (thermal, pretension) = if k.is_skyline() {
+            let mut p = DVector::zeros(ndof);
+            for m in assembly.members() {
+                add_axial_load(p.as_mut_slice(), m.b, m.a, m.axis, m.pretension);
+            }
+            (None, p)
+        } else {
+            let (t, p) = assembly.thermal_loads();
+            (Some(t), p)
+        };
         let cables: Vec<usize> = (0..assembly.members().len())
             .filter(|&i| assembly.members()[i].cable)
             .collect();
@@ -124,19 +152,20 @@ impl QuasiStatic {
         // [`QuasiStatic::refactor`] regularises every DOF if that is not enough.
         let regularisation = REGULARISATION * kmax;
         for i in 0..ndof {
-            if k[(i, i)] + PENALTY * kp[(i, i)] < 1e-3 * kmax * REGULARISATION.sqrt() {
-                k[(i, i)] += regularisation;
+            if k.diagonal(i) + PENALTY * kp.diagonal(i) < 1e-3 * kmax * REGULARISATION.sqrt() {
+                k.add_diagonal(i, regularisation);
             }
         }
         let mut qs = Self {
             taut: vec![true; cables.len()],
             cables,
             assembly,
-            k_now: DMatrix::zeros(0, 0),
+            k_now: zeros(),
             chol: None,
             k_base: k,
             k_penalty: kp,
             thermal,
+            channels: model.channels(),
             pretension,
             joints,
             penalty: PENALTY * kmax,
@@ -144,6 +173,7 @@ impl QuasiStatic {
             regularisation,
             influence: Influence::empty(),
             influences: Vec::new(),
+            cable_check: None,
         };
         qs.refactor()?;
         Ok(qs)
@@ -157,12 +187,12 @@ impl QuasiStatic {
     /// Stiffness (N/m, with the penalty anchors) and viscous damping (N s/m) matrices of
     /// the current taut set, and the lumped mass of each DOF (kg): the linear dynamics of
     /// the stuck structure about its quasi-static state.
-    pub(crate) fn dynamics(&self) -> (DMatrix<f64>, DMatrix<f64>, &[f64]) {
+    pub(crate) fn dynamics(&self) -> (QsMatrix, QsMatrix, &[f64]) {
         let mut c = self.c_base.clone();
         for (i, &t) in self.taut.iter().enumerate() {
             if t {
                 let cr = self.cable(i);
-                add_axial(&mut c, cr.a, cr.b, cr.axis, cr.damping);
+                c.add_axial(cr.a, cr.b, cr.axis, cr.damping);
             }
         }
         (
@@ -173,21 +203,31 @@ impl QuasiStatic {
     }
 
     /// Stiffness of the current taut set (N/m, with the penalty anchors).
-    fn stiffness(&self) -> DMatrix<f64> {
+    fn stiffness(&self) -> QsMatrix {
         self.stiffness_with(PENALTY)
     }
 
     /// Stiffness of the current taut set with the penalty springs at `penalty` (relative
     /// to the stiffest member).
-    fn stiffness_with(&self, penalty: f64) -> DMatrix<f64> {
-        let mut k = &self.k_base + &self.k_penalty * penalty;
+    fn stiffness_with(&self, penalty: f64) -> QsMatrix {
+        let mut k = self.k_base.plus_scaled(penalty, &self.k_penalty);
         for (i, &t) in self.taut.iter().enumerate() {
             if t {
                 let cr = self.cable(i);
-                add_axial(&mut k, cr.a, cr.b, cr.axis, cr.stiffness);
+                k.add_axial(cr.a, cr.b, cr.axis, cr.stiffness);
             }
         }
         k
+    }
+
+    /// Whether the model's matrices are skylines (a large model) rather than dense.
+    pub fn is_sparse(&self) -> bool {
+        self.k_base.is_skyline()
+    }
+
+    /// Entries stored per matrix (the skyline's envelope, or `ndof^2`).
+    pub fn stored_entries(&self) -> usize {
+        self.k_base.stored()
     }
 
     /// Which cables are taut in the current set (structure order of the cables).
@@ -203,6 +243,26 @@ impl QuasiStatic {
     /// The DOF vector of per-node vectors (fixed nodes dropped).
     pub(crate) fn dof_vector(&self, nodes: &[[f64; 3]]) -> DVector<f64> {
         self.assembly.dof_vector(nodes)
+    }
+
+    /// Number of friction joints.
+    pub fn joint_count(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The functional `g` of joint `j`'s holding force in the linear dynamics
+    /// (`g . phi` is [`QuasiStatic::shape_forces`]' entry `j`).
+    pub(crate) fn shape_functional(&self, j: usize) -> DVector<f64> {
+        let mut g = DVector::zeros(self.ndof());
+        let jd = &self.joints[j];
+        for (d, sign) in [(jd.dofs.pin, 1.0), (jd.dofs.slider, -1.0)] {
+            if let Some(d) = d {
+                for p in 0..3 {
+                    g[d + p] += sign * jd.stiffness_dynamics * jd.dofs.axis[p];
+                }
+            }
+        }
+        g
     }
 
     /// Holding force of each joint (N) per unit of the displacement shape `phi` (a mode
@@ -222,18 +282,18 @@ impl QuasiStatic {
         let mut k = self.stiffness();
         let ndof = self.ndof();
         if ndof == 0 {
-            self.k_now = DMatrix::zeros(0, 0);
+            self.k_now = k;
             self.chol = None;
             self.update_influence();
             return Ok(());
         }
-        let chol = match k.clone().cholesky() {
+        let chol = match k.cholesky() {
             Some(c) => Some(c),
             None => {
                 for i in 0..ndof {
-                    k[(i, i)] += self.regularisation;
+                    k.add_diagonal(i, self.regularisation);
                 }
-                k.clone().cholesky()
+                k.cholesky()
             }
         };
         self.chol = Some(chol.ok_or_else(|| DriverError::Input {
@@ -247,6 +307,7 @@ impl QuasiStatic {
     /// Make the current taut set's influence coefficients current (from the cache, or
     /// computed).
     fn update_influence(&mut self) {
+        self.cable_check = None;
         let inf = match self.influences.iter().find(|i| i.taut == self.taut) {
             Some(i) => i.clone(),
             None => {
@@ -280,36 +341,40 @@ impl QuasiStatic {
 
     /// Find the set of taut cables consistent with `delta_t` and `slips` (active-set
     /// iteration: a taut cable in compression goes slack, a slack one stretched beyond its
-    /// rest length becomes taut). Returns whether the set changed.
+    /// rest length becomes taut). Returns whether the set changed. The tensions come from
+    /// a solve of the structure, and only where a cable's tension may have come within
+    /// its tolerance of flipping since the last check (the influence bounds).
     pub fn settle_cables(&mut self, delta_t: &[f64], slips: &[f64]) -> Result<bool, DriverError> {
         let mut changed = false;
         if self.cables.is_empty() {
             return Ok(false);
         }
         let s = self.slips_past_initial(slips);
+        if self.cables_clear(delta_t, &s) {
+            return Ok(false);
+        }
         for _ in 0..4 * self.cables.len() {
+            let violations = self.cable_violations(delta_t, slips);
             // Flip the worst violation first; a small tolerance keeps a cable at zero
             // tension from chattering between the two sets.
             let mut flip: Option<(usize, f64)> = None;
-            for c in 0..self.cables.len() {
-                let cable = self.cable(c);
-                // Tension of the cable in state `u` if it were taut (N).
-                let n = self.influence.cable_tension(c, delta_t, &s);
-                let violation = if self.taut[c] { -n } else { n };
-                let tol = 1e-3 * cable.pretension.abs() + 1e-9;
-                if violation > tol && flip.is_none_or(|(_, v)| violation > v) {
-                    flip = Some((c, violation));
+            for (c, &v) in violations.iter().enumerate() {
+                if v > Self::cable_tolerance(self.cable(c)) && flip.is_none_or(|(_, w)| v > w) {
+                    flip = Some((c, v));
                 }
             }
-            let flip = flip.map(|(c, _)| c);
-            match flip {
-                Some(c) => {
-                    self.taut[c] = !self.taut[c];
-                    self.refactor()?;
-                    changed = true;
-                }
-                None => return Ok(changed),
-            }
+            let Some((c, _)) = flip else {
+                self.ensure_cable_bounds();
+                self.cable_check = Some(CableCheck {
+                    delta_t: delta_t.to_vec(),
+                    s,
+                    violations,
+                });
+                return Ok(changed);
+            };
+            self.taut[c] = !self.taut[c];
+            self.refactor()?;
+            changed = true;
         }
         // No consistent set within the iteration budget (near a mechanism: slack
         // diagonals leave shear modes held only by the regularisation): keep the last set;
@@ -317,10 +382,97 @@ impl QuasiStatic {
         Ok(changed)
     }
 
+    /// Each cable's violation of its state in the current taut set at `delta_t` and
+    /// `slips` (N, from a solve of the structure): the compression of a taut cable, the
+    /// stretch a slack one would carry if it were taut. A consistent set has every
+    /// violation below `1e-3` of the cable's pretension (plus 1e-9 N).
+    pub fn cable_violations(&self, delta_t: &[f64], slips: &[f64]) -> Vec<f64> {
+        let u = self.solve(delta_t, slips);
+        (0..self.cables.len())
+            .map(|c| {
+                let cable = self.cable(c);
+                // Tension of the cable in state `u` if it were taut (N).
+                let n = cable.force(&u, delta_t[cable.channel]);
+                if self.taut[c] {
+                    -n
+                } else {
+                    n
+                }
+            })
+            .collect()
+    }
+
+    /// Give the current taut set's influence coefficients their cable bounds (and the
+    /// cached copy of the set).
+    fn ensure_cable_bounds(&mut self) {
+        if self.influence.has_cable_bounds() {
+            return;
+        }
+        let mut inf = std::mem::replace(&mut self.influence, Influence::empty());
+        inf.add_cable_bounds(self);
+        if let Some(cached) = self.influences.iter_mut().find(|i| i.taut == inf.taut) {
+            *cached = inf.clone();
+        }
+        self.influence = inf;
+    }
+
+    /// The tension a cable may be off zero before its taut state flips (N).
+    fn cable_tolerance(cable: &MemberRow) -> f64 {
+        1e-3 * cable.pretension.abs() + 1e-9
+    }
+
+    /// Whether no cable can have reached its flip since the last check (same taut set):
+    /// each cable's violation then plus the bound of its change is within its tolerance.
+    fn cables_clear(&self, delta_t: &[f64], s: &[f64]) -> bool {
+        let Some(check) = &self.cable_check else {
+            return false;
+        };
+        let max_dt = delta_t
+            .iter()
+            .zip(&check.delta_t)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        let ds: Vec<f64> = s.iter().zip(&check.s).map(|(a, b)| a - b).collect();
+        check.violations.iter().enumerate().all(|(c, v)| {
+            let bound = self.influence.cable_change_bound(c, max_dt, &ds);
+            v + bound <= Self::cable_tolerance(self.cable(c))
+        })
+    }
+
     /// Displacements (one vector per DOF) for channel temperature changes `delta_t` and
     /// joint slips `slips` (the stuck anchors' `dx`).
     pub fn solve(&self, delta_t: &[f64], slips: &[f64]) -> DVector<f64> {
-        let mut f = &self.thermal * DVector::from_column_slice(delta_t) + &self.pretension;
+        let f = self.thermal_load(delta_t) + &self.pretension;
+        let s = self.slips_past_initial(slips);
+        self.refined_solve(self.add_loads(f, delta_t, &s, -1.0))
+    }
+
+    /// The members' thermal load (all cables taut) at channel temperature changes
+    /// `delta_t`: each pushes its ends apart by `k alpha_l dT`.
+    fn thermal_load(&self, delta_t: &[f64]) -> DVector<f64> {
+        match &self.thermal {
+            Some(t) => t * DVector::from_column_slice(delta_t),
+            None => {
+                let mut f = DVector::zeros(self.ndof());
+                for m in self.assembly.members() {
+                    let n = m.stiffness * m.thermal_elongation * delta_t[m.channel];
+                    add_axial_load(f.as_mut_slice(), m.a, m.b, m.axis, n);
+                }
+                f
+            }
+        }
+    }
+
+    /// `f` plus the loads of the slack cables at `delta_t` (their pretension weighted by
+    /// `pretension`: -1 for the state, 0 for a change of state) and of the anchors at
+    /// slips past the initial ones `s`.
+    fn add_loads(
+        &self,
+        mut f: DVector<f64>,
+        delta_t: &[f64],
+        s: &[f64],
+        pretension: f64,
+    ) -> DVector<f64> {
         // Slack cables carry nothing: remove their thermal and pretension loads (the pull
         // of `k alpha_l dT - P0`).
         for (c, &taut) in self.taut.iter().enumerate() {
@@ -328,26 +480,45 @@ impl QuasiStatic {
                 continue;
             }
             let cr = self.cable(c);
-            let n0 = cr.stiffness * cr.thermal_elongation * delta_t[cr.channel] - cr.pretension;
+            let n0 = cr.stiffness * cr.thermal_elongation * delta_t[cr.channel]
+                + pretension * cr.pretension;
             add_axial_load(f.as_mut_slice(), cr.b, cr.a, cr.axis, n0);
         }
         // A stuck anchor at slip `d` pulls pin and slider apart along the slip axis.
-        for (j, &slip) in self.joints.iter().zip(slips) {
-            let d = slip - j.dofs.initial_slip;
+        for (j, &d) in self.joints.iter().zip(s) {
             let (pin, slider) = (j.dofs.pin, j.dofs.slider);
             add_axial_load(f.as_mut_slice(), slider, pin, j.dofs.axis, j.stiffness * d);
         }
+        f
+    }
+
+    /// `K^-1 f`: a Cholesky solve and one step of iterative refinement. The penalty
+    /// anchors make the stiffness ill-conditioned (1e11 N/m beside 24 N/m suspensions),
+    /// and a joint's holding force is the small difference `k (rel - slip)` of large
+    /// terms. An explicit inverse left round-off noise of ~2e-4 Fs in it once a joint had
+    /// slipped.
+    fn refined_solve(&self, f: DVector<f64>) -> DVector<f64> {
         let Some(chol) = &self.chol else {
             return DVector::zeros(self.ndof());
         };
-        // A Cholesky solve and one step of iterative refinement: the penalty anchors make
-        // the stiffness ill-conditioned (1e11 N/m beside 24 N/m suspensions), and a joint's
-        // holding force is the small difference `k (rel - slip)` of large terms. An explicit
-        // inverse left round-off noise of ~2e-4 Fs in it once a joint had slipped.
         let mut u = chol.solve(&f);
-        let r = &f - &self.k_now * &u;
+        let r = &f - self.k_now.mul(&u);
         u += chol.solve(&r);
         u
+    }
+
+    /// The quasi-static velocity (per DOF, anchors projected) of a change of the channel
+    /// temperatures by `d_delta_t` and of the slips by `d_slips` over `h` seconds: one
+    /// solve of the load's change. (The difference of two states' solves instead carried
+    /// their round-off: in the soft directions of an ill-conditioned structure it is
+    /// `cond(K) eps |u|`, on the petal up to 8e-6 m, which over a 1e-4 s step placed the
+    /// scene at 0.08 m/s and slipped its latch 5 % too far.)
+    pub fn placement_rate(&self, d_delta_t: &[f64], d_slips: &[f64], h: f64) -> DVector<f64> {
+        let f = self.thermal_load(d_delta_t);
+        let mut v = self.refined_solve(self.add_loads(f, d_delta_t, d_slips, 0.0)) / h;
+        let rates: Vec<f64> = d_slips.iter().map(|d| d / h).collect();
+        self.project_offsets(&mut v, &rates);
+        v
     }
 
     /// [`QuasiStatic::solve`] with every rigid joint projected onto its anchor: the
@@ -371,10 +542,16 @@ impl QuasiStatic {
     /// restrained DOFs: the penalty springs leave residuals of `F / k_penalty` that a rigid
     /// rapier anchor would correct in one substep with a large impulse.
     pub fn project(&self, u: &mut DVector<f64>, slips: &[f64]) {
+        let s = self.slips_past_initial(slips);
+        self.project_offsets(u, &s);
+    }
+
+    /// [`QuasiStatic::project`] with the anchors' offsets past the initial slips `s`.
+    fn project_offsets(&self, u: &mut DVector<f64>, s: &[f64]) {
         for &d in self.assembly.restrained() {
             u[d] = 0.0;
         }
-        for (j, &slip) in self.joints.iter().zip(slips) {
+        for (j, &d) in self.joints.iter().zip(s) {
             if j.stiffness < self.penalty {
                 continue; // a physical tangential spring: its deflection is real
             }
@@ -382,7 +559,6 @@ impl QuasiStatic {
             let axis = j.dofs.axis;
             let p = block(u, j.dofs.pin);
             // Slider displacement that makes (u_p - u_s) = d s exactly.
-            let d = slip - j.dofs.initial_slip;
             let s_now = [u[sd], u[sd + 1], u[sd + 2]];
             let rel = [p[0] - s_now[0], p[1] - s_now[1], p[2] - s_now[2]];
             let along = dot(rel, axis);

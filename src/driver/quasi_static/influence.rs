@@ -1,7 +1,9 @@
-//! Influence coefficients of one taut set: every joint's holding force and every cable's
-//! tension (if taut) as an affine function of the channel temperature changes and the
-//! joints' slips, so that the breakaway scan evaluates a few dot products per point
-//! instead of a solve of the whole structure.
+//! Influence coefficients of one taut set: every joint's holding force as an affine
+//! function of the channel temperature changes and the joints' slips, so that the
+//! breakaway scan evaluates a few dot products per point instead of a solve of the whole
+//! structure; and for every cable a bound of how fast its tension (if taut) can change
+//! with them, so that the slack check solves the structure only where a cable's tension
+//! may have crossed zero.
 //!
 //! A holding force is a linear functional of the displacements, `F_j = g_j . u - k_j s_j`
 //! (`s_j` the slip past the initial one), and `u = K^-1 f(dT, s)` with a load that is
@@ -10,6 +12,12 @@
 //! refinement as for the states), and `w_j . f` is summed element by element from the
 //! loads' own rows (a member's thermal push, its pretension, a slack cable's removed pull,
 //! an anchor's slip load).
+//!
+//! A cable's full row is not kept: a generated truss has a thermal channel per member, so
+//! the rows of all cables would be `cables x channels` (2400 x 4804 on the 300-bay box
+//! truss, 92 MB per taut set, and that many multiplications per scan point). Its sum of
+//! `|coefficient|` over the channels and its slip coefficients bound the change of its
+//! tension: `|dN| <= sum |a| max |d dT| + sum |b_j| |d s_j|`.
 
 use nalgebra::DVector;
 
@@ -24,7 +32,18 @@ pub(super) struct Influence {
     pub taut: Vec<bool>,
     channels: usize,
     joints: Vec<Vec<f64>>,
-    cables: Vec<Vec<f64>>,
+    /// Computed at the first slack check that needs them (not during the active-set
+    /// iteration, whose intermediate sets only need the joints' rows).
+    cables: Option<Vec<CableBound>>,
+}
+
+/// How fast a cable's tension can change (module documentation).
+#[derive(Clone, Debug)]
+struct CableBound {
+    /// `sum |dN / d dT_channel|` (N/K).
+    per_kelvin: f64,
+    /// `|dN / d s_j|` per joint (N/m).
+    per_slip: Vec<f64>,
 }
 
 /// `(w_b - w_a) . u`: the work of a unit axial push between blocks `a` and `b`.
@@ -49,13 +68,13 @@ impl Influence {
             taut: Vec::new(),
             channels: 0,
             joints: Vec::new(),
-            cables: Vec::new(),
+            cables: None,
         }
     }
 
     /// The coefficients of `qs`'s current taut set (`qs` factored).
     pub fn new(qs: &QuasiStatic) -> Self {
-        let channels = qs.thermal.ncols();
+        let channels = qs.channels;
         let nj = qs.joints.len();
         let mut joints = Vec::with_capacity(nj);
         for j in &qs.joints {
@@ -63,11 +82,27 @@ impl Influence {
             let mut g = DVector::zeros(qs.ndof());
             put(&mut g, j.dofs.pin, j.dofs.axis, j.stiffness);
             put(&mut g, j.dofs.slider, j.dofs.axis, -j.stiffness);
-            joints.push(qs.load_coefficients(&qs.adjoint(g)));
+            joints.push(qs.load_coefficients(&qs.refined_solve(g)));
         }
         for (k, (row, j)) in joints.iter_mut().zip(&qs.joints).enumerate() {
             row[1 + channels + k] -= j.stiffness;
         }
+        Self {
+            taut: qs.taut.clone(),
+            channels,
+            joints,
+            cables: None,
+        }
+    }
+
+    /// Whether the cables' bounds are there.
+    pub fn has_cable_bounds(&self) -> bool {
+        self.cables.is_some()
+    }
+
+    /// Compute the cables' bounds of `qs`'s current taut set (`qs` factored).
+    pub fn add_cable_bounds(&mut self, qs: &QuasiStatic) {
+        let channels = self.channels;
         let mut cables = Vec::with_capacity(qs.cables.len());
         for c in 0..qs.cables.len() {
             // N = k (e(u) - alpha_l dT) + P0 with e(u) = (u_b - u_a) . axis.
@@ -75,17 +110,15 @@ impl Influence {
             let mut g = DVector::zeros(qs.ndof());
             put(&mut g, cr.b, cr.axis, cr.stiffness);
             put(&mut g, cr.a, cr.axis, -cr.stiffness);
-            let mut row = qs.load_coefficients(&qs.adjoint(g));
-            row[0] += cr.pretension;
+            let mut row = qs.load_coefficients(&qs.refined_solve(g));
             row[1 + cr.channel] -= cr.stiffness * cr.thermal_elongation;
-            cables.push(row);
+            let (t, sl) = row[1..].split_at(channels);
+            cables.push(CableBound {
+                per_kelvin: t.iter().map(|a| a.abs()).sum(),
+                per_slip: sl.iter().map(|b| b.abs()).collect(),
+            });
         }
-        Self {
-            taut: qs.taut.clone(),
-            channels,
-            joints,
-            cables,
-        }
+        self.cables = Some(cables);
     }
 
     fn eval(&self, row: &[f64], delta_t: &[f64], s: &[f64]) -> f64 {
@@ -102,28 +135,26 @@ impl Influence {
         out.extend(self.joints.iter().map(|r| self.eval(r, delta_t, s)));
     }
 
-    /// Tension of cable `c` if it were taut (N).
-    pub fn cable_tension(&self, c: usize, delta_t: &[f64], s: &[f64]) -> f64 {
-        self.eval(&self.cables[c], delta_t, s)
+    /// Largest change of cable `c`'s tension (N) for temperature changes that differ by
+    /// at most `max_dt` (K) on every channel and slips that differ by `ds`.
+    pub fn cable_change_bound(&self, c: usize, max_dt: f64, ds: &[f64]) -> f64 {
+        let Some(b) = self.cables.as_ref().map(|b| &b[c]) else {
+            return f64::INFINITY;
+        };
+        b.per_kelvin * max_dt
+            + b.per_slip
+                .iter()
+                .zip(ds)
+                .map(|(a, d)| a * d.abs())
+                .sum::<f64>()
     }
 }
 
 impl QuasiStatic {
-    /// `K^-1 g` with one step of iterative refinement.
-    fn adjoint(&self, g: DVector<f64>) -> DVector<f64> {
-        let Some(chol) = &self.chol else {
-            return DVector::zeros(self.ndof());
-        };
-        let mut w = chol.solve(&g);
-        let r = &g - &self.k_now * &w;
-        w += chol.solve(&r);
-        w
-    }
-
     /// `w . f(dT, s)` as coefficients `[constant, per channel..., per slip...]`: the same
     /// load rows as [`QuasiStatic::solve`] assembles, dotted with `w`.
     fn load_coefficients(&self, w: &DVector<f64>) -> Vec<f64> {
-        let channels = self.thermal.ncols();
+        let channels = self.channels;
         let mut row = vec![0.0; 1 + channels + self.joints.len()];
         for m in self.assembly.members() {
             let n_per_k = m.stiffness * m.thermal_elongation;
