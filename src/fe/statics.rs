@@ -212,13 +212,20 @@ struct Solution {
     frame_forces: Vec<super::Vector12>,
 }
 
-/// Linear statics: thermal load plus pretension and slip offsets, with tension-only
-/// cables (active-set iteration; slack cables carry nothing).
-pub fn statics(
+/// The checked inputs of a statics run: the slip offsets, the seat offsets, the element
+/// mask (removed members, a given taut set) and whether the taut set is fixed.
+struct Inputs {
+    slips: Vec<f64>,
+    seat_offsets: Vec<Vector3<f64>>,
+    mask: ElementMask,
+    fixed_set: bool,
+}
+
+fn checked_inputs(
     s: &Structure,
     load: &ThermalLoad,
     opts: &StaticsOptions,
-) -> Result<StaticsResult, FeError> {
+) -> Result<Inputs, FeError> {
     if load.members.len() != s.members().len() || load.cables.len() != s.cables().len() {
         return Err(FeError::BadInput {
             parameter: "thermal load",
@@ -260,7 +267,6 @@ pub fn statics(
         Some(v) => v.clone(),
         None => vec![Vector3::zeros(); nj],
     };
-    let model = Model::new(s, true)?;
     let mut mask = ElementMask::all(s);
     for m in &opts.removed_members {
         if m.0 >= mask.members.len() {
@@ -284,6 +290,28 @@ pub fn statics(
         }
         None => false,
     };
+    Ok(Inputs {
+        slips,
+        seat_offsets,
+        mask,
+        fixed_set,
+    })
+}
+
+/// Linear statics: thermal load plus pretension and slip offsets, with tension-only
+/// cables (active-set iteration; slack cables carry nothing).
+pub fn statics(
+    s: &Structure,
+    load: &ThermalLoad,
+    opts: &StaticsOptions,
+) -> Result<StaticsResult, FeError> {
+    let Inputs {
+        slips,
+        seat_offsets,
+        mut mask,
+        fixed_set,
+    } = checked_inputs(s, load, opts)?;
+    let model = Model::new(s, true)?;
     let zero_dt = ThermalLoad::zero(s);
     let offsets = model.offsets(&slips);
     let zero_off = vec![Vector3::zeros(); s.nodes().len()];
@@ -321,7 +349,7 @@ pub fn statics(
             (&offsets, &seat_offsets),
             !opts.no_pretension,
         );
-        let zero_seats = vec![Vector3::zeros(); nj];
+        let zero_seats = vec![Vector3::zeros(); s.friction_joints().len()];
         let th = solve(&model, &chol, &mask, load, (&zero_off, &zero_seats), false);
         // Would-be tension of every cable (slack ones too).
         let mut changed = false;
