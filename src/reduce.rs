@@ -218,19 +218,23 @@ fn slip_load(model: &Model<'_>, ps: &[PathMember], pin: usize, k2: f64) -> Vec<f
     l
 }
 
+/// Joint `joint` of `s`, or the error naming its index.
+fn joint_of(s: &Structure, joint: FrictionJointId) -> Result<&FrictionJoint, FeError> {
+    s.friction_joints()
+        .get(joint.0)
+        .ok_or_else(|| FeError::BadInput {
+            parameter: "joint",
+            message: format!("joint index {} does not exist", joint.0),
+        })
+}
+
 /// The joint a reduction starts from: an axial slider with fixed limits and a
 /// slipping path.
 fn reducible(
     s: &Structure,
     joint: FrictionJointId,
 ) -> Result<(&FrictionJoint, Vec<MemberId>), FeError> {
-    let j = s
-        .friction_joints()
-        .get(joint.0)
-        .ok_or_else(|| FeError::BadInput {
-            parameter: "joint",
-            message: format!("joint index {} does not exist", joint.0),
-        })?;
+    let j = joint_of(s, joint)?;
     if j.kind.is_rotation() || j.normal_load.is_some() {
         return Err(FeError::BadInput {
             parameter: "joint",

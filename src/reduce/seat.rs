@@ -168,13 +168,7 @@ fn side_inertia(
 
 /// The seat `joint` of `s`, checked to be one a frame member holds.
 fn seat_joint(s: &Structure, joint: FrictionJointId) -> Result<usize, FeError> {
-    let j = s
-        .friction_joints()
-        .get(joint.0)
-        .ok_or_else(|| FeError::BadInput {
-            parameter: "joint",
-            message: format!("joint index {} does not exist", joint.0),
-        })?;
+    let j = super::joint_of(s, joint)?;
     if !j.kind.is_rotation() {
         return Err(FeError::BadInput {
             parameter: "joint",
