@@ -47,6 +47,7 @@ fn event(t: f64, direction: f64, energy: f64) -> EventRecord {
         energy_released: energy,
         friction_work: 1e-5,
         mean_temperature_k: 295.0,
+        kind: None,
     }
 }
 

@@ -254,6 +254,7 @@ fn malformed_files_name_the_file_line_and_column() {
         energy_released: 1e-6,
         friction_work: 1e-6,
         mean_temperature_k: 300.0,
+        kind: None,
     };
     write_events(&events, std::slice::from_ref(&ok)).unwrap();
     let text = std::fs::read_to_string(&events).unwrap();

@@ -108,6 +108,7 @@ fn write_run(dir: &Path, times: &[f64]) {
         energy_released: 1e-4,
         friction_work: 1e-4,
         mean_temperature_k: 291.0,
+        kind: None,
     };
     write_events(&dir.join("events.json"), &[event]).unwrap();
 }

@@ -72,6 +72,13 @@ impl Default for FixedRunOptions {
     }
 }
 
+/// Steps of the dynamic relaxation that starts a fixed-step run of a scene whose bodies
+/// rotate (frame members, seats).
+pub const RELAX_STEPS: u64 = 3000;
+/// Its mass-proportional damping per step, `alpha dt`: every mode above `0.01 / dt` rad/s
+/// decays by `exp(-0.01)` per step (`exp(-30)` over the relaxation).
+pub const RELAX_DAMPING_PER_STEP: f64 = 0.02;
+
 /// Progress callback: `(simulated time, end time, events so far)`.
 pub type Progress<'a> = &'a mut dyn FnMut(f64, f64, usize);
 
@@ -108,6 +115,13 @@ impl<'a> Runner<'a> {
         out: &Path,
         integrator: &'static str,
     ) -> Result<Self, DriverError> {
+        if integrator != "fixed" && scene.model.has_rotations() {
+            return Err(DriverError::NeedsFixedIntegrator {
+                structure: structure.name().to_string(),
+                frames: scene.model.frames().len(),
+                seats: scene.model.seats().len(),
+            });
+        }
         std::fs::create_dir_all(out).map_err(|e| DriverError::Io {
             path: out.to_path_buf(),
             message: e.to_string(),
@@ -245,6 +259,21 @@ impl<'a> Runner<'a> {
             .velocities
             .extend((0..n).map(|i| self.world.node_velocity(NodeId(i)).unwrap_or([0.0; 3])));
         self.record(|r, w, d| r.on_place(w, d))
+    }
+
+    /// Relax a scene whose bodies rotate (frame members, seats) to static equilibrium under
+    /// the temperatures at `t` ([`CreakWorld::relax`]: [`RELAX_STEPS`] steps at a
+    /// mass-proportional damping of [`RELAX_DAMPING_PER_STEP`]` / dt`, seats held), then
+    /// start from it at rest.
+    pub(crate) fn relax_start(&mut self, t: f64) -> Result<(), DriverError> {
+        self.temperatures_at(t);
+        let dt = self.world.model().solver().dt;
+        self.world.relax(
+            &self.data.channels,
+            RELAX_STEPS,
+            RELAX_DAMPING_PER_STEP / dt,
+        )?;
+        self.start_at_rest(t)
     }
 
     /// Place the world in the quasi-static state of `qs` at `t` with the world's slips,
@@ -565,7 +594,10 @@ pub fn run_fixed(
     check_run(opts, scene, field)?;
     check_fixed_size(opts, scene.model.solver().dt)?;
     let mut r = Runner::new(structure, scene, field, opts, out, "fixed")?;
-    if opts.start_in_equilibrium {
+    if scene.model.has_rotations() {
+        // No three-DOF quasi-static model: relax dynamically (in equilibrium either way).
+        r.relax_start(0.0)?;
+    } else if opts.start_in_equilibrium {
         let qs = QuasiStatic::new(&scene.model)?;
         r.place(&qs, 0.0)?;
     } else {

@@ -81,6 +81,17 @@ pub enum DriverError {
         /// What is wrong.
         message: String,
     },
+    /// The multi-rate driver on a structure whose bodies rotate (frame members or seats):
+    /// its quasi-static model has three translations per node and no rotations.
+    #[error("the multi-rate driver cannot run `{structure}`: its {frames} frame member(s) and {seats} seat(s) turn node bodies, and the quasi-static model has no rotations; use --integrator fixed")]
+    NeedsFixedIntegrator {
+        /// The structure's name.
+        structure: String,
+        /// Frame members in the scene.
+        frames: usize,
+        /// Seats in the scene.
+        seats: usize,
+    },
     /// A node named for the histories does not exist.
     #[error("`{name}` is not a node of the structure")]
     UnknownNode {

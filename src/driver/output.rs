@@ -135,16 +135,24 @@ impl Recorder for EventRecorder<'_> {
         if world.event_count() == self.log.len() {
             return Ok(());
         }
-        let mut new: Vec<&SlipEvent> = Vec::new();
-        for (k, (_, j)) in world.joints().iter().enumerate() {
+        // Every source's new events, named by its event id (the structure joint).
+        let mut new: Vec<SlipEvent> = Vec::new();
+        for (k, (id, events)) in world.event_sources().into_iter().enumerate() {
             if k >= self.seen.len() {
                 self.seen.resize(k + 1, 0);
             }
-            new.extend(&j.events()[self.seen[k].min(j.events().len())..]);
-            self.seen[k] = j.events().len();
+            new.extend(
+                events[self.seen[k].min(events.len())..]
+                    .iter()
+                    .map(|e| SlipEvent {
+                        joint: id,
+                        ..e.clone()
+                    }),
+            );
+            self.seen[k] = events.len();
         }
         new.sort_by_key(|a| (a.breakaway_step, a.joint));
-        for e in new {
+        for e in &new {
             let t = mean_member_temperature(data.field, e.breakaway_time);
             self.log
                 .append(&EventRecord::from_scene(e, self.structure, t))?;

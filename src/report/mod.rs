@@ -426,6 +426,7 @@ mod tests {
             energy_released: 1e-6,
             friction_work: 1e-6,
             mean_temperature_k: 300.0,
+            kind: None,
         };
         crate::rundir::write_events(
             &dir.path().join("events.json"),

@@ -48,6 +48,11 @@ pub struct EventRecord {
     pub friction_work: f64,
     /// Mean member temperature at breakaway (K).
     pub mean_temperature_k: f64,
+    /// `pin` or `ball` for a seat (a friction joint that slips in rotation: its `step_m`
+    /// is then a rotation in rad and its forces are moments in N m); absent for an axial
+    /// joint.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kind: Option<String>,
 }
 
 impl EventRecord {
@@ -70,6 +75,11 @@ impl EventRecord {
             energy_released: e.energy_released,
             friction_work: e.friction_work,
             mean_temperature_k,
+            kind: structure
+                .friction_joints()
+                .get(e.joint)
+                .filter(|j| j.kind.is_rotation())
+                .map(|j| j.kind.name().to_string()),
         }
     }
 }

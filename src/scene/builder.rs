@@ -1,10 +1,12 @@
 //! Building a [`SceneModel`] node by node and element by element.
 
 use super::error::{finite, non_negative, positive, range};
+use super::frame_member::{FrameEndJoint, SceneFrame};
 use super::friction_joint::FrictionJointModel;
 use super::member::{MemberKind, SceneMember};
 use super::model::SceneModel;
 use super::node::{NodeSupport, SceneNode};
+use super::seat_model::SceneSeat;
 use super::solver::SolverSettings;
 use super::supports::{Restraint, Suspension};
 use super::SceneError;
@@ -39,6 +41,10 @@ pub struct SceneModelBuilder {
     suspensions: Vec<Suspension>,
     restraints: Vec<Restraint>,
     joints: Vec<FrictionJointModel>,
+    frames: Vec<SceneFrame>,
+    seats: Vec<SceneSeat>,
+    rotations: Vec<[bool; 3]>,
+    joint_ids: Vec<usize>,
     channels: Option<usize>,
     solver: SolverSettings,
 }
@@ -131,6 +137,35 @@ impl SceneModelBuilder {
         self.joints.len() - 1
     }
 
+    /// Add a frame member (a segment chain between two nodes); returns its index.
+    pub fn add_frame(&mut self, frame: SceneFrame) -> usize {
+        self.frames.push(frame);
+        self.frames.len() - 1
+    }
+
+    /// Add a seat; returns its index (the order of the world's seats).
+    pub fn add_seat(&mut self, seat: SceneSeat) -> usize {
+        self.seats.push(seat);
+        self.seats.len() - 1
+    }
+
+    /// Free the rotations of `node` about the world axes marked in `free` (a node that a
+    /// frame member or a seat turns). Nodes are rotation-locked point masses otherwise.
+    pub fn node_rotations(&mut self, node: NodeId, free: [bool; 3]) -> &mut Self {
+        if self.rotations.len() <= node.0 {
+            self.rotations.resize(node.0 + 1, [false; 3]);
+        }
+        self.rotations[node.0] = free;
+        self
+    }
+
+    /// The event ids of the friction joints (one per joint, in order; the default is the
+    /// joint's index).
+    pub fn joint_ids(&mut self, ids: Vec<usize>) -> &mut Self {
+        self.joint_ids = ids;
+        self
+    }
+
     /// Declare the number of temperature channels (default: one past the highest used).
     #[must_use]
     pub fn channels(mut self, channels: usize) -> Self {
@@ -163,6 +198,14 @@ impl SceneModelBuilder {
         let max_channel = self.check_members()?;
         self.check_supports()?;
         let joints = self.checked_joints()?;
+        let max_channel = max_channel.max(self.check_frames()?);
+        self.check_seats()?;
+        let mut rotations = self.rotations.clone();
+        if rotations.iter().any(|r| r.iter().any(|x| *x)) || !self.frames.is_empty() {
+            rotations.resize(self.nodes.len(), [false; 3]);
+        } else {
+            rotations.clear();
+        }
         let channels = match self.channels {
             Some(c) if c < max_channel => {
                 return Err(range(
@@ -180,9 +223,106 @@ impl SceneModelBuilder {
             suspensions: self.suspensions.clone(),
             restraints: self.restraints.clone(),
             joints,
+            frames: self.frames.clone(),
+            seats: self.seats.clone(),
+            rotations,
+            joint_ids: self.joint_ids.clone(),
             channels,
             solver: self.solver,
         })
+    }
+
+    /// The mass a free node's body gets from the end half-segments merged into it (kg).
+    fn merged_mass(&self, node: NodeId) -> f64 {
+        let mut m = 0.0;
+        for f in &self.frames {
+            for end in 0..2 {
+                if f.node(end) == node && f.ends[end] == FrameEndJoint::Merged {
+                    m += f.chain.bodies()[f.end_body(end)].mass;
+                }
+            }
+        }
+        m
+    }
+
+    /// Checks the frame members; returns one past the highest channel they read.
+    fn check_frames(&self) -> Result<usize, SceneError> {
+        if !self.frames.is_empty() && self.solver.assembly != super::AssemblyMode::ImpulseOnly {
+            return Err(SceneError::BadTopology {
+                element: "frame[0]".into(),
+                message:
+                    "frame members are lowered with impulse joints only (use the impulse assembly)"
+                        .into(),
+            });
+        }
+        let mut max_channel = 0;
+        for (i, f) in self.frames.iter().enumerate() {
+            let el = format!("frame[{i}]");
+            self.check_node(&el, f.a)?;
+            self.check_node(&el, f.b)?;
+            if f.a == f.b {
+                return Err(SceneError::BadTopology {
+                    element: el,
+                    message: format!("connects node {} to itself", f.a.0),
+                });
+            }
+            for end in 0..2 {
+                let fixed = self.nodes[f.node(end).0].support == NodeSupport::Fixed;
+                let ok = match f.ends[end] {
+                    FrameEndJoint::Merged => !fixed,
+                    FrameEndJoint::Clamped => fixed,
+                    _ => true,
+                };
+                if !ok {
+                    return Err(SceneError::BadTopology {
+                        element: el,
+                        message: format!(
+                            "end {end}: a merged end needs a free node, a clamped end a fixed one"
+                        ),
+                    });
+                }
+            }
+            max_channel = max_channel.max(f.channel + 1);
+        }
+        Ok(max_channel)
+    }
+
+    /// Seats join two distinct nodes, not both fixed; the slider's rotations are free.
+    fn check_seats(&self) -> Result<(), SceneError> {
+        for (i, s) in self.seats.iter().enumerate() {
+            let el = format!("seat[{i}]");
+            self.check_pair(&el, s.pin, s.slider)?;
+            let free = self
+                .rotations
+                .get(s.slider.0)
+                .copied()
+                .unwrap_or([false; 3]);
+            if self.nodes[s.slider.0].support == NodeSupport::Fixed || !free.iter().any(|x| *x) {
+                return Err(SceneError::BadTopology {
+                    element: el,
+                    message: format!("its slider node {} does not rotate", s.slider.0),
+                });
+            }
+            for &m in &s.normal.members {
+                if m >= self.members.len() {
+                    return Err(range(
+                        &format!("{el}.normal.members"),
+                        m as f64,
+                        "a member index",
+                    ));
+                }
+            }
+            for &(f, end) in &s.normal.frames {
+                if f >= self.frames.len() || end > 1 {
+                    return Err(range(
+                        &format!("{el}.normal.frames"),
+                        f as f64,
+                        "a frame index, end 0 or 1",
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     fn check_nodes(&self) -> Result<(), SceneError> {
@@ -190,7 +330,10 @@ impl SceneModelBuilder {
             for (c, &x) in node.position.iter().enumerate() {
                 finite(&format!("node[{i}].position[{c}]"), x)?;
             }
-            if node.support == NodeSupport::Free && !(node.mass.is_finite() && node.mass > 0.0) {
+            let merged = self.merged_mass(NodeId(i));
+            if node.support == NodeSupport::Free
+                && !(node.mass.is_finite() && node.mass >= 0.0 && node.mass + merged > 0.0)
+            {
                 return Err(range(&format!("node[{i}].mass"), node.mass, "(0, inf) kg"));
             }
         }

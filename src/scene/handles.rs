@@ -8,9 +8,11 @@ use rapier3d_f64::prelude::{
 };
 
 use super::creak_joint_set::CreakJointHandle;
+use super::frame_chain::FrameChainHandle;
 use super::lowering::LoweredScene;
 use super::model::SceneModel;
 use super::pipeline::CreakPipeline;
+use super::seat_joint_set::SeatJointHandle;
 use super::thermal_member_set::ThermalMemberHandle;
 use super::SceneError;
 use crate::structure::Structure;
@@ -31,6 +33,10 @@ pub struct SceneHandles {
     pub restraints: Vec<ImpulseJointHandle>,
     /// Each friction joint.
     pub joints: Vec<CreakJointHandle>,
+    /// Each frame member's chain.
+    pub frames: Vec<FrameChainHandle>,
+    /// Each seat.
+    pub seats: Vec<SeatJointHandle>,
 }
 
 /// The handles of a lowered structure by its names (free nodes, members, cables,

@@ -18,7 +18,18 @@
 //!   member `i`, `members + j` for cable `j`, in kelvin of change from `T_ref`.
 //! * Friction joints: the joint's law (default Coulomb) with the structure's limits, its slip axis,
 //!   tangential stiffness and initial offset, laterally locked.
+//! * Frame members (`frame="true"`) are segment chains ([`super::SceneFrame`]): their mass
+//!   is in the chain's bodies, not lumped at the nodes. A node rotates where a frame end
+//!   holds its rotations (moment-connected or pinned) or a seat turns it, about the axes
+//!   no support fixes; a moment-connected end at a free node is merged into the node's
+//!   body, at a fixed node clamped to the ground; pinned and ball ends are joints at the
+//!   node. A node fixed in translation that must rotate stays a free body with its
+//!   translations locked to the ground (a restraint).
+//! * Seats (pin and ball friction joints) are [`super::SceneSeat`]s between the slider's
+//!   and the pin's bodies; a load-dependent seat reads the axial forces of its slipping
+//!   members (the chain's axial spring nearest the seat for a frame member).
 
+use super::lowering_frames::{node_rotation_needs, scene_frame, scene_seat};
 use crate::structure::{Pretension, Structure};
 
 use super::{
@@ -49,6 +60,12 @@ pub struct LoweredScene {
     pub anisotropic_springs: Vec<String>,
     /// Scene member index of every per-axis ground spring: `(structure node, axis, member)`.
     pub ground_springs: Vec<(usize, usize, usize)>,
+    /// Scene frame index of each structure member (`None`: an axial member).
+    pub member_frame_index: Vec<Option<usize>>,
+    /// Structure joint index of each scene friction joint (the axial ones).
+    pub joint_structure_index: Vec<usize>,
+    /// Structure joint index of each scene seat.
+    pub seat_structure_index: Vec<usize>,
 }
 
 impl LoweredScene {
@@ -97,7 +114,9 @@ pub fn scene_from_structure_damped(
     // Per-axis ground springs after the members and cables (their anchors after the
     // structure's nodes), so structure indices stay scene indices.
     l.ground_springs(per_axis);
+    l.frames()?;
     l.friction_joints()?;
+    l.seats()?;
     let model =
         l.b.channels((structure.members().len() + structure.cables().len()).max(1))
             .solver(solver)
@@ -112,6 +131,9 @@ pub fn scene_from_structure_damped(
         partial_supports: m.partial_supports,
         anisotropic_springs: m.anisotropic_springs,
         ground_springs: m.ground_springs,
+        member_frame_index: m.member_frame_index,
+        joint_structure_index: m.joint_structure_index,
+        seat_structure_index: m.seat_structure_index,
     })
 }
 
@@ -123,6 +145,9 @@ struct Lowering<'a> {
     dofs: Vec<[bool; 3]>,
     /// Whether all three DOFs of a node are fixed (a ground node).
     fixed: Vec<bool>,
+    /// Whether a frame end or a seat turns a node, and the rotations its supports fix.
+    rot_need: Vec<bool>,
+    rot_fixed: Vec<[bool; 3]>,
     b: SceneModelBuilder,
     maps: Maps,
 }
@@ -137,6 +162,9 @@ struct Maps {
     partial_supports: Vec<String>,
     anisotropic_springs: Vec<String>,
     ground_springs: Vec<(usize, usize, usize)>,
+    member_frame_index: Vec<Option<usize>>,
+    joint_structure_index: Vec<usize>,
+    seat_structure_index: Vec<usize>,
 }
 
 impl<'a> Lowering<'a> {
@@ -148,12 +176,20 @@ impl<'a> Lowering<'a> {
                 *d |= x;
             }
         }
-        let fixed = dofs.iter().map(|f| f.iter().all(|x| *x)).collect();
+        let (rot_need, rot_fixed) = node_rotation_needs(structure);
+        // A node fixed in translation that must turn is a free body locked in translation.
+        let fixed = dofs
+            .iter()
+            .zip(rot_need.iter().zip(&rot_fixed))
+            .map(|(f, (need, rf))| f.iter().all(|x| *x) && !(*need && !rf.iter().all(|x| *x)))
+            .collect();
         Self {
             structure,
             beta,
             dofs,
             fixed,
+            rot_need,
+            rot_fixed,
             b: SceneModel::builder(),
             maps: Maps::default(),
         }
@@ -165,7 +201,8 @@ impl<'a> Lowering<'a> {
     fn nodes(&mut self) -> Result<(), SceneError> {
         let s = self.structure;
         let mut mass: Vec<f64> = s.nodes().iter().map(|x| x.mass).collect();
-        for m in s.members() {
+        // A frame member's mass is in its chain's bodies.
+        for m in s.members().iter().filter(|m| !m.is_frame()) {
             mass[m.a.index()] += 0.5 * m.mass();
             mass[m.b.index()] += 0.5 * m.mass();
         }
@@ -179,7 +216,24 @@ impl<'a> Lowering<'a> {
                 self.b.add_fixed_node(p);
                 continue;
             }
-            if mass[i] <= 0.0 {
+            let merged = self.rot_need[i]
+                && s.members().iter().any(|m| {
+                    m.frame.as_ref().is_some_and(|f| {
+                        (m.a.index() == i
+                            && !matches!(
+                                f.ends[0],
+                                crate::structure::EndConnection::Ball
+                                    | crate::structure::EndConnection::Pinned { .. }
+                            ))
+                            || (m.b.index() == i
+                                && !matches!(
+                                    f.ends[1],
+                                    crate::structure::EndConnection::Ball
+                                        | crate::structure::EndConnection::Pinned { .. }
+                                ))
+                    })
+                });
+            if mass[i] <= 0.0 && !merged {
                 return Err(SceneError::OutOfRange {
                     parameter: format!(
                         "node `{}` mass (fitting + half the attached members)",
@@ -190,6 +244,10 @@ impl<'a> Lowering<'a> {
                 });
             }
             self.b.add_node(p, mass[i]);
+            if self.rot_need[i] {
+                let f = self.rot_fixed[i];
+                self.b.node_rotations(NodeId(i), [!f[0], !f[1], !f[2]]);
+            }
         }
         for (i, f) in self.dofs.iter().enumerate() {
             if f.iter().any(|x| *x) && !self.fixed[i] {
@@ -237,7 +295,7 @@ impl<'a> Lowering<'a> {
     fn members(&mut self) {
         for (i, m) in self.structure.members().iter().enumerate() {
             self.maps.member_channels.push(i);
-            if self.fixed[m.a.index()] && self.fixed[m.b.index()] {
+            if m.is_frame() || self.fixed[m.a.index()] && self.fixed[m.b.index()] {
                 // Between two fixed nodes: it loads only the supports, not the scene.
                 self.maps.member_scene_index.push(None);
                 continue;
@@ -289,23 +347,59 @@ impl<'a> Lowering<'a> {
         }
     }
 
+    /// Frame members as segment chains (members between two ground nodes are left out).
+    fn frames(&mut self) -> Result<(), SceneError> {
+        let s = self.structure;
+        for i in 0..s.members().len() {
+            // A frame member between two ground nodes still moves (its interior bodies).
+            let index = match scene_frame(s, i, &self.fixed, self.beta)? {
+                Some(f) => Some(self.b.add_frame(f)),
+                None => None,
+            };
+            self.maps.member_frame_index.push(index);
+        }
+        Ok(())
+    }
+
+    /// Seats (pin and ball friction joints) between the slider's and the pin's bodies.
+    fn seats(&mut self) -> Result<(), SceneError> {
+        let s = self.structure;
+        for (ji, j) in s.friction_joints().iter().enumerate() {
+            if !j.kind.is_rotation() {
+                continue;
+            }
+            let seat = scene_seat(
+                s,
+                ji,
+                &self.rot_need,
+                &self.maps.member_frame_index,
+                &self.maps.member_scene_index,
+            )?;
+            self.b.add_seat(seat);
+            self.maps.seat_structure_index.push(ji);
+        }
+        if !self.maps.seat_structure_index.is_empty() {
+            self.b.joint_ids(self.maps.joint_structure_index.clone());
+        }
+        Ok(())
+    }
+
     /// Friction joints: each joint's law (Coulomb unless the structure says otherwise)
-    /// with the structure's limits, laterally locked.
-    /// Seats (rotational slip) and load-dependent limits are not lowered yet: in a
-    /// pin-jointed truss nothing loads a seat in rotation (that needs frame members), so
-    /// they are refused rather than run as axial sliders.
+    /// with the structure's limits, laterally locked. Seats are lowered by
+    /// [`Lowering::seats`]; an axial joint with load-dependent limits is refused (the
+    /// scene reads no normal load for a slider yet).
     fn friction_joints(&mut self) -> Result<(), SceneError> {
-        for j in self.structure.friction_joints() {
-            if j.kind.is_rotation() || j.normal_load.is_some() {
+        for (ji, j) in self.structure.friction_joints().iter().enumerate() {
+            if j.kind.is_rotation() {
+                continue;
+            }
+            if j.normal_load.is_some() {
                 return Err(SceneError::BadTopology {
                     element: format!("friction joint `{}`", j.name),
-                    message: format!(
-                        "a {} joint{} is not lowered into the truss scene yet (it needs frame members to carry moments); build it with scene::SeatJointBuilder in a CreakPipeline",
-                        j.kind.name(),
-                        if j.normal_load.is_some() { " with load-dependent limits" } else { "" }
-                    ),
+                    message: "an axial joint with load-dependent limits is not lowered into the scene yet (give it a fixed static_force)".into(),
                 });
             }
+            self.maps.joint_structure_index.push(ji);
             let law = j.friction_law().map_err(|e| {
                 let crate::friction::FrictionError::OutOfRange {
                     parameter,

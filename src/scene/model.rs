@@ -1,8 +1,10 @@
 //! The immutable, backend-facing description of a truss scene.
 
+use super::frame_member::SceneFrame;
 use super::friction_joint::FrictionJointModel;
 use super::member::SceneMember;
 use super::node::SceneNode;
+use super::seat_model::SceneSeat;
 use super::solver::SolverSettings;
 use super::supports::{Restraint, Suspension};
 use super::SceneError;
@@ -18,6 +20,12 @@ pub struct SceneModel {
     pub(crate) suspensions: Vec<Suspension>,
     pub(crate) restraints: Vec<Restraint>,
     pub(crate) joints: Vec<FrictionJointModel>,
+    pub(crate) frames: Vec<SceneFrame>,
+    pub(crate) seats: Vec<SceneSeat>,
+    /// Free rotation axes (world x, y, z) per node; empty when no node rotates (a truss).
+    pub(crate) rotations: Vec<[bool; 3]>,
+    /// The event id of each friction joint (empty: its index).
+    pub(crate) joint_ids: Vec<usize>,
     pub(crate) channels: usize,
     pub(crate) solver: SolverSettings,
 }
@@ -46,6 +54,33 @@ impl SceneModel {
     /// The friction joints in insertion order (the order of the world's creak joints).
     pub fn joints(&self) -> &[FrictionJointModel] {
         &self.joints
+    }
+
+    /// The frame members (segment chains) in insertion order.
+    pub fn frames(&self) -> &[SceneFrame] {
+        &self.frames
+    }
+
+    /// The seats (friction joints that slip in rotation) in insertion order.
+    pub fn seats(&self) -> &[SceneSeat] {
+        &self.seats
+    }
+
+    /// Whether the scene has frame members or seats (bodies that rotate): such a scene has
+    /// no three-DOF quasi-static model.
+    pub fn has_rotations(&self) -> bool {
+        !(self.frames.is_empty() && self.seats.is_empty())
+    }
+
+    /// Free rotation axes (world x, y, z) of node `i`; all locked in a truss.
+    pub fn node_rotations(&self, i: usize) -> [bool; 3] {
+        self.rotations.get(i).copied().unwrap_or([false; 3])
+    }
+
+    /// The event id of friction joint `i` (the index of the structure joint it lowers; its
+    /// model index unless the builder was told otherwise).
+    pub fn joint_id(&self, i: usize) -> usize {
+        self.joint_ids.get(i).copied().unwrap_or(i)
     }
 
     /// Static friction limit `Fs` of each friction joint (N, model order).

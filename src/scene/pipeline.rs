@@ -9,7 +9,8 @@ use rapier3d_f64::prelude::{
 use super::creak_joint::{CreakJointBuilder, StepClock};
 use super::creak_joint_set::{CreakJointHandle, CreakJointSet};
 use super::energy::EnergyLedger;
-use super::seat_joint::SeatJointBuilder;
+use super::frame_chain::FrameChainSet;
+use super::seat_joint::{NormalInputs, SeatJointBuilder};
 use super::seat_joint_set::{SeatJointHandle, SeatJointSet};
 use super::thermal_member::{JointRef, ThermalMemberBuilder};
 use super::thermal_member_set::{ThermalMemberHandle, ThermalMemberSet};
@@ -41,6 +42,7 @@ pub struct CreakPipeline {
     members: ThermalMemberSet,
     joints: CreakJointSet,
     seats: SeatJointSet,
+    frames: FrameChainSet,
     energy: EnergyLedger,
     started: bool,
     time: f64,
@@ -79,6 +81,22 @@ impl CreakPipeline {
         &self.seats
     }
 
+    /// Mutable access to the seats.
+    pub fn seats_mut(&mut self) -> &mut SeatJointSet {
+        &mut self.seats
+    }
+
+    /// The frame members (segment chains).
+    pub fn frames(&self) -> &FrameChainSet {
+        &self.frames
+    }
+
+    /// Mutable access to the frame members (e.g. to prescribe a through-section gradient
+    /// with [`super::FrameChain::set_gradient`]).
+    pub fn frames_mut(&mut self) -> &mut FrameChainSet {
+        &mut self.frames
+    }
+
     /// Create the rapier impulse joint of a seat, insert it, and register the seat. The
     /// bodies must be at their reference poses; the slider's rotations must be free.
     pub fn insert_seat(
@@ -91,6 +109,20 @@ impl CreakPipeline {
         let handle = impulse_joints.insert(seat.slider(), seat.pin(), generic, true);
         seat.bind(handle);
         Ok(self.seats.insert(seat))
+    }
+
+    /// Start the clock, the step count and the energy ledger again from the bodies'
+    /// current state (after a relaxation to equilibrium: its steps are not the run's).
+    pub(crate) fn restart(&mut self, bodies: &RigidBodySet, impulse_joints: &ImpulseJointSet) {
+        let u = self.stored_energy(bodies, impulse_joints);
+        self.energy = EnergyLedger::default();
+        self.energy.initial = u + Self::kinetic_energy(bodies);
+        self.energy.stored = u;
+        self.energy.kinetic = Self::kinetic_energy(bodies);
+        self.started = true;
+        self.last_stored = u;
+        self.time = 0.0;
+        self.step = 0;
     }
 
     /// The energy ledger after the last step.
@@ -148,6 +180,7 @@ impl CreakPipeline {
             .members
             .iter()
             .map(|(_, m)| m.channel + 1)
+            .chain(self.frames.iter().map(|(_, f)| f.channel + 1))
             .max()
             .unwrap_or(0);
         if delta_t.len() < need {
@@ -162,8 +195,9 @@ impl CreakPipeline {
         Ok(())
     }
 
-    /// Stored elastic energy of members and interfaces for the bodies' current state.
-    pub fn stored_energy(&self, bodies: &RigidBodySet) -> f64 {
+    /// Stored elastic energy of members, frame members and interfaces for the bodies'
+    /// current state.
+    pub fn stored_energy(&self, bodies: &RigidBodySet, impulse_joints: &ImpulseJointSet) -> f64 {
         let mut u = 0.0;
         for (_, m) in self.members.iter() {
             if let Some((e, _)) = m.elongation(bodies) {
@@ -172,6 +206,11 @@ impl CreakPipeline {
         }
         for (_, j) in self.joints.iter() {
             u += j.stored_energy();
+        }
+        for (_, f) in self.frames.iter() {
+            u += f
+                .energy_and_damping(bodies, impulse_joints)
+                .map_or(f64::NAN, |(e, _)| e);
         }
         u
     }
@@ -187,7 +226,7 @@ impl CreakPipeline {
         bodies
             .iter()
             .filter(|(_, b)| b.is_dynamic())
-            .map(|(_, b)| 0.5 * body_mass(b) * b.linvel().length_squared())
+            .map(|(_, b)| 0.5 * body_mass(b) * b.linvel().length_squared() + rotational(b))
             .sum()
     }
 
@@ -202,7 +241,7 @@ impl CreakPipeline {
         self.check_temperatures(delta_t)?;
         if !self.started {
             self.started = true;
-            let u = self.stored_energy(bodies);
+            let u = self.stored_energy(bodies, impulse_joints);
             self.energy.initial = u + Self::kinetic_energy(bodies);
             self.last_stored = u;
         }
@@ -229,10 +268,21 @@ impl CreakPipeline {
             work += m.update_rest(rest, e);
             m.apply(impulse_joints, multibody_joints)?;
         }
+        for f in self.frames.as_mut_slice() {
+            work += f.apply(delta_t, bodies, impulse_joints)?;
+        }
         for j in self.joints.as_mut_slice() {
             j.apply(impulse_joints)?;
         }
+        let members = self.members.as_mut_slice();
+        let chains = self.frames.as_mut_slice();
         for j in self.seats.as_mut_slice() {
+            j.prime_normal(&NormalInputs {
+                bodies,
+                impulse_joints,
+                members,
+                chains,
+            });
             j.apply(impulse_joints)?;
         }
         Ok(work)
@@ -256,7 +306,7 @@ impl CreakPipeline {
         self.check_temperatures(delta_t)?;
         // The exact quasi-static work is booked below, not the step-wise estimate.
         self.apply_rows(delta_t, bodies, impulse_joints, multibody_joints)?;
-        let stored = self.stored_energy(bodies);
+        let stored = self.stored_energy(bodies, impulse_joints);
         let kinetic = Self::kinetic_energy(bodies);
         if self.started {
             self.energy.thermal_work += stored + kinetic - self.energy.stored;
@@ -296,6 +346,14 @@ impl CreakPipeline {
                 damping += m.damping * de * de * dt;
             }
         }
+        for (_, f) in self.frames.iter() {
+            let (e, power) = f.energy_and_damping(bodies, impulse_joints)?;
+            if !e.is_finite() {
+                return Err(SceneError::Diverged { step: self.step });
+            }
+            stored += e;
+            damping += power * dt;
+        }
         let mut friction = 0.0;
         let clock = StepClock {
             substep: h,
@@ -312,9 +370,14 @@ impl CreakPipeline {
         for (_, j) in self.joints.iter() {
             stored += j.stored_energy();
         }
-        let members = self.members.as_mut_slice();
+        let sources = NormalInputs {
+            bodies,
+            impulse_joints,
+            members: self.members.as_mut_slice(),
+            chains: self.frames.as_mut_slice(),
+        };
         for j in self.seats.as_mut_slice() {
-            friction += j.update(bodies, impulse_joints, members, &clock, (stored, last))?;
+            friction += j.update(&sources, &clock, (stored, last))?;
         }
         self.energy.stored = stored;
         self.energy.kinetic = Self::kinetic_energy(bodies);
@@ -324,6 +387,16 @@ impl CreakPipeline {
         self.step += 1;
         Ok(())
     }
+}
+
+/// The rotational kinetic energy of a body (J): exactly zero for a body that does not turn.
+fn rotational(b: &RigidBody) -> f64 {
+    let w = b.angvel();
+    if w == Vector::ZERO {
+        return 0.0;
+    }
+    let lin = 0.5 * b.mass() * b.linvel().length_squared();
+    (b.kinetic_energy() - lin).max(0.0)
 }
 
 /// The mass of a body (kg), also before rapier's first step computed it.

@@ -15,6 +15,7 @@ use rapier3d_f64::prelude::{
 
 use super::creak_joint::CreakJointBuilder;
 use super::creak_joint_set::CreakJointHandle;
+use super::frame_assembly::{rotating_node_body, FrameSets};
 use super::handles::SceneHandles;
 use super::model::SceneModel;
 use super::node::NodeSupport;
@@ -96,7 +97,7 @@ pub(crate) fn assemble_into(
     multibody_joints: &mut MultibodyJointSet,
     creak: &mut CreakPipeline,
 ) -> Result<SceneHandles, SceneError> {
-    let mut a = Assembler::with_bodies(model, bodies, impulse_joints, multibody_joints, creak);
+    let mut a = Assembler::with_bodies(model, bodies, impulse_joints, multibody_joints, creak)?;
     let tree = match model.solver.assembly {
         AssemblyMode::MultibodyTree => spanning_tree(model),
         AssemblyMode::ImpulseOnly => Vec::new(),
@@ -106,6 +107,20 @@ pub(crate) fn assemble_into(
     let suspensions = a.insert_suspensions(model, &tree_joints.suspensions)?;
     let restraints = a.insert_restraints(model);
     let joints = a.insert_friction_joints(model)?;
+    let (frames, seats) = if model.has_rotations() {
+        let mut f = FrameSets {
+            bodies: a.bodies,
+            impulse_joints: a.impulse_joints,
+            creak: a.creak,
+            ground: a.ground,
+            node_bodies: &a.node_bodies,
+        };
+        let frames = f.insert_frames(model)?;
+        let seats = f.insert_seats(model, &frames)?;
+        (frames, seats)
+    } else {
+        (Vec::new(), Vec::new())
+    };
     Ok(SceneHandles {
         ground: a.ground,
         nodes: a.node_bodies,
@@ -113,6 +128,8 @@ pub(crate) fn assemble_into(
         suspensions,
         restraints,
         joints,
+        frames,
+        seats,
     })
 }
 
@@ -183,12 +200,15 @@ impl<'a> Assembler<'a> {
         impulse_joints: &'a mut ImpulseJointSet,
         multibody_joints: &'a mut MultibodyJointSet,
         creak: &'a mut CreakPipeline,
-    ) -> Self {
+    ) -> Result<Self, SceneError> {
         let ground = bodies.insert(RigidBodyBuilder::fixed().build());
         let mut node_bodies = Vec::with_capacity(model.nodes.len());
-        for node in &model.nodes {
+        for (i, node) in model.nodes.iter().enumerate() {
             match node.support {
                 NodeSupport::Fixed => node_bodies.push(None),
+                NodeSupport::Free if model.has_rotations() => {
+                    node_bodies.push(Some(bodies.insert(rotating_node_body(model, i)?.build())));
+                }
                 NodeSupport::Free => {
                     let p = node.position;
                     let inertia = node.mass * 1e-4;
@@ -207,14 +227,14 @@ impl<'a> Assembler<'a> {
                 }
             }
         }
-        Self {
+        Ok(Self {
             bodies,
             impulse_joints,
             multibody_joints,
             creak,
             ground,
             node_bodies,
-        }
+        })
     }
 
     /// (body, attachment offset) of a node: free nodes at their body centre, fixed nodes

@@ -8,6 +8,7 @@ use rapier3d_f64::prelude::{
 
 use super::creak_joint::StepClock;
 use super::events::SlipEvent;
+use super::frame_chain::FrameChain;
 use super::thermal_member::ThermalMember;
 use super::SceneError;
 use crate::friction::{FrictionInput, FrictionLaw, StickSlip};
@@ -19,6 +20,8 @@ const RIGID_ANCHOR: f64 = 1e20;
 const HARD_DAMPING: f64 = 1e20;
 /// A row is saturated when its moment is this close (relative) to its cap.
 const SATURATION: f64 = 1e-9;
+/// The moment cap of a held seat's anchors (N m): no seat reaches it.
+const HELD_CAP: f64 = 1e30;
 
 /// What rotates at a seat.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -52,6 +55,15 @@ pub enum NormalSource {
     /// each step: a ball's normal load is their compression, a pin's the magnitude of the
     /// resultant they carry through it.
     Members(Vec<usize>),
+    /// Thermal members (indices in the pipeline's member set) and frame members (indices
+    /// in its frame set, with the end at the seat: its axial force near that end), as
+    /// [`NormalSource::Members`].
+    Scene {
+        /// Thermal member indices.
+        members: Vec<usize>,
+        /// `(frame index, end 0 or 1)`.
+        frames: Vec<(usize, usize)>,
+    },
 }
 
 /// The rows a seat currently has in rapier's solver.
@@ -84,6 +96,8 @@ pub struct SeatJoint {
     pin: RigidBodyHandle,
     kind: SeatKind,
     frame: Rotation,
+    /// The seat's centre on the pin body, relative to its origin (world axes at build).
+    pin_anchor: [f64; 3],
     law: Box<dyn FrictionLaw>,
     normal_source: NormalSource,
     joint: Option<ImpulseJointHandle>,
@@ -96,6 +110,8 @@ pub struct SeatJoint {
     slip: f64,
     normal: Option<f64>,
     lifts: usize,
+    /// Held stuck whatever the moment (a relaxation to equilibrium before a run).
+    held: bool,
     pending: Option<SlipEvent>,
     events: Vec<SlipEvent>,
     friction_work: f64,
@@ -131,6 +147,7 @@ impl SeatJointBuilder {
                 pin,
                 kind,
                 frame: Rotation::IDENTITY,
+                pin_anchor: [0.0; 3],
                 law,
                 normal_source: NormalSource::Fixed,
                 joint: None,
@@ -143,6 +160,7 @@ impl SeatJointBuilder {
                 slip: 0.0,
                 normal: None,
                 lifts: 0,
+                held: false,
                 pending: None,
                 events: Vec::new(),
                 friction_work: 0.0,
@@ -154,6 +172,14 @@ impl SeatJointBuilder {
     #[must_use]
     pub fn normal_source(mut self, source: NormalSource) -> Self {
         self.joint.normal_source = source;
+        self
+    }
+
+    /// The seat's centre on the pin body relative to the body's origin (m, world axes;
+    /// default the origin): a socket on the ground body sits at its node's position.
+    #[must_use]
+    pub fn pin_anchor(mut self, anchor: [f64; 3]) -> Self {
+        self.joint.pin_anchor = anchor;
         self
     }
 
@@ -182,12 +208,16 @@ impl SeatJointBuilder {
         }
         // The joint frames coincide at the pin's centre in the reference state, with the
         // same world orientation: every joint angle starts at zero.
-        let offset = p.translation() - s.translation();
+        let anchor = v3(j.pin_anchor);
+        let offset = p.translation() + anchor - s.translation();
         let f1 = Pose::from_parts(
             s.rotation().inverse() * offset,
             s.rotation().inverse() * j.frame,
         );
-        let f2 = Pose::from_parts(Vector::ZERO, p.rotation().inverse() * j.frame);
+        let f2 = Pose::from_parts(
+            p.rotation().inverse() * anchor,
+            p.rotation().inverse() * j.frame,
+        );
         let locked = match j.kind {
             SeatKind::Pin { .. } => JointAxesMask::LOCKED_REVOLUTE_AXES,
             SeatKind::Ball => JointAxesMask::LOCKED_SPHERICAL_AXES,
@@ -206,6 +236,15 @@ impl SeatJointBuilder {
 }
 
 const ANGULAR: [JointAxis; 3] = [JointAxis::AngX, JointAxis::AngY, JointAxis::AngZ];
+
+/// What a seat reads its normal load from: the bodies, the joints and the pipeline's
+/// thermal members and frame chains.
+pub(crate) struct NormalInputs<'a> {
+    pub bodies: &'a RigidBodySet,
+    pub impulse_joints: &'a ImpulseJointSet,
+    pub members: &'a [ThermalMember],
+    pub chains: &'a [FrameChain],
+}
 
 /// What the solver's rows tell the law after a step.
 struct Reading {
@@ -331,12 +370,24 @@ impl SeatJoint {
     }
 
     /// The normal load from the members of `source` (N, compressive positive for a ball).
-    fn normal_from(&self, members: &[ThermalMember], bodies: &RigidBodySet) -> Option<f64> {
-        let NormalSource::Members(list) = &self.normal_source else {
-            return None;
+    fn normal_from(&self, sources: &NormalInputs<'_>) -> Option<f64> {
+        let (list, frames): (&[usize], &[(usize, usize)]) = match &self.normal_source {
+            NormalSource::Fixed => return None,
+            NormalSource::Members(list) => (list, &[]),
+            NormalSource::Scene { members, frames } => (members, frames),
         };
+        let (members, bodies) = (sources.members, sources.bodies);
         let mut compression = 0.0;
         let mut resultant = Vector::ZERO;
+        for &(f, end) in frames {
+            let c = sources.chains.get(f)?;
+            let n = c.axial_force(end, bodies, sources.impulse_joints)?;
+            // The member's axis pointing away from the seat (at its end `end`).
+            let a = v3(c.axis());
+            let away = if end == 0 { a } else { -a };
+            compression -= n;
+            resultant += away * n;
+        }
         for &i in list {
             let m = members.get(i)?;
             let (e, _) = m.elongation(bodies)?;
@@ -360,6 +411,7 @@ impl SeatJoint {
     /// rapier joint, if they changed.
     pub(crate) fn apply(&mut self, impulse_joints: &mut ImpulseJointSet) -> Result<(), SceneError> {
         let cap = match self.row {
+            SeatRow::Anchor { .. } if self.held => HELD_CAP,
             SeatRow::Anchor { .. } => self.law.static_limit(),
             SeatRow::Slip { .. } => self.law.kinetic_limit(),
         };
@@ -474,21 +526,19 @@ impl SeatJoint {
     /// energy now and `stored_before` the last step's. Returns the friction work (J).
     pub(crate) fn update(
         &mut self,
-        bodies: &RigidBodySet,
-        impulse_joints: &ImpulseJointSet,
-        members: &[ThermalMember],
+        sources: &NormalInputs<'_>,
         clock: &StepClock,
         stored: (f64, f64),
     ) -> Result<f64, SceneError> {
+        let (bodies, impulse_joints) = (sources.bodies, sources.impulse_joints);
         let r = self.read(bodies, impulse_joints, clock.substep)?;
-        if let Some(n) = self.normal_from(members, bodies) {
-            let was_lifted = self.lifted();
-            self.law.set_normal_load(n);
-            self.normal = Some(n);
-            if self.lifted() && !was_lifted {
-                self.lifts += 1;
-            }
+        if self.held {
+            self.angles = r.angles;
+            self.velocity = r.velocity;
+            self.moment = r.moment;
+            return Ok(0.0);
         }
+        self.refresh_normal(sources);
         let (direction, hold, velocity) = self.law_input(&r);
         let (prev_slip, prev_moment) = (self.slip, self.held());
         let step_slip = match self.kind {
@@ -551,6 +601,35 @@ impl SeatJoint {
         self.moment = r.moment;
         self.slip = slip;
         Ok(work)
+    }
+
+    /// Hold the seat stuck on its anchors whatever the moment (`true`), or give it back to
+    /// its law (`false`: its normal load is read again before the next step).
+    pub(crate) fn set_held(&mut self, held: bool) {
+        self.held = held;
+        if !held {
+            self.normal = None;
+        }
+    }
+
+    /// Set the law's normal load from the seat's sources (nothing for fixed limits).
+    fn refresh_normal(&mut self, sources: &NormalInputs<'_>) {
+        if let Some(n) = self.normal_from(sources) {
+            let was_lifted = self.lifted();
+            self.law.set_normal_load(n);
+            self.normal = Some(n);
+            if self.lifted() && !was_lifted {
+                self.lifts += 1;
+            }
+        }
+    }
+
+    /// Before the first step: the normal load of the state the scene starts in (a
+    /// load-dependent seat would otherwise start at the limits it was built with).
+    pub(crate) fn prime_normal(&mut self, sources: &NormalInputs<'_>) {
+        if self.normal.is_none() {
+            self.refresh_normal(sources);
+        }
     }
 
     /// `true` while a load-dependent seat carries nothing (its normal load is gone).

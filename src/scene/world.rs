@@ -21,9 +21,9 @@ use crate::structure::NodeId;
 pub struct CreakWorld {
     model: SceneModel,
     params: IntegrationParameters,
-    bodies: RigidBodySet,
+    pub(super) bodies: RigidBodySet,
     colliders: ColliderSet,
-    impulse_joints: ImpulseJointSet,
+    pub(super) impulse_joints: ImpulseJointSet,
     multibody_joints: MultibodyJointSet,
     soft_bodies: SoftBodySet,
     islands: IslandManager,
@@ -31,7 +31,7 @@ pub struct CreakWorld {
     narrow_phase: NarrowPhase,
     ccd: CCDSolver,
     physics: PhysicsPipeline,
-    creak: CreakPipeline,
+    pub(super) creak: CreakPipeline,
     ground: RigidBodyHandle,
     node_bodies: Vec<Option<RigidBodyHandle>>,
     temperatures: Vec<f64>,
@@ -252,7 +252,13 @@ impl CreakWorld {
         self.model.nodes().get(node.0)?;
         match self.node_bodies[node.0] {
             Some(h) => {
-                let v = self.bodies.get(h)?.linvel();
+                let b = self.bodies.get(h)?;
+                // A rotating node body's centre of mass may be off the node.
+                let v = if self.model.has_rotations() {
+                    b.velocity_at_point(b.translation())
+                } else {
+                    b.linvel()
+                };
                 Some([v.x, v.y, v.z])
             }
             None => Some([0.0; 3]),
@@ -289,14 +295,75 @@ impl CreakWorld {
         }
     }
 
-    /// Number of completed slip events (cheap: [`CreakWorld::events`] collects and sorts).
+    /// Number of completed slip events of the friction joints and seats (cheap:
+    /// [`CreakWorld::events`] collects and sorts).
     pub fn event_count(&self) -> usize {
         self.creak.joints().event_count()
+            + self
+                .creak
+                .seats()
+                .iter()
+                .map(|(_, s)| s.events().len())
+                .sum::<usize>()
     }
 
-    /// All completed slip events, by breakaway step.
+    /// Every event source in a fixed order (the friction joints, then the seats): its
+    /// event id (the structure joint it lowers, [`SceneModel::joint_id`],
+    /// [`super::SceneSeat::id`]) and its completed events so far (their `joint` field is
+    /// the index in their own set).
+    pub fn event_sources(&self) -> Vec<(usize, &[SlipEvent])> {
+        let joints = self
+            .creak
+            .joints()
+            .iter()
+            .map(|(h, j)| (self.model.joint_id(h.index()), j.events()));
+        let seats = self
+            .creak
+            .seats()
+            .iter()
+            .map(|(h, s)| (self.model.seats()[h.index()].id, s.events()));
+        joints.chain(seats).collect()
+    }
+
+    /// All completed slip events, by breakaway step; in a scene with seats (or joints
+    /// given event ids) each event's `joint` is its event id.
     pub fn events(&self) -> Vec<SlipEvent> {
-        self.creak.joints().events()
+        if self.model.seats().is_empty() && self.model.joint_ids.is_empty() {
+            return self.creak.joints().events();
+        }
+        let mut all: Vec<SlipEvent> = self
+            .event_sources()
+            .into_iter()
+            .flat_map(|(id, ev)| {
+                ev.iter().map(move |e| SlipEvent {
+                    joint: id,
+                    ..e.clone()
+                })
+            })
+            .collect();
+        all.sort_by(|a, b| {
+            a.breakaway_step
+                .cmp(&b.breakaway_step)
+                .then(a.joint.cmp(&b.joint))
+        });
+        all
+    }
+
+    /// Prescribe frame member `index`'s through-section temperature differences (K,
+    /// [`super::FrameChain::set_gradient`]); taken up at the next step.
+    pub fn set_frame_gradient(
+        &mut self,
+        index: usize,
+        gradient: [f64; 2],
+    ) -> Result<(), SceneError> {
+        self.creak
+            .frames_mut()
+            .as_mut_slice()
+            .get_mut(index)
+            .ok_or(SceneError::StaleHandle {
+                what: "frame chain",
+            })?
+            .set_gradient(gradient)
     }
 
     /// The energy ledger.
@@ -317,6 +384,11 @@ impl CreakWorld {
     /// The rigid bodies (read-only).
     pub fn bodies(&self) -> &RigidBodySet {
         &self.bodies
+    }
+
+    /// The rigid bodies, mutable (e.g. to give them an initial velocity field).
+    pub fn bodies_mut(&mut self) -> &mut RigidBodySet {
+        &mut self.bodies
     }
 
     /// The ground body.

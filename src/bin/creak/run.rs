@@ -162,6 +162,7 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         Err(e @ DriverError::Interrupted { .. }) => Err(crate::signals::interrupted(&stop, e)),
         Err(e @ DriverError::OutOfRange { .. })
         | Err(e @ DriverError::UnknownNode { .. })
+        | Err(e @ DriverError::NeedsFixedIntegrator { .. })
         | Err(e @ DriverError::Input { .. }) => Err(usage(e)),
         Err(e) => Err(e.into()),
     }
