@@ -72,12 +72,11 @@ impl Default for FixedRunOptions {
     }
 }
 
-/// Steps of the dynamic relaxation that starts a fixed-step run of a scene whose bodies
-/// rotate (frame members, seats).
-pub const RELAX_STEPS: u64 = 3000;
-/// Its mass-proportional damping per step, `alpha dt`: every mode above `0.01 / dt` rad/s
-/// decays by `exp(-0.01)` per step (`exp(-30)` over the relaxation).
-pub const RELAX_DAMPING_PER_STEP: f64 = 0.02;
+/// Most steps of the dynamic relaxation (kinetic damping) that starts a fixed-step run of
+/// a scene whose bodies rotate (frame members, seats).
+pub const RELAX_STEPS: u64 = 20_000;
+/// It ends when a kinetic-energy peak is below this fraction of the stored energy.
+pub const RELAX_TOLERANCE: f64 = 1e-10;
 
 /// Progress callback: `(simulated time, end time, events so far)`.
 pub type Progress<'a> = &'a mut dyn FnMut(f64, f64, usize);
@@ -262,17 +261,13 @@ impl<'a> Runner<'a> {
     }
 
     /// Relax a scene whose bodies rotate (frame members, seats) to static equilibrium under
-    /// the temperatures at `t` ([`CreakWorld::relax`]: [`RELAX_STEPS`] steps at a
-    /// mass-proportional damping of [`RELAX_DAMPING_PER_STEP`]` / dt`, seats held), then
-    /// start from it at rest.
+    /// the temperatures at `t` ([`CreakWorld::relax`]: kinetic damping, at most
+    /// [`RELAX_STEPS`] steps, to [`RELAX_TOLERANCE`]; seats held), then start from it at
+    /// rest.
     pub(crate) fn relax_start(&mut self, t: f64) -> Result<(), DriverError> {
         self.temperatures_at(t);
-        let dt = self.world.model().solver().dt;
-        self.world.relax(
-            &self.data.channels,
-            RELAX_STEPS,
-            RELAX_DAMPING_PER_STEP / dt,
-        )?;
+        self.world
+            .relax(&self.data.channels, RELAX_STEPS, RELAX_TOLERANCE)?;
         self.start_at_rest(t)
     }
 

@@ -167,7 +167,18 @@ impl CreakPipeline {
         let (axis, length) = builder.checked_reference(bodies)?;
         let (body_a, body_b) = builder.bodies();
         let (anchor_a, anchor_b) = builder.attachment();
-        let generic = member_joint(anchor_a, anchor_b, axis, length, JointAxesMask::empty());
+        let frame_length = if builder.has_frames_at_ends() {
+            0.0
+        } else {
+            length
+        };
+        let generic = member_joint(
+            anchor_a,
+            anchor_b,
+            axis,
+            frame_length,
+            JointAxesMask::empty(),
+        );
         let handle = impulse_joints.insert(body_a, body_b, generic, true);
         let member = builder
             .geometry(axis, length)

@@ -323,7 +323,8 @@ impl<'a> Assembler<'a> {
                 .geometry(u, l)
                 .thermal(m.thermal_elongation, m.channel)
                 .damping(m.damping)
-                .kind(m.kind);
+                .kind(m.kind)
+                .frames_at_ends(model.has_rotations());
             let h = match tree_refs[i] {
                 Some(r) => {
                     let member = builder.build(self.bodies, r)?;

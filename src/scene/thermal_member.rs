@@ -66,6 +66,10 @@ pub struct ThermalMember {
     pub(crate) rest: f64,
     pub(crate) taut: bool,
     pub(crate) applied: Option<(f64, f64, f64)>,
+    /// Added to the rest elongation in the motor's target: the reference distance of the
+    /// joint frames when both sit at the attachment points (bodies that rotate), zero when
+    /// frame 1 sits a member length from body a.
+    pub(crate) target_offset: f64,
 }
 
 /// Builds a [`ThermalMember`] (and, through
@@ -97,6 +101,7 @@ pub struct ThermalMemberBuilder {
     thermal_elongation: f64,
     channel: usize,
     kind: MemberKind,
+    frames_at_ends: bool,
 }
 
 impl ThermalMemberBuilder {
@@ -115,7 +120,23 @@ impl ThermalMemberBuilder {
             thermal_elongation: 0.0,
             channel: 0,
             kind: MemberKind::Strut,
+            frames_at_ends: false,
         }
+    }
+
+    /// Put both joint frames at the attachment points (the motor targets the reference
+    /// length plus the rest elongation) instead of frame 1 a member length from body a:
+    /// for bodies that rotate, whose frame 1 would otherwise swing by the rotation times
+    /// the length and turn the axial force into a moment on body a.
+    #[must_use]
+    pub fn frames_at_ends(mut self, on: bool) -> Self {
+        self.frames_at_ends = on;
+        self
+    }
+
+    /// Whether the joint frames sit at the attachment points.
+    pub(crate) fn has_frames_at_ends(&self) -> bool {
+        self.frames_at_ends
     }
 
     /// Attachment points relative to the body centres, world axes (m).
@@ -224,6 +245,7 @@ impl ThermalMemberBuilder {
             rest: 0.0,
             taut: true,
             applied: None,
+            target_offset: if self.frames_at_ends { length } else { 0.0 },
         })
     }
 }
@@ -333,7 +355,8 @@ impl ThermalMember {
                         what: "thermal member impulse joint",
                     })?;
                 let ax = lin_axis(axis);
-                j.data.set_motor(ax, self.rest, 0.0, k, c);
+                j.data
+                    .set_motor(ax, self.rest + self.target_offset, 0.0, k, c);
                 j.data.set_motor_model(ax, MotorModel::ForceBased);
                 // A motor with zero stiffness and damping would be a hard zero-velocity
                 // row: a slack cable's motor gets a zero force cap instead.

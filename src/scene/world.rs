@@ -386,6 +386,11 @@ impl CreakWorld {
         &self.bodies
     }
 
+    /// The impulse joints (read-only).
+    pub fn impulse_joints(&self) -> &ImpulseJointSet {
+        &self.impulse_joints
+    }
+
     /// The rigid bodies, mutable (e.g. to give them an initial velocity field).
     pub fn bodies_mut(&mut self) -> &mut RigidBodySet {
         &mut self.bodies
