@@ -69,10 +69,11 @@ fn inertia_about(chain: &BeamChain, b: &ChainBody, about: Vector3<f64>) -> Matri
 pub(crate) fn node_mass_properties(
     model: &SceneModel,
     i: usize,
+    point_mass: f64,
 ) -> Result<MassProperties, SceneError> {
     let node = &model.nodes[i];
     let p = Vector3::from(node.position);
-    let mut props = MassProperties::new(Vector::ZERO, node.mass, Vector::ZERO);
+    let mut props = MassProperties::new(Vector::ZERO, point_mass, Vector::ZERO);
     let mut lumped = Matrix3::zeros();
     let mut merged = false;
     for f in &model.frames {
@@ -124,23 +125,66 @@ pub(crate) fn node_mass_properties(
     );
     Ok(MassProperties::with_inertia_matrix(
         Vector::ZERO,
-        node.mass,
+        point_mass,
         m,
     ))
+}
+
+/// Whether node `i` has translational attachments of the truss kind (axial members,
+/// cables, suspensions, restraints, axial friction joints).
+fn has_axial_attachments(model: &SceneModel, i: usize) -> bool {
+    model.members.iter().any(|m| m.a.0 == i || m.b.0 == i)
+        || model.suspensions.iter().any(|s| s.node.0 == i)
+        || model.restraints.iter().any(|r| r.node.0 == i)
+        || model.joints.iter().any(|j| j.pin.0 == i || j.slider.0 == i)
+}
+
+/// Whether node `i` is split into a rotation-locked point body (its mass; the truss's
+/// axial members, supports and sliders attach to it exactly as in a truss) and a rotor
+/// (the merged half-segments; frame members and seats attach to it) joined at the node
+/// by a spherical joint. An axial member on a body that rotates would measure its
+/// elongation along a frame that turns with the body: a member in tension `F` of length
+/// `L` would be a negative rotational stiffness `-F L` on that body.
+pub(crate) fn split_node(model: &SceneModel, i: usize) -> bool {
+    model.node_rotations(i).iter().any(|x| *x)
+        && model.nodes[i].mass > 0.0
+        && has_axial_attachments(model, i)
 }
 
 /// The body of a node that rotates (or carries merged half-segments).
 pub(crate) fn rotating_node_body(
     model: &SceneModel,
     i: usize,
+    point_mass: f64,
 ) -> Result<RigidBodyBuilder, SceneError> {
     let p = model.nodes[i].position;
     let r = model.node_rotations(i);
     Ok(RigidBodyBuilder::dynamic()
         .translation(arr(p))
-        .additional_mass_properties(node_mass_properties(model, i)?)
+        .additional_mass_properties(node_mass_properties(model, i, point_mass)?)
         .enabled_rotations(r[0], r[1], r[2])
         .can_sleep(false))
+}
+
+/// The rotors of the split nodes ([`split_node`]), each joined to its node's point body
+/// by a spherical joint at the node; `None` elsewhere.
+pub(crate) fn insert_rotors(
+    model: &SceneModel,
+    bodies: &mut RigidBodySet,
+    impulse_joints: &mut ImpulseJointSet,
+    node_bodies: &[Option<RigidBodyHandle>],
+) -> Result<Vec<Option<RigidBodyHandle>>, SceneError> {
+    let mut out = vec![None; model.nodes.len()];
+    for (i, slot) in out.iter_mut().enumerate() {
+        let Some(point) = node_bodies[i].filter(|_| split_node(model, i)) else {
+            continue;
+        };
+        let rotor = bodies.insert(rotating_node_body(model, i, 0.0)?.build());
+        let joint = GenericJointBuilder::new(JointAxesMask::LOCKED_SPHERICAL_AXES).build();
+        impulse_joints.insert(point, rotor, joint, true);
+        *slot = Some(rotor);
+    }
+    Ok(out)
 }
 
 /// The rapier sets and what is known of the scene's bodies while the frames go in.
@@ -150,13 +194,15 @@ pub(crate) struct FrameSets<'a> {
     pub creak: &'a mut CreakPipeline,
     pub ground: RigidBodyHandle,
     pub node_bodies: &'a [Option<RigidBodyHandle>],
+    /// The rotors of split nodes (frame members and seats attach to them).
+    pub rotors: &'a [Option<RigidBodyHandle>],
 }
 
 impl FrameSets<'_> {
     /// (body, attachment offset from its origin) of a node: its body, or the ground at the
     /// node's position.
     fn attach(&self, model: &SceneModel, node: usize) -> (RigidBodyHandle, Vector) {
-        match self.node_bodies[node] {
+        match self.rotors[node].or(self.node_bodies[node]) {
             Some(h) => (h, Vector::ZERO),
             None => (self.ground, arr(model.nodes[node].position)),
         }
@@ -198,10 +244,13 @@ impl FrameSets<'_> {
                 None
             };
             if let Some(e) = end.filter(|&e| f.ends[e] == FrameEndJoint::Merged) {
-                let h = self.node_bodies[f.node(e).0].ok_or(SceneError::BadTopology {
-                    element: "frame".into(),
-                    message: "a merged end on a fixed node".into(),
-                })?;
+                let node = f.node(e).0;
+                let h = self.rotors[node].or(self.node_bodies[node]).ok_or(
+                    SceneError::BadTopology {
+                        element: "frame".into(),
+                        message: "a merged end on a fixed node".into(),
+                    },
+                )?;
                 out.push(h);
                 continue;
             }
@@ -358,10 +407,12 @@ impl FrameSets<'_> {
         let mut out = Vec::with_capacity(model.seats.len());
         for (i, s) in model.seats.iter().enumerate() {
             let (bp, anchor) = self.attach(model, s.pin.0);
-            let slider = self.node_bodies[s.slider.0].ok_or(SceneError::BadTopology {
-                element: format!("seat[{i}]"),
-                message: "its slider node is fixed".into(),
-            })?;
+            let slider = self.rotors[s.slider.0]
+                .or(self.node_bodies[s.slider.0])
+                .ok_or(SceneError::BadTopology {
+                    element: format!("seat[{i}]"),
+                    message: "its slider node is fixed".into(),
+                })?;
             let source = if s.normal.is_empty() {
                 NormalSource::Fixed
             } else {

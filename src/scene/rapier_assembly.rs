@@ -15,7 +15,7 @@ use rapier3d_f64::prelude::{
 
 use super::creak_joint::CreakJointBuilder;
 use super::creak_joint_set::CreakJointHandle;
-use super::frame_assembly::{rotating_node_body, FrameSets};
+use super::frame_assembly::{insert_rotors, rotating_node_body, split_node, FrameSets};
 use super::handles::SceneHandles;
 use super::model::SceneModel;
 use super::node::NodeSupport;
@@ -108,12 +108,14 @@ pub(crate) fn assemble_into(
     let restraints = a.insert_restraints(model);
     let joints = a.insert_friction_joints(model)?;
     let (frames, seats) = if model.has_rotations() {
+        let rotors = insert_rotors(model, a.bodies, a.impulse_joints, &a.node_bodies)?;
         let mut f = FrameSets {
             bodies: a.bodies,
             impulse_joints: a.impulse_joints,
             creak: a.creak,
             ground: a.ground,
             node_bodies: &a.node_bodies,
+            rotors: &rotors,
         };
         let frames = f.insert_frames(model)?;
         let seats = f.insert_seats(model, &frames)?;
@@ -206,8 +208,9 @@ impl<'a> Assembler<'a> {
         for (i, node) in model.nodes.iter().enumerate() {
             match node.support {
                 NodeSupport::Fixed => node_bodies.push(None),
-                NodeSupport::Free if model.has_rotations() => {
-                    node_bodies.push(Some(bodies.insert(rotating_node_body(model, i)?.build())));
+                NodeSupport::Free if model.has_rotations() && !split_node(model, i) => {
+                    let b = rotating_node_body(model, i, node.mass)?;
+                    node_bodies.push(Some(bodies.insert(b.build())));
                 }
                 NodeSupport::Free => {
                     let p = node.position;
@@ -223,6 +226,7 @@ impl<'a> Assembler<'a> {
                     if model.solver.assembly == AssemblyMode::ImpulseOnly {
                         b = b.lock_rotations();
                     }
+                    let _ = i;
                     node_bodies.push(Some(bodies.insert(b.build())));
                 }
             }
@@ -323,8 +327,7 @@ impl<'a> Assembler<'a> {
                 .geometry(u, l)
                 .thermal(m.thermal_elongation, m.channel)
                 .damping(m.damping)
-                .kind(m.kind)
-                .frames_at_ends(model.has_rotations());
+                .kind(m.kind);
             let h = match tree_refs[i] {
                 Some(r) => {
                     let member = builder.build(self.bodies, r)?;
