@@ -19,6 +19,9 @@ const AXES: [JointAxis; 6] = [
     JointAxis::AngZ,
 ];
 
+/// A joint's six relative coordinates (or velocities) in its frame 1.
+type Coordinates = [f64; 6];
+
 /// One spring-carrying joint of a chain in rapier.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct ChainSpring {
@@ -162,7 +165,7 @@ impl FrameChain {
         &self,
         bodies: &RigidBodySet,
         impulse_joints: &ImpulseJointSet,
-    ) -> Result<(Vec<[f64; 6]>, Vec<[f64; 6]>), SceneError> {
+    ) -> Result<(Vec<Coordinates>, Vec<Coordinates>), SceneError> {
         let mut q = Vec::with_capacity(self.springs.len());
         let mut v = Vec::with_capacity(self.springs.len());
         for s in &self.springs {
@@ -204,7 +207,7 @@ impl FrameChain {
                     what: "frame chain joint",
                 })?;
             for (i, &ki) in s.stiffness.iter().enumerate() {
-                if ki > 0.0 && rest[k][i] != self.rest[k][i] || self.thermal.is_none() && ki > 0.0 {
+                if ki > 0.0 && (self.thermal.is_none() || rest[k][i] != self.rest[k][i]) {
                     j.data
                         .set_motor(AXES[i], rest[k][i], 0.0, ki, self.beta * ki);
                 }
@@ -225,8 +228,8 @@ impl FrameChain {
         let mut power = 0.0;
         if self.beta > 0.0 {
             for (s, v) in self.springs.iter().zip(&v) {
-                for i in 0..6 {
-                    power += self.beta * s.stiffness[i] * v[i] * v[i];
+                for (k, vi) in s.stiffness.iter().zip(v) {
+                    power += self.beta * k * vi * vi;
                 }
             }
         }

@@ -181,7 +181,7 @@ impl<'a> Lowering<'a> {
         let fixed = dofs
             .iter()
             .zip(rot_need.iter().zip(&rot_fixed))
-            .map(|(f, (need, rf))| f.iter().all(|x| *x) && !(*need && !rf.iter().all(|x| *x)))
+            .map(|(f, (need, rf))| f.iter().all(|x| *x) && (!*need || rf.iter().all(|x| *x)))
             .collect();
         Self {
             structure,
