@@ -39,3 +39,12 @@ impl SlipEvent {
         self.stick_time.is_finite()
     }
 }
+
+/// Sort events by breakaway step, then joint (the order every event list is given in).
+pub(crate) fn sort_events(events: &mut [SlipEvent]) {
+    events.sort_by(|a, b| {
+        a.breakaway_step
+            .cmp(&b.breakaway_step)
+            .then(a.joint.cmp(&b.joint))
+    });
+}

@@ -4,37 +4,19 @@
 
 use nalgebra::{Matrix3, Vector3};
 use rapier3d_f64::prelude::{
-    GenericJointBuilder, ImpulseJointSet, JointAxesMask, JointAxis, MassProperties, Matrix,
-    MotorModel, Pose, RigidBodyBuilder, RigidBodyHandle, RigidBodySet, Rotation, Vector,
+    GenericJointBuilder, ImpulseJointSet, JointAxesMask, MassProperties, Matrix, MotorModel, Pose,
+    RigidBodyBuilder, RigidBodyHandle, RigidBodySet, Rotation, Vector,
 };
 
-use super::beam_chain::{AxisSpring, BeamChain, ChainBody};
+use super::beam_chain::{AxisSpring, BeamChain, ChainBody, AXES, BITS};
 use super::frame_chain::FrameChainHandle;
 use super::frame_chain::{ChainSpring, FrameChain};
 use super::frame_member::{FrameEndJoint, SceneFrame};
 use super::model::SceneModel;
-use super::node::NodeSupport;
 use super::pipeline::CreakPipeline;
 use super::seat_joint::{NormalSource, SeatJointBuilder, SeatKind};
 use super::seat_joint_set::SeatJointHandle;
 use super::SceneError;
-
-const AXES: [JointAxis; 6] = [
-    JointAxis::LinX,
-    JointAxis::LinY,
-    JointAxis::LinZ,
-    JointAxis::AngX,
-    JointAxis::AngY,
-    JointAxis::AngZ,
-];
-const BITS: [JointAxesMask; 6] = [
-    JointAxesMask::LIN_X,
-    JointAxesMask::LIN_Y,
-    JointAxesMask::LIN_Z,
-    JointAxesMask::ANG_X,
-    JointAxesMask::ANG_Y,
-    JointAxesMask::ANG_Z,
-];
 
 fn v3(v: Vector3<f64>) -> Vector {
     Vector::new(v.x, v.y, v.z)
@@ -42,6 +24,19 @@ fn v3(v: Vector3<f64>) -> Vector {
 
 fn arr(v: [f64; 3]) -> Vector {
     Vector::new(v[0], v[1], v[2])
+}
+
+/// The end (0 or 1) whose half-segment chain body `k` (of `n`) is, if that end is merged
+/// into its node's body.
+fn merged_end(f: &SceneFrame, k: usize, n: usize) -> Option<usize> {
+    let end = if k == 0 {
+        Some(0)
+    } else if k + 1 == n {
+        Some(1)
+    } else {
+        None
+    };
+    end.filter(|&e| f.ends[e] == FrameEndJoint::Merged)
 }
 
 /// The member axes of a chain as a rotation (local = member axes).
@@ -216,8 +211,8 @@ impl FrameSets<'_> {
     ) -> Result<Vec<FrameChainHandle>, SceneError> {
         let mut out = Vec::with_capacity(model.frames.len());
         for (fi, f) in model.frames.iter().enumerate() {
-            let bodies = self.chain_bodies(model, f)?;
-            let springs = self.chain_joints(model, f, &bodies, fi)?;
+            let bodies = self.chain_bodies(f)?;
+            let springs = self.chain_joints(f, &bodies, fi)?;
             for end in 0..2 {
                 self.end_joint(model, f, &bodies, end);
             }
@@ -227,23 +222,12 @@ impl FrameSets<'_> {
         Ok(out)
     }
 
-    fn chain_bodies(
-        &mut self,
-        model: &SceneModel,
-        f: &SceneFrame,
-    ) -> Result<Vec<RigidBodyHandle>, SceneError> {
+    fn chain_bodies(&mut self, f: &SceneFrame) -> Result<Vec<RigidBodyHandle>, SceneError> {
         let rot = chain_rotation(&f.chain);
         let n = f.chain.bodies().len();
         let mut out = Vec::with_capacity(n);
         for (k, b) in f.chain.bodies().iter().enumerate() {
-            let end = if k == 0 {
-                Some(0)
-            } else if k + 1 == n {
-                Some(1)
-            } else {
-                None
-            };
-            if let Some(e) = end.filter(|&e| f.ends[e] == FrameEndJoint::Merged) {
+            if let Some(e) = merged_end(f, k, n) {
                 let node = f.node(e).0;
                 let h = self.rotors[node].or(self.node_bodies[node]).ok_or(
                     SceneError::BadTopology {
@@ -265,7 +249,6 @@ impl FrameSets<'_> {
                 .build();
             out.push(self.bodies.insert(body));
         }
-        let _ = model;
         Ok(out)
     }
 
@@ -283,15 +266,7 @@ impl FrameSets<'_> {
         match k {
             None => (self.ground, Pose::from_parts(v3(f.chain.point(s)), rot)),
             Some(k) => {
-                let end = if k == 0 {
-                    Some(0)
-                } else if k + 1 == n {
-                    Some(1)
-                } else {
-                    None
-                };
-                let merged = end.filter(|&e| f.ends[e] == FrameEndJoint::Merged);
-                match merged {
+                match merged_end(f, k, n) {
                     Some(e) => {
                         // The node's body: origin at the node, world axes.
                         let node = if e == 0 {
@@ -318,7 +293,6 @@ impl FrameSets<'_> {
 
     fn chain_joints(
         &mut self,
-        model: &SceneModel,
         f: &SceneFrame,
         bodies: &[RigidBodyHandle],
         fi: usize,
@@ -360,7 +334,6 @@ impl FrameSets<'_> {
                 stiffness: k,
             });
         }
-        let _ = model;
         Ok(out)
     }
 
@@ -438,7 +411,6 @@ impl FrameSets<'_> {
                     .insert_seat(builder, self.bodies, self.impulse_joints)?,
             );
         }
-        let _ = NodeSupport::Free;
         Ok(out)
     }
 }

@@ -1,23 +1,12 @@
 //! Frame members in a running scene: the chain joints' springs, their rest values from the
 //! member's temperature (and through-section gradient), their energy and the axial force.
 
-use rapier3d_f64::prelude::{
-    ImpulseJointHandle, ImpulseJointSet, JointAxis, RigidBodyHandle, RigidBodySet,
-};
+use rapier3d_f64::prelude::{ImpulseJointHandle, ImpulseJointSet, RigidBodyHandle, RigidBodySet};
 
-use super::beam_chain::BeamChain;
+use super::beam_chain::{BeamChain, AXES};
 use super::set::element_set;
 use super::SceneError;
 use crate::fe::FrameThermal;
-
-const AXES: [JointAxis; 6] = [
-    JointAxis::LinX,
-    JointAxis::LinY,
-    JointAxis::LinZ,
-    JointAxis::AngX,
-    JointAxis::AngY,
-    JointAxis::AngZ,
-];
 
 /// A joint's six relative coordinates (or velocities) in its frame 1.
 type Coordinates = [f64; 6];

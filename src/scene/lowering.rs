@@ -400,18 +400,7 @@ impl<'a> Lowering<'a> {
                 });
             }
             self.maps.joint_structure_index.push(ji);
-            let law = j.friction_law().map_err(|e| {
-                let crate::friction::FrictionError::OutOfRange {
-                    parameter,
-                    value,
-                    range,
-                } = e;
-                SceneError::OutOfRange {
-                    parameter: format!("friction joint `{}` {parameter}", j.name),
-                    value,
-                    range,
-                }
-            })?;
+            let law = joint_law(j)?;
             let a = j.axis.into_inner();
             let mut fj = FrictionJointModel::new(j.pin, j.slider, [a.x, a.y, a.z], law)
                 .initial_slip(j.initial_offset);
@@ -422,4 +411,23 @@ impl<'a> Lowering<'a> {
         }
         Ok(())
     }
+}
+
+/// A structure joint's friction law (in its virgin state), its range errors named by the
+/// joint.
+pub(super) fn joint_law(
+    j: &crate::structure::FrictionJoint,
+) -> Result<Box<dyn crate::friction::FrictionLaw>, SceneError> {
+    j.friction_law().map_err(|e| {
+        let crate::friction::FrictionError::OutOfRange {
+            parameter,
+            value,
+            range,
+        } = e;
+        SceneError::OutOfRange {
+            parameter: format!("friction joint `{}` {parameter}", j.name),
+            value,
+            range,
+        }
+    })
 }

@@ -115,18 +115,7 @@ pub(crate) fn scene_seat(
                 message: "load-dependent limits are lowered with the Coulomb law only".into(),
             })
         }
-        None => j.friction_law().map_err(|e| {
-            let crate::friction::FrictionError::OutOfRange {
-                parameter,
-                value,
-                range,
-            } = e;
-            SceneError::OutOfRange {
-                parameter: format!("friction joint `{}` {parameter}", j.name),
-                value,
-                range,
-            }
-        })?,
+        None => super::lowering::joint_law(j)?,
     };
     let mut normal = SeatNormal::default();
     if j.normal_load.is_some() {

@@ -25,11 +25,7 @@ impl SeatJointSet {
             .iter()
             .flat_map(|j| j.events().iter().cloned())
             .collect();
-        all.sort_by(|a, b| {
-            a.breakaway_step
-                .cmp(&b.breakaway_step)
-                .then(a.joint.cmp(&b.joint))
-        });
+        super::events::sort_events(&mut all);
         all
     }
 }

@@ -341,11 +341,7 @@ impl CreakWorld {
                 })
             })
             .collect();
-        all.sort_by(|a, b| {
-            a.breakaway_step
-                .cmp(&b.breakaway_step)
-                .then(a.joint.cmp(&b.joint))
-        });
+        super::events::sort_events(&mut all);
         all
     }
 

@@ -23,3 +23,4 @@ pub use layout::{
 pub use linear::{ChainLinear, ChainMode, ChainModeKind, LOCK_FACTOR};
 pub use ringdown::{pick_modes, ringdown, select_modes, RingdownMode};
 pub use world::BeamChainWorld;
+pub(crate) use world::{AXES, BITS};

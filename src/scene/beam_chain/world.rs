@@ -13,7 +13,8 @@ use crate::fe::FrameThermal;
 use crate::scene::rapier_sets::RapierSets;
 use crate::scene::{AssemblyMode, SceneError, SolverSettings};
 
-const AXES: [JointAxis; 6] = [
+/// The six joint axes in rapier's order (linear X, Y, Z, angular X, Y, Z).
+pub(crate) const AXES: [JointAxis; 6] = [
     JointAxis::LinX,
     JointAxis::LinY,
     JointAxis::LinZ,
@@ -21,7 +22,8 @@ const AXES: [JointAxis; 6] = [
     JointAxis::AngY,
     JointAxis::AngZ,
 ];
-const BITS: [JointAxesMask; 6] = [
+/// Their lock bits.
+pub(crate) const BITS: [JointAxesMask; 6] = [
     JointAxesMask::LIN_X,
     JointAxesMask::LIN_Y,
     JointAxesMask::LIN_Z,
