@@ -254,3 +254,34 @@ fn a_gradient_on_no_frame_member_or_a_zero_direction_is_refused_with_its_place()
         "{err}"
     );
 }
+
+#[test]
+fn a_load_file_gradient_breaks_a_ball_seat_away_in_the_scene_when_the_closed_form_says() {
+    // tests/fixtures/ball_seat_strut.urdf warmed 10 K (N = E A alpha dT = 5115.8 N) and bent
+    // by a difference growing at 40 K/s: M = E I alpha g / d reaches mu_s N r at g = 8 K.
+    let dir = tempfile::tempdir().unwrap();
+    let load = dir.path().join("grad.toml");
+    std::fs::write(
+        &load,
+        "t_end = 0.25\n[temperature]\nuniform = \"ramp:rate=0,offset=10\"\n[temperature.gradients.strut]\ndirection = [0.0, 0.0, 1.0]\ndifference = \"ramp:rate=40\"\n[run]\ndt = 2e-5\nsubsteps = 4\n",
+    )
+    .unwrap();
+    let out = dir.path().join("run");
+    let status = Command::new(env!("CARGO_BIN_EXE_creak"))
+        .args(["run", "tests/fixtures/ball_seat_strut.urdf", "--load"])
+        .arg(&load)
+        .args(["--integrator", "fixed", "--quiet", "--out"])
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let events: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("events.json")).unwrap()).unwrap();
+    let first = &events.as_array().unwrap()[0];
+    assert_eq!(first["kind"], "ball");
+    let t = first["t_s"].as_f64().unwrap();
+    assert!((t - 0.2).abs() < 0.005 * 0.2, "breakaway at {t} s");
+    let limit = 0.2 * 6.9e10 * std::f64::consts::PI * 1e-4 * 2.36e-5 * 10.0 * 0.005;
+    let m = first["force_before_n"].as_f64().unwrap();
+    assert!((m - limit).abs() < 0.005 * limit, "{m} vs {limit}");
+}

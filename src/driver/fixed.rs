@@ -236,6 +236,27 @@ impl<'a> Runner<'a> {
         );
     }
 
+    /// The through-section differences at `t` (prescribed in the load file, or the sun's
+    /// of a solved environment) to the scene's frame chains, in each chain's section axes.
+    pub(crate) fn frame_gradients_at(&mut self, t: f64) -> Result<(), DriverError> {
+        if !self.field.has_gradients() {
+            return Ok(());
+        }
+        let mut g = Vec::new();
+        self.field
+            .member_gradients(t, self.scene.member_frame_index.len(), &mut g);
+        for (m, fi) in self.scene.member_frame_index.iter().enumerate() {
+            let Some(fi) = *fi else { continue };
+            let r = self.scene.model.frames()[fi].chain.rotation();
+            let section = [
+                r.row(1).transpose().dot(&g[m]),
+                r.row(2).transpose().dot(&g[m]),
+            ];
+            self.world.set_frame_gradient(fi, section)?;
+        }
+        Ok(())
+    }
+
     /// Run one stage of every recorder on `self.data`.
     fn record(
         &mut self,
@@ -266,6 +287,7 @@ impl<'a> Runner<'a> {
     /// rest.
     pub(crate) fn relax_start(&mut self, t: f64) -> Result<(), DriverError> {
         self.temperatures_at(t);
+        self.frame_gradients_at(t)?;
         self.world
             .relax(&self.data.channels, RELAX_STEPS, RELAX_TOLERANCE)?;
         self.start_at_rest(t)
@@ -366,6 +388,7 @@ impl<'a> Runner<'a> {
             return Ok(Some("interrupted".into()));
         }
         self.temperatures_at(t);
+        self.frame_gradients_at(t)?;
         if let Err(e) = self.world.step(&self.data.channels) {
             return Ok(Some(e.to_string()));
         }
