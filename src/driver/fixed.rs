@@ -103,6 +103,8 @@ pub(crate) struct Runner<'a> {
     /// quasi-static loading): the placement's velocities include their slip rate. `None`:
     /// the slips stay (every rigid joint is stuck).
     pub slips_ahead: Option<Vec<f64>>,
+    /// Scratch: every member's through-section difference at the current step.
+    gradients: Vec<nalgebra::Vector3<f64>>,
 }
 
 impl<'a> Runner<'a> {
@@ -150,6 +152,7 @@ impl<'a> Runner<'a> {
             integrator,
             stopped: None,
             slips_ahead: None,
+            gradients: Vec::new(),
         };
         // The `running` summary comes first: a directory killed at any later point says
         // what it is.
@@ -242,9 +245,9 @@ impl<'a> Runner<'a> {
         if !self.field.has_gradients() {
             return Ok(());
         }
-        let mut g = Vec::new();
+        let g = &mut self.gradients;
         self.field
-            .member_gradients(t, self.scene.member_frame_index.len(), &mut g);
+            .member_gradients(t, self.scene.member_frame_index.len(), g);
         for (m, fi) in self.scene.member_frame_index.iter().enumerate() {
             let Some(fi) = *fi else { continue };
             let r = self.scene.model.frames()[fi].chain.rotation();

@@ -170,7 +170,7 @@ impl TemperatureField {
     pub fn member_gradients(&self, t: f64, members: usize, out: &mut Vec<Vector3<f64>>) {
         out.clear();
         match &self.sun_gradients {
-            Some(h) => out.extend(h.at(t)),
+            Some(h) => h.at_into(t, out),
             None => out.resize(members, Vector3::zeros()),
         }
         for (g, p) in out.iter_mut().zip(&self.prescribed_gradients) {

@@ -99,24 +99,31 @@ pub struct GradientHistory {
 impl GradientHistory {
     /// The gradients at time `t`, linear between the stored times (held outside them).
     pub fn at(&self, t: f64) -> Vec<Vector3<f64>> {
+        let mut out = Vec::new();
+        self.at_into(t, &mut out);
+        out
+    }
+
+    /// [`GradientHistory::at`] into `out` (no allocation once `out` has grown).
+    pub fn at_into(&self, t: f64, out: &mut Vec<Vector3<f64>>) {
+        out.clear();
         let n = self.times.len();
         if n == 0 {
-            return Vec::new();
+            return;
         }
         let k = self.times.partition_point(|&x| x <= t);
-        if k == 0 {
-            return self.values[0].clone();
-        }
-        if k == n {
-            return self.values[n - 1].clone();
+        if k == 0 || k == n {
+            out.extend_from_slice(&self.values[if k == 0 { 0 } else { n - 1 }]);
+            return;
         }
         let (t0, t1) = (self.times[k - 1], self.times[k]);
         let w = (t - t0) / (t1 - t0);
-        self.values[k - 1]
-            .iter()
-            .zip(&self.values[k])
-            .map(|(a, b)| a + (b - a) * w)
-            .collect()
+        out.extend(
+            self.values[k - 1]
+                .iter()
+                .zip(&self.values[k])
+                .map(|(a, b)| a + (b - a) * w),
+        );
     }
 
     /// The largest gradient magnitude (K) over all members and times.
