@@ -2,6 +2,8 @@
 //! factor of breakaway, the quasi-static slip (closed forms of a clamped strut), and
 //! `creak margins` on the shipped seat structures.
 
+mod seat_support;
+
 use std::process::Command;
 
 use nalgebra::Vector3;
@@ -12,27 +14,7 @@ use thermal_creak::urdf::load_str;
 /// A solid aluminium strut (L 1 m, d 20 mm, 4 segments) clamped at its tip and sitting in
 /// a seat at a clamped socket: moment-connected to the ball node, which the seat holds.
 fn strut_in_seat(seat: &str) -> String {
-    format!(
-        r#"<?xml version="1.0"?>
-<robot name="seat_strut" xmlns:creak="https://thermal-creak.dev/urdf/1">
-  <creak:structure t_ref="293.15" boundary="supported"/>
-  <link name="socket"/>
-  <link name="ball"/>
-  <link name="strut">
-    <creak:member group="strut" frame="true" youngs_modulus="6.9e10" diameter="0.02" cte="2.36e-5" density="2700" length="1" segments="4" poisson_ratio="0.33"/>
-  </link>
-  <link name="tip"/>
-  <joint name="seat" type="continuous">
-    <parent link="socket"/><child link="ball"/><axis xyz="0 1 0"/>
-    {seat}
-  </joint>
-  <joint name="ball_to_strut" type="fixed"><parent link="ball"/><child link="strut"/></joint>
-  <joint name="strut_to_tip" type="fixed"><origin xyz="1 0 0"/><parent link="strut"/><child link="tip"/></joint>
-  <creak:support ref="socket" fix="xyz" fix_rotation="xyz"/>
-  <creak:support ref="tip" fix="xyz" fix_rotation="xyz"/>
-</robot>
-"#
-    )
+    seat_support::strut_in_seat_with(seat, seat_support::CLAMPED_SOCKET)
 }
 
 const BALL: &str =

@@ -3,6 +3,8 @@
 //! socket on a torsion post G J / L_p) and against `fe`'s stuck moment; `creak reduce` on a
 //! shipped seat.
 
+mod seat_support;
+
 use std::process::Command;
 
 use nalgebra::Vector3;
@@ -18,13 +20,12 @@ const CTE: f64 = 2.36e-5;
 const L: f64 = 1.0;
 const POST: f64 = 0.5;
 
-/// A solid aluminium strut (L 1 m, d 20 mm, 4 segments) along x, clamped at its tip,
-/// moment-connected to the ball node of a seat (`seat`, axis y). `post`: the socket sits
-/// on a 0.5 m post along -y clamped at its foot (translations of the socket held, its
-/// rotation free: only the post's torsion resists the seat's moment about y); otherwise
-/// the socket is clamped.
+/// The seat fixture (`tests/seat_support`) with `seat`; `post`: the socket sits on a
+/// 0.5 m post along -y clamped at its foot (translations of the socket held, its rotation
+/// free: only the post's torsion resists the seat's moment about y); otherwise the socket
+/// is clamped.
 fn strut_in_seat(seat: &str, post: bool) -> String {
-    let post_links = if post {
+    let mount = if post {
         r#"<link name="foot"/>
   <link name="post">
     <creak:member group="post" frame="true" youngs_modulus="6.9e10" diameter="0.02" cte="2.36e-5" density="2700" length="0.5" segments="2" poisson_ratio="0.33"/>
@@ -34,29 +35,9 @@ fn strut_in_seat(seat: &str, post: bool) -> String {
   <creak:support ref="foot" fix="xyz" fix_rotation="xyz"/>
   <creak:support ref="socket" fix="xyz"/>"#
     } else {
-        r#"<creak:support ref="socket" fix="xyz" fix_rotation="xyz"/>"#
+        seat_support::CLAMPED_SOCKET
     };
-    format!(
-        r#"<?xml version="1.0"?>
-<robot name="seat_strut" xmlns:creak="https://thermal-creak.dev/urdf/1">
-  <creak:structure t_ref="293.15" boundary="supported"/>
-  {post_links}
-  <link name="socket"/>
-  <link name="ball"/>
-  <link name="strut">
-    <creak:member group="strut" frame="true" youngs_modulus="6.9e10" diameter="0.02" cte="2.36e-5" density="2700" length="1" segments="4" poisson_ratio="0.33"/>
-  </link>
-  <link name="tip"/>
-  <joint name="seat" type="continuous">
-    <parent link="socket"/><child link="ball"/><axis xyz="0 1 0"/>
-    {seat}
-  </joint>
-  <joint name="ball_to_strut" type="fixed"><parent link="ball"/><child link="strut"/></joint>
-  <joint name="strut_to_tip" type="fixed"><origin xyz="1 0 0"/><parent link="strut"/><child link="tip"/></joint>
-  <creak:support ref="tip" fix="xyz" fix_rotation="xyz"/>
-</robot>
-"#
-    )
+    seat_support::strut_in_seat_with(seat, mount)
 }
 
 const BALL: &str =
@@ -69,14 +50,15 @@ fn second_moment() -> f64 {
 }
 
 /// A mean rise `dt` and a through-section difference `grad` across global z on the strut
-/// (member 0 is the post when there is one: it gets nothing).
+/// (the post, when there is one, gets nothing).
 fn load(s: &Structure, dt: f64, grad: f64) -> ThermalLoad {
     let n = s.members().len();
+    let strut = s.members().iter().position(|m| m.group == "strut").unwrap();
     let mut temps = vec![293.15; n];
-    temps[n - 1] += dt;
+    temps[strut] += dt;
     let mut l = ThermalLoad::from_temperatures(s, &temps, &[]).unwrap();
     l.gradients = vec![Vector3::zeros(); n];
-    l.gradients[n - 1] = Vector3::new(0.0, 0.0, grad);
+    l.gradients[strut] = Vector3::new(0.0, 0.0, grad);
     l
 }
 
