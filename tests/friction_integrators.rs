@@ -460,12 +460,13 @@ fn rapier_force(dir: &Path) -> Vec<(f64, f64)> {
 }
 
 #[test]
-fn jenkins_joint_mode_is_damped_numerically_by_the_scene_and_not_by_the_rom() {
+fn jenkins_joint_mode_rings_in_the_scene_as_in_the_rom() {
     // The creak element with a Jenkins joint (k = 1e7 N/m): after the first slip the
     // joint spring carries Fk = 8 N against about 6 N in the load paths and rings in its
-    // own mode (pin against slider, 711 Hz). The undamped ROM keeps that ringing; the
-    // scene damps it at omega h / 2 whatever the physics, so the two disagree on every
-    // later slip (docs/friction-laws.md). Measured here on the ringing itself.
+    // own mode (pin against slider, 711 Hz). The undamped ROM keeps that ringing. rapier's
+    // force-based motor would damp it at omega h / 2 (implicit Euler: 1.1 % at h = 5e-6 s,
+    // measured before); the scene's compliant spring row is explicit while omega h < 1
+    // (docs/friction-laws.md), so the scene keeps it too. Measured on the ringing itself.
     let dir = tempfile::tempdir().unwrap();
     let load = ramp_with(
         dir.path(),
@@ -483,31 +484,27 @@ fn jenkins_joint_mode_is_damped_numerically_by_the_scene_and_not_by_the_rom() {
             &out_dir,
         );
         let text = String::from_utf8_lossy(&stdout);
-        assert!(text.contains("note: the scene damps the compliant joint's own mode"));
+        assert!(!text.contains("note: the scene damps the compliant joint's own mode"));
         let v: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(out_dir.join("compare.json")).unwrap())
                 .unwrap();
         let mode = &v["setup"]["joint_mode"];
         let h = dt.parse::<f64>().unwrap() / substeps.parse::<f64>().unwrap();
-        let predicted = omega * h / 2.0;
-        assert!((mode["zeta_scene"].as_f64().unwrap() - predicted).abs() < 1e-3 * predicted);
+        let implicit = omega * h / 2.0;
+        assert!(mode["zeta_scene"].as_f64().unwrap() < 1e-5 * implicit);
+        assert!(mode.get("note").is_none());
         assert_eq!(mode["zeta_rom"], 0.0);
         // The first slip ends at 0.2104 s; its ringing from 0.2135 s.
         let (env, zeta) = ring_damping(&rapier_force(&out_dir), 0.2135, 0.003, omega);
         eprintln!(
-            "scene h = {h:e}: ringing {env:.3?} N, zeta {:.3} % (omega h / 2 = {:.3} %)",
+            "scene h = {h:e}: ringing {env:.3?} N, zeta {:.3} % (implicit Euler: omega h / 2 = {:.3} %)",
             100.0 * zeta,
-            100.0 * predicted
+            100.0 * implicit
         );
         assert!(env[0] > 1.0, "{env:?}");
-        assert!(
-            (zeta / predicted - 1.0).abs() < 0.15,
-            "{zeta} vs {predicted}"
-        );
+        assert!(zeta.abs() < 0.15 * implicit, "{zeta} vs {implicit}");
         zetas.push(zeta);
     }
-    // Halving the substep halves the scene's damping of the mode: numerical.
-    assert!((zetas[0] / zetas[1] - 2.0).abs() < 0.3, "{zetas:?}");
     // The ROM of the same joint (undamped element, trapezoidal rule) keeps the ringing.
     let urdf = std::fs::read_to_string(root().join("urdf/creak_element.urdf")).unwrap();
     let s = thermal_creak::urdf::load_str(
@@ -535,7 +532,10 @@ fn jenkins_joint_mode_is_damped_numerically_by_the_scene_and_not_by_the_rom() {
     let (env, zeta) = ring_damping(&samples, 0.2135, 0.003, omega);
     eprintln!("ROM: ringing {env:.3?} N, zeta {:.4} %", 100.0 * zeta);
     assert!(env[0] > 1.0, "{env:?}");
-    assert!(zeta.abs() < 0.1 * zetas[1], "{zeta}");
+    assert!(
+        zeta.abs() < 0.1 * (omega * 2.5e-6 / 2.0),
+        "{zeta} (scene {zetas:?})"
+    );
 }
 
 /// `creak compare` of the creak element with a LuGre joint (`sigma1 = 1e3`,
@@ -680,8 +680,9 @@ fn two_compliant_joints_in_series_multirate_matches_fixed_at_the_first_slip() {
         "{} vs {t_first}",
         t(&fixed[0])
     );
+    // On the same step or on neighbouring steps of the 4e-5 s grid.
     assert!(
-        (t(&fixed[0]) - t(&multi[0])).abs() <= 4e-5,
+        ((t(&fixed[0]) - t(&multi[0])) / 4e-5).round().abs() <= 1.0,
         "{} {}",
         t(&fixed[0]),
         t(&multi[0])

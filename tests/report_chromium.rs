@@ -1,9 +1,13 @@
 //! `creak run` + `creak report` on the shipped creak element, then the report rendered in
 //! headless Chromium: the DOM must hold the event table (one row per slip), the
-//! catalogue's tables and inlined PNGs. Also the CLI's exit codes for `plot`/`report`.
+//! catalogue's tables and inlined PNGs, every figure with drawn pixels, and a screenshot
+//! of the rendered page that is not blank. Also the CLI's exit codes for
+//! `plot`/`report`.
 //!
 //! Chromium: when `CI` is set a missing `chromium` fails the test; otherwise it prints a
 //! notice and the browser part is left out.
+
+mod report_support;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -134,9 +138,17 @@ fn report_renders_in_headless_chromium_with_events_and_images() {
         "report.html",
         "plots/forces.png",
         "plots/temperatures.png",
-        "plots/event_1_response.png",
+        "plots/structure.png",
     ] {
         assert!(out.join(f).is_file(), "{f} missing");
+    }
+    // The event that released the most energy has its figures (the top 5 do).
+    let cat: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("catalog.json")).unwrap()).unwrap();
+    let largest = cat["run"]["largest_event"].as_u64().unwrap() + 1;
+    for f in ["response", "bandpass", "spectrum"] {
+        let p = out.join(format!("plots/event_{largest}_{f}.png"));
+        assert!(p.is_file(), "{} missing", p.display());
     }
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
     // The written file: 10 events (+ header), the inputs and the catalogue.
@@ -145,6 +157,20 @@ fn report_renders_in_headless_chromium_with_events_and_images() {
     assert!(html.contains("<title>Creak element &lt;ramp&gt;</title>"));
     assert_eq!(table_rows(&html, "joint-counts"), 2);
     assert_eq!(table_rows(&html, "sensor-responses"), 11);
+    // A fixed-step history is uniform: its rate is given, never "non-uniform".
+    let run = &html[html.find("<table id=\"catalog-run\"").unwrap()..];
+    let run = &run[..run.find("</table>").unwrap()];
+    assert!(
+        run.contains("uniform, ") && !run.contains("non-uniform"),
+        "{run}"
+    );
+    // Every figure of the file has drawn pixels (axes, curves, text).
+    for (name, drawn, total) in report_support::figures(&html) {
+        assert!(
+            drawn * 100 > total,
+            "{name}: {drawn} of {total} pixels drawn"
+        );
+    }
 
     if !chromium_available() {
         if std::env::var_os("CI").is_some() {
@@ -194,6 +220,21 @@ fn report_renders_in_headless_chromium_with_events_and_images() {
         "{} bytes",
         png.len()
     );
+    // The rendered page is not blank: the figures and tables cover well over 5 % of it.
+    let (drawn, total) = report_support::drawn_pixels(&png);
+    assert!(
+        drawn * 20 > total,
+        "screenshot: {drawn} of {total} pixels drawn"
+    );
+    // The figures in the rendered DOM decode and are not blank either.
+    let figs = report_support::figures(&dom);
+    assert_eq!(figs.len(), images);
+    for (name, drawn, total) in figs {
+        assert!(
+            drawn * 100 > total,
+            "{name} (rendered DOM): {drawn} of {total} pixels drawn"
+        );
+    }
 }
 
 #[test]

@@ -7,7 +7,8 @@ use rapier3d_f64::prelude::{
     MultibodyJointSet, NarrowPhase, PhysicsPipeline, RigidBodySet, SoftBodySet, Vector,
 };
 use thermal_creak::scene::{
-    scene_from_structure, CreakPipeline, CreakWorld, SlipEvent, SolverSettings,
+    scene_from_structure, CreakPipeline, CreakWorld, EventSource, NamedHandles, SlipEvent,
+    SolverSettings,
 };
 
 const RATE: f64 = 10.0; // K/s, uniform: the first slip of the creak element at 2 K
@@ -36,21 +37,15 @@ fn with_world() -> Vec<SlipEvent> {
 
 #[test]
 fn a_user_owned_rapier_loop_slips_as_creak_world() {
-    let s = structure();
-    let scene = scene_from_structure(&s, SolverSettings::default()).unwrap();
-    let mut bodies = RigidBodySet::new();
-    let mut impulse_joints = ImpulseJointSet::new();
-    let mut multibody_joints = MultibodyJointSet::new();
-    let mut creak = CreakPipeline::new();
-    let names = scene
-        .insert_into(
-            &s,
-            &mut bodies,
-            &mut impulse_joints,
-            &mut multibody_joints,
-            &mut creak,
-        )
-        .unwrap();
+    let Inserted {
+        s,
+        scene,
+        mut bodies,
+        mut impulse_joints,
+        mut multibody_joints,
+        mut creak,
+        names,
+    } = inserted("urdf/creak_element.urdf");
     // Every free node, member and joint is named.
     assert_eq!(names.joints.len(), s.friction_joints().len());
     let free = s
@@ -85,6 +80,7 @@ fn a_user_owned_rapier_loop_slips_as_creak_world() {
     let (mut colliders, mut soft_bodies, mut ccd) =
         (ColliderSet::new(), SoftBodySet::new(), CCDSolver::new());
     let mut delta_t = vec![0.0; scene.model.channels()];
+    let mut drained = Vec::new();
     for k in 1..=STEPS {
         delta_t.fill(RATE * k as f64 * params.dt);
         creak
@@ -111,8 +107,17 @@ fn a_user_owned_rapier_loop_slips_as_creak_world() {
             &(),
         );
         creak.after_step(&params, &bodies, &impulse_joints).unwrap();
+        drained.extend(creak.drain_events());
     }
     let mine = creak.joints().events();
+    // Drained as they complete, with the joint's handle and name; each event once.
+    assert_eq!(drained.len(), mine.len());
+    for (d, e) in drained.iter().zip(&mine) {
+        assert_eq!(d.source, EventSource::Joint(joint));
+        assert_eq!(names.name_of(d.source), Some("element"));
+        assert_eq!(&d.event, e);
+    }
+    assert!(creak.drain_events().is_empty());
     let world = with_world();
     let (a, b) = (
         mine.first().expect("no slip"),
@@ -129,4 +134,74 @@ fn a_user_owned_rapier_loop_slips_as_creak_world() {
     // dT at the first slip: 2 K (xi1t_cr of the element) within a step of the ramp.
     let dt_at = RATE * a.breakaway_time;
     assert!((dt_at - 2.0).abs() < 0.02, "first slip at dT {dt_at} K");
+}
+
+/// A structure lowered into fresh sets the caller owns.
+struct Inserted {
+    s: thermal_creak::structure::Structure,
+    scene: thermal_creak::scene::LoweredScene,
+    bodies: RigidBodySet,
+    impulse_joints: ImpulseJointSet,
+    multibody_joints: MultibodyJointSet,
+    creak: CreakPipeline,
+    names: NamedHandles,
+}
+
+/// `file` (relative to the crate) lowered into fresh sets with default solver settings.
+fn inserted(file: &str) -> Inserted {
+    let s =
+        thermal_creak::urdf::load_file(format!("{}/{file}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let scene = scene_from_structure(&s, SolverSettings::default()).unwrap();
+    let (mut bodies, mut impulse_joints, mut multibody_joints, mut creak) = (
+        RigidBodySet::new(),
+        ImpulseJointSet::new(),
+        MultibodyJointSet::new(),
+        CreakPipeline::new(),
+    );
+    let names = scene
+        .insert_into(
+            &s,
+            &mut bodies,
+            &mut impulse_joints,
+            &mut multibody_joints,
+            &mut creak,
+        )
+        .unwrap();
+    Inserted {
+        s,
+        scene,
+        bodies,
+        impulse_joints,
+        multibody_joints,
+        creak,
+        names,
+    }
+}
+
+#[test]
+fn restraints_suspensions_and_seats_are_named_by_the_structure() {
+    // The creak element's pin is fixed in y and z only: a ground lock (restraint).
+    let names = inserted("urdf/creak_element.urdf").names;
+    assert_eq!(names.restraints.keys().collect::<Vec<_>>(), ["pin"]);
+    assert!(names.suspensions.is_empty() && names.seats.is_empty());
+    // MODE hangs from eight suspension springs at its end frames' corners.
+    let Inserted { creak, names, .. } = inserted("urdf/mode.urdf");
+    let hung: Vec<&str> = names.suspensions.keys().map(String::as_str).collect();
+    assert_eq!(
+        hung,
+        ["f0_c0", "f0_c1", "f0_c2", "f0_c3", "f4_c0", "f4_c1", "f4_c2", "f4_c3"]
+    );
+    for springs in names.suspensions.values() {
+        for h in springs {
+            assert!(creak.members().get(*h).is_some());
+        }
+        assert!(springs[0] != springs[1] && springs[1] != springs[2]);
+    }
+    // A ball seat is a seat, not an axial joint, and is named by its structure joint.
+    let Inserted { creak, names, .. } = inserted("tests/fixtures/ball_seat_strut.urdf");
+    assert_eq!(names.seats.len(), 1);
+    assert!(names.joints.is_empty());
+    let (name, &seat) = names.seats.iter().next().unwrap();
+    assert!(creak.seats().get(seat).is_some());
+    assert_eq!(names.name_of(EventSource::Seat(seat)), Some(name.as_str()));
 }

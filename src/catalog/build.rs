@@ -12,6 +12,8 @@ use crate::rundir::{
 use crate::signal::{dominant_frequencies, AmplitudeSpectrum, Peak};
 use crate::structure::Structure;
 
+use super::modes::NaturalFrequencies;
+use super::rank::{top_events, trend_at, trend_word};
 use super::resample::uniform_resample;
 use super::CatalogError;
 
@@ -119,6 +121,9 @@ pub struct CatalogEvent {
     /// Acceleration sensors by arrival (first first); sensors that never exceed the
     /// threshold are left out.
     pub arrival_order: Vec<String>,
+    /// `heating` or `cooling`: the mean group temperature's trend at breakaway (`null`
+    /// where it was flat or unknown).
+    pub trend: Option<String>,
 }
 
 /// Event counts of one joint.
@@ -193,6 +198,9 @@ pub struct Catalog {
     pub sample_rate_hz: Option<f64>,
     /// `true` when the history rows are evenly spaced (a fixed-step run).
     pub uniform_rows: bool,
+    /// The shortest and the longest interval between history rows (s; `None` with fewer
+    /// than two rows).
+    pub row_interval_range_s: Option<[f64; 2]>,
     /// Temperature groups of the histories, in column order.
     pub groups: Vec<String>,
     /// Sensors of the histories (node or declared sensor names), in column order.
@@ -203,6 +211,8 @@ pub struct Catalog {
     pub declared_sensors: bool,
     /// The options used.
     pub options: CatalogOptions,
+    /// The structure's lowest natural frequencies (overlaid on the events' spectra).
+    pub natural_frequencies: NaturalFrequencies,
     /// Per-run figures.
     pub run: RunFigures,
     /// The events.
@@ -291,6 +301,7 @@ impl Catalog {
                 window: [start, end],
                 sensors: responses,
                 arrival_order,
+                trend: trend_word(trend_at(time, &mean_t, e.t)),
             });
         }
 
@@ -363,18 +374,21 @@ impl Catalog {
             substeps: None,
             sample_rate_hz: event_row_rate(histories, &out),
             uniform_rows: histories.is_uniform(),
+            row_interval_range_s: interval_range(time),
             groups: groups.into_iter().map(|(g, _)| g).collect(),
             sensor_units: sensors.iter().map(|s| s.unit.clone()).collect(),
             declared_sensors: sensors.iter().any(|s| s.declared),
             sensors: sensors.into_iter().map(|s| s.node).collect(),
             options: opts.clone(),
+            natural_frequencies: NaturalFrequencies::of(structure),
             run,
             events: out,
         })
     }
 
-    /// The events worth plotting: the first and the one that released the most energy
-    /// (one entry if they coincide), as indices into [`Catalog::events`].
+    /// The first event and the one that released the most energy (one entry if they
+    /// coincide), as indices into [`Catalog::events`]: what earlier versions plotted;
+    /// the figures now show [`Catalog::top_events`].
     pub fn chosen_events(&self) -> Vec<usize> {
         let mut v = Vec::new();
         if !self.events.is_empty() {
@@ -386,6 +400,13 @@ impl Catalog {
             }
         }
         v
+    }
+
+    /// The `n` events that released the most energy (largest first), as indices into
+    /// [`Catalog::events`]: the events the figures and the report show.
+    pub fn top_events(&self, n: usize) -> Vec<usize> {
+        let records: Vec<EventRecord> = self.events.iter().map(|e| e.event.clone()).collect();
+        top_events(&records, n)
     }
 }
 
@@ -404,6 +425,17 @@ fn event_row_rate(h: &Histories, events: &[CatalogEvent]) -> Option<f64> {
         pooled.push(f64::NAN);
     }
     median_spacing(&pooled).map(|d| 1.0 / d)
+}
+
+/// The shortest and longest positive spacing of `time` (rows at one time are skipped).
+fn interval_range(time: &[f64]) -> Option<[f64; 2]> {
+    time.windows(2)
+        .map(|w| w[1] - w[0])
+        .filter(|d| d.is_finite() && *d > 0.0)
+        .fold(None, |acc: Option<[f64; 2]>, d| match acc {
+            None => Some([d, d]),
+            Some([lo, hi]) => Some([lo.min(d), hi.max(d)]),
+        })
 }
 
 /// The plain mean of the temperature-group columns per row (NaN where none is finite).
@@ -473,6 +505,43 @@ pub(crate) fn sensor_window(
     out
 }
 
+/// The root-sum-square over components of the Hann-windowed amplitude spectra of
+/// `comps` (samples at `t`), each resampled onto a uniform grid at the median row
+/// spacing: the grid's sample rate (Hz), its length and the spectrum.
+pub(crate) fn rss_spectrum(
+    t: &[f64],
+    comps: &[Option<Vec<f64>>; 3],
+) -> Option<(f64, usize, AmplitudeSpectrum)> {
+    let grids: Vec<(f64, Vec<f64>)> = comps
+        .iter()
+        .flatten()
+        .filter_map(|c| uniform_resample(t, c))
+        .collect();
+    let spectra: Vec<AmplitudeSpectrum> = grids
+        .iter()
+        .filter(|(_, x)| x.len() >= 4)
+        .filter_map(|(fs, x)| AmplitudeSpectrum::new(x, *fs).ok())
+        .collect();
+    let (first, (fs, x)) = (spectra.first()?, grids.first()?);
+    let amplitude = (0..first.amplitude.len())
+        .map(|k| {
+            spectra
+                .iter()
+                .map(|s| s.amplitude[k] * s.amplitude[k])
+                .sum::<f64>()
+                .sqrt()
+        })
+        .collect();
+    Some((
+        *fs,
+        x.len(),
+        AmplitudeSpectrum {
+            frequency: first.frequency.clone(),
+            amplitude,
+        },
+    ))
+}
+
 fn sensor_response(
     h: &Histories,
     s: &SensorColumns,
@@ -523,38 +592,15 @@ fn sensor_response(
     if n >= 4 && opts.peaks > 0 && s.unit != "K" {
         // A uniform grid at the window's median row spacing (multi-rate histories are not
         // evenly spaced).
-        let grids: Vec<(f64, Vec<f64>)> = comps
-            .iter()
-            .flatten()
-            .filter_map(|c| uniform_resample(t, c))
-            .collect();
-        let spectra: Vec<AmplitudeSpectrum> = grids
-            .iter()
-            .filter(|(_, x)| x.len() >= 4)
-            .filter_map(|(fs, x)| AmplitudeSpectrum::new(x, *fs).ok())
-            .collect();
-        if let (Some(first), Some((fs, x))) = (spectra.first(), grids.first()) {
-            let amplitude = (0..first.amplitude.len())
-                .map(|k| {
-                    spectra
-                        .iter()
-                        .map(|s| s.amplitude[k] * s.amplitude[k])
-                        .sum::<f64>()
-                        .sqrt()
-                })
-                .collect();
-            let rss = AmplitudeSpectrum {
-                frequency: first.frequency.clone(),
-                amplitude,
-            };
-            let df = fs / x.len() as f64;
+        if let Some((fs, len, rss)) = rss_spectrum(t, &comps) {
+            let df = fs / len as f64;
             dominant = dominant_frequencies(
                 &rss,
                 opts.peaks,
                 opts.min_frequency,
                 opts.separation_bins as f64 * df,
             );
-            spectrum_rate = Some(*fs);
+            spectrum_rate = Some(fs);
         }
     }
     SensorResponse {
@@ -576,16 +622,7 @@ fn sensor_response(
 fn count_trend(time: &[f64], mean_t: &[f64], events: &[&EventRecord], sign: f64) -> usize {
     events
         .iter()
-        .filter(|e| {
-            // The history interval [b - 1, b] holding the event (clamped to the ends).
-            let b = time
-                .partition_point(|&t| t <= e.t)
-                .clamp(1, time.len().max(1));
-            match (mean_t.get(b - 1), mean_t.get(b)) {
-                (Some(x), Some(y)) if x.is_finite() && y.is_finite() => (y - x) * sign > 0.0,
-                _ => false,
-            }
-        })
+        .filter(|e| trend_at(time, mean_t, e.t) == Some(sign))
         .count()
 }
 

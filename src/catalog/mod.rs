@@ -30,6 +30,11 @@
 //! breakaway and is cut at the next event's breakaway (any joint), so that one event's
 //! window never holds another's response.
 //!
+//! Per event it also notes whether the mean group temperature was rising or falling
+//! (`trend`: heating or cooling). The structure's lowest natural frequencies
+//! ([`NaturalFrequencies`], by `fe::modes` with the joints stuck) are kept to overlay on
+//! the events' spectra.
+//!
 //! Per run it counts events per joint and direction and relates the event rate to the
 //! temperature history: events per kelvin of total variation of the mean group temperature
 //! (the plain mean of the `T_<group>_K` columns) and events per hour.
@@ -38,12 +43,16 @@
 //! the header); [`plots::write_plots`] draws the figures into `DIR/plots/`.
 
 mod build;
+mod modes;
 #[cfg(feature = "plot")]
 pub mod plots;
+mod rank;
 mod resample;
 mod write;
 
 pub use build::{Catalog, CatalogEvent, CatalogOptions, JointCount, RunFigures, SensorResponse};
+pub use modes::{NaturalFrequencies, NATURAL_FREQUENCIES};
+pub use rank::{top_events, DEFAULT_TOP};
 pub use resample::{uniform_resample, MAX_RESAMPLED};
 
 use std::path::PathBuf;

@@ -14,7 +14,7 @@ use crate::scenario::{LoadFile, TemperatureField, TemperatureSpec};
 use crate::scene::{
     scene_from_structure, scene_from_structure_damped, AssemblyMode, SolverSettings,
 };
-use crate::structure::Structure;
+use crate::structure::{FrictionJointId, Structure};
 
 use super::fixed::{run_fixed, FixedRunOptions, Progress};
 use super::DriverError;
@@ -136,7 +136,9 @@ pub struct CompareSetup {
 pub struct JointMode {
     /// `sqrt(k0 (1/m1 + 1/m2)) / (2 pi)` (Hz).
     pub frequency_hz: f64,
-    /// The scene's numerical damping ratio of the mode, `omega h / 2`.
+    /// The scene's numerical damping ratio of the mode, `theta omega h / 2` with the
+    /// implicit fraction `theta` of its spring row (1e-6 while `omega h < 1`: explicit;
+    /// 1/4 above).
     pub zeta_scene: f64,
     /// The ROM's damping ratio of the mode from its path dampers,
     /// `(c1/m1 + c2/m2) / (4 omega)`.
@@ -146,19 +148,24 @@ pub struct JointMode {
     pub note: Option<String>,
 }
 
+/// A numerical damping ratio below this is not worth a note.
+const NOTABLE_ZETA: f64 = 1e-4;
+
 impl JointMode {
     /// The joint mode of a dynamic element with masses `m1, m2`, path dampers `c1, c2`
     /// and a compliant joint of presliding stiffness `k0`, for a scene substep `h`.
     pub fn new(k0: f64, (m1, m2): (f64, f64), (c1, c2): (f64, f64), h: f64) -> Self {
         let omega = (k0 * (1.0 / m1 + 1.0 / m2)).sqrt();
-        let zeta_scene = omega * h / 2.0;
+        let theta = crate::scene::spring_theta((omega * h).powi(2));
+        let zeta_scene = theta * omega * h / 2.0;
         let zeta_rom = (c1 / m1 + c2 / m2) / (4.0 * omega);
-        let note = (zeta_scene > 2.0 * zeta_rom).then(|| {
+        let note = (zeta_scene > 2.0 * zeta_rom && zeta_scene > NOTABLE_ZETA).then(|| {
             format!(
                 "the scene damps the compliant joint's own mode ({:.0} Hz) numerically at \
-                 zeta = omega h / 2 = {:.2} %, the ROM at {:.2} % (its path dampers): ringing \
-                 left at a re-stick decays faster in the scene, so slips after the first may \
-                 differ (a smaller substep brings the scene towards the ROM)",
+                 zeta = omega h / 8 = {:.2} % (omega h >= 1: its spring row is implicit), the \
+                 ROM at {:.2} % (its path dampers): ringing left at a re-stick decays faster \
+                 in the scene, so slips after the first may differ (a smaller substep brings \
+                 the scene towards the ROM)",
                 omega / (2.0 * std::f64::consts::PI),
                 100.0 * zeta_scene,
                 100.0 * zeta_rom
@@ -176,8 +183,11 @@ impl JointMode {
 /// The element kind for `choice` given the reduced element `p` and the scene's substep
 /// `h` (s), with the reason.
 pub fn choose_element(choice: RomChoice, p: &CreakElementParams, h: f64) -> (ElementKind, String) {
-    let w1 = (p.k1 / p.m1).sqrt() * h;
-    let w2 = (p.k2 / p.m2).sqrt() * h;
+    choose_for_omega_h(choice, (p.k1 / p.m1).sqrt() * h, (p.k2 / p.m2).sqrt() * h)
+}
+
+/// The element kind for `choice` given the two paths' `omega h`, with the reason.
+pub(super) fn choose_for_omega_h(choice: RomChoice, w1: f64, w2: f64) -> (ElementKind, String) {
     let w = w1.min(w2);
     match choice {
         RomChoice::Static => (ElementKind::Static, "asked for (--rom static)".into()),
@@ -338,7 +348,7 @@ fn other_joint_warnings(
 }
 
 /// The notes of a comparison: the reference state's interface force, when there is one.
-fn reference_notes(reference_force: f64) -> Vec<String> {
+pub(super) fn reference_notes(reference_force: f64) -> Vec<String> {
     if reference_force == 0.0 {
         return Vec::new();
     }
@@ -376,13 +386,41 @@ pub struct ElementSummary {
     /// only when non-zero.
     #[serde(skip_serializing_if = "is_zero")]
     pub reference_force: f64,
+    /// A seat's element (rotational units: k in N m/rad, m in kg m^2, forces in N m,
+    /// `x1t_per_k` the socket's free rotation at the end of the run, rad); serialised only
+    /// for a seat.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seat: Option<SeatSummary>,
 }
+
+/// What a seat's comparison adds to its element summary.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SeatSummary {
+    /// `pin` or `ball`.
+    pub kind: &'static str,
+    /// The unit slip direction `d` (structure frame): a pin's axis, a ball's moment
+    /// direction under the load at the end of the run.
+    pub direction: [f64; 3],
+    /// `k1` is infinite (the socket is held rigidly): the element is run with the
+    /// socket side [`RIGID_SOCKET_RATIO`] times stiffer than the slider's.
+    pub rigid_socket: bool,
+    /// Normal load through the seat at the reference state, N (0 for fixed limits).
+    pub normal_load_n: f64,
+    /// Change of the normal load by the end of the run, N (the element's limits stay at
+    /// the reference state's).
+    pub normal_load_change_n: f64,
+}
+
+/// The socket side's stiffness over the slider side's for a seat whose socket is held
+/// rigidly (its element has one DOF): large enough that the series stiffness is the
+/// slider's to 1e-6, small enough for the element's exact pieces.
+pub const RIGID_SOCKET_RATIO: f64 = 1e6;
 
 fn is_zero(x: &f64) -> bool {
     *x == 0.0
 }
 
-fn fe(e: FeError) -> DriverError {
+pub(super) fn fe(e: FeError) -> DriverError {
     DriverError::Input {
         message: e.to_string(),
     }
@@ -413,20 +451,7 @@ fn rom_for_joint_with(
     loads: impl FnOnce(&CreakElementParams) -> (LoadProfile, Option<LoadProfile>),
     beta: f64,
 ) -> Result<(CreakModel, CreakElementParams), DriverError> {
-    let id = structure
-        .friction_joint_by_name(joint)
-        .ok_or_else(|| DriverError::Input {
-            message: format!(
-                "`{joint}` is not a friction joint of `{}` (joints: {})",
-                structure.name(),
-                structure
-                    .friction_joints()
-                    .iter()
-                    .map(|j| j.name.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-        })?;
+    let id = joint_id(structure, joint)?;
     let p = reduce(structure, id, &ReduceOptions::default()).map_err(fe)?;
     let element = match kind(&p) {
         ElementKind::Static => CreakElement::static_element(p.k1, p.k2),
@@ -553,6 +578,64 @@ pub fn compare_with(
     out: &Path,
     progress: Progress<'_>,
 ) -> Result<Comparison, DriverError> {
+    let field =
+        TemperatureField::new(structure, load, Some(t_end)).map_err(|e| DriverError::Input {
+            message: e.to_string(),
+        })?;
+    let id = joint_id(structure, joint)?;
+    let rom = if structure.friction_joint(id).kind.is_rotation() {
+        super::compare_seat::seat_rom(structure, id, &field, t_end, options)?
+    } else {
+        axial_rom(structure, joint, load, &field, t_end, options)?
+    };
+    run_and_compare(structure, id, load, &field, t_end, options, rom, out, progress)
+}
+
+/// The friction joint `joint` of `structure`, or an error listing its joints.
+pub(super) fn joint_id(structure: &Structure, joint: &str) -> Result<FrictionJointId, DriverError> {
+    structure
+        .friction_joint_by_name(joint)
+        .ok_or_else(|| DriverError::Input {
+            message: format!(
+                "`{joint}` is not a friction joint of `{}` (joints: {})",
+                structure.name(),
+                structure
+                    .friction_joints()
+                    .iter()
+                    .map(|j| j.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        })
+}
+
+/// The reduced-order side of a comparison, ready to run against the scene.
+pub(super) struct RomSide {
+    /// The element model with its loads.
+    pub model: CreakModel,
+    /// What the comparison reports of the element.
+    pub element: ElementSummary,
+    /// The element kind and why.
+    pub chosen: (ElementKind, String),
+    /// `omega h` of the two paths.
+    pub omega_h: (f64, f64),
+    /// The load measure at a breakaway time (for the first-slip error).
+    pub load_at: LoadProfile,
+    /// Notes for the reader.
+    pub notes: Vec<String>,
+    /// Warnings for the reader.
+    pub warnings: Vec<String>,
+}
+
+/// The axial joint `joint`'s ROM side: its creak element under `load`.
+fn axial_rom(
+    structure: &Structure,
+    joint: &str,
+    load: &LoadFile,
+    field: &TemperatureField,
+    t_end: f64,
+    options: &CompareOptions,
+) -> Result<RomSide, DriverError> {
     let h = options.solver.substep_dt();
     let beta = options.damping_beta;
     let mut chosen = None;
@@ -562,10 +645,6 @@ pub fn compare_with(
         chosen = Some(c);
         k
     };
-    let field =
-        TemperatureField::new(structure, load, Some(t_end)).map_err(|e| DriverError::Input {
-            message: e.to_string(),
-        })?;
     let (model, p, x1t_profile) = match &load.temperature {
         TemperatureSpec::Prescribed {
             uniform: Some(u),
@@ -580,14 +659,56 @@ pub fn compare_with(
             // Per-group histories or a thermal environment: x1t and x2t are linear in the
             // member and cable temperature changes; their influence coefficients come from
             // one reduction per unit temperature change, then the histories are sampled.
-            let (x1t, x2t) = thermal_displacements(structure, joint, &field, t_end)?;
+            let (x1t, x2t) = thermal_displacements(structure, joint, field, t_end)?;
             let x1 = x1t.clone();
             let (model, p) =
                 rom_for_joint_with(structure, joint, choose, move |_| (x1t, Some(x2t)), beta)?;
             (model, p, x1)
         }
     };
-    let rom_run = model
+    Ok(RomSide {
+        model,
+        element: ElementSummary {
+            k1: p.k1,
+            k2: p.k2,
+            m1: p.m1,
+            m2: p.m2,
+            fs: p.fs,
+            fk_force: p.fk_force,
+            x1t_per_k: p.x1t,
+            alpha_r: p.alpha_r,
+            kappa: p.kappa,
+            mu: p.mu,
+            omega: p.omega,
+            reference_force: p.reference_force,
+            seat: None,
+        },
+        chosen: chosen.unwrap_or((ElementKind::Dynamic, String::new())),
+        omega_h: ((p.k1 / p.m1).sqrt() * h, (p.k2 / p.m2).sqrt() * h),
+        load_at: x1t_profile,
+        notes: reference_notes(p.reference_force),
+        warnings: Vec::new(),
+    })
+}
+
+/// Run `rom` and the rapier scene of `structure` (into `out/rapier`) under `field`, and
+/// compare the slips of joint `id`.
+#[allow(clippy::too_many_arguments)]
+fn run_and_compare(
+    structure: &Structure,
+    id: FrictionJointId,
+    load: &LoadFile,
+    field: &TemperatureField,
+    t_end: f64,
+    options: &CompareOptions,
+    rom: RomSide,
+    out: &Path,
+    progress: Progress<'_>,
+) -> Result<Comparison, DriverError> {
+    let h = options.solver.substep_dt();
+    let beta = options.damping_beta;
+    let rom_run = rom
+        .model
         .run(
             t_end,
             RunOptions::default()
@@ -597,7 +718,7 @@ pub fn compare_with(
         .map_err(|e| DriverError::Input {
             message: e.to_string(),
         })?;
-    let (rom_element, reason) = chosen.unwrap_or((ElementKind::Dynamic, String::new()));
+    let (rom_element, reason) = rom.chosen;
     let mut solver = options.solver;
     if options.auto_assembly {
         solver.assembly = match rom_element {
@@ -611,10 +732,10 @@ pub fn compare_with(
             AssemblyMode::MultibodyTree => "multibody",
             AssemblyMode::ImpulseOnly => "impulse",
         },
-        omega_h_pin: (p.k1 / p.m1).sqrt() * h,
-        omega_h_slider: (p.k2 / p.m2).sqrt() * h,
+        omega_h_pin: rom.omega_h.0,
+        omega_h_slider: rom.omega_h.1,
         reason,
-        joint_mode: joint_mode(&model, h),
+        joint_mode: joint_mode(&rom.model, h),
     };
     let scene = if beta > 0.0 {
         scene_from_structure_damped(structure, solver, beta)?
@@ -631,18 +752,19 @@ pub fn compare_with(
         ..FixedRunOptions::default()
     };
     let rapier_dir = out.join("rapier");
-    let rapier_summary = run_fixed(structure, &scene, &field, &opts, &rapier_dir, progress)?;
-    let jid = structure
-        .friction_joint_by_name(joint)
-        .map(|j| j.index())
-        .unwrap_or(0);
-    let name = &structure.friction_joints()[jid].name;
+    let rapier_summary = run_fixed(structure, &scene, field, &opts, &rapier_dir, progress)?;
+    let name = &structure.friction_joint(id).name;
     let mut rapier = read_events(&rapier_dir.join(EVENTS_FILE))?;
     let other_joints = other_joint_slips(&rapier, name);
     rapier.retain(|e| &e.joint == name);
-    let warnings = other_joint_warnings(name, rapier.first().map(|e| e.t), &other_joints);
-    let rom = rom_run.slips.clone();
-    let errors = compare_slips(&rapier, &rom, |t| x1t_profile.value(t));
+    let mut warnings = rom.warnings;
+    warnings.extend(other_joint_warnings(
+        name,
+        rapier.first().map(|e| e.t),
+        &other_joints,
+    ));
+    let rom_slips = rom_run.slips.clone();
+    let errors = compare_slips(&rapier, &rom_slips, |t| rom.load_at.value(t));
     Ok(Comparison {
         structure: structure.name().to_string(),
         joint: name.clone(),
@@ -650,27 +772,14 @@ pub fn compare_with(
         t_end,
         dt: options.solver.dt,
         substeps: options.solver.substeps,
-        element: ElementSummary {
-            k1: p.k1,
-            k2: p.k2,
-            m1: p.m1,
-            m2: p.m2,
-            fs: p.fs,
-            fk_force: p.fk_force,
-            x1t_per_k: p.x1t,
-            alpha_r: p.alpha_r,
-            kappa: p.kappa,
-            mu: p.mu,
-            omega: p.omega,
-            reference_force: p.reference_force,
-        },
+        element: rom.element,
         setup,
         rapier,
-        rom,
+        rom: rom_slips,
         errors,
         other_joints,
         warnings,
-        notes: reference_notes(p.reference_force),
+        notes: rom.notes,
         rom_run,
         rapier_energy_residual: rapier_summary.energy_residual_relative,
     })
@@ -685,15 +794,7 @@ fn thermal_displacements(
     t_end: f64,
 ) -> Result<(LoadProfile, LoadProfile), DriverError> {
     use crate::fe::ThermalLoad;
-    use crate::load::Table;
-    let id = structure
-        .friction_joint_by_name(joint)
-        .ok_or_else(|| DriverError::Input {
-            message: format!(
-                "`{joint}` is not a friction joint of `{}`",
-                structure.name()
-            ),
-        })?;
+    let id = joint_id(structure, joint)?;
     let (nm, nc) = (structure.members().len(), structure.cables().len());
     let mut a = Vec::with_capacity(nm + nc);
     for c in 0..nm + nc {
@@ -716,16 +817,7 @@ fn thermal_displacements(
         let p = reduce(structure, id, &opts).map_err(fe)?;
         a.push((p.x1t, p.x2t));
     }
-    let mut times: Vec<f64> = (0..=2000).map(|k| t_end * k as f64 / 2000.0).collect();
-    times.extend(
-        field
-            .breakpoints()
-            .iter()
-            .copied()
-            .filter(|t| *t > 0.0 && *t < t_end),
-    );
-    times.sort_by(f64::total_cmp);
-    times.dedup_by(|x, y| (*x - *y).abs() < 1e-12 * t_end);
+    let times = sample_times(field, t_end);
     let reference = field.reference();
     let (mut tm, mut tc) = (Vec::new(), Vec::new());
     let (mut x1, mut x2) = (Vec::new(), Vec::new());
@@ -740,12 +832,30 @@ fn thermal_displacements(
         x1.push(s1);
         x2.push(s2);
     }
-    let table = |v: Vec<f64>| {
-        Table::new(times.clone(), v)
-            .map(LoadProfile::Table)
-            .map_err(|e| DriverError::Input {
-                message: e.to_string(),
-            })
-    };
-    Ok((table(x1)?, table(x2)?))
+    Ok((table(&times, x1)?, table(&times, x2)?))
+}
+
+/// The times at which a comparison samples its thermal loads: 2000 intervals of
+/// `[0, t_end]` plus the field's breakpoints.
+pub(super) fn sample_times(field: &TemperatureField, t_end: f64) -> Vec<f64> {
+    let mut times: Vec<f64> = (0..=2000).map(|k| t_end * k as f64 / 2000.0).collect();
+    times.extend(
+        field
+            .breakpoints()
+            .iter()
+            .copied()
+            .filter(|t| *t > 0.0 && *t < t_end),
+    );
+    times.sort_by(f64::total_cmp);
+    times.dedup_by(|x, y| (*x - *y).abs() < 1e-12 * t_end);
+    times
+}
+
+/// A piecewise-linear profile through `(times, values)`.
+pub(super) fn table(times: &[f64], values: Vec<f64>) -> Result<LoadProfile, DriverError> {
+    crate::load::Table::new(times.to_vec(), values)
+        .map(LoadProfile::Table)
+        .map_err(|e| DriverError::Input {
+            message: e.to_string(),
+        })
 }

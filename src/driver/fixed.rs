@@ -10,7 +10,7 @@ use crate::rundir::{
     SUMMARY_FILE,
 };
 use crate::scenario::{Instrumentation, TemperatureField};
-use crate::scene::{CreakWorld, JointRow, LoweredScene, NodeId};
+use crate::scene::{CreakWorld, JointRow, LoweredScene, NodeId, SeatKind, SeatRow};
 use crate::structure::Structure;
 
 use super::interrupt::{signal_name, Interrupt};
@@ -105,6 +105,12 @@ pub(crate) struct Runner<'a> {
     pub slips_ahead: Option<Vec<f64>>,
     /// Scratch: every member's through-section difference at the current step.
     gradients: Vec<nalgebra::Vector3<f64>>,
+    /// Each frame's through-section differences `[y, z]` in its section axes (K) at the
+    /// last [`Runner::temperatures_at`].
+    sections: Vec<[f64; 2]>,
+    /// The quasi-static model's inputs at the last [`Runner::temperatures_at`]: the
+    /// scene's channels, then each frame's `sections`.
+    pub inputs: Vec<f64>,
 }
 
 impl<'a> Runner<'a> {
@@ -116,13 +122,6 @@ impl<'a> Runner<'a> {
         out: &Path,
         integrator: &'static str,
     ) -> Result<Self, DriverError> {
-        if integrator != "fixed" && scene.model.has_rotations() {
-            return Err(DriverError::NeedsFixedIntegrator {
-                structure: structure.name().to_string(),
-                frames: scene.model.frames().len(),
-                seats: scene.model.seats().len(),
-            });
-        }
         std::fs::create_dir_all(out).map_err(|e| DriverError::Io {
             path: out.to_path_buf(),
             message: e.to_string(),
@@ -153,6 +152,8 @@ impl<'a> Runner<'a> {
             stopped: None,
             slips_ahead: None,
             gradients: Vec::new(),
+            sections: vec![[0.0; 2]; scene.model.frames().len()],
+            inputs: Vec::new(),
         };
         // The `running` summary comes first: a directory killed at any later point says
         // what it is.
@@ -237,6 +238,31 @@ impl<'a> Runner<'a> {
             &d.cable_temps,
             &mut d.channels,
         );
+        self.inputs.clear();
+        self.inputs.extend_from_slice(&self.data.channels);
+        if !self.sections.is_empty() {
+            self.section_gradients(t);
+            self.inputs.extend(self.sections.iter().flatten());
+        }
+    }
+
+    /// Each frame's through-section differences at `t` into `self.sections` (zero unless
+    /// the load file or the environment gives gradients).
+    fn section_gradients(&mut self, t: f64) {
+        if !self.field.has_gradients() {
+            return;
+        }
+        let g = &mut self.gradients;
+        self.field
+            .member_gradients(t, self.scene.member_frame_index.len(), g);
+        for (m, fi) in self.scene.member_frame_index.iter().enumerate() {
+            let Some(fi) = *fi else { continue };
+            let r = self.scene.model.frames()[fi].chain.rotation();
+            self.sections[fi] = [
+                r.row(1).transpose().dot(&g[m]),
+                r.row(2).transpose().dot(&g[m]),
+            ];
+        }
     }
 
     /// The through-section differences at `t` (prescribed in the load file, or the sun's
@@ -245,17 +271,9 @@ impl<'a> Runner<'a> {
         if !self.field.has_gradients() {
             return Ok(());
         }
-        let g = &mut self.gradients;
-        self.field
-            .member_gradients(t, self.scene.member_frame_index.len(), g);
-        for (m, fi) in self.scene.member_frame_index.iter().enumerate() {
-            let Some(fi) = *fi else { continue };
-            let r = self.scene.model.frames()[fi].chain.rotation();
-            let section = [
-                r.row(1).transpose().dot(&g[m]),
-                r.row(2).transpose().dot(&g[m]),
-            ];
-            self.world.set_frame_gradient(fi, section)?;
+        self.section_gradients(t);
+        for fi in 0..self.sections.len() {
+            self.world.set_frame_gradient(fi, self.sections[fi])?;
         }
         Ok(())
     }
@@ -315,19 +333,15 @@ impl<'a> Runner<'a> {
         let slips = self.slips();
         let h = self.world.model().solver().dt;
         self.temperatures_at(t + h);
-        let ahead = self.data.channels.clone();
+        let ahead = self.inputs.clone();
         self.temperatures_at(t);
-        let d_delta_t: Vec<f64> = ahead
-            .iter()
-            .zip(&self.data.channels)
-            .map(|(a, b)| a - b)
-            .collect();
+        let d_delta_t: Vec<f64> = ahead.iter().zip(&self.inputs).map(|(a, b)| a - b).collect();
         let d_slips: Vec<f64> = match self.slips_ahead.as_deref() {
             Some(s) => s.iter().zip(&slips).map(|(a, b)| a - b).collect(),
             None => vec![0.0; slips.len()],
         };
         let v = qs.placement_rate(&d_delta_t, &d_slips, h);
-        let (u, forces) = qs.placement_and_forces(&self.data.channels, &slips);
+        let (u, forces) = qs.placement_and_forces(&self.inputs, &slips);
         (u, v, forces)
     }
 
@@ -349,13 +363,21 @@ impl<'a> Runner<'a> {
         }
         let now = qs.node_displacements(&u);
         self.data.velocities = qs.node_displacements(&v);
-        self.world.place_quasi_static(
-            t,
-            &self.data.channels,
-            &now,
-            &self.data.velocities,
-            &forces,
-        )?;
+        if qs.rotates() {
+            self.frame_gradients_at(t)?;
+            let bodies = qs.placed_bodies(&u, &v);
+            let points = (&now[..], &self.data.velocities[..]);
+            self.world
+                .place_rotating(t, &self.data.channels, points, &bodies, &forces)?;
+        } else {
+            self.world.place_quasi_static(
+                t,
+                &self.data.channels,
+                &now,
+                &self.data.velocities,
+                &forces,
+            )?;
+        }
         self.data.t = t;
         self.record(|r, w, d| r.on_place(w, d))
     }
@@ -373,14 +395,28 @@ impl<'a> Runner<'a> {
     /// The joints' current slips: the anchor a stuck joint holds (what the quasi-static
     /// model must reproduce exactly), the measured slip otherwise.
     pub(crate) fn slips(&self) -> Vec<f64> {
-        self.world
+        let mut s: Vec<f64> = self
+            .world
             .joints()
             .iter()
             .map(|(_, j)| match j.row() {
                 JointRow::Anchor { slip } => slip,
                 _ => j.slip(),
             })
-            .collect()
+            .collect();
+        // Then the seats' anchor angles (a pin's one, a ball's three).
+        for (_, seat) in self.world.creak().seats().iter() {
+            let angles = match seat.row() {
+                SeatRow::Anchor { angles } => angles,
+                SeatRow::Slip { .. } => seat.angles(),
+            };
+            let n = match seat.kind() {
+                SeatKind::Pin { .. } => 1,
+                SeatKind::Ball => 3,
+            };
+            s.extend_from_slice(&angles[..n]);
+        }
+        s
     }
 
     /// One dynamic step to `t`; returns a divergence message instead of failing.
@@ -425,6 +461,14 @@ impl<'a> Runner<'a> {
                     .iter()
                     .map(|(_, j)| (j.slip(), j.force())),
             );
+            let moments: Vec<f64> = self
+                .world
+                .creak()
+                .seats()
+                .iter()
+                .map(|(_, s)| s.held())
+                .collect();
+            self.seat_columns(&moments);
         }
         self.record(|r, w, d| r.on_step(w, d))?;
         Ok(None)
@@ -461,17 +505,51 @@ impl<'a> Runner<'a> {
 
     /// A quasi-static history row at `t` with the joints' holding forces `forces`
     /// (multi-rate driver between windows).
+    /// `forces`: the axial joints' holding forces, then the seats' moments (N m: a pin's
+    /// about its axis, a ball's magnitude).
     pub(crate) fn write_static_row(&mut self, t: f64, forces: &[f64]) -> Result<(), DriverError> {
         self.temperatures_at(t);
         let slips = self.slips();
+        let nj = self.world.joints().len();
         let d = &mut self.data;
         d.t = t;
         d.joints.clear();
-        d.joints
-            .extend(slips.iter().copied().zip(forces.iter().copied()));
+        d.joints.extend(
+            slips[..nj.min(slips.len())]
+                .iter()
+                .copied()
+                .zip(forces.iter().copied()),
+        );
+        let moments = forces.get(nj..).unwrap_or(&[]).to_vec();
+        self.seat_columns(&moments);
+        let d = &mut self.data;
         d.kinetic = 0.0;
         d.stored = self.world.energy().stored;
         self.record(|r, w, d| r.on_static(w, d))
+    }
+
+    /// A scene with seats: `data.joints` (the axial joints' `(slip, force)`, model order)
+    /// rearranged into the structure's joint order with each seat's `(slip, moment)` at its
+    /// joint's place, the columns `histories.csv` has (a truss: left as it is).
+    fn seat_columns(&mut self, moments: &[f64]) {
+        let model = &self.scene.model;
+        if model.seats().is_empty() {
+            return;
+        }
+        let n = model.joints().len() + model.seats().len();
+        let mut cols = vec![(0.0, 0.0); n];
+        for (i, c) in self.data.joints.iter().enumerate() {
+            if let Some(slot) = cols.get_mut(model.joint_id(i)) {
+                *slot = *c;
+            }
+        }
+        let seats = self.world.creak().seats().iter();
+        for ((k, (_, seat)), m) in seats.enumerate().zip(moments) {
+            if let Some(slot) = cols.get_mut(model.seats()[k].id) {
+                *slot = (seat.slip(), *m);
+            }
+        }
+        self.data.joints = cols;
     }
 
     /// Finish the recorders and write summary.json; return the summary (`completed` or

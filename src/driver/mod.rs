@@ -21,6 +21,7 @@
 
 mod compare;
 mod compare_output;
+mod compare_seat;
 mod compliant;
 mod fixed;
 mod interrupt;
@@ -36,7 +37,7 @@ pub use compare::other_joint_slips;
 pub use compare::{
     choose_element, compare, compare_slips, compare_with, rom_for_joint, CompareErrors,
     CompareOptions, CompareSetup, Comparison, ElementSummary, JointMode, OtherJointSlips,
-    RomChoice, STATIC_OMEGA_H,
+    RomChoice, SeatSummary, RIGID_SOCKET_RATIO, STATIC_OMEGA_H,
 };
 pub use fixed::{run_fixed, FixedRunOptions, Progress};
 pub use interrupt::{signal_name, Interrupt};
@@ -81,9 +82,9 @@ pub enum DriverError {
         /// What is wrong.
         message: String,
     },
-    /// The multi-rate driver on a structure whose bodies rotate (frame members or seats):
-    /// its quasi-static model has three translations per node and no rotations.
-    #[error("the multi-rate driver cannot run `{structure}`: its {frames} frame member(s) and {seats} seat(s) turn node bodies, and the quasi-static model has no rotations; use --integrator fixed")]
+    /// The multi-rate driver on a structure with seats whose laws are compliant
+    /// (presliding): its quasi-static phase carries compliant axial joints only.
+    #[error("the multi-rate driver cannot run `{structure}`: {seats} of its seat(s) have compliant (presliding) laws, which its quasi-static phase does not carry ({frames} frame member(s)); use --integrator fixed")]
     NeedsFixedIntegrator {
         /// The structure's name.
         structure: String,

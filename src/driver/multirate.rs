@@ -22,10 +22,11 @@ use crate::friction::{FrictionInput, FrictionLaw};
 
 use super::compliant::CompliantJoints;
 use super::fixed::{FixedRunOptions, Progress, Runner};
-use super::quasi_static::QuasiStatic;
+use super::quasi_static::{seat_breaks_away, QuasiStatic};
 use super::ringing::{ModalBasis, Ringing};
 use super::DriverError;
 use crate::rundir::RunSummary;
+use crate::scene::SeatKind;
 
 /// Options of the multi-rate driver (beyond [`FixedRunOptions`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -89,6 +90,13 @@ struct Search {
     /// The ringing modes of each taut set met so far (the decomposition depends only on
     /// the structure and the taut set, not on the residual).
     bases: Vec<(Vec<bool>, ModalBasis)>,
+    /// Each seat's law as the scene was built, its kind and whether its limits follow its
+    /// normal load.
+    seats: Vec<(Box<dyn FrictionLaw>, SeatKind, bool)>,
+    /// Per seat moment component (the slip order after the axial joints'): the scene's
+    /// mean moment less the quasi-static one, measured in the last window in which nothing
+    /// slipped (N m).
+    seat_bias: Vec<f64>,
 }
 
 impl Search {
@@ -129,19 +137,17 @@ impl Search {
     /// equilibrium slip ([`CompliantJoints`]).
     fn crossed(&mut self, r: &mut Runner<'_>, t: f64, slips: &[f64]) -> Result<bool, DriverError> {
         r.temperatures_at(t);
-        self.qs.settle_cables(&r.data.channels, slips)?;
+        self.qs.settle_cables(&r.inputs, slips)?;
         let mut held = std::borrow::Cow::Borrowed(slips);
         if !self.compliant.is_empty() {
             let s = held.to_mut();
-            self.compliant
-                .equilibrium(&self.qs, &r.data.channels, s, t)?;
+            self.compliant.equilibrium(&self.qs, &r.inputs, s, t)?;
         }
         if !self.compliant.is_empty() {
             self.held.clear();
             self.held.extend_from_slice(&held);
         }
-        self.qs
-            .holding_forces(&r.data.channels, &held, &mut self.quasi);
+        self.qs.holding_forces(&r.inputs, &held, &mut self.quasi);
         self.quasi
             .iter_mut()
             .zip(&self.bias)
@@ -157,7 +163,47 @@ impl Search {
             };
             !law.presliding().is_compliant() && law.event_function(&hold) <= 0.0
         });
-        Ok(rigid || self.compliant.breaks_away())
+        Ok(rigid || self.compliant.breaks_away() || self.seat_crossed(&r.inputs, &held))
+    }
+
+    /// Each seat's moment (bias included; a pin's about its axis, a ball's magnitude) at
+    /// inputs `x` with slips `slips`.
+    fn seat_moments(&self, x: &[f64], slips: &[f64]) -> Vec<f64> {
+        if self.seats.is_empty() {
+            return Vec::new();
+        }
+        let mut bias = self.seat_bias.iter();
+        self.qs
+            .seat_loads(x, slips)
+            .into_iter()
+            .zip(&self.seats)
+            .map(|((mut m, _), (_, kind, _))| {
+                m.iter_mut().zip(&mut bias).for_each(|(x, b)| *x += b);
+                match kind {
+                    SeatKind::Pin { .. } => m[0],
+                    SeatKind::Ball => m.iter().map(|x| x * x).sum::<f64>().sqrt(),
+                }
+            })
+            .collect()
+    }
+
+    /// Whether a seat breaks away at inputs `x` with slips `slips` (its law's event
+    /// function at its moment and, where its limits follow the load, its normal load).
+    fn seat_crossed(&self, x: &[f64], slips: &[f64]) -> bool {
+        if self.seats.is_empty() {
+            return false;
+        }
+        let mut loads = self.qs.seat_loads(x, slips);
+        let mut bias = self.seat_bias.iter();
+        for (m, _) in &mut loads {
+            m.iter_mut().zip(&mut bias).for_each(|(x, b)| *x += b);
+        }
+        self.seats
+            .iter()
+            .zip(&loads)
+            .any(|((law, kind, normal), (m, n))| {
+                seat_breaks_away(law.as_ref(), *kind, m, normal.then_some(*n))
+            })
     }
 
     /// The compliant joints' equilibrium slips at `t` (trials from the committed state,
@@ -335,7 +381,8 @@ impl Multirate<'_> {
             self.search.commit(r, t1, slips, true)?;
             if self.scan_count % self.mr.static_sample_every == 0 {
                 self.search.crossed(r, t1, slips)?;
-                let forces = self.search.forces.clone();
+                let mut forces = self.search.forces.clone();
+                forces.extend(self.search.seat_moments(&r.inputs, slips));
                 r.write_static_row(t1, &forces)?;
             }
             if let Some(ring) = &mut self.search.ring {
@@ -453,7 +500,9 @@ impl Multirate<'_> {
             let ke = r.world.energy().kinetic;
             peak_ke = peak_ke.max(ke);
             let joints = r.world.joints();
-            let all_stuck = joints.iter().all(|(_, j)| !j.state().is_slipping());
+            let seats = r.world.creak().seats();
+            let all_stuck = joints.iter().all(|(_, j)| !j.state().is_slipping())
+                && seats.iter().all(|(_, s)| !s.state().is_slipping());
             let slipped = r.world.event_count() > events_before;
             stuck_steps = if slipped && all_stuck {
                 stuck_steps + 1
@@ -463,9 +512,18 @@ impl Multirate<'_> {
             let settled = ke <= mr.settle_fraction * peak_ke
                 || peak_ke == 0.0
                 || mr.carry_after_steps.is_some_and(|n| stuck_steps >= n);
-            let pending = joints.iter().any(|(_, j)| j.pending_event().is_some());
+            let pending = joints.iter().any(|(_, j)| j.pending_event().is_some())
+                || seats.iter().any(|(_, s)| s.pending_event().is_some());
             if !slipped && all_stuck && !pending {
-                samples.push((tk, joints.iter().map(|(_, j)| j.force()).collect()));
+                let mut f: Vec<f64> = joints.iter().map(|(_, j)| j.force()).collect();
+                for (_, seat) in seats.iter() {
+                    let n = match seat.kind() {
+                        SeatKind::Pin { .. } => 1,
+                        SeatKind::Ball => 3,
+                    };
+                    f.extend_from_slice(&seat.moment()[..n]);
+                }
+                samples.push((tk, f));
             }
             // A window only ends with every joint stuck: the quasi-static phase and the
             // carried ringing assume it. One in which nothing slipped by `miss_steps` past
@@ -502,11 +560,16 @@ impl Multirate<'_> {
         search.compliant = CompliantJoints::from_world(&r.world, t);
         search.crossed(r, t, &slips)?;
         search.ring = None;
-        let (resid, resid_v) = residual(r, &search.qs, t);
-        let limits = search.limits.clone();
-        let basis = search.basis(self.substep, self.structure, &resid, &resid_v);
-        let ring = Ringing::from_basis(basis, &resid, &resid_v, t, &limits, RING_TOLERANCE);
-        search.ring = (!ring.is_empty()).then_some(ring);
+        // No carried ringing for a scene whose bodies rotate (yet): its windows run to the
+        // settle test or their maximum length, and the next phase starts from the
+        // quasi-static state.
+        if !search.qs.rotates() {
+            let (resid, resid_v) = residual(r, &search.qs, t);
+            let limits = search.limits.clone();
+            let basis = search.basis(self.substep, self.structure, &resid, &resid_v);
+            let ring = Ringing::from_basis(basis, &resid, &resid_v, t, &limits, RING_TOLERANCE);
+            search.ring = (!ring.is_empty()).then_some(ring);
+        }
         // A window in which nothing slipped although the quasi-static model predicted a
         // breakaway (a joint approaching Fs tangentially, where a mismatch of 1e-6 Fs
         // decides): calibrate the quasi-static forces against the scene's mean holding
@@ -541,7 +604,42 @@ impl Multirate<'_> {
         for (b, (m, f)) in search.bias.iter_mut().zip(mean.iter().zip(&search.quasi)) {
             *b = m - f;
         }
+        search.calibrate_seats(r, tm, samples, &slips);
         Ok(())
+    }
+}
+
+impl Search {
+    /// After a window in which nothing slipped: each seat's moment bias, the scene's mean
+    /// moment components (the samples' entries after the axial joints') less the
+    /// quasi-static ones at the samples' mean time `tm`. (The scene's chains are
+    /// geometrically nonlinear: on `ipex_seats` its seat moments sit about 4 % below the
+    /// linear model's, so without it every window past the model's breakaway ended
+    /// without a slip and reopened at once.)
+    fn calibrate_seats(
+        &mut self,
+        r: &mut Runner<'_>,
+        tm: f64,
+        samples: &[(f64, Vec<f64>)],
+        slips: &[f64],
+    ) {
+        if self.seats.is_empty() || samples.is_empty() {
+            return;
+        }
+        let nj = self.bias.len();
+        let n = samples.len() as f64;
+        let mut mean = vec![0.0; self.seat_bias.len()];
+        for (_, f) in samples {
+            for (m, x) in mean.iter_mut().zip(&f[nj..]) {
+                *m += x / n;
+            }
+        }
+        r.temperatures_at(tm);
+        let loads = self.qs.seat_loads(&r.inputs, slips);
+        let quasi = loads.iter().flat_map(|(m, _)| m.iter().copied());
+        for (b, (m, q)) in self.seat_bias.iter_mut().zip(mean.iter().zip(quasi)) {
+            *b = m - q;
+        }
     }
 }
 
@@ -589,6 +687,19 @@ pub fn run_multirate(
             range: "at most 1e9 dynamic steps".into(),
         });
     }
+    let compliant_seats = scene
+        .model
+        .seats()
+        .iter()
+        .filter(|s| s.law.presliding().is_compliant())
+        .count();
+    if compliant_seats > 0 {
+        return Err(DriverError::NeedsFixedIntegrator {
+            structure: structure.name().to_string(),
+            frames: scene.model.frames().len(),
+            seats: compliant_seats,
+        });
+    }
     let mut r = Runner::new(structure, scene, field, opts, out, "multirate")?;
     let dt = scene.model.solver().dt;
     let t_end = opts.t_end;
@@ -607,6 +718,13 @@ pub fn run_multirate(
             ring: None,
             bound: Vec::new(),
             bases: Vec::new(),
+            seats: scene
+                .model
+                .seats()
+                .iter()
+                .map(|s| (s.law.clone(), s.kind, !s.normal.is_empty()))
+                .collect(),
+            seat_bias: Vec::new(),
         },
         structure,
         mr,
@@ -618,6 +736,7 @@ pub fn run_multirate(
         scan_count: 0,
     };
     let initial = r.slips();
+    d.search.seat_bias = vec![0.0; initial.len() - scene.model.joints().len()];
     d.search.compliant = CompliantJoints::from_world(&r.world, 0.0);
     d.search.commit(&mut r, 0.0, &initial, true)?;
     d.search.crossed(&mut r, 0.0, &initial)?;

@@ -12,15 +12,19 @@ use nalgebra::{DMatrix, DVector};
 use crate::scene::linear::{
     add_axial_load, block, dot, JointDofs, LinearAssembly, MemberRow, SpringKind,
 };
-use crate::scene::SceneModel;
+use crate::scene::{CreakWorld, PlacedBody, SceneModel};
 
 use super::DriverError;
 
 mod influence;
 mod matrix;
+mod modes;
+mod seats;
 use influence::Influence;
 use matrix::QsFactor;
 pub(crate) use matrix::QsMatrix;
+pub(crate) use seats::seat_breaks_away;
+use seats::{HeldRow, HeldSeat};
 
 /// Taut sets whose influence coefficients are kept.
 const INFLUENCE_CACHE: usize = 16;
@@ -91,6 +95,10 @@ pub struct QuasiStatic {
     influences: Vec<Influence>,
     /// The cables' violations at the last slack check of the current taut set.
     cable_check: Option<CableCheck>,
+    /// The seats' anchored slip rotations (their slips follow the axial joints'), and
+    /// the seats (empty in a truss).
+    seat_rows: Vec<HeldRow>,
+    seats: Vec<HeldSeat>,
 }
 
 /// The state of the last slack check: the temperatures, the slips past the initial ones
@@ -123,6 +131,9 @@ impl QuasiStatic {
             SpringKind::Strut { .. } | SpringKind::Suspension => Some(s.damping),
             _ => None,
         });
+        k.add_couplings(&assembly, |c| c.stiffness);
+        kp.add_couplings(&assembly, |c| c.stiffness.is_none().then_some(c.scale));
+        c_base.add_couplings(&assembly, |c| c.stiffness.map(|_| c.damping));
         let (thermal, pretension) = if k.is_skyline() {
             let mut p = DVector::zeros(ndof);
             for m in assembly.members() {
@@ -145,6 +156,8 @@ impl QuasiStatic {
                 stiffness_dynamics: j.tangential_stiffness.unwrap_or(PENALTY_DYNAMICS * kmax),
             })
             .collect();
+        let (seat_rows, seats) =
+            seats::held_seats(model, &assembly, assembly.joints().len(), PENALTY);
         // Regularise directions that nothing holds (e.g. the lateral DOFs of a
         // one-dimensional element): they carry no load, so a tiny grounded stiffness leaves
         // them at zero. Only DOFs whose own stiffness is negligible get it, so that a soft
@@ -156,6 +169,7 @@ impl QuasiStatic {
                 k.add_diagonal(i, regularisation);
             }
         }
+        let channels = assembly.inputs();
         let mut qs = Self {
             taut: vec![true; cables.len()],
             cables,
@@ -165,7 +179,7 @@ impl QuasiStatic {
             k_base: k,
             k_penalty: kp,
             thermal,
-            channels: model.channels(),
+            channels,
             pretension,
             joints,
             penalty: PENALTY * kmax,
@@ -174,6 +188,8 @@ impl QuasiStatic {
             influence: Influence::empty(),
             influences: Vec::new(),
             cable_check: None,
+            seat_rows,
+            seats,
         };
         qs.refactor()?;
         Ok(qs)
@@ -332,11 +348,23 @@ impl QuasiStatic {
     }
 
     fn slips_past_initial(&self, slips: &[f64]) -> Vec<f64> {
-        self.joints
+        let mut s: Vec<f64> = self
+            .joints
             .iter()
             .zip(slips)
             .map(|(j, s)| s - j.dofs.initial_slip)
-            .collect()
+            .collect();
+        if !self.seat_rows.is_empty() {
+            let nj = self.joints.len();
+            s.extend((0..self.seat_rows.len()).map(|r| slips.get(nj + r).copied().unwrap_or(0.0)));
+        }
+        s
+    }
+
+    /// Number of slip entries: the axial joints', then the seats' anchor angles (a pin's
+    /// one, a ball's three).
+    pub fn slip_count(&self) -> usize {
+        self.joints.len() + self.seat_rows.len()
     }
 
     /// Find the set of taut cables consistent with `delta_t` and `slips` (active-set
@@ -458,6 +486,13 @@ impl QuasiStatic {
                     let n = m.stiffness * m.thermal_elongation * delta_t[m.channel];
                     add_axial_load(f.as_mut_slice(), m.a, m.b, m.axis, n);
                 }
+                for c in self.assembly.couplings() {
+                    let Some(k) = c.stiffness else { continue };
+                    let r = c.rest_at(delta_t);
+                    for &(d, g) in &c.terms {
+                        f[d] += k * r * g;
+                    }
+                }
                 f
             }
         }
@@ -488,6 +523,14 @@ impl QuasiStatic {
         for (j, &d) in self.joints.iter().zip(s) {
             let (pin, slider) = (j.dofs.pin, j.dofs.slider);
             add_axial_load(f.as_mut_slice(), slider, pin, j.dofs.axis, j.stiffness * d);
+        }
+        // A seat's anchor at angle `a` turns the pin against the slider.
+        let nj = self.joints.len();
+        for (r, row) in self.seat_rows.iter().enumerate() {
+            let a = s[nj + r];
+            for &(d, g) in &self.assembly.couplings()[row.coupling].terms {
+                f[d] += row.stiffness * a * g;
+            }
         }
         f
     }
@@ -590,5 +633,98 @@ impl QuasiStatic {
     /// Per-node displacement vectors (fixed nodes zero).
     pub fn node_displacements(&self, u: &DVector<f64>) -> Vec<[f64; 3]> {
         self.assembly.node_vectors(u)
+    }
+
+    /// The small rotation vector (rad, world axes) of node `node`'s rotating body (its
+    /// rotor, or its own body) in the displacements `u`; `None` where the node does not
+    /// rotate.
+    pub fn node_rotation(&self, u: &DVector<f64>, node: usize) -> Option<[f64; 3]> {
+        let d = self.assembly.rotating()?.rotating_block(node)?;
+        Some([u[d + 3], u[d + 4], u[d + 5]])
+    }
+
+    /// Place `world` (built from the model this one was) at rest in the static state of
+    /// inputs `x` (the channels, then each frame's two through-section differences) with
+    /// slips `slips` (the axial joints', then the seats' anchor angles), at `time`: the
+    /// bodies (rotating ones with their orientations), the chains' gradients, the
+    /// joints' holding forces.
+    pub fn place_static(
+        &self,
+        world: &mut CreakWorld,
+        time: f64,
+        x: &[f64],
+        slips: &[f64],
+    ) -> Result<(), DriverError> {
+        let channels = world.model().channels();
+        let frames = world.model().frames().len();
+        for fi in 0..frames {
+            let g = [x[channels + 2 * fi], x[channels + 2 * fi + 1]];
+            world.set_frame_gradient(fi, g)?;
+        }
+        let (u, forces) = self.placement_and_forces(x, slips);
+        let v = DVector::zeros(self.ndof());
+        let now = self.node_displacements(&u);
+        let rest = self.node_displacements(&v);
+        if self.rotates() {
+            let bodies = self.placed_bodies(&u, &v);
+            world.place_rotating(time, &x[..channels], (&now, &rest), &bodies, &forces)?;
+        } else {
+            world.place_quasi_static(time, &x[..channels], &now, &rest, &forces)?;
+        }
+        Ok(())
+    }
+
+    /// Axial force (N, tension positive) of every model member in the displacements `u`
+    /// at inputs `x` (cables as if taut), model order.
+    pub fn member_forces(&self, u: &DVector<f64>, x: &[f64]) -> Vec<f64> {
+        self.assembly
+            .members()
+            .iter()
+            .map(|m| m.force(u, x[m.channel]))
+            .collect()
+    }
+
+    /// Axial force (N, tension positive) of every frame member near its ends 0 and 1 (the
+    /// axial spring of the chain joint nearest each end) in the displacements `u` at
+    /// inputs `x`, frame order.
+    pub fn frame_axial_forces(&self, u: &DVector<f64>, x: &[f64]) -> Vec<[f64; 2]> {
+        use crate::scene::linear::CouplingKind;
+        let cs = self.assembly.couplings();
+        let mut out: Vec<[f64; 2]> = Vec::new();
+        for c in cs {
+            let CouplingKind::ChainAxis { frame, axis: 0, .. } = c.kind else {
+                continue;
+            };
+            let Some(k) = c.stiffness else { continue };
+            let f = k * (c.value(u.as_slice()) - c.rest_at(x));
+            if out.len() <= frame {
+                out.resize(frame + 1, [f64::NAN; 2]);
+                out[frame][0] = f;
+            }
+            out[frame][1] = f;
+        }
+        out
+    }
+
+    /// Whether the model has rotating bodies (frame members or seats).
+    pub fn rotates(&self) -> bool {
+        self.assembly.rotating().is_some()
+    }
+
+    /// The rotating bodies' states in the displacements `u` and velocities `v` (empty for
+    /// a truss).
+    pub(crate) fn placed_bodies(&self, u: &DVector<f64>, v: &DVector<f64>) -> Vec<PlacedBody> {
+        let Some(l) = self.assembly.rotating() else {
+            return Vec::new();
+        };
+        l.bodies
+            .iter()
+            .map(|b| PlacedBody {
+                key: b.key,
+                origin: [b.origin.x, b.origin.y, b.origin.z],
+                displacement: std::array::from_fn(|p| u[b.dof + p]),
+                velocity: std::array::from_fn(|p| v[b.dof + p]),
+            })
+            .collect()
     }
 }

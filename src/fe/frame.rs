@@ -317,6 +317,21 @@ impl FrameElement {
         t.transpose() * self.local_stiffness() * t
     }
 
+    /// Global geometric stiffness `T^T C^T K_G C T` of an axial force `p` (N, tension
+    /// positive): the consistent (Hermite cubic) `P/L [6/5, L/10, 2L^2/15, -L^2/30]`
+    /// terms in both bending planes, no torsional or axial terms. A released end's
+    /// rotation is condensed with the elastic stiffness's relation (exact for the end
+    /// moments it frees, an approximation for the buckled shape of that one element).
+    pub fn geometric_stiffness(&self, p: f64) -> Matrix12 {
+        let l = self.length;
+        let mut k = Matrix12::zeros();
+        put4(&mut k, XY, &geometric_bending(l), p / l, false);
+        put4(&mut k, XZ, &geometric_bending(l), p / l, true);
+        let c = &self.condense;
+        let t = self.transformation();
+        t.transpose() * (c.transpose() * k * c) * t
+    }
+
     /// Global mass `T^T M T`.
     pub fn mass(&self, model: MassModel, rotary_inertia: bool) -> Matrix12 {
         let t = self.transformation();
@@ -355,6 +370,16 @@ fn bending_stiffness(l: f64) -> [[f64; 4]; 4] {
         [6.0 * l, 4.0 * l2, -6.0 * l, 2.0 * l2],
         [-12.0, -6.0 * l, 12.0, -6.0 * l],
         [6.0 * l, 2.0 * l2, -6.0 * l, 4.0 * l2],
+    ]
+}
+
+fn geometric_bending(l: f64) -> [[f64; 4]; 4] {
+    let l2 = l * l;
+    [
+        [1.2, 0.1 * l, -1.2, 0.1 * l],
+        [0.1 * l, 2.0 * l2 / 15.0, -0.1 * l, -l2 / 30.0],
+        [-1.2, -0.1 * l, 1.2, -0.1 * l],
+        [0.1 * l, -l2 / 30.0, -0.1 * l, 2.0 * l2 / 15.0],
     ]
 }
 

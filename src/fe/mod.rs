@@ -1,11 +1,13 @@
 //! Linear finite-element analysis of a pin-jointed [`Structure`]: stiffness and mass
 //! assembly, statics under thermal loads (with pretension, tension-only cables, slip
-//! offsets at friction joints) and natural modes.
+//! offsets at friction joints), natural modes and the linear buckling load factor of a
+//! statics state ([`stability`]).
 //!
 //! Idealisation: every member and cable is an axial two-node bar; nodes carry three
 //! translations and a lumped fitting mass; friction joints are *stuck* (the slider follows
 //! the pin, plus its slip offset along the axis); supports fix DOFs or add grounded
-//! springs. Linear small-displacement theory; pretension adds no geometric stiffness.
+//! springs. Linear small-displacement theory; pretension adds no geometric stiffness to the
+//! statics (the stability check adds it).
 //!
 //! Frame members (3D Euler-Bernoulli beams with six DOFs per node, [`FrameElement`],
 //! [`FrameModel`], [`frame_statics`], [`frame_modes`]) are a separate model for now; see
@@ -28,6 +30,7 @@ mod seat_slip;
 mod seat_statics;
 mod seat_tie;
 mod skyline;
+mod stability;
 mod statics;
 
 pub use frame::{default_reference, EndReleases, FrameElement, Matrix12, Vector12};
@@ -47,6 +50,7 @@ pub use modes::{modes, Mode, ModeOptions, Modes};
 pub use seat_slip::{relax_seats, seat_release_response, ReleaseMode, SeatSlip, MAX_SEAT_SLIPS};
 pub use seat_tie::SEAT_PENALTY;
 pub use skyline::{NotPositiveDefinite, SkylineCholesky, SkylineMatrix};
+pub use stability::{stability, Stability, MAX_LOAD_FACTOR, MAX_STABILITY_EQUATIONS};
 pub use statics::{
     statics, BucklingCheck, CableResult, JointResult, MemberResult, Reaction, StaticsOptions,
     StaticsResult, ThermalLoad,

@@ -207,19 +207,7 @@ impl<'s> Model<'s> {
                 continue;
             }
             let nn = e.n * e.n.transpose() * e.k;
-            for (p, sp) in [(e.a, 1.0), (e.b, -1.0)] {
-                for (q, sq) in [(e.a, 1.0), (e.b, -1.0)] {
-                    for i in 0..3 {
-                        for j in 0..3 {
-                            if let (Some(ei_), Some(ej)) = (self.eq[p][i], self.eq[q][j]) {
-                                if ei_ >= ej {
-                                    k.add(ei_, ej, sp * sq * nn[(i, j)]);
-                                }
-                            }
-                        }
-                    }
-                }
-            }
+            self.add_pair_block(&mut k, e.a, e.b, &nn);
         }
         for sp in self.s.supports() {
             for i in 0..3 {
@@ -242,6 +230,30 @@ impl<'s> Model<'s> {
             self.ground_unheld(&mut k, 1.0);
         }
         k
+    }
+
+    /// Add `[g -g; -g g]` between the translations of nodes `a` and `b` (lower triangle):
+    /// a two-node element's 3x3 block (stiffness, or geometric stiffness).
+    pub(crate) fn add_pair_block(
+        &self,
+        k: &mut SkylineMatrix,
+        a: usize,
+        b: usize,
+        g: &nalgebra::Matrix3<f64>,
+    ) {
+        for (p, sp) in [(a, 1.0), (b, -1.0)] {
+            for (q, sq) in [(a, 1.0), (b, -1.0)] {
+                for i in 0..3 {
+                    for j in 0..3 {
+                        if let (Some(ei), Some(ej)) = (self.eq[p][i], self.eq[q][j]) {
+                            if ei >= ej {
+                                k.add(ei, ej, sp * sq * g[(i, j)]);
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 
     /// Give the frame equations that nothing holds (those of removed frame members: their

@@ -2,6 +2,8 @@
 
 use plotters::prelude::*;
 
+use super::colour_bar::colour_bar;
+pub(crate) use super::colour_bar::viridis;
 use super::{tick, PlotError};
 
 /// A heat map of `z[ix][iy]` over cell centres `x[ix]`, `y[iy]` (regularly spaced),
@@ -17,34 +19,6 @@ pub struct Heatmap {
     z: Vec<Vec<f64>>,
     z_range: Option<(f64, f64)>,
     size: (u32, u32),
-}
-
-/// Viridis control points (matplotlib's map sampled at 0, 1/8, ..., 1).
-const VIRIDIS: [(u8, u8, u8); 9] = [
-    (68, 1, 84),
-    (71, 44, 122),
-    (59, 81, 139),
-    (44, 113, 142),
-    (33, 144, 141),
-    (39, 173, 129),
-    (92, 200, 99),
-    (170, 220, 50),
-    (253, 231, 37),
-];
-
-/// Viridis colour at `u` in [0, 1] (clamped).
-pub(crate) fn viridis(u: f64) -> RGBColor {
-    let u = if u.is_finite() {
-        u.clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let s = u * (VIRIDIS.len() - 1) as f64;
-    let k = (s.floor() as usize).min(VIRIDIS.len() - 2);
-    let f = s - k as f64;
-    let (a, b) = (VIRIDIS[k], VIRIDIS[k + 1]);
-    let mix = |p: u8, q: u8| (p as f64 + f * (q as f64 - p as f64)).round() as u8;
-    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
 fn edges(c: &[f64]) -> (f64, f64) {
@@ -114,11 +88,8 @@ impl Heatmap {
     /// Write as PNG.
     pub fn save_png(&self, path: impl AsRef<std::path::Path>) -> Result<(), PlotError> {
         let path = path.as_ref();
-        let name = path.display().to_string();
-        let be = |e: &dyn std::fmt::Display| PlotError::Backend {
-            path: name.clone(),
-            message: e.to_string(),
-        };
+        let name = super::png_target(path)?;
+        let be = |e: &dyn std::fmt::Display| super::backend_error(&name, e);
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for v in self.z.iter().flatten().filter(|v| v.is_finite()) {
             lo = lo.min(*v);
@@ -177,49 +148,7 @@ impl Heatmap {
         });
         chart.draw_series(cells).map_err(|e| be(&e))?;
 
-        // Colour bar.
-        let mut cb = ChartBuilder::on(&bar)
-            .margin(10)
-            .margin_top(10)
-            .x_label_area_size(50)
-            .y_label_area_size(0)
-            .right_y_label_area_size(90)
-            .build_cartesian_2d(0.0..1.0, lo..hi)
-            .map_err(|e| be(&e))?
-            .set_secondary_coord(0.0..1.0, lo..hi);
-        let zs = hi - lo;
-        let zdigits = (1.0 - zs.log10().floor()).clamp(0.0, 8.0) as usize;
-        let zfmt = move |v: &f64| {
-            let v = if v.abs() <= 1e-9 * zs { 0.0 } else { *v };
-            if v != 0.0 && !(1e-3..1e5).contains(&v.abs()) {
-                format!("{v:.2e}")
-            } else {
-                format!("{v:.zdigits$}")
-            }
-        };
-        cb.configure_mesh()
-            .disable_mesh()
-            .disable_x_axis()
-            .disable_y_axis()
-            .draw()
-            .map_err(|e| be(&e))?;
-        cb.configure_secondary_axes()
-            .y_label_formatter(&zfmt)
-            .y_desc(self.z_label.as_str())
-            .label_style(("sans-serif", 15))
-            .axis_desc_style(("sans-serif", 17))
-            .draw()
-            .map_err(|e| be(&e))?;
-        let steps = 120;
-        cb.draw_series((0..steps).map(|k| {
-            let a = lo + zs * k as f64 / steps as f64;
-            let b = lo + zs * (k + 1) as f64 / steps as f64;
-            Rectangle::new(
-                [(0.0, a), (1.0, b)],
-                viridis((k as f64 + 0.5) / steps as f64).filled(),
-            )
-        }))
-        .map_err(|e| be(&e))?;
+        colour_bar(&bar, lo, hi, &self.z_label).map_err(|e| be(&e))?;
         root.present().map_err(|e| be(&e))?;
         Ok(())
     }

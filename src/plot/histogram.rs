@@ -118,11 +118,8 @@ impl Histogram {
     /// Write as PNG.
     pub fn save_png(&self, path: impl AsRef<std::path::Path>) -> Result<(), PlotError> {
         let path = path.as_ref();
-        let name = path.display().to_string();
-        let be = |e: &dyn std::fmt::Display| PlotError::Backend {
-            path: name.clone(),
-            message: e.to_string(),
-        };
+        let name = super::png_target(path)?;
+        let be = |e: &dyn std::fmt::Display| super::backend_error(&name, e);
         let b = self.binned().ok_or_else(|| PlotError::Empty {
             title: self.title.clone(),
         })?;

@@ -22,6 +22,11 @@ pub struct Panel {
     pub y_label: String,
     /// The series.
     pub series: Vec<Series>,
+    /// Markers of this panel alone (e.g. one joint's slips), drawn as dashed lines with
+    /// the legend [`Panel::marker_label`].
+    pub markers: Vec<f64>,
+    /// Legend name of [`Panel::markers`].
+    pub marker_label: String,
 }
 
 impl Panel {
@@ -30,7 +35,17 @@ impl Panel {
         Self {
             y_label: y_label.into(),
             series: Vec::new(),
+            markers: Vec::new(),
+            marker_label: String::new(),
         }
+    }
+
+    /// Markers at these times on this panel only, with their legend name.
+    #[must_use]
+    pub fn markers(mut self, label: impl Into<String>, times: Vec<f64>) -> Self {
+        self.marker_label = label.into();
+        self.markers = times;
+        self
     }
 
     /// Add a series (points with a non-finite value are skipped).
@@ -107,11 +122,8 @@ impl TimeSeriesFigure {
     /// Write the figure as PNG.
     pub fn save_png(&self, path: impl AsRef<std::path::Path>) -> Result<(), PlotError> {
         let path = path.as_ref();
-        let name = path.display().to_string();
-        let be = |e: &dyn std::fmt::Display| PlotError::Backend {
-            path: name.clone(),
-            message: e.to_string(),
-        };
+        let name = super::png_target(path)?;
+        let be = |e: &dyn std::fmt::Display| super::backend_error(&name, e);
         let xr = range(
             self.panels
                 .iter()
@@ -180,6 +192,29 @@ impl TimeSeriesFigure {
                         )
                     });
                 }
+            }
+            if !panel.markers.is_empty() {
+                let c = RGBColor(120, 0, 120);
+                chart
+                    .draw_series(
+                        panel
+                            .markers
+                            .iter()
+                            .filter(|t| t.is_finite() && **t >= x0 && **t <= x1)
+                            .map(|&t| {
+                                plotters::element::DashedPathElement::new(
+                                    vec![(t, yr.0), (t, yr.1)],
+                                    6,
+                                    4,
+                                    c.stroke_width(2),
+                                )
+                            }),
+                    )
+                    .map_err(|e| be(&e))?
+                    .label(panel.marker_label.as_str())
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y - 6), (x, y + 6)], c.stroke_width(2))
+                    });
             }
             for (i, s) in panel.series.iter().enumerate() {
                 let color = PALETTE[i % PALETTE.len()];

@@ -192,6 +192,94 @@ fn seat_joint(s: &Structure, joint: FrictionJointId) -> Result<usize, FeError> {
     Ok(joint.0)
 }
 
+/// The reference state's statics (pretension, offsets) and the options of the linear
+/// solves about it: no pretension, no slip offsets, the reference's taut cable set held.
+fn linear_statics(s: &Structure) -> Result<(StaticsResult, StaticsOptions), FeError> {
+    let reference = fe::statics(s, &ThermalLoad::zero(s), &StaticsOptions::default())?;
+    let taut: Vec<bool> = reference.cables.iter().map(|c| !c.slack).collect();
+    let linear = StaticsOptions {
+        no_pretension: true,
+        slip_offsets: Some(vec![0.0; s.friction_joints().len()]),
+        taut_cables: Some(taut),
+        ..Default::default()
+    };
+    Ok((reference, linear))
+}
+
+/// A seat's response to thermal loads about a fixed slip direction `d`, with the cables
+/// held in the reference state's taut set: the linear part of [`reduce_seat`], for
+/// influence coefficients (one statics per load, the unit slip solved once).
+#[derive(Clone, Debug)]
+pub struct SeatInfluence {
+    ji: usize,
+    pin: usize,
+    slider: usize,
+    d: Vector3<f64>,
+    linear: StaticsOptions,
+    /// The unit slip's statics (per `TRIAL_SLIP`).
+    unit: StaticsResult,
+    /// Moment, socket and slider rotations about `d` per radian of slip.
+    per_slip: [f64; 3],
+}
+
+impl SeatInfluence {
+    /// The influence of seat `joint` of `s` about the unit direction `direction`
+    /// (structure frame; a pin's is its axis).
+    pub fn new(s: &Structure, joint: FrictionJointId, direction: [f64; 3]) -> Result<Self, FeError> {
+        let ji = seat_joint(s, joint)?;
+        let j = &s.friction_joints()[ji];
+        let d = Vector3::from(direction);
+        if !(d.iter().all(|x| x.is_finite()) && (d.norm() - 1.0).abs() < 1e-9) {
+            return Err(FeError::BadInput {
+                parameter: "direction",
+                message: format!("the slip direction of seat `{}` must be a unit vector, got {direction:?}", j.name),
+            });
+        }
+        let nj = s.friction_joints().len();
+        let zero = ThermalLoad::zero(s);
+        let (_, linear) = linear_statics(s)?;
+        let mut offsets = vec![Vector3::zeros(); nj];
+        offsets[ji] = d * TRIAL_SLIP;
+        let unit = fe::statics(
+            s,
+            &zero,
+            &StaticsOptions {
+                seat_offsets: Some(offsets),
+                ..linear.clone()
+            },
+        )?;
+        let (pin, slider) = (j.pin.0, j.slider.0);
+        let per_slip = about(&unit, ji, pin, slider, &d).map(|v| v / TRIAL_SLIP);
+        let [m_unit, _, s_unit] = per_slip;
+        if !(m_unit > 0.0 && m_unit.is_finite() && s_unit > 0.0) {
+            return Err(FeError::BadInput {
+                parameter: "joint",
+                message: format!(
+                    "seat `{}` carries no moment when it slips about ({:.6}, {:.6}, {:.6}) (moment {m_unit:.6e} N m/rad): its slider turns freely",
+                    j.name, d.x, d.y, d.z
+                ),
+            });
+        }
+        Ok(Self { ji, pin, slider, d, linear, unit, per_slip })
+    }
+
+    /// The free thermal rotations `x1t`, `x2t` (rad) of the socket and the slider about
+    /// `d` under `load`, the stuck seat's thermal moment about `d` (N m) and the change of
+    /// its normal load (compression +, N): `[x1t, x2t, moment, normal]`.
+    pub fn rotations(&self, s: &Structure, load: &ThermalLoad) -> Result<[f64; 4], FeError> {
+        let th = fe::statics(s, load, &self.linear)?;
+        Ok(self.rotations_of(&th))
+    }
+
+    fn rotations_of(&self, th: &StaticsResult) -> [f64; 4] {
+        let [m_unit, p_unit, s_unit] = self.per_slip;
+        let [m_th, p_th, s_th] = about(th, self.ji, self.pin, self.slider, &self.d);
+        let free = -m_th / m_unit;
+        let normal = th.joints[self.ji].normal_load.unwrap_or(0.0);
+        [p_th + free * p_unit, s_th + free * s_unit, m_th, normal]
+    }
+}
+
 /// Reduce seat `joint` of `s` to rotational creak-element parameters under `load`
 /// (default: uniform 1 K).
 pub fn reduce_seat(
@@ -201,43 +289,15 @@ pub fn reduce_seat(
 ) -> Result<SeatElementParams, FeError> {
     let ji = seat_joint(s, joint)?;
     let j = &s.friction_joints()[ji];
-    let (pin, slider) = (j.pin.0, j.slider.0);
     let uniform = ThermalLoad::uniform(s, 1.0);
     let load = load.unwrap_or(&uniform);
-    let zero = ThermalLoad::zero(s);
-    let nj = s.friction_joints().len();
     // Reference state (pretension, offsets): its taut set is held in every solve below.
-    let reference = fe::statics(s, &zero, &StaticsOptions::default())?;
-    let taut: Vec<bool> = reference.cables.iter().map(|c| !c.slack).collect();
-    let linear = StaticsOptions {
-        no_pretension: true,
-        slip_offsets: Some(vec![0.0; nj]),
-        taut_cables: Some(taut.clone()),
-        ..Default::default()
-    };
+    let (reference, linear) = linear_statics(s)?;
     let th = fe::statics(s, load, &linear)?;
     let m_ref = reference.joints[ji].moment.unwrap_or_default();
     let d = slip_direction(s, ji, th.joints[ji].moment.unwrap_or_default(), m_ref)?;
-    let mut offsets = vec![Vector3::zeros(); nj];
-    offsets[ji] = d * TRIAL_SLIP;
-    let unit = fe::statics(
-        s,
-        &zero,
-        &StaticsOptions {
-            seat_offsets: Some(offsets),
-            ..linear.clone()
-        },
-    )?;
-    let [m_unit, p_unit, s_unit] = about(&unit, ji, pin, slider, &d).map(|v| v / TRIAL_SLIP);
-    if !(m_unit > 0.0 && m_unit.is_finite() && s_unit > 0.0) {
-        return Err(FeError::BadInput {
-            parameter: "joint",
-            message: format!(
-                "seat `{}` carries no moment when it slips about ({:.6}, {:.6}, {:.6}) (moment {m_unit:.6e} N m/rad): its slider turns freely",
-                j.name, d.x, d.y, d.z
-            ),
-        });
-    }
+    let influence = SeatInfluence::new(s, joint, [d.x, d.y, d.z])?;
+    let [m_unit, p_unit, s_unit] = influence.per_slip;
     let k2 = m_unit / s_unit;
     // The socket turns against the slider (p_unit < 0); at round-off of the slider's
     // rotation it is held rigidly.
@@ -260,13 +320,11 @@ pub fn reduce_seat(
         k2
     };
     // Free thermal rotations: the stuck state plus the slip that frees the moment about d.
-    let [m_th, p_th, s_th] = about(&th, ji, pin, slider, &d);
-    let free = -m_th / m_unit;
-    let x1t = p_th + free * p_unit;
-    let x2t = s_th + free * s_unit;
+    let [x1t, x2t, m_th, _] = influence.rotations_of(&th);
+    let unit = &influence.unit;
     // Inertias from the unit-slip shape.
     let path = s.slider_path(joint);
-    let (t1, t2) = side_inertia(s, &unit, &path, slider)?;
+    let (t1, t2) = side_inertia(s, unit, &path, j.slider.0)?;
     let scale = TRIAL_SLIP * TRIAL_SLIP;
     let m2 = t2 / scale / (s_unit * s_unit);
     let m1 = if k1.is_finite() {

@@ -63,6 +63,42 @@ pub enum JointRow {
 /// at constant force (a capped velocity row instead of a spring about a far anchor).
 const ZERO_TANGENT: f64 = 1e-9;
 
+/// Below this `k h^2 (1/m1 + 1/m2)` (the square of the joint mode's `omega h` on its own
+/// two bodies) a compliant spring row is integrated explicitly; the explicit limit is 4.
+const EXPLICIT_SPRING_LIMIT: f64 = 1.0;
+
+/// The fraction of the implicit term `k h v_new` a compliant spring row keeps when it is
+/// integrated explicitly (exactly zero would make rapier's row rigid).
+const EXPLICIT_SPRING_THETA: f64 = 1e-6;
+
+/// The motor damping (N s/m) that makes a rate-independent compliant law's spring row of
+/// stiffness `k` integrate the joint's own mode without numerical damping.
+///
+/// rapier's force-based motor is implicit Euler in the spring: with damping `c` the row
+/// gives `F = k (x0 - x - h v_new) - c v_new` over a substep `h`, which damps the mode at
+/// `omega h / 2` (measured: 1.1 % at h = 5e-6 s on a 711 Hz joint, where the reduced-order
+/// model keeps its ringing). `c = -(1 - theta) k h` leaves `F = k (x0 - x - theta h
+/// v_new)`, a scheme whose amplitude per step is `(1 + theta a)^(-1/2)` with `a = (omega
+/// h)^2`, stable while `a / (1 + theta a) <= 4`. With `a` (estimated on the joint's own two
+/// bodies) below [`EXPLICIT_SPRING_LIMIT`] the row is explicit (`theta` 1e-6: no damping
+/// to round-off); above it `theta = 1/4`, stable at any step (damping `omega h / 8`).
+/// Zero `h` (before the first step, or a rate-dependent law whose tangent already carries
+/// its own rate terms) leaves rapier's implicit row.
+fn spring_damping(k: f64, h: f64, inv_mass: f64) -> f64 {
+    -(1.0 - spring_theta(k * h * h * inv_mass)) * k * h
+}
+
+/// The implicit fraction `theta` of a compliant spring row whose mode has `a = (omega
+/// h)^2` on its own two bodies ([`spring_damping`]); the row damps that mode numerically at
+/// `zeta = theta omega h / 2`.
+pub(crate) fn spring_theta(a: f64) -> f64 {
+    if a < EXPLICIT_SPRING_LIMIT {
+        EXPLICIT_SPRING_THETA
+    } else {
+        0.25
+    }
+}
+
 /// A stick-slip friction joint between a slider body (rapier body 1) and a pin body
 /// (body 2) along a fixed world slip axis `s` (the bodies' rotations must be locked).
 ///
@@ -84,7 +120,13 @@ pub struct CreakJoint {
     pub(crate) index: usize,
     // State.
     row: JointRow,
-    applied: Option<JointRow>,
+    /// The row written into rapier and the substep it was written for.
+    applied: Option<(JointRow, f64)>,
+    /// The solver substep (s) of the last step for a rate-independent compliant law (zero
+    /// before the first step and for a rate-dependent law): see [`spring_damping`].
+    substep: f64,
+    /// `1 / m_slider + 1 / m_pin` (1/kg) of the dynamic bodies, read at the last step.
+    inv_mass: f64,
     slip: f64,
     velocity: f64,
     force: f64,
@@ -128,6 +170,8 @@ impl CreakJointBuilder {
                 index: 0,
                 row: JointRow::Anchor { slip: 0.0 },
                 applied: None,
+                substep: 0.0,
+                inv_mass: 0.0,
                 slip: 0.0,
                 velocity: 0.0,
                 force: 0.0,
@@ -321,7 +365,7 @@ impl CreakJoint {
 
     /// Write the row for the committed state into the rapier joint (if it changed).
     pub(crate) fn apply(&mut self, impulse_joints: &mut ImpulseJointSet) -> Result<(), SceneError> {
-        if self.applied == Some(self.row) {
+        if self.applied == Some((self.row, self.substep)) {
             return Ok(());
         }
         let handle = self.joint.ok_or(SceneError::StaleHandle {
@@ -360,8 +404,9 @@ impl CreakJoint {
             } => {
                 j.data.set_motor_model(ax, MotorModel::ForceBased);
                 if stiffness > 0.0 {
+                    let damping = spring_damping(stiffness, self.substep, self.inv_mass);
                     j.data
-                        .set_motor(ax, slip - self.initial_slip, 0.0, stiffness, 0.0);
+                        .set_motor(ax, slip - self.initial_slip, 0.0, stiffness, damping);
                     j.data.set_motor_max_force(ax, f64::MAX);
                 } else {
                     j.data.set_motor(ax, 0.0, 0.0, 0.0, HARD_DAMPING);
@@ -369,7 +414,7 @@ impl CreakJoint {
                 }
             }
         }
-        self.applied = Some(self.row);
+        self.applied = Some((self.row, self.substep));
         Ok(())
     }
 
@@ -445,6 +490,18 @@ impl CreakJoint {
         }
 
         let (time, step) = (clock.time, clock.step);
+        self.substep = if out.damping == 0.0 {
+            clock.substep
+        } else {
+            0.0
+        };
+        self.inv_mass = [self.slider, self.pin]
+            .iter()
+            .filter_map(|h| bodies.get(*h))
+            .filter(|b| b.is_dynamic())
+            .map(|b| 1.0 / b.mass())
+            .filter(|x| x.is_finite())
+            .sum();
         match (was.is_slipping(), now.is_slipping()) {
             (false, true) => {
                 released_spring = self.stored_energy_at(dx);

@@ -37,10 +37,12 @@ pub struct SceneHandles {
     pub frames: Vec<FrameChainHandle>,
     /// Each seat.
     pub seats: Vec<SeatJointHandle>,
+    /// Each split node's rotor (`None` elsewhere, and in a truss: empty).
+    pub rotors: Vec<Option<RigidBodyHandle>>,
 }
 
 /// The handles of a lowered structure by its names (free nodes, members, cables,
-/// friction joints; restraints and suspensions by their node's name).
+/// friction joints and seats; restraints and suspensions by their node's name).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct NamedHandles {
     /// Each free node's body.
@@ -55,6 +57,20 @@ pub struct NamedHandles {
     pub restraints: BTreeMap<String, ImpulseJointHandle>,
     /// Each suspended node's three springs (world x, y, z).
     pub suspensions: BTreeMap<String, [ThermalMemberHandle; 3]>,
+    /// Each seat (a friction joint that slips in rotation), by its joint's name.
+    pub seats: BTreeMap<String, SeatJointHandle>,
+}
+
+impl NamedHandles {
+    /// The structure joint's name of an event source (a drained event's
+    /// [`DrainedEvent::source`](super::DrainedEvent)).
+    pub fn name_of(&self, source: super::EventSource) -> Option<&str> {
+        let name = match source {
+            super::EventSource::Joint(h) => self.joints.iter().find(|(_, &v)| v == h)?.0,
+            super::EventSource::Seat(h) => self.seats.iter().find(|(_, &v)| v == h)?.0,
+        };
+        Some(name.as_str())
+    }
 }
 
 impl SceneModel {
@@ -109,8 +125,14 @@ impl LoweredScene {
                 out.cables.insert(c.name.clone(), m);
             }
         }
-        for (j, &jh) in structure.friction_joints().iter().zip(&h.joints) {
-            out.joints.insert(j.name.clone(), jh);
+        // A scene joint or seat carries the index of the structure joint it lowers (the
+        // structure lists axial joints and seats in one order).
+        let joint = |id: usize| structure.friction_joints()[id].name.clone();
+        for (i, &jh) in h.joints.iter().enumerate() {
+            out.joints.insert(joint(self.model.joint_id(i)), jh);
+        }
+        for (seat, &sh) in self.model.seats().iter().zip(&h.seats) {
+            out.seats.insert(joint(seat.id), sh);
         }
         for (r, &rh) in self.model.restraints().iter().zip(&h.restraints) {
             out.restraints.insert(node(r.node.0), rh);

@@ -44,6 +44,7 @@ pub struct CreakPipeline {
     seats: SeatJointSet,
     frames: FrameChainSet,
     energy: EnergyLedger,
+    drained: super::event_drain::EventCursor,
     started: bool,
     time: f64,
     step: u64,
@@ -54,6 +55,13 @@ impl CreakPipeline {
     /// An empty pipeline.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// The slip events completed since the last call, with the handle of the joint or
+    /// seat that slipped, by breakaway step. Draining does not remove them from the
+    /// joints' own event lists ([`super::CreakJoint::events`]).
+    pub fn drain_events(&mut self) -> Vec<super::DrainedEvent> {
+        self.drained.drain(&self.joints, &self.seats)
     }
 
     /// The thermal members.

@@ -33,6 +33,7 @@ pub(crate) struct Assembled {
     pub creak: CreakPipeline,
     pub ground: RigidBodyHandle,
     pub node_bodies: Vec<Option<RigidBodyHandle>>,
+    pub rotors: Vec<Option<RigidBodyHandle>>,
 }
 
 /// One edge of the graph the spanning tree is taken from.
@@ -86,6 +87,7 @@ pub(crate) fn assemble(model: &SceneModel) -> Result<Assembled, SceneError> {
         creak,
         ground: h.ground,
         node_bodies: h.nodes,
+        rotors: h.rotors,
     })
 }
 
@@ -107,7 +109,7 @@ pub(crate) fn assemble_into(
     let suspensions = a.insert_suspensions(model, &tree_joints.suspensions)?;
     let restraints = a.insert_restraints(model);
     let joints = a.insert_friction_joints(model)?;
-    let (frames, seats) = if model.has_rotations() {
+    let (frames, seats, rotors) = if model.has_rotations() {
         let rotors = insert_rotors(model, a.bodies, a.impulse_joints, &a.node_bodies)?;
         let mut f = FrameSets {
             bodies: a.bodies,
@@ -119,9 +121,9 @@ pub(crate) fn assemble_into(
         };
         let frames = f.insert_frames(model)?;
         let seats = f.insert_seats(model, &frames)?;
-        (frames, seats)
+        (frames, seats, rotors)
     } else {
-        (Vec::new(), Vec::new())
+        (Vec::new(), Vec::new(), Vec::new())
     };
     Ok(SceneHandles {
         ground: a.ground,
@@ -132,6 +134,7 @@ pub(crate) fn assemble_into(
         joints,
         frames,
         seats,
+        rotors,
     })
 }
 

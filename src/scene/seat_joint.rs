@@ -22,6 +22,11 @@ const HARD_DAMPING: f64 = 1e20;
 const SATURATION: f64 = 1e-9;
 /// The moment cap of a held seat's anchors (N m): no seat reaches it.
 const HELD_CAP: f64 = 1e30;
+/// Steps a seat is held after a quasi-static placement: the solver builds the anchors'
+/// moments up from its warm start over the first steps, and a seat near its limit read
+/// them as a saturation (measured: a ball seat 0.2 % below its limit slipped at the first
+/// step of every window, 19 steps before the fixed run's breakaway).
+pub(crate) const PLACEMENT_HOLD_STEPS: u32 = 5;
 
 /// What rotates at a seat.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -112,6 +117,8 @@ pub struct SeatJoint {
     lifts: usize,
     /// Held stuck whatever the moment (a relaxation to equilibrium before a run).
     held: bool,
+    /// Steps still held after a quasi-static placement ([`PLACEMENT_HOLD_STEPS`]).
+    settle: u32,
     pending: Option<SlipEvent>,
     events: Vec<SlipEvent>,
     friction_work: f64,
@@ -161,6 +168,7 @@ impl SeatJointBuilder {
                 normal: None,
                 lifts: 0,
                 held: false,
+                settle: 0,
                 pending: None,
                 events: Vec::new(),
                 friction_work: 0.0,
@@ -411,7 +419,7 @@ impl SeatJoint {
     /// rapier joint, if they changed.
     pub(crate) fn apply(&mut self, impulse_joints: &mut ImpulseJointSet) -> Result<(), SceneError> {
         let cap = match self.row {
-            SeatRow::Anchor { .. } if self.held => HELD_CAP,
+            SeatRow::Anchor { .. } if self.held || self.settle > 0 => HELD_CAP,
             SeatRow::Anchor { .. } => self.law.static_limit(),
             SeatRow::Slip { .. } => self.law.kinetic_limit(),
         };
@@ -532,7 +540,8 @@ impl SeatJoint {
     ) -> Result<f64, SceneError> {
         let (bodies, impulse_joints) = (sources.bodies, sources.impulse_joints);
         let r = self.read(bodies, impulse_joints, clock.substep)?;
-        if self.held {
+        if self.held || self.settle > 0 {
+            self.settle = self.settle.saturating_sub(1);
             self.angles = r.angles;
             self.velocity = r.velocity;
             self.moment = r.moment;
@@ -603,6 +612,12 @@ impl SeatJoint {
         Ok(work)
     }
 
+    /// After a quasi-static placement: held for the next `steps` steps (the anchors'
+    /// moments build up in the solver), then back to its law.
+    pub(crate) fn settle_after_placement(&mut self, steps: u32) {
+        self.settle = steps;
+    }
+
     /// Hold the seat stuck on its anchors whatever the moment (`true`), or give it back to
     /// its law (`false`: its normal load is read again before the next step).
     pub(crate) fn set_held(&mut self, held: bool) {
@@ -640,8 +655,8 @@ impl SeatJoint {
         }
     }
 
-    /// The held moment the law saw last: a pin's signed moment, a ball's magnitude.
-    fn held(&self) -> f64 {
+    /// The held moment the law saw last: a pin's signed moment, a ball's magnitude (N m).
+    pub fn held(&self) -> f64 {
         match self.kind {
             SeatKind::Pin { .. } => self.moment[0],
             SeatKind::Ball => norm3(self.moment),

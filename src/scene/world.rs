@@ -34,6 +34,8 @@ pub struct CreakWorld {
     pub(super) creak: CreakPipeline,
     ground: RigidBodyHandle,
     node_bodies: Vec<Option<RigidBodyHandle>>,
+    /// Each split node's rotor (empty in a truss).
+    pub(super) rotors: Vec<Option<RigidBodyHandle>>,
     temperatures: Vec<f64>,
 }
 
@@ -77,6 +79,7 @@ impl CreakWorld {
             creak: a.creak,
             ground: a.ground,
             node_bodies: a.node_bodies,
+            rotors: a.rotors,
             temperatures: vec![0.0; model.channels()],
         })
     }
@@ -199,6 +202,19 @@ impl CreakWorld {
                 b.set_linvel(Vector::new(v[0], v[1], v[2]), true);
             }
         }
+        self.finish_placement(time, delta_t, holding_forces, dropped)
+    }
+
+    /// The end of a quasi-static placement (bodies placed): the friction joints' holding
+    /// forces, then the pipeline's rows and energy ledger (`dropped`: the kinetic energy
+    /// the placement removed).
+    pub(super) fn finish_placement(
+        &mut self,
+        time: f64,
+        delta_t: &[f64],
+        holding_forces: &[f64],
+        dropped: f64,
+    ) -> Result<(), SceneError> {
         for (j, f) in self
             .creak
             .joints_mut()
@@ -292,6 +308,24 @@ impl CreakWorld {
     ) {
         if let Some(j) = self.creak.joints_mut().as_mut_slice().get_mut(index) {
             j.set_law(law);
+        }
+    }
+
+    /// The slip events completed since the last call, with the handle of the joint or
+    /// seat that slipped ([`CreakPipeline::drain_events`]); [`CreakWorld::event_id`] or
+    /// [`super::NamedHandles::name_of`] name it.
+    pub fn drain_events(&mut self) -> Vec<super::DrainedEvent> {
+        self.creak.drain_events()
+    }
+
+    /// The event id of an event source: the index of the structure joint it lowers
+    /// ([`SceneModel::joint_id`], [`super::SceneSeat::id`]).
+    pub fn event_id(&self, source: super::EventSource) -> Option<usize> {
+        match source {
+            super::EventSource::Joint(h) => {
+                (h.index() < self.model.joints().len()).then(|| self.model.joint_id(h.index()))
+            }
+            super::EventSource::Seat(h) => self.model.seats().get(h.index()).map(|s| s.id),
         }
     }
 

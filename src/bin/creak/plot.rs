@@ -4,7 +4,8 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 
-use thermal_creak::catalog::{plots, Catalog, CatalogError, CatalogOptions};
+use thermal_creak::catalog::plots::PlotOptions;
+use thermal_creak::catalog::{plots, Catalog, CatalogError, CatalogOptions, DEFAULT_TOP};
 use thermal_creak::rundir::{RunSummary, SUMMARY_FILE};
 use thermal_creak::structure::Structure;
 
@@ -14,7 +15,7 @@ use crate::{usage, CliError};
 /// histories.csv) into DIR/plots/.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak plot out/element   (the structure file recorded in summary.json)"
+    after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak plot out/element   (the structure file recorded in summary.json)\n  creak plot out/element --top 10   (figures of the 10 most energetic events)"
 )]
 pub struct PlotArgs {
     /// The run directory (written by `creak run`).
@@ -23,6 +24,10 @@ pub struct PlotArgs {
     /// structure file recorded in DIR/summary.json.
     #[arg(long)]
     pub structure: Option<PathBuf>,
+    /// How many events get their own figures (response, band-pass, spectrum, record):
+    /// the top N by released energy.
+    #[arg(long, default_value_t = DEFAULT_TOP)]
+    pub top: usize,
     /// Print nothing on success.
     #[arg(long)]
     pub quiet: bool,
@@ -98,9 +103,15 @@ pub fn catalog(dir: &Path, structure: &Structure) -> Result<Catalog, CliError> {
     Catalog::build(dir, structure, &CatalogOptions::default()).map_err(usage)
 }
 
-/// Draw the plots; returns the files written.
-pub fn draw(dir: &Path, structure: &Structure, cat: &Catalog) -> Result<Vec<PathBuf>, CliError> {
-    plots::write_plots(dir, structure, cat).map_err(classify)
+/// Draw the plots, the top `top` events by released energy with their own figures;
+/// returns the files written.
+pub fn draw(
+    dir: &Path,
+    structure: &Structure,
+    cat: &Catalog,
+    top: usize,
+) -> Result<Vec<PathBuf>, CliError> {
+    plots::write_plots_with(dir, structure, cat, &PlotOptions::default().top(top)).map_err(classify)
 }
 
 /// Run `creak plot`.
@@ -108,7 +119,7 @@ pub fn run(args: PlotArgs) -> Result<(), CliError> {
     check_dir(&args.dir)?;
     let structure = structure_of(&args.dir, args.structure.as_deref())?;
     let cat = catalog(&args.dir, &structure)?;
-    let files = draw(&args.dir, &structure, &cat)?;
+    let files = draw(&args.dir, &structure, &cat, args.top)?;
     if !args.quiet {
         println!(
             "{}: {} events; {} plots in {}",

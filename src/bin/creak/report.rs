@@ -4,7 +4,9 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use thermal_creak::rundir::RunDirError;
+use thermal_creak::catalog::{plots::event_figures, top_events, DEFAULT_TOP};
+use thermal_creak::report::ReportOptions;
+use thermal_creak::rundir::{read_events, RunDirError, EVENTS_FILE};
 
 use crate::plot::{catalog, check_dir, classify, draw, structure_of};
 use crate::{usage, CliError};
@@ -17,7 +19,7 @@ use crate::{usage, CliError};
 /// |dT|, heating/cooling split, steps, energies, peaks and which joints slip.
 #[derive(Args, Debug)]
 #[command(
-    after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak report out/element --title \"Creak element, 10 K ramp\"\n  creak report out/sweep   (a sweep folder: its distributions)"
+    after_help = "Example:\n  creak run urdf/creak_element.urdf --load scenarios/creak_element_ramp.toml --out out/element\n  creak report out/element --title \"Creak element, 10 K ramp\"\n  creak report out/element --top 10   (panels of the 10 most energetic events)\n  creak report out/sweep   (a sweep folder: its distributions)"
 )]
 pub struct ReportArgs {
     /// The run directory (written by `creak run`) or a sweep folder (`creak sweep plan`).
@@ -29,6 +31,11 @@ pub struct ReportArgs {
     /// Report title (default: the structure name and the directory).
     #[arg(long)]
     pub title: Option<String>,
+    /// How many events get their own panels (response, band-pass, spectrum with the
+    /// natural frequencies, triggered record): the top N by released energy. Their
+    /// figures are drawn when missing.
+    #[arg(long, default_value_t = DEFAULT_TOP)]
+    pub top: usize,
     /// Rebuild the catalogue and the plots even if they exist.
     #[arg(long)]
     pub rebuild: bool,
@@ -47,6 +54,25 @@ fn has_plots(dir: &std::path::Path) -> bool {
             })
         })
     })
+}
+
+/// Whether the figures of the top `top` events are missing from `dir/plots` (a run
+/// without sensor columns in its histories has no event figures to miss).
+fn missing_event_figures(dir: &std::path::Path, top: usize) -> bool {
+    let Ok(events) = read_events(&dir.join(EVENTS_FILE)) else {
+        return false;
+    };
+    let plots = dir.join("plots");
+    // The response figure exists for every plotted event of a run with sensors.
+    let mut head = String::new();
+    let has_sensors = std::fs::File::open(dir.join("histories.csv"))
+        .map(std::io::BufReader::new)
+        .and_then(|mut r| std::io::BufRead::read_line(&mut r, &mut head))
+        .is_ok_and(|_| head.contains(",acc_") || head.contains(",sensor_"));
+    has_sensors
+        && top_events(&events, top)
+            .into_iter()
+            .any(|k| !plots.join(&event_figures(k)[0]).is_file())
 }
 
 /// `creak report SWEEP`: the distributions of a sweep (its folder has a `plan.toml`).
@@ -73,7 +99,10 @@ pub fn run(args: ReportArgs) -> Result<(), CliError> {
     }
     check_dir(&args.dir)?;
     let need_catalog = args.rebuild || !args.dir.join("catalog.json").is_file();
-    let need_plots = args.rebuild || !has_plots(&args.dir);
+    let need_plots = args.rebuild
+        || !has_plots(&args.dir)
+        || !args.dir.join("plots/structure.png").is_file()
+        || missing_event_figures(&args.dir, args.top);
     let mut name = None;
     if need_catalog || need_plots {
         let structure = structure_of(&args.dir, args.structure.as_deref())?;
@@ -87,7 +116,7 @@ pub fn run(args: ReportArgs) -> Result<(), CliError> {
             }
         }
         if need_plots {
-            let files = draw(&args.dir, &structure, &cat)?;
+            let files = draw(&args.dir, &structure, &cat, args.top)?;
             if !args.quiet {
                 println!(
                     "wrote {} plots into {}",
@@ -109,7 +138,8 @@ pub fn run(args: ReportArgs) -> Result<(), CliError> {
         Some(n) => format!("{n}: thermal creak run {}", args.dir.display()),
         None => format!("Thermal creak run {}", args.dir.display()),
     });
-    let out = thermal_creak::report::write_report(&args.dir, &title).map_err(|e| match e {
+    let opts = ReportOptions::new(title).top(args.top);
+    let out = thermal_creak::report::write_report_with(&args.dir, &opts).map_err(|e| match e {
         e @ (RunDirError::Json { .. }
         | RunDirError::Malformed { .. }
         | RunDirError::MissingColumn { .. }) => usage(e),

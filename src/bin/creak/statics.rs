@@ -168,8 +168,16 @@ pub fn run(args: StaticsArgs) -> Result<(), CliError> {
         .iter()
         .map(|x| json!({"node": s.node(x.node).name, "force": [x.force.x, x.force.y, x.force.z]}))
         .collect();
+    let stability = fe::stability(&s, &r);
+    warn_unstable(&stability);
     if args.json {
+        let stability = match &stability {
+            Ok(st) => json!({"load_factor": st.load_factor, "dominant_node": st.dominant_node,
+                             "equations": st.equations}),
+            Err(e) => json!({"skipped": e.to_string()}),
+        };
         let v = json!({"members": members, "cables": cables, "joints": joints, "buckling": buckling,
+                       "stability": stability,
                        "reactions": reactions, "cable_iterations": r.cable_iterations});
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
@@ -223,5 +231,42 @@ pub fn run(args: StaticsArgs) -> Result<(), CliError> {
             b.load_ratio
         );
     }
+    print_stability(&stability);
     Ok(())
+}
+
+/// Warn when the statics state is past its linear buckling load.
+fn warn_unstable(stability: &Result<fe::Stability, fe::FeError>) {
+    if let Ok(fe::Stability {
+        load_factor: Some(lambda),
+        ..
+    }) = stability
+    {
+        if *lambda <= 1.0 {
+            eprintln!(
+                "warning: the structure is not stable in this state: its forces exceed the \
+                 linear buckling load (load factor {lambda:.4} <= 1); a geometrically \
+                 nonlinear run (the rapier scene) will not hold it"
+            );
+        }
+    }
+}
+
+/// The stability line of the text output.
+fn print_stability(stability: &Result<fe::Stability, fe::FeError>) {
+    match stability {
+        Ok(st) => match st.load_factor {
+            Some(lambda) => println!(
+                "stability (geometric stiffness, {} equations): the forces x {lambda:.4} buckle \
+                 the structure (mode largest at node {})",
+                st.equations,
+                st.dominant_node.as_deref().unwrap_or("-")
+            ),
+            None => println!(
+                "stability (geometric stiffness, {} equations): no compression can buckle it",
+                st.equations
+            ),
+        },
+        Err(e) => println!("stability: not checked ({e})"),
+    }
 }

@@ -21,6 +21,7 @@
 
 use nalgebra::DVector;
 
+use super::seats::SeatRows;
 use super::QuasiStatic;
 use crate::scene::linear::block;
 
@@ -35,6 +36,8 @@ pub(super) struct Influence {
     /// Computed at the first slack check that needs them (not during the active-set
     /// iteration, whose intermediate sets only need the joints' rows).
     cables: Option<Vec<CableBound>>,
+    /// Each seat's moment and pressing-force rows.
+    seats: Vec<SeatRows>,
 }
 
 /// How fast a cable's tension can change (module documentation).
@@ -69,6 +72,7 @@ impl Influence {
             channels: 0,
             joints: Vec::new(),
             cables: None,
+            seats: Vec::new(),
         }
     }
 
@@ -92,6 +96,7 @@ impl Influence {
             channels,
             joints,
             cables: None,
+            seats: qs.seat_rows(),
         }
     }
 
@@ -119,6 +124,16 @@ impl Influence {
             });
         }
         self.cables = Some(cables);
+    }
+
+    /// The seats' rows.
+    pub fn seat_rows(&self) -> &[SeatRows] {
+        &self.seats
+    }
+
+    /// A row at inputs `x` and slips past the initial ones `s`.
+    pub fn evaluate(&self, row: &[f64], x: &[f64], s: &[f64]) -> f64 {
+        self.eval(row, x, s)
     }
 
     fn eval(&self, row: &[f64], delta_t: &[f64], s: &[f64]) -> f64 {
@@ -153,9 +168,9 @@ impl Influence {
 impl QuasiStatic {
     /// `w . f(dT, s)` as coefficients `[constant, per channel..., per slip...]`: the same
     /// load rows as [`QuasiStatic::solve`] assembles, dotted with `w`.
-    fn load_coefficients(&self, w: &DVector<f64>) -> Vec<f64> {
+    pub(super) fn load_coefficients(&self, w: &DVector<f64>) -> Vec<f64> {
         let channels = self.channels;
-        let mut row = vec![0.0; 1 + channels + self.joints.len()];
+        let mut row = vec![0.0; 1 + channels + self.slip_count()];
         for m in self.assembly.members() {
             let n_per_k = m.stiffness * m.thermal_elongation;
             row[1 + m.channel] += n_per_k * push(w, m.a, m.b, m.axis);
@@ -172,6 +187,19 @@ impl QuasiStatic {
         }
         for (k, j) in self.joints.iter().enumerate() {
             row[1 + channels + k] += j.stiffness * push(w, j.dofs.slider, j.dofs.pin, j.dofs.axis);
+        }
+        for c in self.assembly.couplings() {
+            let Some(k) = c.stiffness else { continue };
+            let wg: f64 = c.terms.iter().map(|&(d, g)| g * w[d]).sum();
+            for &(input, r) in &c.rest {
+                row[1 + input] += k * r * wg;
+            }
+        }
+        let nj = self.joints.len();
+        for (r, h) in self.seat_rows.iter().enumerate() {
+            let c = &self.assembly.couplings()[h.coupling];
+            let wg: f64 = c.terms.iter().map(|&(d, g)| g * w[d]).sum();
+            row[1 + channels + nj + r] += h.stiffness * wg;
         }
         row
     }

@@ -6,7 +6,7 @@
 use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 
 use crate::fe::{SkylineCholesky, SkylineMatrix};
-use crate::scene::linear::{add_axial, LinearAssembly, Spring};
+use crate::scene::linear::{add_axial, add_coupling, Coupling, LinearAssembly, Spring};
 
 /// Models with more DOFs than this use skyline matrices. Every shipped structure is below
 /// it (the largest, `ipex_all_joints`, has 112 nodes: at most 336 DOFs), so they keep the
@@ -40,6 +40,14 @@ fn envelope(asm: &LinearAssembly) -> Vec<usize> {
             for f in &mut first[d..d + 3] {
                 *f = (*f).min(lo);
             }
+        }
+    }
+    for c in asm.couplings() {
+        let Some(lo) = c.terms.iter().map(|t| t.0).min() else {
+            continue;
+        };
+        for &(d, _) in &c.terms {
+            first[d] = first[d].min(lo);
         }
     }
     first
@@ -104,6 +112,29 @@ impl QsMatrix {
         for s in asm.springs() {
             if let Some(kk) = value(s) {
                 self.add_axial(s.a, s.b, s.axis, kk);
+            }
+        }
+    }
+
+    /// Add `value(coupling)` of every coupling of `asm` (`k g g^T`), in assembly order.
+    pub fn add_couplings(
+        &mut self,
+        asm: &LinearAssembly,
+        value: impl Fn(&Coupling) -> Option<f64>,
+    ) {
+        for c in asm.couplings() {
+            let Some(kk) = value(c) else { continue };
+            match self {
+                QsMatrix::Dense(k) => add_coupling(k, c, kk),
+                QsMatrix::Skyline(k) => {
+                    for &(p, gp) in &c.terms {
+                        for &(q, gq) in &c.terms {
+                            if q <= p {
+                                k.add(p, q, kk * gp * gq);
+                            }
+                        }
+                    }
+                }
             }
         }
     }

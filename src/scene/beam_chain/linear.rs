@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{DMatrix, Matrix3, Matrix6, Vector3};
 
-use super::layout::{AxisSpring, BeamChain};
+use super::layout::{AxisSpring, BeamChain, ChainJoint};
 use crate::fe::dense_eigen::generalized_symmetric;
 use crate::scene::SceneError;
 
@@ -72,6 +72,39 @@ impl BeamChain {
         k
     }
 
+    /// The linearisation of chain joint `j`: its stiffness `D` (6x6, world axes: the
+    /// linear axes' block, then the angular axes') and, per body it joins, the signed map
+    /// `B` from that body's six DOFs (translation of its origin, rotation vector; world
+    /// axes) to the relative motion at the joint (`B_b q_b - B_a q_a`,
+    /// `B = [I, -[r]x; 0, I]` with `r` the joint point less the body's origin, which
+    /// `origin(body)` gives). The joint's energy is `sum_pq q_p^T B_p^T D B_q q_q / 2`.
+    pub(crate) fn joint_linear(
+        &self,
+        j: &ChainJoint,
+        origin: impl Fn(usize) -> Vector3<f64>,
+    ) -> (Matrix6<f64>, Vec<(usize, Matrix6<f64>)>) {
+        let r = self.rotation();
+        let ks = self.axis_stiffness(&j.axes);
+        let kl = r.transpose() * Matrix3::from_diagonal(&Vector3::new(ks[0], ks[1], ks[2])) * r;
+        let ka = r.transpose() * Matrix3::from_diagonal(&Vector3::new(ks[3], ks[4], ks[5])) * r;
+        let mut d = Matrix6::zeros();
+        d.fixed_view_mut::<3, 3>(0, 0).copy_from(&kl);
+        d.fixed_view_mut::<3, 3>(3, 3).copy_from(&ka);
+        let x = self.point(j.position);
+        let ends = [(j.a, -1.0), (j.b, 1.0)]
+            .into_iter()
+            .filter_map(|(body, sign)| {
+                body.map(|bi| {
+                    let rc = x - origin(bi);
+                    let mut bm = Matrix6::identity();
+                    bm.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-skew(&rc)));
+                    (bi, bm * sign)
+                })
+            })
+            .collect();
+        (d, ends)
+    }
+
     /// The linearised stiffness and mass.
     pub fn linear(&self) -> ChainLinear {
         let nb = self.bodies().len();
@@ -87,25 +120,7 @@ impl BeamChain {
                 .copy_from(&inertia);
         }
         for j in self.joints() {
-            let ks = self.axis_stiffness(&j.axes);
-            let kl = r.transpose() * Matrix3::from_diagonal(&Vector3::new(ks[0], ks[1], ks[2])) * r;
-            let ka = r.transpose() * Matrix3::from_diagonal(&Vector3::new(ks[3], ks[4], ks[5])) * r;
-            let mut d = Matrix6::zeros();
-            d.fixed_view_mut::<3, 3>(0, 0).copy_from(&kl);
-            d.fixed_view_mut::<3, 3>(3, 3).copy_from(&ka);
-            let x = self.point(j.position);
-            // Relative motion at the joint: B_b q_b - B_a q_a, B = [I, -[r]x; 0, I].
-            let ends: Vec<(usize, Matrix6<f64>)> = [(j.a, -1.0), (j.b, 1.0)]
-                .into_iter()
-                .filter_map(|(body, sign)| {
-                    body.map(|bi| {
-                        let rc = x - self.point(self.bodies()[bi].center);
-                        let mut bm = Matrix6::identity();
-                        bm.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-skew(&rc)));
-                        (bi, bm * sign)
-                    })
-                })
-                .collect();
+            let (d, ends) = self.joint_linear(j, |bi| self.point(self.bodies()[bi].center));
             for (p, bp) in &ends {
                 for (q, bq) in &ends {
                     let kpq = bp.transpose() * d * bq;

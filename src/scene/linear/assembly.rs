@@ -19,6 +19,7 @@
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
+use super::rotations::{couplings, Coupling, RotatingLayout};
 use crate::scene::{Lateral, MemberKind, NodeSupport, SceneModel};
 
 /// What an axial spring of the assembly is.
@@ -124,30 +125,53 @@ pub(crate) struct LinearAssembly {
     restrained: Vec<usize>,
     channels: usize,
     stiffest: f64,
+    /// The rotating bodies' DOFs (a scene with frame members or seats; `None`: a truss).
+    rotating: Option<RotatingLayout>,
+    /// The rows coupling rotating bodies (empty for a truss).
+    couplings: Vec<Coupling>,
 }
 
 impl LinearAssembly {
     /// The assembly of `model`.
     pub fn new(model: &SceneModel) -> Self {
-        let mut dof_of = vec![None; model.nodes().len()];
-        let mut ndof = 0;
-        for (i, n) in model.nodes().iter().enumerate() {
-            if n.support == NodeSupport::Free {
-                dof_of[i] = Some(ndof);
-                ndof += 3;
+        let rotating = model.has_rotations().then(|| RotatingLayout::new(model));
+        let (dof_of, ndof) = match &rotating {
+            Some(l) => (l.dof_of.clone(), l.ndof),
+            None => {
+                let mut dof_of = vec![None; model.nodes().len()];
+                let mut ndof = 0;
+                for (i, n) in model.nodes().iter().enumerate() {
+                    if n.support == NodeSupport::Free {
+                        dof_of[i] = Some(ndof);
+                        ndof += 3;
+                    }
+                }
+                (dof_of, ndof)
             }
-        }
+        };
         let mut mass = vec![0.0; ndof];
         for (i, n) in model.nodes().iter().enumerate() {
             if let Some(d) = dof_of[i] {
                 mass[d..d + 3].iter_mut().for_each(|m| *m = n.mass);
             }
         }
+        if let Some(l) = &rotating {
+            for b in &l.bodies {
+                for p in 0..6 {
+                    mass[b.dof + p] = b.mass[(p, p)];
+                }
+            }
+        }
+        let chains = model
+            .frames()
+            .iter()
+            .map(|f| f.chain.largest_stiffness(false))
+            .fold(0.0, f64::max);
         let stiffest = model
             .members()
             .iter()
             .map(|m| m.stiffness)
-            .fold(0.0, f64::max)
+            .fold(chains, f64::max)
             .max(1e-300);
         let mut asm = Self {
             dof_of,
@@ -159,10 +183,16 @@ impl LinearAssembly {
             restrained: Vec::new(),
             channels: model.channels(),
             stiffest,
+            couplings: Vec::new(),
+            rotating,
         };
         asm.add_members(model);
         asm.add_supports(model);
         asm.add_joints(model);
+        if let Some(l) = &asm.rotating {
+            asm.couplings = couplings(model, l, stiffest);
+            asm.channels = model.channels() + 2 * model.frames().len();
+        }
         asm
     }
 
@@ -305,6 +335,23 @@ impl LinearAssembly {
         self.stiffest
     }
 
+    /// The rotating bodies' layout (`None`: a truss).
+    pub fn rotating(&self) -> Option<&RotatingLayout> {
+        self.rotating.as_ref()
+    }
+
+    /// The coupling rows of the rotating bodies, in assembly order (empty for a truss).
+    pub fn couplings(&self) -> &[Coupling] {
+        &self.couplings
+    }
+
+    /// Number of inputs the loads are affine in: the temperature channels, then (a scene
+    /// with frame members) each frame's two through-section differences `[y, z]` (K, its
+    /// section axes).
+    pub fn inputs(&self) -> usize {
+        self.channels
+    }
+
     /// Every axial spring, in assembly order (for consumers with their own storage).
     pub fn springs(&self) -> &[Spring] {
         &self.springs
@@ -333,6 +380,14 @@ impl LinearAssembly {
             add_axial_load(column.as_mut_slice(), m.a, m.b, m.axis, n_per_k);
             // The pretension pulls the ends together: the push of `P0` from b to a.
             add_axial_load(pretension.as_mut_slice(), m.b, m.a, m.axis, m.pretension);
+        }
+        for c in &self.couplings {
+            let Some(k) = c.stiffness else { continue };
+            for &(input, r) in &c.rest {
+                for &(d, g) in &c.terms {
+                    thermal[(d, input)] += k * r * g;
+                }
+            }
         }
         (thermal, pretension)
     }
@@ -372,7 +427,7 @@ fn unit(d: usize) -> [f64; 3] {
 }
 
 /// Two unit vectors perpendicular to the unit `s` and to each other.
-fn perpendiculars(s: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+pub(crate) fn perpendiculars(s: [f64; 3]) -> ([f64; 3], [f64; 3]) {
     let t = if s[0].abs() < 0.9 {
         [1.0, 0.0, 0.0]
     } else {
@@ -416,6 +471,15 @@ pub(crate) fn add_axial(
                 k[(a + p, b + q)] -= v;
                 k[(b + p, a + q)] -= v;
             }
+        }
+    }
+}
+
+/// Add `kk g g^T` of coupling `c` to the dense stiffness `k`.
+pub(crate) fn add_coupling(k: &mut DMatrix<f64>, c: &Coupling, kk: f64) {
+    for &(p, gp) in &c.terms {
+        for &(q, gq) in &c.terms {
+            k[(p, q)] += kk * gp * gq;
         }
     }
 }

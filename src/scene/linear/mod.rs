@@ -4,13 +4,15 @@
 //! ([`LinearAssembly`]) is the one the multi-rate driver's quasi-static model uses.
 
 mod assembly;
+mod rotations;
 
 use nalgebra::{DMatrix, DVector};
 
 pub(crate) use assembly::{
-    add_axial, add_axial_load, block, dot, mass_scaled_eigen, JointDofs, LinearAssembly, MemberRow,
-    Spring, SpringKind,
+    add_axial, add_axial_load, add_coupling, block, dot, mass_scaled_eigen, JointDofs,
+    LinearAssembly, MemberRow, Spring, SpringKind,
 };
+pub(crate) use rotations::{BodyKey, Coupling, CouplingKind};
 
 use super::{SceneError, SceneModel};
 
