@@ -402,7 +402,7 @@ pub struct SeatSummary {
     /// direction under the load at the end of the run.
     pub direction: [f64; 3],
     /// `k1` is infinite (the socket is held rigidly): the element is run with the
-    /// socket side [`RIGID_SOCKET_RATIO`] times stiffer than the slider's.
+    /// socket side [`RIGID_SOCKET_RATIO`] times stiffer and heavier than the slider's.
     pub rigid_socket: bool,
     /// Normal load through the seat at the reference state, N (0 for fixed limits).
     pub normal_load_n: f64,
@@ -411,9 +411,9 @@ pub struct SeatSummary {
     pub normal_load_change_n: f64,
 }
 
-/// The socket side's stiffness over the slider side's for a seat whose socket is held
-/// rigidly (its element has one DOF): large enough that the series stiffness is the
-/// slider's to 1e-6, small enough for the element's exact pieces.
+/// The socket side's stiffness and inertia over the slider side's for a seat whose socket
+/// is held rigidly (its element has one DOF): the series stiffness is the slider's to
+/// 1e-6, the socket rings at the slider's frequency with 1e-6 of its velocity.
 pub const RIGID_SOCKET_RATIO: f64 = 1e6;
 
 fn is_zero(x: &f64) -> bool {
@@ -588,7 +588,9 @@ pub fn compare_with(
     } else {
         axial_rom(structure, joint, load, &field, t_end, options)?
     };
-    run_and_compare(structure, id, load, &field, t_end, options, rom, out, progress)
+    run_and_compare(
+        structure, id, load, &field, t_end, options, rom, out, progress,
+    )
 }
 
 /// The friction joint `joint` of `structure`, or an error listing its joints.

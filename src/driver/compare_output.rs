@@ -34,18 +34,24 @@ impl Comparison {
         let rt: Vec<f64> = self.rom_run.samples.iter().map(|s| s.t).collect();
         let rdx: Vec<f64> = self.rom_run.samples.iter().map(|s| s.dx).collect();
         let rf: Vec<f64> = self.rom_run.samples.iter().map(|s| s.force).collect();
+        // A seat's slip is a rotation, its interface force a moment.
+        let (slip_label, force_label) = if self.element.seat.is_some() {
+            ("slip (rad)", "seat moment (N m)")
+        } else {
+            ("slip dx (m)", "interface force (N)")
+        };
         TimeSeriesFigure::new(format!(
             "{} / {}: rapier vs reduced-order model",
             self.structure, self.joint
         ))
         .x_label("time (s)")
         .panel(
-            Panel::new("slip dx (m)")
+            Panel::new(slip_label)
                 .series("rapier", t, slip)
                 .series("ROM", &rt, &rdx),
         )
         .panel(
-            Panel::new("interface force (N)")
+            Panel::new(force_label)
                 .series("rapier", t, force)
                 .series("ROM", &rt, &rf),
         )

@@ -133,9 +133,7 @@ fn seat_histories(
     let mut coefficients = vec![[0.0; 4]; channels.len()];
     for (c, k) in coefficients.iter_mut().enumerate() {
         if samples.iter().any(|v| v[c] != 0.0) {
-            *k = influence
-                .rotations(s, &channels.unit(s, c))
-                .map_err(fe)?;
+            *k = influence.rotations(s, &channels.unit(s, c)).map_err(fe)?;
         }
     }
     let mut h = SeatHistories {
@@ -170,18 +168,16 @@ pub(super) fn seat_rom(
     let joint = s.friction_joint(id);
     let h = seat_histories(s, id, &p, field, t_end)?;
     let rigid = p.k1.is_infinite();
-    // A rigid socket: one DOF, run as a socket side much stiffer than the slider's.
+    // A rigid socket: one DOF, run as a socket side much stiffer and heavier than the
+    // slider's (the same frequency, a velocity RIGID_SOCKET_RATIO times smaller: a light
+    // stiff socket would ring fast and re-stick the seat at once).
     let (k1, m1) = if rigid {
-        (RIGID_SOCKET_RATIO * p.k2, p.m2)
+        (RIGID_SOCKET_RATIO * p.k2, RIGID_SOCKET_RATIO * p.m2)
     } else {
         (p.k1, p.m1)
     };
     let hs = options.solver.substep_dt();
-    let w1 = if rigid {
-        f64::INFINITY
-    } else {
-        (k1 / m1).sqrt() * hs
-    };
+    let w1 = (k1 / m1).sqrt() * hs;
     let w2 = (p.k2 / p.m2).sqrt() * hs;
     let chosen = choose_for_omega_h(options.rom, w1, w2);
     let beta = options.damping_beta;
@@ -245,7 +241,7 @@ pub(super) fn seat_rom(
         p.kind.name(),
         if rigid {
             format!(
-                "; its socket is held rigidly, run as k1 = {RIGID_SOCKET_RATIO:e} k2 (one DOF)"
+                "; its socket is held rigidly, run as k1 = {RIGID_SOCKET_RATIO:e} k2, m1 = {RIGID_SOCKET_RATIO:e} m2 (one DOF)"
             )
         } else {
             String::new()
@@ -274,9 +270,10 @@ pub(super) fn seat_rom(
             reference_force: p.reference_moment,
             seat: Some(SeatSummary {
                 kind: p.kind.name(),
-                direction: p.direction,
+                // `+ 0.0` writes a negative zero as 0.
+                direction: p.direction.map(|x| x + 0.0),
                 rigid_socket: rigid,
-                normal_load_n: p.normal_load,
+                normal_load_n: p.normal_load + 0.0,
                 normal_load_change_n: change,
             }),
         },

@@ -225,14 +225,21 @@ pub struct SeatInfluence {
 impl SeatInfluence {
     /// The influence of seat `joint` of `s` about the unit direction `direction`
     /// (structure frame; a pin's is its axis).
-    pub fn new(s: &Structure, joint: FrictionJointId, direction: [f64; 3]) -> Result<Self, FeError> {
+    pub fn new(
+        s: &Structure,
+        joint: FrictionJointId,
+        direction: [f64; 3],
+    ) -> Result<Self, FeError> {
         let ji = seat_joint(s, joint)?;
         let j = &s.friction_joints()[ji];
         let d = Vector3::from(direction);
         if !(d.iter().all(|x| x.is_finite()) && (d.norm() - 1.0).abs() < 1e-9) {
             return Err(FeError::BadInput {
                 parameter: "direction",
-                message: format!("the slip direction of seat `{}` must be a unit vector, got {direction:?}", j.name),
+                message: format!(
+                    "the slip direction of seat `{}` must be a unit vector, got {direction:?}",
+                    j.name
+                ),
             });
         }
         let nj = s.friction_joints().len();
@@ -260,7 +267,15 @@ impl SeatInfluence {
                 ),
             });
         }
-        Ok(Self { ji, pin, slider, d, linear, unit, per_slip })
+        Ok(Self {
+            ji,
+            pin,
+            slider,
+            d,
+            linear,
+            unit,
+            per_slip,
+        })
     }
 
     /// The free thermal rotations `x1t`, `x2t` (rad) of the socket and the slider about
