@@ -397,7 +397,7 @@ pub struct ElementSummary {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct SeatSummary {
     /// `pin` or `ball`.
-    pub kind: &'static str,
+    pub kind: crate::structure::SlipKind,
     /// The unit slip direction `d` (structure frame): a pin's axis, a ball's moment
     /// direction under the load at the end of the run.
     pub direction: [f64; 3],

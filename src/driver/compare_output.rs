@@ -29,7 +29,11 @@ impl Comparison {
     #[cfg(feature = "plot")]
     pub fn write_png(&self, out: &Path) -> Result<(), DriverError> {
         let h = Histories::read_dir(&out.join("rapier"))?;
-        let [slip, force] = joint_columns(&self.joint);
+        let kind = self
+            .element
+            .seat
+            .map_or(crate::structure::SlipKind::Axial, |s| s.kind);
+        let [slip, force] = joint_columns(&self.joint, kind);
         let (t, slip, force) = (h.time(), h.require(&slip)?, h.require(&force)?);
         let rt: Vec<f64> = self.rom_run.samples.iter().map(|s| s.t).collect();
         let rdx: Vec<f64> = self.rom_run.samples.iter().map(|s| s.dx).collect();

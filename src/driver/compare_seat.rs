@@ -269,7 +269,7 @@ pub(super) fn seat_rom(
             omega: p.omega1,
             reference_force: p.reference_moment,
             seat: Some(SeatSummary {
-                kind: p.kind.name(),
+                kind: p.kind,
                 // `+ 0.0` writes a negative zero as 0.
                 direction: p.direction.map(|x| x + 0.0),
                 rigid_socket: rigid,

@@ -2,7 +2,8 @@
 //! name.
 //!
 //! Columns, in order: `t_s`; `T_<group>_K` per temperature group (the mean of its members
-//! and cables); `slip_<joint>_m`, `force_<joint>_N` per friction joint;
+//! and cables); `slip_<joint>_m`, `force_<joint>_N` per axial friction joint and
+//! `slip_<joint>_rad`, `moment_<joint>_N_m` per seat ([`joint_columns`]);
 //! `acc_<node>_<x|y|z>_m_s2` per acceleration node; `sensor_<name>_<unit>` per sensor
 //! (band-limited, no noise floor; units [`SENSOR_UNITS`]); `kinetic_J`, `stored_J`.
 
@@ -10,7 +11,7 @@ use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
-use crate::structure::Structure;
+use crate::structure::{SlipKind, Structure};
 
 use super::RunDirError;
 
@@ -28,9 +29,15 @@ pub fn acceleration_column(node: &str, axis: &str) -> String {
     format!("acc_{node}_{axis}_m_s2")
 }
 
-/// The column of a joint's slip (`slip_<joint>_m`) or interface force (`force_<joint>_N`).
-pub fn joint_columns(joint: &str) -> [String; 2] {
-    [format!("slip_{joint}_m"), format!("force_{joint}_N")]
+/// The columns of a joint's slip and interface force: `slip_<joint>_m` and
+/// `force_<joint>_N` for an axial joint; a seat's slip is a rotation and its interface
+/// force a moment, `slip_<joint>_rad` and `moment_<joint>_N_m`.
+pub fn joint_columns(joint: &str, kind: SlipKind) -> [String; 2] {
+    if kind.is_rotation() {
+        [format!("slip_{joint}_rad"), format!("moment_{joint}_N_m")]
+    } else {
+        [format!("slip_{joint}_m"), format!("force_{joint}_N")]
+    }
 }
 
 /// Streams `histories.csv` (see the module documentation for the columns).
@@ -52,7 +59,7 @@ pub struct HistoryRow<'a> {
     pub member_temps: &'a [f64],
     /// Cable temperatures (K), in structure order.
     pub cable_temps: &'a [f64],
-    /// Per friction joint: slip (m) and interface force (N).
+    /// Per friction joint: slip and interface force (m and N; a seat's rad and N m).
     pub joints: &'a [(f64, f64)],
     /// Per acceleration node: acceleration (m/s²).
     pub accelerations: &'a [[f64; 3]],
@@ -86,7 +93,7 @@ impl HistoryWriter {
             let _ = write!(header, ",T_{g}_K");
         }
         for j in structure.friction_joints() {
-            let [slip, force] = joint_columns(&j.name);
+            let [slip, force] = joint_columns(&j.name, j.kind);
             let _ = write!(header, ",{slip},{force}");
         }
         for n in accel_names {

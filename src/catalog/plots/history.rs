@@ -80,7 +80,7 @@ impl Figures<'_> {
         .x_label("time (s)");
         let ends = [time[0], time[time.len() - 1]];
         for j in joints {
-            let [slip_column, force_column] = joint_columns(&j.name);
+            let [slip_column, force_column] = joint_columns(&j.name, j.kind);
             let f = h.require(&force_column)?;
             let s = h.require(&slip_column)?;
             let own: Vec<f64> = self
