@@ -12,6 +12,7 @@ use super::frame_chain::FrameChain;
 use super::thermal_member::ThermalMember;
 use super::SceneError;
 use crate::friction::{FrictionInput, FrictionLaw, StickSlip};
+use crate::structure::SlipKind;
 
 /// Stiffness of the rigid angle anchor (an `AccelerationBased` motor this stiff is a hard
 /// angle constraint with a moment cap), as the axial joints' anchor.
@@ -43,6 +44,14 @@ pub enum SeatKind {
 }
 
 impl SeatKind {
+    /// The structure's slip kind of this seat.
+    pub fn slip_kind(self) -> SlipKind {
+        match self {
+            SeatKind::Pin { .. } => SlipKind::Pin,
+            SeatKind::Ball => SlipKind::Ball,
+        }
+    }
+
     fn axes(self) -> usize {
         match self {
             SeatKind::Pin { .. } => 1,
@@ -385,34 +394,26 @@ impl SeatJoint {
             NormalSource::Scene { members, frames } => (members, frames),
         };
         let (members, bodies) = (sources.members, sources.bodies);
-        let mut compression = 0.0;
-        let mut resultant = Vector::ZERO;
+        let mut forces = Vec::with_capacity(frames.len() + list.len());
         for &(f, end) in frames {
             let c = sources.chains.get(f)?;
             let n = c.axial_force(end, bodies, sources.impulse_joints)?;
             // The member's axis pointing away from the seat (at its end `end`).
-            let a = v3(c.axis());
-            let away = if end == 0 { a } else { -a };
-            compression -= n;
-            resultant += away * n;
+            let a = c.axis();
+            forces.push((n, if end == 0 { a } else { a.map(|x| -x) }));
         }
         for &i in list {
             let m = members.get(i)?;
             let (e, _) = m.elongation(bodies)?;
-            let n = m.elastic_force(e);
             // Unit vector of the member pointing away from the slider.
             let away = if m.body_a == self.slider {
-                v3(m.axis)
+                m.axis
             } else {
-                -v3(m.axis)
+                m.axis.map(|x| -x)
             };
-            compression -= n;
-            resultant += away * n;
+            forces.push((m.elastic_force(e), away));
         }
-        Some(match self.kind {
-            SeatKind::Ball => compression,
-            SeatKind::Pin { .. } => resultant.length(),
-        })
+        Some(self.kind.slip_kind().normal_load(forces))
     }
 
     /// Write the rows for the committed state (and the law's current limits) into the

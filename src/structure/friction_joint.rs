@@ -27,6 +27,24 @@ impl SlipKind {
         !matches!(self, SlipKind::Axial)
     }
 
+    /// The normal load through a joint of this kind from the axial forces `n` (tension
+    /// positive, N) of the members that press on it, each with its unit vector pointing
+    /// away from the joint: a ball's is their compression `-sum n`; a pin's (and an axial
+    /// joint's clamp) the magnitude of their resultant `|sum n e|`. The one rule `fe`, the
+    /// scene's seats and the multi-rate driver's linear model read the normal load by.
+    pub fn normal_load(self, forces: impl IntoIterator<Item = (f64, [f64; 3])>) -> f64 {
+        let mut compression = 0.0;
+        let mut resultant = Vector3::zeros();
+        for (n, e) in forces {
+            compression -= n;
+            resultant += Vector3::from(e) * n;
+        }
+        match self {
+            SlipKind::Ball => compression,
+            _ => resultant.norm(),
+        }
+    }
+
     /// The kind's name as written in files (`axial`, `pin`, `ball`).
     pub fn name(self) -> &'static str {
         match self {
@@ -108,13 +126,8 @@ impl FrictionJoint {
     /// is the members' compression `-sum N_i`; a pin's (and a slider's) the magnitude of
     /// the resultant `|sum N_i e_i|` they carry through it.
     pub fn normal_from_members(&self, forces: &[(f64, Vector3<f64>)]) -> f64 {
-        match self.kind {
-            SlipKind::Ball => -forces.iter().map(|(n, _)| n).sum::<f64>(),
-            _ => forces
-                .iter()
-                .fold(Vector3::zeros(), |acc, (n, e)| acc + e * *n)
-                .norm(),
-        }
+        self.kind
+            .normal_load(forces.iter().map(|(n, e)| (*n, [e.x, e.y, e.z])))
     }
 
     /// The joint's friction law, in its virgin state.

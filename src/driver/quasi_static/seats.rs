@@ -222,18 +222,9 @@ impl QuasiStatic {
 /// A seat's normal load from its pressers' axial forces (tension positive), as the scene's
 /// seat reads it.
 fn normal_load(seat: &HeldSeat, forces: &[f64]) -> f64 {
-    let mut compression = 0.0;
-    let mut resultant = [0.0; 3];
-    for (p, n) in seat.pressers.iter().zip(forces) {
-        compression -= n;
-        for (r, a) in resultant.iter_mut().zip(p.away) {
-            *r += a * n;
-        }
-    }
-    match seat.kind {
-        SeatKind::Ball => compression,
-        SeatKind::Pin { .. } => crate::scene::linear::dot(resultant, resultant).sqrt(),
-    }
+    seat.kind
+        .slip_kind()
+        .normal_load(seat.pressers.iter().zip(forces).map(|(p, n)| (*n, p.away)))
 }
 
 /// Whether a seat's law (a copy, its normal load set) breaks away under moment components
