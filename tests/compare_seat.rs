@@ -23,15 +23,6 @@ fn moment_per_kelvin() -> f64 {
     6.9e10 * i * 2.36e-5 / 0.02
 }
 
-const POST: &str = r#"<link name="foot"/>
-  <link name="post">
-    <creak:member group="post" frame="true" youngs_modulus="6.9e10" diameter="0.02" cte="2.36e-5" density="2700" length="0.5" segments="8" poisson_ratio="0.33"/>
-  </link>
-  <joint name="foot_to_post" type="fixed"><parent link="foot"/><child link="post"/></joint>
-  <joint name="post_to_socket" type="fixed"><origin xyz="0 0.5 0"/><parent link="post"/><child link="socket"/></joint>
-  <creak:support ref="foot" fix="xyz" fix_rotation="xyz"/>
-  <creak:support ref="socket" fix="xyz"/>"#;
-
 /// The seat strut with `seat` and `mount`, its strut in 16 segments.
 fn urdf(seat: &str, mount: &str) -> String {
     seat_support::strut_in_seat_with(seat, mount)
@@ -134,7 +125,7 @@ fn a_ball_seat_is_compared_along_its_moment_and_says_so() {
 fn a_pin_seat_on_a_torsion_post_is_a_two_dof_element() {
     let dir = tempfile::tempdir().unwrap();
     let seat = r#"<creak:friction seat="pin" static_moment="0.3" kinetic_ratio="0.8"/>"#;
-    let v = compare(dir.path(), &urdf(seat, POST));
+    let v = compare(dir.path(), &urdf(seat, &seat_support::torsion_post(8)));
     let e = &v["element"];
     assert_eq!(e["seat"]["rigid_socket"], false);
     // k1 the post's torsion G J / L_p (reduce_seat's test checks it to 1e-6).

@@ -25,19 +25,11 @@ const POST: f64 = 0.5;
 /// free: only the post's torsion resists the seat's moment about y); otherwise the socket
 /// is clamped.
 fn strut_in_seat(seat: &str, post: bool) -> String {
-    let mount = if post {
-        r#"<link name="foot"/>
-  <link name="post">
-    <creak:member group="post" frame="true" youngs_modulus="6.9e10" diameter="0.02" cte="2.36e-5" density="2700" length="0.5" segments="2" poisson_ratio="0.33"/>
-  </link>
-  <joint name="foot_to_post" type="fixed"><parent link="foot"/><child link="post"/></joint>
-  <joint name="post_to_socket" type="fixed"><origin xyz="0 0.5 0"/><parent link="post"/><child link="socket"/></joint>
-  <creak:support ref="foot" fix="xyz" fix_rotation="xyz"/>
-  <creak:support ref="socket" fix="xyz"/>"#
+    if post {
+        seat_support::strut_in_seat_with(seat, &seat_support::torsion_post(2))
     } else {
-        seat_support::CLAMPED_SOCKET
-    };
-    seat_support::strut_in_seat_with(seat, mount)
+        seat_support::strut_in_seat_with(seat, seat_support::CLAMPED_SOCKET)
+    }
 }
 
 const BALL: &str =

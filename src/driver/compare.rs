@@ -8,13 +8,16 @@ use crate::fe::FeError;
 use crate::friction::Presliding;
 use crate::load::LoadProfile;
 use crate::reduce::{reduce, CreakElementParams, ReduceOptions};
-use crate::rom::{CreakElement, CreakModel, ElementKind, Initial, RomRun, RunOptions, SlipEvent};
+use crate::rom::{
+    CreakElement, CreakModel, CreakModelBuilder, ElementKind, Initial, RomRun, RunOptions,
+    SlipEvent,
+};
 use crate::rundir::{read_events, EventRecord, InputFile, EVENTS_FILE};
 use crate::scenario::{LoadFile, TemperatureField, TemperatureSpec};
 use crate::scene::{
     scene_from_structure, scene_from_structure_damped, AssemblyMode, SolverSettings,
 };
-use crate::structure::{FrictionJointId, Structure};
+use crate::structure::{FrictionJoint, FrictionJointId, Structure};
 
 use super::fixed::{run_fixed, FixedRunOptions, Progress};
 use super::DriverError;
@@ -463,18 +466,12 @@ fn rom_for_joint_with(
         message: e.to_string(),
     })?;
     let (x1t, x2t) = loads(&p);
-    // The joint's own law: a compliant one runs the ROM's stepped integrator.
-    let joint = structure.friction_joint(id);
-    // The pre-stressed reference state (cable pretension, initial offsets).
-    let builder = CreakModel::builder(element).reference_force(p.reference_force);
-    let builder = if joint.law.is_compliant() {
-        let law = joint.friction_law().map_err(|e| DriverError::Input {
-            message: format!("friction joint `{}`: {e}", joint.name),
-        })?;
-        builder.friction(law)
-    } else {
-        builder.coulomb(p.fs, p.fk_force)
-    }
+    let builder = element_builder(
+        element,
+        structure.friction_joint(id),
+        p.reference_force,
+        (p.fs, p.fk_force),
+    )?
     .x1t(x1t);
     let builder = match x2t {
         Some(x2t) => builder.x2t(x2t),
@@ -484,6 +481,26 @@ fn rom_for_joint_with(
         message: e.to_string(),
     })?;
     Ok((model, p))
+}
+
+/// A creak model of `element` for `joint` from the pre-stressed reference state
+/// `reference` (cable pretension, initial offsets): the joint's own law when it is
+/// compliant (the ROM's stepped integrator), else Coulomb at the reduced `(fs, fk)`.
+pub(super) fn element_builder(
+    element: CreakElement,
+    joint: &FrictionJoint,
+    reference: f64,
+    (fs, fk): (f64, f64),
+) -> Result<CreakModelBuilder, DriverError> {
+    let builder = CreakModel::builder(element).reference_force(reference);
+    Ok(if joint.law.is_compliant() {
+        let law = joint.friction_law().map_err(|e| DriverError::Input {
+            message: format!("friction joint `{}`: {e}", joint.name),
+        })?;
+        builder.friction(law)
+    } else {
+        builder.coulomb(fs, fk)
+    })
 }
 
 /// The compliant joint's mode of a dynamic `model` for the scene substep `h`.

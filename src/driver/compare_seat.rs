@@ -18,13 +18,13 @@ use nalgebra::Vector3;
 
 use crate::fe::ThermalLoad;
 use crate::reduce::{reduce_seat, SeatElementParams, SeatInfluence};
-use crate::rom::{CreakElement, CreakModel};
+use crate::rom::CreakElement;
 use crate::scenario::TemperatureField;
 use crate::structure::{FrictionJointId, Structure};
 
 use super::compare::{
-    choose_for_omega_h, fe, sample_times, table, CompareOptions, ElementSummary, RomSide,
-    SeatSummary, RIGID_SOCKET_RATIO,
+    choose_for_omega_h, element_builder, fe, sample_times, table, CompareOptions, ElementSummary,
+    RomSide, SeatSummary, RIGID_SOCKET_RATIO,
 };
 use super::DriverError;
 
@@ -197,16 +197,7 @@ pub(super) fn seat_rom(
         .zip(&h.x2t)
         .map(|(a, b)| (p.reference_moment + k_series * (a - b)).abs())
         .collect();
-    let builder = CreakModel::builder(element).reference_force(p.reference_moment);
-    let builder = if joint.law.is_compliant() {
-        let law = joint.friction_law().map_err(|e| DriverError::Input {
-            message: format!("friction joint `{}`: {e}", joint.name),
-        })?;
-        builder.friction(law)
-    } else {
-        builder.coulomb(p.ms, p.mk)
-    };
-    let model = builder
+    let model = element_builder(element, joint, p.reference_moment, (p.ms, p.mk))?
         .x1t(table(&h.times, h.x1t.clone())?)
         .x2t(table(&h.times, h.x2t.clone())?)
         .build()
