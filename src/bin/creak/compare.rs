@@ -22,10 +22,12 @@ use crate::{usage, CliError};
 pub struct CompareArgs {
     /// The structure (URDF with the creak: extension).
     file: PathBuf,
-    /// Load file with a uniform prescribed temperature history.
+    /// Load file: prescribed temperature histories (uniform or per group, with
+    /// through-section differences) or a thermal environment.
     #[arg(long)]
     load: PathBuf,
-    /// The friction joint (default: the structure's first).
+    /// The friction joint (default: the structure's first). A seat (pin or ball) is
+    /// compared with its rotational creak element (N m/rad, rad, N m).
     #[arg(long)]
     joint: Option<String>,
     #[command(flatten)]
