@@ -111,7 +111,7 @@ fn write_run(dir: &Path, drop_column: Option<&str>) {
         load: "synthetic.toml".into(),
         structure_file: None,
         load_file: None,
-        integrator: "fixed".into(),
+        integrator: thermal_creak::rundir::Integrator::Fixed,
         status: RunStatus::Completed,
         simulated_seconds: 0.1,
         wall_seconds: 0.0,

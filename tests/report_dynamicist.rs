@@ -203,7 +203,7 @@ fn write_run(dir: &Path, s: &Structure) {
         load: "synthetic.toml".into(),
         structure_file: None,
         load_file: None,
-        integrator: "multirate".into(),
+        integrator: thermal_creak::rundir::Integrator::Multirate,
         status: RunStatus::Completed,
         simulated_seconds: 0.5,
         wall_seconds: 0.1,

@@ -101,7 +101,7 @@ fn a_run_directory_reads_back_into_its_types_and_writes_again_identically() {
 
         let summary = RunSummary::read(&out.join("summary.json")).unwrap();
         assert_eq!(summary.status, RunStatus::Completed);
-        assert_eq!(summary.integrator, integrator);
+        assert_eq!(summary.integrator.name(), integrator);
         assert_eq!(summary.events, events.len());
         summary.write(&again.join("summary.json")).unwrap();
 

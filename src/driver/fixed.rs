@@ -6,8 +6,8 @@ use std::time::Instant;
 use nalgebra::DVector;
 
 use crate::rundir::{
-    relative_residual, EventRecord, InputFile, RunStatus, RunSummary, ENERGY_RESIDUAL_BOUND,
-    SUMMARY_FILE,
+    relative_residual, EventRecord, InputFile, Integrator, RunStatus, RunSummary,
+    ENERGY_RESIDUAL_BOUND, SUMMARY_FILE,
 };
 use crate::scenario::{Instrumentation, TemperatureField};
 use crate::scene::{CreakWorld, JointRow, LoweredScene, NodeId, SeatKind, SeatRow};
@@ -95,8 +95,8 @@ pub(crate) struct Runner<'a> {
     recorders: Vec<Box<dyn Recorder + 'a>>,
     out: PathBuf,
     pub started: Instant,
-    /// `fixed` or `multirate` (for the summary).
-    integrator: &'static str,
+    /// The driver (for the summary).
+    integrator: Integrator,
     /// The interrupt request that stopped the run, if one did.
     stopped: Option<usize>,
     /// The joints' slips one step ahead of a placement (compliant joints slip during
@@ -120,7 +120,7 @@ impl<'a> Runner<'a> {
         field: &'a TemperatureField,
         opts: &'a FixedRunOptions,
         out: &Path,
-        integrator: &'static str,
+        integrator: Integrator,
     ) -> Result<Self, DriverError> {
         std::fs::create_dir_all(out).map_err(|e| DriverError::Io {
             path: out.to_path_buf(),
@@ -204,7 +204,7 @@ impl<'a> Runner<'a> {
             load: self.opts.load_name.clone(),
             structure_file: self.opts.structure_file.clone(),
             load_file: self.opts.load_file.clone(),
-            integrator: self.integrator.into(),
+            integrator: self.integrator,
             status,
             simulated_seconds: self.world.time(),
             wall_seconds: self.started.elapsed().as_secs_f64(),
@@ -698,7 +698,7 @@ pub fn run_fixed(
 ) -> Result<RunSummary, DriverError> {
     check_run(opts, scene, field)?;
     check_fixed_size(opts, scene.model.solver().dt)?;
-    let mut r = Runner::new(structure, scene, field, opts, out, "fixed")?;
+    let mut r = Runner::new(structure, scene, field, opts, out, Integrator::Fixed)?;
     if scene.model.has_rotations() {
         // No three-DOF quasi-static model: relax dynamically (in equilibrium either way).
         r.relax_start(0.0)?;

@@ -25,7 +25,7 @@ use super::fixed::{FixedRunOptions, Progress, Runner};
 use super::quasi_static::{seat_breaks_away, QuasiStatic};
 use super::ringing::{ModalBasis, Ringing};
 use super::DriverError;
-use crate::rundir::RunSummary;
+use crate::rundir::{Integrator, RunSummary};
 use crate::scene::SeatKind;
 
 /// Options of the multi-rate driver (beyond [`FixedRunOptions`]).
@@ -700,7 +700,7 @@ pub fn run_multirate(
             seats: compliant_seats,
         });
     }
-    let mut r = Runner::new(structure, scene, field, opts, out, "multirate")?;
+    let mut r = Runner::new(structure, scene, field, opts, out, Integrator::Multirate)?;
     let dt = scene.model.solver().dt;
     let t_end = opts.t_end;
     let mut breaks: Vec<f64> = field.breakpoints().to_vec();

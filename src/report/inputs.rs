@@ -31,7 +31,7 @@ pub(crate) fn inputs_section(html: &mut String, s: &RunSummary) {
         &file(s.structure_file.as_ref(), "(not recorded)"),
     );
     row(html, "load file", &file(s.load_file.as_ref(), &s.load));
-    row(html, "integrator", &s.integrator);
+    row(html, "integrator", s.integrator.name());
     row(html, "time step dt (s)", &num(s.dt));
     row(html, "solver substeps per step", &s.substeps.to_string());
     row(html, "dynamic steps taken", &s.steps.to_string());

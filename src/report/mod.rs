@@ -187,7 +187,7 @@ mod tests {
             load: "l.toml".into(),
             structure_file: None,
             load_file: None,
-            integrator: "fixed".into(),
+            integrator: crate::rundir::Integrator::Fixed,
             status: crate::rundir::RunStatus::Completed,
             simulated_seconds: 60.0,
             wall_seconds: 1.0,

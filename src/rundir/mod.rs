@@ -34,6 +34,7 @@
 mod events;
 mod histories;
 mod inputs;
+mod integrator;
 mod records;
 mod summary;
 
@@ -44,6 +45,7 @@ pub use histories::{
 };
 pub(crate) use histories::{interpolate, is_uniform, median_spacing};
 pub use inputs::{sha256_hex, InputFile, LocatedInput};
+pub use integrator::Integrator;
 pub use records::{ChannelEntry, NearestEvent, RecordEntry, RecordIndex};
 pub use summary::{
     relative_residual, residual_verdict, RunStatus, RunSummary, ENERGY_RESIDUAL_BOUND,

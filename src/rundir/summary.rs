@@ -69,7 +69,7 @@ pub struct RunSummary {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub load_file: Option<InputFile>,
     /// Integrator (`fixed` or `multirate`).
-    pub integrator: String,
+    pub integrator: super::Integrator,
     /// How the run ended.
     pub status: RunStatus,
     /// Simulated time (s).

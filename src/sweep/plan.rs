@@ -20,15 +20,7 @@ pub const PLAN_FORMAT: u32 = 1;
 pub const MAX_SAMPLES: usize = 999_999;
 
 /// Which driver runs each case.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Integrator {
-    /// [`crate::driver::run_multirate`] (quasi-static between slips).
-    #[default]
-    Multirate,
-    /// [`crate::driver::run_fixed`] (every step at `dt`).
-    Fixed,
-}
+pub use crate::rundir::Integrator;
 
 /// How each case runs (the defaults of `creak run`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -389,11 +381,7 @@ impl SweepPlan {
             let _ = writeln!(s, "  {},", q(v));
         }
         s.push_str("]\n\n[run]\n");
-        let integrator = match self.run.integrator {
-            Integrator::Multirate => "multirate",
-            Integrator::Fixed => "fixed",
-        };
-        let _ = writeln!(s, "integrator = {}", q(integrator));
+        let _ = writeln!(s, "integrator = {}", q(self.run.integrator.name()));
         let _ = writeln!(s, "sample_every = {}", self.run.sample_every);
         let _ = writeln!(s, "max_window = {}", float_text(self.run.max_window));
         if let Some(d) = self.run.scan_dt {

@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 use thermal_creak::driver::{
     run_fixed, run_multirate, DriverError, FixedRunOptions, MultirateOptions,
 };
-use thermal_creak::rundir::{prepare_dir, residual_verdict, InputFile, RunStatus};
+use thermal_creak::rundir::{prepare_dir, residual_verdict, InputFile, Integrator, RunStatus};
 use thermal_creak::scenario::{LoadFile, TemperatureField};
 use thermal_creak::scene::{scene_from_structure_damped, AssemblyMode};
 
@@ -70,12 +70,6 @@ pub struct RunArgs {
 enum Assembly {
     Impulse,
     Multibody,
-}
-
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-enum Integrator {
-    Multirate,
-    Fixed,
 }
 
 /// Run `creak run`.

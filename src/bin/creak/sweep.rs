@@ -3,7 +3,7 @@
 use std::io::Write as _;
 use std::path::PathBuf;
 
-use clap::{Args, Subcommand, ValueEnum};
+use clap::{Args, Subcommand};
 
 use thermal_creak::sweep::{
     merge, CaseOutcome, CaseRunOptions, CaseSelection, Integrator, PlanBuilder, PreparedSweep,
@@ -30,12 +30,6 @@ enum SweepCommand {
     Merge(MergeArgs),
 }
 
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-enum IntegratorArg {
-    Multirate,
-    Fixed,
-}
-
 /// `creak sweep plan`.
 #[derive(Args, Debug)]
 #[command(
@@ -60,8 +54,8 @@ struct PlanArgs {
     #[arg(long)]
     out: PathBuf,
     /// Driver of each case.
-    #[arg(long, value_enum, default_value_t = IntegratorArg::Multirate)]
-    integrator: IntegratorArg,
+    #[arg(long, value_enum, default_value_t = Integrator::Multirate)]
+    integrator: Integrator,
     /// A history row every N dynamic steps.
     #[arg(long, default_value_t = 10)]
     sample_every: u64,
@@ -148,10 +142,7 @@ fn plan(a: PlanArgs) -> Result<(), CliError> {
         )));
     }
     let options = CaseRunOptions {
-        integrator: match a.integrator {
-            IntegratorArg::Multirate => Integrator::Multirate,
-            IntegratorArg::Fixed => Integrator::Fixed,
-        },
+        integrator: a.integrator,
         sample_every: a.sample_every,
         max_window: a.max_window,
         scan_dt: a.scan_dt,
