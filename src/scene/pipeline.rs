@@ -162,9 +162,10 @@ impl CreakPipeline {
         Ok(self.joints.insert(joint))
     }
 
-    /// Create the rapier impulse joint of a thermal member (frames on the member axis, no
-    /// axis locked: the bodies' rotations must be locked), insert it, and register the
-    /// member. The bodies must be at their reference poses.
+    /// Create the rapier impulse joint of a thermal member, a strut or a cable
+    /// ([`ThermalMemberBuilder::new`], [`ThermalMemberBuilder::cable`]; frames on the
+    /// member axis, no axis locked: the bodies' rotations must be locked), insert it, and
+    /// register the member. The bodies must be at their reference poses.
     pub fn insert_member(
         &mut self,
         builder: ThermalMemberBuilder,

@@ -124,6 +124,21 @@ impl ThermalMemberBuilder {
         }
     }
 
+    /// A tension-only cable of axial stiffness `stiffness` (N/m) with `pretension` (N, the
+    /// tension at the reference temperature with its ends at their reference poses) from
+    /// body a to body b: [`ThermalMemberBuilder::new`] with
+    /// [`MemberKind::Cable`]; it goes slack (carries nothing) when its elongation falls
+    /// below its rest elongation `alpha L dT - pretension / stiffness`, and takes up again
+    /// when it is stretched back. Insert it with [`super::CreakPipeline::insert_member`].
+    pub fn cable(
+        body_a: RigidBodyHandle,
+        body_b: RigidBodyHandle,
+        stiffness: f64,
+        pretension: f64,
+    ) -> Self {
+        Self::new(body_a, body_b, stiffness).kind(MemberKind::Cable { pretension })
+    }
+
     /// Put both joint frames at the attachment points (the motor targets the reference
     /// length plus the rest elongation) instead of frame 1 a member length from body a:
     /// for bodies that rotate, whose frame 1 would otherwise swing by the rotation times
@@ -195,6 +210,9 @@ impl ThermalMemberBuilder {
     ) -> Result<([f64; 3], f64), SceneError> {
         positive("thermal_member.stiffness", self.stiffness)?;
         non_negative("thermal_member.damping", self.damping)?;
+        if let MemberKind::Cable { pretension } = self.kind {
+            non_negative("thermal_member.pretension", pretension)?;
+        }
         self.reference(bodies)
     }
 
