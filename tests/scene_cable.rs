@@ -4,12 +4,14 @@
 //! slack. Closed forms: the assembled tension `(P - k_c alpha L dT) k_s / (k_s + k_c)`, slack
 //! at `dT = P / (k_c alpha L)`.
 
+mod user_loop_support;
+
 use rapier3d_f64::prelude::{
-    BroadPhaseBvh, CCDSolver, ColliderSet, ImpulseJointSet, IntegrationParameters, IslandManager,
-    MultibodyJointSet, NarrowPhase, PhysicsPipeline, RigidBodyBuilder, RigidBodySet, SoftBodySet,
+    ImpulseJointSet, IntegrationParameters, MultibodyJointSet, RigidBodyBuilder, RigidBodySet,
     Vector,
 };
 use thermal_creak::scene::{CreakPipeline, SceneError, ThermalMemberBuilder};
+use user_loop_support::UserLoop;
 
 const K_STRUT: f64 = 1e5; // N/m
 const K_CABLE: f64 = 1e5; // N/m
@@ -61,44 +63,20 @@ fn a_warmed_cable_unloads_and_goes_slack_at_the_closed_form_temperature() {
         num_internal_pgs_iterations: 4,
         ..IntegrationParameters::default()
     };
-    let mut physics = PhysicsPipeline::new();
-    let (mut islands, mut broad_phase, mut narrow_phase) = (
-        IslandManager::new(),
-        BroadPhaseBvh::new(),
-        NarrowPhase::new(),
-    );
-    let (mut colliders, mut soft_bodies, mut ccd) =
-        (ColliderSet::new(), SoftBodySet::new(), CCDSolver::new());
+    let mut user = UserLoop::new(params);
     let mut slack_at = None;
     let mut tension_at_5k = None;
     let steps = ((SETTLE + 12.0 / RATE) / DT) as u64;
     for k in 1..=steps {
         let t = k as f64 * DT;
         let delta_t = [0.0, RATE * (t - SETTLE).max(0.0)];
-        creak
-            .before_step(
-                &delta_t,
-                &bodies,
-                &mut impulse_joints,
-                &mut multibody_joints,
-            )
-            .unwrap();
-        physics.step(
-            Vector::ZERO,
-            &params,
-            &mut islands,
-            &mut broad_phase,
-            &mut narrow_phase,
+        user.step(
+            &mut creak,
+            &delta_t,
             &mut bodies,
-            &mut colliders,
             &mut impulse_joints,
             &mut multibody_joints,
-            &mut soft_bodies,
-            &mut ccd,
-            &(),
-            &(),
         );
-        creak.after_step(&params, &bodies, &impulse_joints).unwrap();
         let m = creak.members().get(cable).unwrap();
         if tension_at_5k.is_none() && delta_t[1] >= 5.0 {
             let (e, _) = m.elongation(&bodies).unwrap();

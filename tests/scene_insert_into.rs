@@ -2,14 +2,16 @@
 //! rapier sets the user owns and stepped by the user's own loop gives the same first
 //! slip as `CreakWorld` on the same scene.
 
+mod user_loop_support;
+
 use rapier3d_f64::prelude::{
-    BroadPhaseBvh, CCDSolver, ColliderSet, ImpulseJointSet, IntegrationParameters, IslandManager,
-    MultibodyJointSet, NarrowPhase, PhysicsPipeline, RigidBodySet, SoftBodySet, Vector,
+    ImpulseJointSet, IntegrationParameters, MultibodyJointSet, RigidBodySet,
 };
 use thermal_creak::scene::{
     scene_from_structure, CreakPipeline, CreakWorld, EventSource, NamedHandles, SlipEvent,
     SolverSettings,
 };
+use user_loop_support::UserLoop;
 
 const RATE: f64 = 10.0; // K/s, uniform: the first slip of the creak element at 2 K
 const STEPS: u64 = 2500;
@@ -71,42 +73,18 @@ fn a_user_owned_rapier_loop_slips_as_creak_world() {
         max_ccd_substeps: 0,
         ..IntegrationParameters::default()
     };
-    let mut physics = PhysicsPipeline::new();
-    let (mut islands, mut broad_phase, mut narrow_phase) = (
-        IslandManager::new(),
-        BroadPhaseBvh::new(),
-        NarrowPhase::new(),
-    );
-    let (mut colliders, mut soft_bodies, mut ccd) =
-        (ColliderSet::new(), SoftBodySet::new(), CCDSolver::new());
+    let mut user = UserLoop::new(params);
     let mut delta_t = vec![0.0; scene.model.channels()];
     let mut drained = Vec::new();
     for k in 1..=STEPS {
-        delta_t.fill(RATE * k as f64 * params.dt);
-        creak
-            .before_step(
-                &delta_t,
-                &bodies,
-                &mut impulse_joints,
-                &mut multibody_joints,
-            )
-            .unwrap();
-        physics.step(
-            Vector::ZERO,
-            &params,
-            &mut islands,
-            &mut broad_phase,
-            &mut narrow_phase,
+        delta_t.fill(RATE * k as f64 * user.params.dt);
+        user.step(
+            &mut creak,
+            &delta_t,
             &mut bodies,
-            &mut colliders,
             &mut impulse_joints,
             &mut multibody_joints,
-            &mut soft_bodies,
-            &mut ccd,
-            &(),
-            &(),
         );
-        creak.after_step(&params, &bodies, &impulse_joints).unwrap();
         drained.extend(creak.drain_events());
     }
     let mine = creak.joints().events();
