@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use thermal_creak::catalog::{plots, Catalog, CatalogError, CatalogOptions};
-use thermal_creak::rundir::{write_events, EventRecord, RunStatus, RunSummary};
+use thermal_creak::rundir::{write_events, EventRecord, RunDirError, RunStatus, RunSummary};
 use thermal_creak::scene::EnergyLedger;
 use thermal_creak::structure::Structure;
 
@@ -302,7 +302,7 @@ fn missing_and_malformed_inputs_are_typed_errors_naming_file_and_column() {
     write_run(dir.path(), Some("force_element_N"));
     let cat = Catalog::build(dir.path(), &s, &opts).unwrap();
     match plots::write_plots(dir.path(), &s, &cat) {
-        Err(CatalogError::MissingColumn { path, column }) => {
+        Err(CatalogError::RunDir(RunDirError::MissingColumn { path, column })) => {
             assert!(path.ends_with("histories.csv"));
             assert_eq!(column, "force_element_N");
         }
@@ -314,7 +314,7 @@ fn missing_and_malformed_inputs_are_typed_errors_naming_file_and_column() {
     write_run(dir.path(), Some("t_s"));
     let e = Catalog::build(dir.path(), &s, &opts).unwrap_err();
     assert!(
-        matches!(&e, CatalogError::MissingColumn { column, .. } if column == "t_s"),
+        matches!(&e, CatalogError::RunDir(RunDirError::MissingColumn { column, .. }) if column == "t_s"),
         "{e}"
     );
     assert!(e.to_string().contains("histories.csv"), "{e}");
@@ -329,7 +329,7 @@ fn missing_and_malformed_inputs_are_typed_errors_naming_file_and_column() {
     std::fs::write(&p, lines.join("\n")).unwrap();
     let e = Catalog::build(dir.path(), &s, &opts).unwrap_err();
     match &e {
-        CatalogError::Malformed { line, column, .. } => {
+        CatalogError::RunDir(RunDirError::Malformed { line, column, .. }) => {
             assert_eq!((*line, column.as_str()), (4, "T_pin_path_K"));
         }
         other => panic!("expected malformed, got {other:?}"),
@@ -355,7 +355,11 @@ fn missing_and_malformed_inputs_are_typed_errors_naming_file_and_column() {
     )
     .unwrap();
     let e = Catalog::build(dir.path(), &s, &opts).unwrap_err();
-    assert!(matches!(&e, CatalogError::Malformed { line: 2, .. }), "{e}");
+    // The JSON reader's line and column.
+    assert!(
+        matches!(&e, CatalogError::RunDir(RunDirError::Json { line: 2, column, .. }) if *column > 0),
+        "{e}"
+    );
     std::fs::remove_file(dir.path().join("events.json")).unwrap();
     let e = Catalog::build(dir.path(), &s, &opts)
         .unwrap_err()

@@ -63,34 +63,10 @@ use crate::rundir::RunDirError;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum CatalogError {
-    /// A file could not be read or written.
-    #[error("{}: {message}", path.display())]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// What happened.
-        message: String,
-    },
-    /// A results file is malformed (bad number, wrong field count, invalid JSON).
-    #[error("{}:{line}{}: {message}", path.display(), if column.is_empty() { String::new() } else { format!(": column `{column}`") })]
-    Malformed {
-        /// The file.
-        path: PathBuf,
-        /// 1-based line.
-        line: usize,
-        /// The column (name in a CSV, number in JSON; empty if unknown).
-        column: String,
-        /// What is wrong.
-        message: String,
-    },
-    /// A column the catalogue needs is not in the file.
-    #[error("{}: no column `{column}`", path.display())]
-    MissingColumn {
-        /// The file.
-        path: PathBuf,
-        /// The missing column.
-        column: String,
-    },
+    /// A run-directory file could not be read or written, or is malformed (its path,
+    /// line and column, as the run-directory reader gives them).
+    #[error(transparent)]
+    RunDir(#[from] RunDirError),
     /// An event names a joint the structure does not have.
     #[error("{}: event {index} names joint `{joint}`, which is not a friction joint of structure `{structure}`", path.display())]
     UnknownJoint {
@@ -120,45 +96,4 @@ pub enum CatalogError {
     /// A filter or spectrum could not be computed.
     #[error(transparent)]
     Signal(#[from] crate::signal::SignalError),
-}
-
-impl From<RunDirError> for CatalogError {
-    /// A run-directory file that cannot be read or is malformed (JSON positions keep
-    /// their column number as text).
-    fn from(e: RunDirError) -> Self {
-        match e {
-            RunDirError::Io { path, message } => CatalogError::Io { path, message },
-            RunDirError::Json {
-                path,
-                line,
-                column,
-                message,
-            } => CatalogError::Malformed {
-                path,
-                line,
-                column: column.to_string(),
-                message,
-            },
-            RunDirError::Malformed {
-                path,
-                line,
-                column,
-                message,
-            } => CatalogError::Malformed {
-                path,
-                line,
-                column,
-                message,
-            },
-            RunDirError::MissingColumn { path, column } => {
-                CatalogError::MissingColumn { path, column }
-            }
-            e @ (RunDirError::NotEmpty { .. } | RunDirError::InputMissing { .. }) => {
-                CatalogError::Io {
-                    path: PathBuf::new(),
-                    message: e.to_string(),
-                }
-            }
-        }
-    }
 }

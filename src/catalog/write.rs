@@ -4,6 +4,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use super::{Catalog, CatalogError};
+use crate::rundir::RunDirError;
 
 fn opt(v: Option<f64>) -> String {
     v.filter(|x| x.is_finite())
@@ -75,10 +76,7 @@ impl Catalog {
 
     /// Write `dir/catalog.json` and `dir/events.csv`; returns their paths.
     pub fn write(&self, dir: &Path) -> Result<[PathBuf; 2], CatalogError> {
-        let io = |path: &Path, e: &dyn std::fmt::Display| CatalogError::Io {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-        };
+        let io = |path: &Path, e: &dyn std::fmt::Display| RunDirError::io(path, e);
         let json = dir.join("catalog.json");
         let text = serde_json::to_string_pretty(self).map_err(|e| io(&json, &e))?;
         std::fs::write(&json, text + "\n").map_err(|e| io(&json, &e))?;

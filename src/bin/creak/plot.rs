@@ -6,7 +6,7 @@ use clap::Args;
 
 use thermal_creak::catalog::plots::PlotOptions;
 use thermal_creak::catalog::{plots, Catalog, CatalogError, CatalogOptions, DEFAULT_TOP};
-use thermal_creak::rundir::{RunSummary, SUMMARY_FILE};
+use thermal_creak::rundir::{RunDirError, RunSummary, SUMMARY_FILE};
 use thermal_creak::structure::Structure;
 
 use crate::{usage, CliError};
@@ -37,8 +37,12 @@ pub struct PlotArgs {
 /// failures are run failures (exit 1).
 pub fn classify(e: CatalogError) -> CliError {
     match e {
-        CatalogError::Malformed { .. }
-        | CatalogError::MissingColumn { .. }
+        CatalogError::RunDir(
+            RunDirError::Json { .. }
+            | RunDirError::Malformed { .. }
+            | RunDirError::MissingColumn { .. }
+            | RunDirError::InputMissing { .. },
+        )
         | CatalogError::UnknownJoint { .. }
         | CatalogError::OutOfRange { .. } => usage(e),
         other => other.into(),

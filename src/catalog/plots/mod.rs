@@ -37,7 +37,7 @@ mod spectra;
 
 use std::path::{Path, PathBuf};
 
-use crate::rundir::{Histories, SensorColumns};
+use crate::rundir::{Histories, RunDirError, SensorColumns};
 use crate::signal::{Butterworth, FilterKind};
 use crate::structure::Structure;
 
@@ -172,10 +172,7 @@ fn draw_all(
     opts: &PlotOptions,
 ) -> Result<Vec<PathBuf>, CatalogError> {
     let out = dir.join("plots");
-    std::fs::create_dir_all(&out).map_err(|e| CatalogError::Io {
-        path: out.clone(),
-        message: e.to_string(),
-    })?;
+    std::fs::create_dir_all(&out).map_err(|e| RunDirError::io(&out, &e))?;
     let event_times: Vec<f64> = catalog.events.iter().map(|e| e.event.t).collect();
     let mut f = Figures {
         h,
