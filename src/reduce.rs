@@ -28,7 +28,7 @@
 //! `(l^T phi)^2 / (phi^T M phi)`: `sum participation / omega^2 = 1 / k1` over all modes.
 
 mod seat;
-pub use seat::{reduce_seat, SeatElementParams, SeatInfluence};
+pub use seat::{reduce_seat, reduce_seat_with_influence, SeatElementParams, SeatInfluence};
 
 use nalgebra::Vector3;
 

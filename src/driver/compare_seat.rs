@@ -17,7 +17,7 @@
 use nalgebra::Vector3;
 
 use crate::fe::ThermalLoad;
-use crate::reduce::{reduce_seat, SeatElementParams, SeatInfluence};
+use crate::reduce::{reduce_seat_with_influence, SeatInfluence};
 use crate::rom::CreakElement;
 use crate::scenario::TemperatureField;
 use crate::structure::{FrictionJointId, Structure};
@@ -117,8 +117,7 @@ struct SeatHistories {
 
 fn seat_histories(
     s: &Structure,
-    id: FrictionJointId,
-    p: &SeatElementParams,
+    influence: &SeatInfluence,
     field: &TemperatureField,
     t_end: f64,
 ) -> Result<SeatHistories, DriverError> {
@@ -128,7 +127,6 @@ fn seat_histories(
         .iter()
         .map(|&t| channels.values(&load_at(s, field, t)))
         .collect();
-    let influence = SeatInfluence::new(s, id, p.direction).map_err(fe)?;
     // One statics per channel the field moves.
     let mut coefficients = vec![[0.0; 4]; channels.len()];
     for (c, k) in coefficients.iter_mut().enumerate() {
@@ -164,9 +162,10 @@ pub(super) fn seat_rom(
     t_end: f64,
     options: &CompareOptions,
 ) -> Result<RomSide, DriverError> {
-    let p = reduce_seat(s, id, Some(&load_at(s, field, t_end))).map_err(fe)?;
+    let (p, influence) =
+        reduce_seat_with_influence(s, id, Some(&load_at(s, field, t_end))).map_err(fe)?;
     let joint = s.friction_joint(id);
-    let h = seat_histories(s, id, &p, field, t_end)?;
+    let h = seat_histories(s, &influence, field, t_end)?;
     let rigid = p.k1.is_infinite();
     // A rigid socket: one DOF, run as a socket side much stiffer and heavier than the
     // slider's (the same frequency, a velocity RIGID_SOCKET_RATIO times smaller: a light

@@ -230,6 +230,16 @@ impl SeatInfluence {
         joint: FrictionJointId,
         direction: [f64; 3],
     ) -> Result<Self, FeError> {
+        Self::with_linear(s, joint, direction, linear_statics(s)?.1)
+    }
+
+    /// [`SeatInfluence::new`] with the linear solves' options already known.
+    fn with_linear(
+        s: &Structure,
+        joint: FrictionJointId,
+        direction: [f64; 3],
+        linear: StaticsOptions,
+    ) -> Result<Self, FeError> {
         let ji = seat_joint(s, joint)?;
         let j = &s.friction_joints()[ji];
         let d = Vector3::from(direction);
@@ -244,7 +254,6 @@ impl SeatInfluence {
         }
         let nj = s.friction_joints().len();
         let zero = ThermalLoad::zero(s);
-        let (_, linear) = linear_statics(s)?;
         let mut offsets = vec![Vector3::zeros(); nj];
         offsets[ji] = d * TRIAL_SLIP;
         let unit = fe::statics(
@@ -302,6 +311,16 @@ pub fn reduce_seat(
     joint: FrictionJointId,
     load: Option<&ThermalLoad>,
 ) -> Result<SeatElementParams, FeError> {
+    reduce_seat_with_influence(s, joint, load).map(|(p, _)| p)
+}
+
+/// [`reduce_seat`] with the seat's [`SeatInfluence`] about the element's slip direction
+/// (its unit slip solved once, for influence coefficients of other loads).
+pub fn reduce_seat_with_influence(
+    s: &Structure,
+    joint: FrictionJointId,
+    load: Option<&ThermalLoad>,
+) -> Result<(SeatElementParams, SeatInfluence), FeError> {
     let ji = seat_joint(s, joint)?;
     let j = &s.friction_joints()[ji];
     let uniform = ThermalLoad::uniform(s, 1.0);
@@ -311,7 +330,7 @@ pub fn reduce_seat(
     let th = fe::statics(s, load, &linear)?;
     let m_ref = reference.joints[ji].moment.unwrap_or_default();
     let d = slip_direction(s, ji, th.joints[ji].moment.unwrap_or_default(), m_ref)?;
-    let influence = SeatInfluence::new(s, joint, [d.x, d.y, d.z])?;
+    let influence = SeatInfluence::with_linear(s, joint, [d.x, d.y, d.z], linear.clone())?;
     let [m_unit, p_unit, s_unit] = influence.per_slip;
     let k2 = m_unit / s_unit;
     // The socket turns against the slider (p_unit < 0); at round-off of the slider's
@@ -353,7 +372,7 @@ pub fn reduce_seat(
     let (ms, mk) = (j.static_limit_at(normal), j.kinetic_limit_at(normal));
     let loaded = fe::statics(s, load, &StaticsOptions::default())?;
     let jr = &loaded.joints[ji];
-    Ok(SeatElementParams {
+    let params = SeatElementParams {
         joint,
         kind: j.kind,
         direction: [d.x, d.y, d.z],
@@ -378,5 +397,6 @@ pub fn reduce_seat(
         fe_moment: m_th,
         critical_load_factor: jr.slip_factor.unwrap_or(f64::INFINITY),
         critical_load_factor_reverse: jr.slip_factor_reverse.unwrap_or(f64::NEG_INFINITY),
-    })
+    };
+    Ok((params, influence))
 }
